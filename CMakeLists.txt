@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.20)
+project(isolayout VERSION 0.1.0 LANGUAGES C)
+
+option(ISOLAYOUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ISOLAYOUT_WERROR "Treat compiler warnings as errors" OFF)
+option(ISOLAYOUT_TESTS "Build the test suite" ON)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS ON) # strncasecmp, strdup-style POSIX calls
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
+find_package(NLopt REQUIRED CONFIG)
+
+set(ISO_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion
+    -Wstrict-prototypes -Wmissing-prototypes -Wpointer-arith -Wformat=2)
+if(ISOLAYOUT_WERROR)
+  list(APPEND ISO_WARNINGS -Werror)
+endif()
+# Committed results must reproduce bit for bit: no fused multiply-add
+# contraction that depends on the compiler's mood.
+set(ISO_FPFLAGS -ffp-contract=off)
+
+if(ISOLAYOUT_SANITIZE)
+  set(ISO_SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${ISO_SAN})
+  add_link_options(${ISO_SAN})
+endif()
+
+add_library(isolayout
+  src/status.c
+  src/model.c
+  src/modal.c
+  src/response.c
+  src/yaml.c
+  src/problem_read.c
+  src/problem.c
+)
+target_include_directories(isolayout
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(isolayout PUBLIC PkgConfig::LAPACKE PRIVATE PkgConfig::FYAML NLopt::nlopt m ${CMAKE_DL_LIBS})
+target_compile_options(isolayout PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
+set_target_properties(isolayout PROPERTIES C_VISIBILITY_PRESET hidden VERSION ${PROJECT_VERSION})
+
+add_executable(isolayout_cli
+  src/cli/main.c
+  src/cli/cli_util.c
+  src/cli/cmd_modes.c
+  src/cli/cmd_frf.c
+  src/cli/cmd_bench.c
+)
+target_include_directories(isolayout_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
+target_link_libraries(isolayout_cli PRIVATE isolayout m)
+target_compile_options(isolayout_cli PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
+set_target_properties(isolayout_cli PROPERTIES OUTPUT_NAME isolayout)
+
+include(GNUInstallDirs)
+install(TARGETS isolayout isolayout_cli EXPORT isolayoutTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT isolayoutTargets NAMESPACE isolayout:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isolayout)
+
+if(ISOLAYOUT_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,16 @@
+/*
+ * isolayout.h - the whole public API.  Anything not declared under
+ * include/isolayout/ is internal and may change without notice.
+ */
+#ifndef ISOLAYOUT_H
+#define ISOLAYOUT_H
+
+#include "isolayout/status.h"
+#include "isolayout/model.h"
+#include "isolayout/modal.h"
+#include "isolayout/response.h"
+#include "isolayout/problem.h"
+
+#define ISOLAYOUT_VERSION "0.1.0"
+
+#endif

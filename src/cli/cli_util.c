@@ -1,0 +1,119 @@
+/*
+ * cli_util.c - diagnostics, option parsing and JSON writing for the CLI.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+void cli_print_diag(const iso_diag *d)
+{
+  fprintf(stderr, "%s:%d:%d: error: %s\n", d->file, d->line, d->column, d->message);
+}
+
+iso_problem *cli_load(const char *path)
+{
+  iso_problem *p = NULL;
+  iso_diag d;
+  if (iso_problem_load(path, &p, &d) != ISO_OK) {
+    cli_print_diag(&d);
+    return NULL;
+  }
+  return p;
+}
+
+int cli_usage_error(const char *cmd, const char *fmt, ...)
+{
+  va_list ap;
+  fprintf(stderr, "isolayout %s: error: ", cmd);
+  va_start(ap, fmt);
+  vfprintf(stderr, fmt, ap);
+  va_end(ap);
+  fprintf(stderr, "\n(see 'isolayout help')\n");
+  return CLI_BAD_INPUT;
+}
+
+int cli_parse_double(const char *s, double *out)
+{
+  char *end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (end == s || *end || errno || !isfinite(v))
+    return -1;
+  *out = v;
+  return 0;
+}
+
+int cli_parse_size(const char *s, size_t *out)
+{
+  char *end;
+  errno = 0;
+  if (*s == '-')
+    return -1;
+  unsigned long long v = strtoull(s, &end, 10);
+  if (end == s || *end || errno)
+    return -1;
+  *out = (size_t)v;
+  return 0;
+}
+
+int cli_parse_point(const char *s, double v[3])
+{
+  char buf[256];
+  if (strlen(s) >= sizeof buf)
+    return -1;
+  strcpy(buf, s);
+  char *save = NULL, *tok = strtok_r(buf, ",", &save);
+  for (int i = 0; i < 3; i++) {
+    if (!tok || cli_parse_double(tok, &v[i]))
+      return -1;
+    tok = strtok_r(NULL, ",", &save);
+  }
+  return tok ? -1 : 0;
+}
+
+void cli_json_string(FILE *f, const char *s)
+{
+  fputc('"', f);
+  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+    if (*p == '"' || *p == '\\')
+      fprintf(f, "\\%c", *p);
+    else if (*p < 0x20)
+      fprintf(f, "\\u%04x", *p);
+    else
+      fputc(*p, f);
+  }
+  fputc('"', f);
+}
+
+void cli_json_number(FILE *f, double v)
+{
+  if (isfinite(v))
+    fprintf(f, "%.17g", v);
+  else
+    fputs("null", f);
+}
+
+void cli_json_array(FILE *f, const double *v, size_t n)
+{
+  fputc('[', f);
+  for (size_t i = 0; i < n; i++) {
+    if (i)
+      fputs(", ", f);
+    cli_json_number(f, v[i]);
+  }
+  fputc(']', f);
+}
+
+void cli_warn_rigid(const char *path, const iso_modes *r)
+{
+  if (r->n_rigid > 0)
+    fprintf(stderr,
+            "%s: warning: %d rigid-body mode%s at 0 Hz: the isolators leave %s "
+            "unrestrained\n",
+            path, r->n_rigid, r->n_rigid > 1 ? "s" : "",
+            r->n_rigid > 1 ? "some degrees of freedom" : "a degree of freedom");
+}

@@ -1,0 +1,216 @@
+/*
+ * cmd_modes.c - `isolayout modes` and `isolayout check`.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+/* One row, with entries below 1e-12 of the row's largest shown as 0: they
+ * are rounding of an exact zero, and printing them hides the pattern. */
+static void printf_row(const double *v, int prec)
+{
+  double big = 0;
+  for (int k = 0; k < 6; k++)
+    if (fabs(v[k]) > big)
+      big = fabs(v[k]);
+  for (int k = 0; k < 6; k++)
+    printf(" %12.*g", prec, fabs(v[k]) <= 1e-12 * big ? 0.0 : v[k]);
+  printf("\n");
+}
+
+static void print_matrix(const char *title, const double A[6][6])
+{
+  printf("%s\n", title);
+  printf("%8s", "");
+  for (int k = 0; k < 6; k++)
+    printf(" %13s", iso_dof_name(k));
+  printf("\n");
+  for (int i = 0; i < 6; i++) {
+    printf("%8s", iso_dof_name(i));
+    printf_row(A[i], 6);
+  }
+  printf("\n");
+}
+
+static void print_rows(const char *title, const double A[6][6], int prec)
+{
+  printf("%s\n", title);
+  printf("%6s", "mode");
+  for (int k = 0; k < 6; k++)
+    printf(" %12s", iso_dof_name(k));
+  printf("\n");
+  for (int j = 0; j < 6; j++) {
+    printf("%6d", j + 1);
+    printf_row(A[j], prec);
+  }
+  printf("\n");
+}
+
+static void print_listing(const iso_model *m, const iso_modes *r)
+{
+  iso_units u = iso_model_units(m);
+  const char *len = iso_units_length(u), *frc = iso_units_force(u);
+  printf("isolayout modes: %s\n", iso_model_name(m)[0] ? iso_model_name(m) : "(unnamed)");
+  printf("units %s; %zu isolators; mass %.6g %s", iso_units_name(u),
+         iso_model_isolator_count(m), iso_model_mass(m), iso_units_mass(u));
+  if (u == ISO_UNITS_IN_LBF)
+    printf(" (gravity divisor %.6g)", iso_model_gravity(m));
+  printf("\n\n");
+  char title[160];
+  snprintf(title, sizeof title,
+           "Mass matrix (%s; rotational terms %s %s^2)", iso_units_mass_consistent(u),
+           iso_units_mass_consistent(u), len);
+  print_matrix(title, r->mass);
+  snprintf(title, sizeof title,
+           "Stiffness matrix (%s/%s; coupling terms %s/rad; rotational terms %s %s/rad)",
+           frc, len, frc, frc, len);
+  print_matrix(title, r->stiffness);
+
+  printf("Eigenvalues (rad/s)^2 and natural frequencies\n");
+  printf("%6s %14s %12s\n", "mode", "lambda", "f (Hz)");
+  for (int j = 0; j < 6; j++)
+    printf("%6d %14.6g %12.4f\n", j + 1, r->lambda[j], r->freq_hz[j]);
+  printf("\n");
+  print_rows("Mode shapes (rows are modes; mass-normalized, largest entry positive;\n"
+             "entries below 1e-12 of a row's largest are printed as 0)",
+             r->shape, 4);
+  print_rows("Participation factors Gamma = phi^T M e_k (consistent units)", r->participation,
+             4);
+  snprintf(title, sizeof title,
+           "Effective modal mass (%s; rotations %s %s^2)", iso_units_mass(u), iso_units_mass(u),
+           len);
+  print_rows(title, r->effective_mass, 5);
+  printf("%6s", "total");
+  for (int k = 0; k < 6; k++)
+    printf(" %12.5g", r->effective_mass_total[k]);
+  printf("\n%6s", "body");
+  double J[3][3];
+  iso_model_get_inertia(m, J);
+  for (int k = 0; k < 6; k++)
+    printf(" %12.5g", k < 3 ? iso_model_mass(m) : J[k - 3][k - 3]);
+  printf("\n\n");
+
+  printf("Kinetic energy distribution (percent of each mode's energy by DOF)\n");
+  printf("%6s %10s", "mode", "f (Hz)");
+  for (int k = 0; k < 6; k++)
+    printf(" %8s", iso_dof_name(k));
+  printf(" %9s\n", "dominant");
+  for (int j = 0; j < 6; j++) {
+    printf("%6d %10.4f", j + 1, r->freq_hz[j]);
+    for (int k = 0; k < 6; k++)
+      printf(" %8.2f", fabs(r->ked[j][k]) < 5e-5 ? 0.0 : 100.0 * r->ked[j][k]);
+    printf(" %9s\n", iso_dof_name(r->dominant_dof[j]));
+  }
+  printf("\nCheck: max |K phi - lambda M phi| / scale = %.2e\n", iso_modes_residual(r));
+}
+
+static void print_json(const iso_model *m, const iso_modes *r)
+{
+  iso_units u = iso_model_units(m);
+  printf("{\"name\": ");
+  cli_json_string(stdout, iso_model_name(m));
+  printf(", \"units\": ");
+  cli_json_string(stdout, iso_units_name(u));
+  printf(", \"mass_units\": ");
+  cli_json_string(stdout, iso_units_mass_consistent(u));
+  printf(", \"dofs\": [\"x\", \"y\", \"z\", \"rx\", \"ry\", \"rz\"]");
+  printf(", \"mass_matrix\": [");
+  for (int i = 0; i < 6; i++) {
+    printf(i ? ", " : "");
+    cli_json_array(stdout, r->mass[i], 6);
+  }
+  printf("], \"stiffness_matrix\": [");
+  for (int i = 0; i < 6; i++) {
+    printf(i ? ", " : "");
+    cli_json_array(stdout, r->stiffness[i], 6);
+  }
+  printf("], \"eigenvalues\": ");
+  cli_json_array(stdout, r->lambda, 6);
+  printf(", \"frequencies_hz\": ");
+  cli_json_array(stdout, r->freq_hz, 6);
+  printf(", \"rigid_body_modes\": %d", r->n_rigid);
+  printf(", \"effective_mass_total\": ");
+  cli_json_array(stdout, r->effective_mass_total, 6);
+  printf(", \"modes\": [");
+  for (int j = 0; j < 6; j++) {
+    printf("%s{\"frequency_hz\": ", j ? ", " : "");
+    cli_json_number(stdout, r->freq_hz[j]);
+    printf(", \"shape\": ");
+    cli_json_array(stdout, r->shape[j], 6);
+    printf(", \"participation\": ");
+    cli_json_array(stdout, r->participation[j], 6);
+    printf(", \"effective_mass\": ");
+    cli_json_array(stdout, r->effective_mass[j], 6);
+    printf(", \"kinetic_energy\": ");
+    cli_json_array(stdout, r->ked[j], 6);
+    printf(", \"dominant_dof\": \"%s\"}", iso_dof_name(r->dominant_dof[j]));
+  }
+  printf("], \"residual\": ");
+  cli_json_number(stdout, iso_modes_residual(r));
+  printf("}\n");
+}
+
+/* Solves the model, reporting failures; returns a CLI status. */
+static int solve(const char *path, const iso_model *m, iso_modes *r)
+{
+  iso_modal_work *w = iso_modal_work_new();
+  if (!w) {
+    fprintf(stderr, "isolayout: error: out of memory\n");
+    return CLI_FAILED;
+  }
+  iso_status st = iso_modal_solve(w, m, r);
+  iso_modal_work_free(w);
+  if (st) {
+    fprintf(stderr, "%s:1:1: error: modal solution failed: %s\n", path, iso_strerror(st));
+    return st == ISO_EMASS ? CLI_BAD_INPUT : CLI_FAILED;
+  }
+  cli_warn_rigid(path, r);
+  return CLI_OK;
+}
+
+int cmd_modes(int argc, char **argv)
+{
+  const char *path = NULL;
+  int json = 0;
+  for (int i = 1; i < argc; i++) {
+    if (!strcmp(argv[i], "--json"))
+      json = 1;
+    else if (argv[i][0] == '-' && argv[i][1])
+      return cli_usage_error("modes", "unknown option '%s'", argv[i]);
+    else if (path)
+      return cli_usage_error("modes", "more than one FILE");
+    else
+      path = argv[i];
+  }
+  if (!path)
+    return cli_usage_error("modes", "missing FILE");
+  iso_problem *p = cli_load(path);
+  if (!p)
+    return CLI_BAD_INPUT;
+  iso_modes r;
+  int rc = solve(path, iso_problem_model(p), &r);
+  if (rc == CLI_OK) {
+    if (json)
+      print_json(iso_problem_model(p), &r);
+    else
+      print_listing(iso_problem_model(p), &r);
+  }
+  iso_problem_free(p);
+  return rc;
+}
+
+int cmd_check(int argc, char **argv)
+{
+  if (argc != 2 || argv[1][0] == '-')
+    return cli_usage_error("check", "usage: isolayout check FILE");
+  iso_problem *p = cli_load(argv[1]);
+  if (!p)
+    return CLI_BAD_INPUT;
+  const iso_model *m = iso_problem_model(p);
+  printf("%s: ok (%s, %zu isolators)\n", argv[1], iso_units_name(iso_model_units(m)),
+         iso_model_isolator_count(m));
+  iso_problem_free(p);
+  return CLI_OK;
+}

@@ -1,0 +1,49 @@
+/*
+ * main.c - the isolayout command: dispatch to a subcommand by table.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+
+typedef struct command {
+  const char *name;
+  int (*run)(int argc, char **argv);
+  const char *usage;
+} command;
+
+static const command commands[] = {
+    {"modes", cmd_modes, "modes FILE [--json]         natural frequencies, mode shapes, KED"},
+    {"check", cmd_check, "check FILE                  validate a problem file only"},
+    {"frf", cmd_frf,
+     "frf FILE --input x|y|z [--fmin F] [--fmax F] [--points N] [--at X,Y,Z]... [--csv|--json]\n"
+     "                              acceleration transmissibility for base input"},
+    {"bench", cmd_bench, "bench FILE [--evaluations N] [--json]   modal solutions per second"},
+};
+
+static void usage(FILE *f)
+{
+  fprintf(f, "isolayout %s - vibration isolator layout design\n\nusage:\n", ISOLAYOUT_VERSION);
+  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    fprintf(f, "  isolayout %s\n", commands[i].usage);
+  fprintf(f, "\nExit status: 0 ok, 1 goals unmet, 2 bad input or usage, 3 numerical failure.\n");
+}
+
+int main(int argc, char **argv)
+{
+  if (argc < 2 || !strcmp(argv[1], "help") || !strcmp(argv[1], "--help") ||
+      !strcmp(argv[1], "-h")) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? CLI_BAD_INPUT : CLI_OK;
+  }
+  if (!strcmp(argv[1], "--version")) {
+    printf("isolayout %s\n", ISOLAYOUT_VERSION);
+    return CLI_OK;
+  }
+  for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
+    if (!strcmp(argv[1], commands[i].name))
+      return commands[i].run(argc - 1, argv + 1);
+  fprintf(stderr, "isolayout: error: unknown command '%s'\n\n", argv[1]);
+  usage(stderr);
+  return CLI_BAD_INPUT;
+}

@@ -1,0 +1,436 @@
+/*
+ * model.c - the rigid body on n isolators (see isolayout/model.h).
+ *
+ * Mass matrix: M = diag(m, m, m, J) / g where J is the inertia tensor
+ * about the CG and g the gravity divisor (1 in SI).
+ * Stiffness: each isolator i at offset r = position - cg contributes
+ * T^T kb T with T = [I | -[r]x] (so that d = t + theta x r, the seed's
+ * u = x + c ry - b rz, v = y + a rz - c rx, w = z + b rx - a ry) and
+ * kb = R diag(k) R^T its stiffness in body axes.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model_int.h"
+
+static const char *const field_names[ISO_FIELD_COUNT] = {
+    "x", "y", "z", "kx", "ky", "kz", "rx", "ry", "rz"};
+static const char *const dof_names[ISO_NDOF] = {"x", "y", "z", "rx", "ry", "rz"};
+
+iso_status iso__model_error(const iso_model *m, iso_status status,
+                            const char *fmt, ...)
+{
+  va_list ap;
+  /* errmsg is diagnostic state, not part of the model's value. */
+  iso_model *mm = (iso_model *)m;
+  va_start(ap, fmt);
+  vsnprintf(mm->errmsg, sizeof mm->errmsg, fmt, ap);
+  va_end(ap);
+  return status;
+}
+
+static char *dup_string(const char *s)
+{
+  size_t n = strlen(s) + 1;
+  char *d = malloc(n);
+  if (d)
+    memcpy(d, s, n);
+  return d;
+}
+
+static int all_finite(const double *v, size_t n)
+{
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(v[i]))
+      return 0;
+  return 1;
+}
+
+void iso__rotation(const double deg[3], double R[3][3])
+{
+  const double d2r = 3.14159265358979323846 / 180.0;
+  double cx = cos(deg[0] * d2r), sx = sin(deg[0] * d2r);
+  double cy = cos(deg[1] * d2r), sy = sin(deg[1] * d2r);
+  double cz = cos(deg[2] * d2r), sz = sin(deg[2] * d2r);
+  /* Rz * Ry * Rx written out. */
+  R[0][0] = cz * cy;
+  R[0][1] = cz * sy * sx - sz * cx;
+  R[0][2] = cz * sy * cx + sz * sx;
+  R[1][0] = sz * cy;
+  R[1][1] = sz * sy * sx + cz * cx;
+  R[1][2] = sz * sy * cx - cz * sx;
+  R[2][0] = -sy;
+  R[2][1] = cy * sx;
+  R[2][2] = cy * cx;
+}
+
+/* kb = R diag(k) R^T; exact diag(k) when there is no rotation, so that an
+ * unrotated isolator carries no rounding from cos(0) and sin(0). */
+static void update_kb(iso_mount *mt)
+{
+  if (mt->rot[0] == 0 && mt->rot[1] == 0 && mt->rot[2] == 0) {
+    memset(mt->kb, 0, sizeof mt->kb);
+    for (int i = 0; i < 3; i++)
+      mt->kb[i][i] = mt->k[i];
+    return;
+  }
+  double R[3][3];
+  iso__rotation(mt->rot, R);
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      double s = 0;
+      for (int l = 0; l < 3; l++)
+        s += R[i][l] * mt->k[l] * R[j][l];
+      mt->kb[i][j] = s;
+    }
+}
+
+iso_model *iso_model_new(iso_units units)
+{
+  iso_model *m = calloc(1, sizeof *m);
+  if (!m)
+    return NULL;
+  m->units = units;
+  m->gravity = units == ISO_UNITS_SI ? 1.0 : ISO_GRAVITY_IN_LBF_DEFAULT;
+  return m;
+}
+
+void iso_model_free(iso_model *m)
+{
+  if (!m)
+    return;
+  for (size_t i = 0; i < m->n_iso; i++)
+    free(m->iso[i].name);
+  free(m->iso);
+  free(m->name);
+  free(m);
+}
+
+iso_model *iso_model_clone(const iso_model *m)
+{
+  iso_model *c = malloc(sizeof *c);
+  if (!c)
+    return NULL;
+  *c = *m;
+  c->name = NULL;
+  c->iso = NULL;
+  c->n_iso = c->cap_iso = 0;
+  if (m->name && !(c->name = dup_string(m->name)))
+    goto fail;
+  if (m->n_iso) {
+    c->iso = malloc(m->n_iso * sizeof *c->iso);
+    if (!c->iso)
+      goto fail;
+    c->cap_iso = m->n_iso;
+    for (size_t i = 0; i < m->n_iso; i++) {
+      c->iso[i] = m->iso[i];
+      if (!(c->iso[i].name = dup_string(m->iso[i].name)))
+        goto fail;
+      c->n_iso = i + 1;
+    }
+  }
+  return c;
+fail:
+  iso_model_free(c);
+  return NULL;
+}
+
+const char *iso_model_errmsg(const iso_model *m) { return m->errmsg; }
+
+/* ---- body ---------------------------------------------------------------- */
+
+iso_units iso_model_units(const iso_model *m) { return m->units; }
+
+iso_status iso_model_set_name(iso_model *m, const char *name)
+{
+  char *d = dup_string(name ? name : "");
+  if (!d)
+    return ISO_ENOMEM;
+  free(m->name);
+  m->name = d;
+  return ISO_OK;
+}
+
+const char *iso_model_name(const iso_model *m) { return m->name ? m->name : ""; }
+
+iso_status iso_model_set_gravity(iso_model *m, double g)
+{
+  if (m->units == ISO_UNITS_SI)
+    return iso__model_error(m, ISO_EINVAL, "gravity applies to in-lbf units only");
+  if (!isfinite(g) || g <= 0)
+    return iso__model_error(m, ISO_ERANGE, "gravity must be finite and > 0, got %g", g);
+  m->gravity = g;
+  return ISO_OK;
+}
+
+double iso_model_gravity(const iso_model *m) { return m->gravity; }
+
+double iso_model_g(const iso_model *m)
+{
+  return m->units == ISO_UNITS_SI ? ISO_GRAVITY_SI : m->gravity;
+}
+
+iso_status iso_model_set_mass(iso_model *m, double mass)
+{
+  if (!isfinite(mass) || mass <= 0)
+    return iso__model_error(m, ISO_ERANGE, "mass must be finite and > 0, got %g", mass);
+  m->mass = mass;
+  return ISO_OK;
+}
+
+double iso_model_mass(const iso_model *m) { return m->mass; }
+
+iso_status iso_model_set_inertia(iso_model *m, const double J[3][3])
+{
+  if (!all_finite(&J[0][0], 9))
+    return iso__model_error(m, ISO_ERANGE, "inertia must be finite");
+  double scale = fabs(J[0][0]) + fabs(J[1][1]) + fabs(J[2][2]);
+  for (int i = 0; i < 3; i++)
+    for (int j = i + 1; j < 3; j++)
+      if (fabs(J[i][j] - J[j][i]) > 1e-12 * scale)
+        return iso__model_error(m, ISO_ERANGE,
+                                "inertia tensor is not symmetric (entry %d,%d is %g, "
+                                "entry %d,%d is %g)",
+                                i + 1, j + 1, J[i][j], j + 1, i + 1, J[j][i]);
+  /* Positive definite iff the leading principal minors are > 0 (Sylvester). */
+  double d1 = J[0][0];
+  double d2 = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+  double d3 = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
+              J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
+              J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+  if (!(d1 > 0 && d2 > 0 && d3 > 0))
+    return iso__model_error(m, ISO_ERANGE, "inertia tensor is not positive definite");
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      m->inertia[i][j] = 0.5 * (J[i][j] + J[j][i]);
+  return ISO_OK;
+}
+
+void iso_model_get_inertia(const iso_model *m, double J[3][3])
+{
+  memcpy(J, m->inertia, sizeof m->inertia);
+}
+
+iso_status iso_model_set_cg(iso_model *m, const double cg[3])
+{
+  if (!all_finite(cg, 3))
+    return iso__model_error(m, ISO_ERANGE, "cg must be finite");
+  memcpy(m->cg, cg, sizeof m->cg);
+  return ISO_OK;
+}
+
+void iso_model_get_cg(const iso_model *m, double cg[3]) { memcpy(cg, m->cg, sizeof m->cg); }
+
+/* ---- isolators ----------------------------------------------------------- */
+
+size_t iso_model_isolator_count(const iso_model *m) { return m->n_iso; }
+
+static iso_status check_isolator(const iso_model *m, const iso_isolator *iso)
+{
+  if (!all_finite(iso->position, 3))
+    return iso__model_error(m, ISO_ERANGE, "isolator position must be finite");
+  if (!all_finite(iso->rotation_deg, 3))
+    return iso__model_error(m, ISO_ERANGE, "isolator rotation must be finite");
+  for (int i = 0; i < 3; i++)
+    if (!isfinite(iso->stiffness[i]) || iso->stiffness[i] < 0)
+      return iso__model_error(m, ISO_ERANGE,
+                              "isolator stiffness must be finite and >= 0, got %g",
+                              iso->stiffness[i]);
+  return ISO_OK;
+}
+
+iso_status iso_model_add_isolator(iso_model *m, const iso_isolator *iso)
+{
+  iso_status st = check_isolator(m, iso);
+  if (st)
+    return st;
+  if (m->n_iso == m->cap_iso) {
+    size_t cap = m->cap_iso ? 2 * m->cap_iso : 8;
+    iso_mount *p = realloc(m->iso, cap * sizeof *p);
+    if (!p)
+      return iso__model_error(m, ISO_ENOMEM, "out of memory adding isolator");
+    m->iso = p;
+    m->cap_iso = cap;
+  }
+  iso_mount *mt = &m->iso[m->n_iso];
+  char buf[32];
+  if (!iso->name)
+    snprintf(buf, sizeof buf, "I%zu", m->n_iso + 1);
+  mt->name = dup_string(iso->name ? iso->name : buf);
+  if (!mt->name)
+    return iso__model_error(m, ISO_ENOMEM, "out of memory adding isolator");
+  memcpy(mt->pos, iso->position, sizeof mt->pos);
+  memcpy(mt->k, iso->stiffness, sizeof mt->k);
+  memcpy(mt->rot, iso->rotation_deg, sizeof mt->rot);
+  update_kb(mt);
+  m->n_iso++;
+  return ISO_OK;
+}
+
+iso_status iso_model_get_isolator(const iso_model *m, size_t i, iso_isolator *out)
+{
+  if (i >= m->n_iso)
+    return ISO_ENOTFOUND;
+  const iso_mount *mt = &m->iso[i];
+  out->name = mt->name;
+  memcpy(out->position, mt->pos, sizeof mt->pos);
+  memcpy(out->stiffness, mt->k, sizeof mt->k);
+  memcpy(out->rotation_deg, mt->rot, sizeof mt->rot);
+  return ISO_OK;
+}
+
+iso_status iso_model_find_isolator(const iso_model *m, const char *name, size_t *index)
+{
+  for (size_t i = 0; i < m->n_iso; i++)
+    if (strcmp(m->iso[i].name, name) == 0) {
+      *index = i;
+      return ISO_OK;
+    }
+  return ISO_ENOTFOUND;
+}
+
+static double *field_slot(iso_mount *mt, iso_field f)
+{
+  switch (f) {
+  case ISO_FIELD_X:
+  case ISO_FIELD_Y:
+  case ISO_FIELD_Z:
+    return &mt->pos[f - ISO_FIELD_X];
+  case ISO_FIELD_KX:
+  case ISO_FIELD_KY:
+  case ISO_FIELD_KZ:
+    return &mt->k[f - ISO_FIELD_KX];
+  case ISO_FIELD_RX:
+  case ISO_FIELD_RY:
+  case ISO_FIELD_RZ:
+    return &mt->rot[f - ISO_FIELD_RX];
+  case ISO_FIELD_COUNT:
+    break;
+  }
+  return NULL;
+}
+
+double iso_model_get_field(const iso_model *m, size_t i, iso_field f)
+{
+  if (i >= m->n_iso || f >= ISO_FIELD_COUNT || f < 0)
+    return NAN;
+  return *field_slot(&((iso_model *)m)->iso[i], f);
+}
+
+iso_status iso_model_set_field(iso_model *m, size_t i, iso_field f, double value)
+{
+  if (i >= m->n_iso)
+    return iso__model_error(m, ISO_ENOTFOUND, "no isolator %zu", i + 1);
+  if (f >= ISO_FIELD_COUNT || f < 0)
+    return iso__model_error(m, ISO_EINVAL, "unknown isolator field");
+  if (!isfinite(value))
+    return iso__model_error(m, ISO_ERANGE, "%s of %s must be finite",
+                            field_names[f], m->iso[i].name);
+  if (f >= ISO_FIELD_KX && f <= ISO_FIELD_KZ && value < 0)
+    return iso__model_error(m, ISO_ERANGE, "%s of %s must be >= 0, got %g",
+                            field_names[f], m->iso[i].name, value);
+  iso_mount *mt = &m->iso[i];
+  *field_slot(mt, f) = value;
+  if (f >= ISO_FIELD_KX)
+    update_kb(mt);
+  return ISO_OK;
+}
+
+const char *iso_field_name(iso_field f)
+{
+  return f >= 0 && f < ISO_FIELD_COUNT ? field_names[f] : "?";
+}
+
+iso_field iso_field_from_name(const char *name)
+{
+  for (int f = 0; f < ISO_FIELD_COUNT; f++)
+    if (strcmp(name, field_names[f]) == 0)
+      return (iso_field)f;
+  return ISO_FIELD_COUNT;
+}
+
+/* ---- damping ------------------------------------------------------------- */
+
+iso_status iso_model_set_damping(iso_model *m, const double zeta[6])
+{
+  for (int j = 0; j < 6; j++)
+    if (!(zeta[j] >= 0 && zeta[j] < 1))
+      return iso__model_error(m, ISO_ERANGE,
+                              "damping ratio must be in [0, 1), got %g", zeta[j]);
+  memcpy(m->zeta, zeta, sizeof m->zeta);
+  m->has_damping = 1;
+  return ISO_OK;
+}
+
+iso_status iso_model_get_damping(const iso_model *m, double zeta[6])
+{
+  if (!m->has_damping)
+    return ISO_ENOTFOUND;
+  memcpy(zeta, m->zeta, sizeof m->zeta);
+  return ISO_OK;
+}
+
+/* ---- matrices ------------------------------------------------------------ */
+
+void iso_model_mass_matrix(const iso_model *m, double M[6][6])
+{
+  memset(M, 0, 36 * sizeof(double));
+  double g = m->gravity;
+  for (int i = 0; i < 3; i++) {
+    M[i][i] = m->mass / g;
+    for (int j = 0; j < 3; j++)
+      M[3 + i][3 + j] = m->inertia[i][j] / g;
+  }
+}
+
+void iso__add_mount_stiffness(const double kb[3][3], const double r[3], double K[6][6])
+{
+  /* A = -[r]x maps theta to the translation theta x r. */
+  const double a = r[0], b = r[1], c = r[2];
+  const double A[3][3] = {{0, c, -b}, {-c, 0, a}, {b, -a, 0}};
+  double KA[3][3]; /* kb A */
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      KA[i][j] = kb[i][0] * A[0][j] + kb[i][1] * A[1][j] + kb[i][2] * A[2][j];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      K[i][j] += kb[i][j];
+      K[i][3 + j] += KA[i][j];
+      K[3 + j][i] += KA[i][j];
+      K[3 + i][3 + j] += A[0][i] * KA[0][j] + A[1][i] * KA[1][j] + A[2][i] * KA[2][j];
+    }
+}
+
+void iso_model_stiffness_matrix(const iso_model *m, double K[6][6])
+{
+  memset(K, 0, 36 * sizeof(double));
+  for (size_t n = 0; n < m->n_iso; n++) {
+    const iso_mount *mt = &m->iso[n];
+    double r[3] = {mt->pos[0] - m->cg[0], mt->pos[1] - m->cg[1], mt->pos[2] - m->cg[2]};
+    iso__add_mount_stiffness(mt->kb, r, K);
+  }
+}
+
+/* ---- names --------------------------------------------------------------- */
+
+const char *iso_dof_name(int dof) { return dof >= 0 && dof < ISO_NDOF ? dof_names[dof] : "?"; }
+
+int iso_dof_from_name(const char *name)
+{
+  for (int k = 0; k < ISO_NDOF; k++)
+    if (strcmp(name, dof_names[k]) == 0)
+      return k;
+  return ISO_NDOF;
+}
+
+const char *iso_units_name(iso_units u) { return u == ISO_UNITS_SI ? "SI" : "in-lbf"; }
+const char *iso_units_length(iso_units u) { return u == ISO_UNITS_SI ? "m" : "in"; }
+const char *iso_units_force(iso_units u) { return u == ISO_UNITS_SI ? "N" : "lbf"; }
+const char *iso_units_mass(iso_units u) { return u == ISO_UNITS_SI ? "kg" : "lbm"; }
+const char *iso_units_mass_consistent(iso_units u)
+{
+  return u == ISO_UNITS_SI ? "kg" : "lbf s^2/in";
+}

@@ -1,0 +1,43 @@
+/*
+ * model_int.h - the model's private layout, shared by the library's own
+ * modules (the modal solve reads it directly on its hot path).
+ */
+#ifndef ISOLAYOUT_MODEL_INT_H
+#define ISOLAYOUT_MODEL_INT_H
+
+#include "isolayout/model.h"
+
+typedef struct iso_mount {
+  char *name;      /* owned, unique */
+  double pos[3];   /* model frame */
+  double k[3];     /* local axes */
+  double rot[3];   /* degrees */
+  double kb[3][3]; /* R diag(k) R^T, body axes; kept current by setters */
+} iso_mount;
+
+struct iso_model {
+  char *name;           /* owned, may be NULL */
+  iso_units units;
+  double gravity;       /* lbm -> lbf s^2/in divisor; 1 in SI */
+  double mass;          /* input units */
+  double inertia[3][3]; /* input units, about the CG */
+  double cg[3];         /* model frame */
+  size_t n_iso, cap_iso;
+  iso_mount *iso;       /* [cap_iso], first n_iso used */
+  int has_damping;
+  double zeta[6];       /* by ascending mode */
+  char errmsg[256];
+};
+
+/* Records a printf-style message in m->errmsg and returns status. */
+iso_status iso__model_error(const iso_model *m, iso_status status,
+                            const char *fmt, ...) ISO_PRINTF(3, 4);
+
+/* R = Rz(rz) Ry(ry) Rx(rx) for angles in degrees. */
+void iso__rotation(const double deg[3], double R[3][3]);
+
+/* Adds the isolator's T^T kb T, at offset r from the CG, to K. */
+void iso__add_mount_stiffness(const double kb[3][3], const double r[3],
+                              double K[6][6]);
+
+#endif

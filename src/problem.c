@@ -1,0 +1,435 @@
+/*
+ * problem.c - problem file -> model (format in docs/problem-format.md).
+ *
+ * Reading goes: bytes (size and binary checks) -> libfyaml events -> a
+ * position-carrying tree (yaml.c) -> checked sections -> iso_model.  Any
+ * failure stops at the first error, fills the diagnostic with the node's
+ * line and column, and frees everything built so far.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "isolayout/problem.h"
+#include "model_int.h"
+#include "problem_int.h"
+
+struct iso_problem {
+  iso_model *model;
+};
+
+/* ---- sections ------------------------------------------------------------ */
+
+static int read_inertia(iso_pctx *c, const ynode *n, double J[3][3])
+{
+  memset(J, 0, 9 * sizeof(double));
+  if (n->kind == YN_SEQ) {
+    double d[3];
+    if (iso__pvector(c, n, "body.inertia", 3, d))
+      return -1;
+    for (int i = 0; i < 3; i++)
+      J[i][i] = d[i];
+    return 0;
+  }
+  if (n->kind != YN_MAP)
+    return iso__pfail(c, n,
+                      "body.inertia must be [Jx, Jy, Jz], a mapping {Jx, Jy, Jz, Jxy, "
+                      "Jxz, Jyz} or {tensor: [[..],[..],[..]]}");
+  const ynode *tensor = iso__pget(n, "tensor");
+  if (tensor) {
+    static const char *const keys[] = {"tensor", NULL};
+    if (iso__pcheck_keys(c, n, "body.inertia", keys))
+      return -1;
+    if (tensor->kind != YN_SEQ || tensor->n != 3)
+      return iso__pfail(c, tensor, "body.inertia.tensor must be a 3x3 list of lists");
+    for (int i = 0; i < 3; i++)
+      if (iso__pvector(c, tensor->item[i], "body.inertia.tensor row", 3, J[i]))
+        return -1;
+    return 0;
+  }
+  static const char *const keys[] = {"Jx", "Jy", "Jz", "Jxy", "Jxz", "Jyz", NULL};
+  if (iso__pcheck_keys(c, n, "body.inertia", keys))
+    return -1;
+  double v[6] = {0, 0, 0, 0, 0, 0};
+  for (int i = 0; i < 6; i++) {
+    const ynode *e = i < 3 ? iso__prequire(c, n, "body.inertia", keys[i]) : iso__pget(n, keys[i]);
+    if (i < 3 && !e)
+      return -1;
+    if (e && iso__pnumber(c, e, keys[i], &v[i]))
+      return -1;
+  }
+  /* Products of inertia Jxy = integral x y dm enter the tensor negated. */
+  J[0][0] = v[0];
+  J[1][1] = v[1];
+  J[2][2] = v[2];
+  J[0][1] = J[1][0] = -v[3];
+  J[0][2] = J[2][0] = -v[4];
+  J[1][2] = J[2][1] = -v[5];
+  return 0;
+}
+
+static int read_body(iso_pctx *c, const ynode *body, iso_model *m)
+{
+  static const char *const keys[] = {"mass", "inertia", "cg", NULL};
+  if (iso__pexpect_map(c, body, "body") || iso__pcheck_keys(c, body, "body", keys))
+    return -1;
+  const ynode *n;
+  double mass, J[3][3], cg[3];
+  if (!(n = iso__prequire(c, body, "body", "mass")) || iso__pnumber(c, n, "body.mass", &mass))
+    return -1;
+  if (!(mass > 0))
+    return iso__pfail(c, n, "body.mass must be > 0, got %g", mass);
+  iso_model_set_mass(m, mass);
+  if (!(n = iso__prequire(c, body, "body", "inertia")) || read_inertia(c, n, J))
+    return -1;
+  if (iso_model_set_inertia(m, J))
+    return iso__pfail(c, n, "body.inertia: %s", iso_model_errmsg(m));
+  if ((n = iso__pget(body, "cg"))) {
+    if (iso__pvector(c, n, "body.cg", 3, cg))
+      return -1;
+    iso_model_set_cg(m, cg);
+  }
+  return 0;
+}
+
+typedef struct defaults {
+  int has_k, has_rot;
+  double k[3], rot[3];
+} defaults;
+
+static int check_stiffness(iso_pctx *c, const ynode *n, const char *what, const double k[3])
+{
+  for (int i = 0; i < 3; i++)
+    if (k[i] < 0)
+      return iso__pfail(c, n->kind == YN_SEQ ? n->item[i] : n,
+                        "%s must be >= 0, got %g", what, k[i]);
+  return 0;
+}
+
+static int read_defaults(iso_pctx *c, const ynode *n, defaults *d)
+{
+  static const char *const keys[] = {"stiffness", "rotation", NULL};
+  if (iso__pexpect_map(c, n, "defaults") || iso__pcheck_keys(c, n, "defaults", keys))
+    return -1;
+  const ynode *v;
+  if ((v = iso__pget(n, "stiffness"))) {
+    if (iso__pvector(c, v, "defaults.stiffness", 3, d->k) ||
+        check_stiffness(c, v, "defaults.stiffness", d->k))
+      return -1;
+    d->has_k = 1;
+  }
+  if ((v = iso__pget(n, "rotation"))) {
+    if (iso__pvector(c, v, "defaults.rotation", 3, d->rot))
+      return -1;
+    d->has_rot = 1;
+  }
+  return 0;
+}
+
+/* Where each isolator's name came from, for the duplicate check. */
+typedef struct name_ref {
+  const char *name;
+  const ynode *node;
+  size_t index;
+} name_ref;
+
+static int cmp_name_ref(const void *a, const void *b)
+{
+  const name_ref *x = a, *y = b;
+  int s = strcmp(x->name, y->name);
+  if (s)
+    return s;
+  return x->index < y->index ? -1 : x->index > y->index;
+}
+
+static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso_model *m)
+{
+  static const char *const keys[] = {"name", "position", "stiffness", "rotation", NULL};
+  if (iso__pexpect_seq(c, list, "isolators"))
+    return -1;
+  if (list->n == 0)
+    return iso__pfail(c, list, "isolators must list at least one isolator");
+  name_ref *refs = malloc(list->n * sizeof *refs);
+  if (!refs)
+    return iso__pfail(c, list, "out of memory reading %zu isolators", list->n);
+  int rc = -1;
+  for (size_t i = 0; i < list->n; i++) {
+    const ynode *e = list->item[i], *v;
+    char what[64];
+    snprintf(what, sizeof what, "isolator %zu", i + 1);
+    if (iso__pexpect_map(c, e, what) || iso__pcheck_keys(c, e, what, keys))
+      goto done;
+    iso_isolator iso = {NULL, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    char name[32];
+    refs[i].node = e;
+    if ((v = iso__pget(e, "name"))) {
+      if (iso__pstring(c, v, "isolator name", &iso.name))
+        goto done;
+      if (!iso.name[0])
+      {
+        iso__pfail(c, v, "isolator name must not be empty");
+        goto done;
+      }
+      refs[i].node = v;
+    } else {
+      snprintf(name, sizeof name, "I%zu", i + 1);
+      iso.name = name;
+    }
+    if (!(v = iso__prequire(c, e, what, "position")) ||
+        iso__pvector(c, v, "position", 3, iso.position))
+      goto done;
+    if ((v = iso__pget(e, "stiffness"))) {
+      if (iso__pvector(c, v, "stiffness", 3, iso.stiffness) ||
+          check_stiffness(c, v, "stiffness", iso.stiffness))
+        goto done;
+    } else if (d->has_k) {
+      memcpy(iso.stiffness, d->k, sizeof iso.stiffness);
+    } else {
+      iso__pfail(c, e, "%s has no stiffness (and defaults gives none)", what);
+      goto done;
+    }
+    if ((v = iso__pget(e, "rotation"))) {
+      if (iso__pvector(c, v, "rotation", 3, iso.rotation_deg))
+        goto done;
+    } else if (d->has_rot) {
+      memcpy(iso.rotation_deg, d->rot, sizeof iso.rotation_deg);
+    }
+    if (iso_model_add_isolator(m, &iso)) {
+      iso__pfail(c, e, "%s: %s", what, iso_model_errmsg(m));
+      goto done;
+    }
+    refs[i].name = m->iso[i].name;
+    refs[i].index = i;
+  }
+  /* Names must be unique: sort, then compare neighbours (n log n). */
+  qsort(refs, list->n, sizeof *refs, cmp_name_ref);
+  const name_ref *dup = NULL;
+  for (size_t i = 1; i < list->n; i++)
+    if (strcmp(refs[i].name, refs[i - 1].name) == 0 &&
+        (!dup || refs[i].index < dup->index))
+      dup = &refs[i];
+  if (dup) {
+    iso__pfail(c, dup->node, "duplicate isolator name '%s'", dup->name);
+    goto done;
+  }
+  rc = 0;
+done:
+  free(refs);
+  return rc;
+}
+
+static int read_damping(iso_pctx *c, const ynode *n, iso_model *m)
+{
+  static const char *const keys[] = {"ratio", "Q", "ratios", NULL};
+  if (iso__pexpect_map(c, n, "damping") || iso__pcheck_keys(c, n, "damping", keys))
+    return -1;
+  if (n->n != 1)
+    return iso__pfail(c, n, "damping takes exactly one of ratio, Q or ratios");
+  const ynode *key = n->item[0], *v = n->item[1];
+  double z[6];
+  if (strcmp(key->text, "ratios") == 0) {
+    if (iso__pvector(c, v, "damping.ratios", 6, z))
+      return -1;
+    for (int j = 0; j < 6; j++)
+      if (!(z[j] >= 0 && z[j] < 1))
+        return iso__pfail(c, v->item[j], "damping ratio must be in [0, 1), got %g", z[j]);
+  } else if (strcmp(key->text, "Q") == 0) {
+    double q;
+    if (iso__pnumber(c, v, "damping.Q", &q))
+      return -1;
+    if (!(q > 0.5))
+      return iso__pfail(c, v, "damping.Q must be > 0.5 (ratio 1/(2Q) below 1), got %g", q);
+    for (int j = 0; j < 6; j++)
+      z[j] = 1.0 / (2.0 * q);
+  } else {
+    double r;
+    if (iso__pnumber(c, v, "damping.ratio", &r))
+      return -1;
+    if (!(r >= 0 && r < 1))
+      return iso__pfail(c, v, "damping ratio must be in [0, 1), got %g", r);
+    for (int j = 0; j < 6; j++)
+      z[j] = r;
+  }
+  iso_model_set_damping(m, z);
+  return 0;
+}
+
+static int read_problem(iso_pctx *c, const ynode *root, iso_model **out)
+{
+  static const char *const keys[] = {"name",      "units",   "gravity", "body",
+                                     "defaults", "isolators", "damping", NULL};
+  *out = NULL;
+  if (iso__pexpect_map(c, root, "the problem file") ||
+      iso__pcheck_keys(c, root, "the problem file", keys))
+    return -1;
+  const ynode *n;
+  const char *s;
+  iso_units units;
+  if (!(n = iso__prequire(c, root, "the problem file", "units")) ||
+      iso__pstring(c, n, "units", &s))
+    return -1;
+  if (strcmp(s, "in-lbf") == 0)
+    units = ISO_UNITS_IN_LBF;
+  else if (strcmp(s, "SI") == 0)
+    units = ISO_UNITS_SI;
+  else
+    return iso__pfail(c, n, "units must be 'in-lbf' or 'SI', got '%.40s'", s);
+
+  iso_model *m = iso_model_new(units);
+  if (!m)
+    return iso__pfail(c, root, "out of memory");
+  if ((n = iso__pget(root, "name"))) {
+    if (iso__pstring(c, n, "name", &s))
+      goto fail;
+    if (iso_model_set_name(m, s)) {
+      iso__pfail(c, n, "out of memory");
+      goto fail;
+    }
+  }
+  if ((n = iso__pget(root, "gravity"))) {
+    double g;
+    if (iso__pnumber(c, n, "gravity", &g))
+      goto fail;
+    if (units == ISO_UNITS_SI) {
+      iso__pfail(c, n, "gravity applies to in-lbf units only (SI masses are in kg)");
+      goto fail;
+    }
+    if (!(g > 0)) {
+      iso__pfail(c, n, "gravity must be > 0, got %g", g);
+      goto fail;
+    }
+    iso_model_set_gravity(m, g);
+  }
+  if (!(n = iso__prequire(c, root, "the problem file", "body")) || read_body(c, n, m))
+    goto fail;
+  defaults d = {0, 0, {0, 0, 0}, {0, 0, 0}};
+  if ((n = iso__pget(root, "defaults")) && read_defaults(c, n, &d))
+    goto fail;
+  if (!(n = iso__prequire(c, root, "the problem file", "isolators")) ||
+      read_isolators(c, n, &d, m))
+    goto fail;
+  if ((n = iso__pget(root, "damping")) && read_damping(c, n, m))
+    goto fail;
+  *out = m;
+  return 0;
+fail:
+  iso_model_free(m);
+  return -1;
+}
+
+/* ---- entry points -------------------------------------------------------- */
+
+static void set_file(iso_diag *diag, const char *name)
+{
+  snprintf(diag->file, sizeof diag->file, "%s", name);
+}
+
+static iso_status fail_at(iso_diag *diag, int line, int col, iso_status st,
+                          const char *msg, const char *detail)
+{
+  diag->line = line;
+  diag->column = col;
+  snprintf(diag->message, sizeof diag->message, "%s%s%s", msg, detail ? ": " : "",
+           detail ? detail : "");
+  return st;
+}
+
+/* Binary data: a NUL byte anywhere.  Reports its line and column. */
+static int find_nul(const char *text, size_t len, int *line, int *col)
+{
+  const char *z = memchr(text, '\0', len);
+  if (!z)
+    return 0;
+  *line = 1;
+  *col = 1;
+  for (const char *p = text; p < z; p++) {
+    if (*p == '\n') {
+      ++*line;
+      *col = 1;
+    } else {
+      ++*col;
+    }
+  }
+  return 1;
+}
+
+iso_status iso_problem_load_string(const char *name, const char *text, size_t len,
+                                   iso_problem **out, iso_diag *diag)
+{
+  *out = NULL;
+  set_file(diag, name);
+  int line, col;
+  if (len > ISO_PROBLEM_MAX_BYTES)
+    return fail_at(diag, 1, 1, ISO_EPARSE, "the file is larger than the 64 MiB limit", NULL);
+  if (find_nul(text, len, &line, &col))
+    return fail_at(diag, line, col, ISO_EPARSE,
+                   "the file holds binary data (a NUL byte); expected YAML text", NULL);
+  ytree *t = iso__ytree_parse(text, len, diag);
+  if (!t)
+    return ISO_EPARSE;
+  iso_pctx c = {diag};
+  iso_model *m = NULL;
+  int rc = read_problem(&c, iso__ytree_root(t), &m);
+  iso__ytree_free(t);
+  if (rc)
+    return ISO_EPARSE;
+  iso_problem *p = calloc(1, sizeof *p);
+  if (!p) {
+    iso_model_free(m);
+    return fail_at(diag, 1, 1, ISO_ENOMEM, "out of memory", NULL);
+  }
+  p->model = m;
+  *out = p;
+  return ISO_OK;
+}
+
+iso_status iso_problem_load(const char *path, iso_problem **out, iso_diag *diag)
+{
+  *out = NULL;
+  set_file(diag, path);
+  FILE *f = fopen(path, "rb");
+  if (!f)
+    return fail_at(diag, 1, 1, ISO_EIO, "cannot open the file", strerror(errno));
+  struct stat st;
+  if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+    fclose(f);
+    return fail_at(diag, 1, 1, ISO_EIO,
+                   S_ISDIR(st.st_mode) ? "is a directory, not a problem file"
+                                       : "not a regular file",
+                   NULL);
+  }
+  if ((unsigned long long)st.st_size > ISO_PROBLEM_MAX_BYTES) {
+    fclose(f);
+    return fail_at(diag, 1, 1, ISO_EPARSE, "the file is larger than the 64 MiB limit", NULL);
+  }
+  size_t size = (size_t)st.st_size;
+  char *text = malloc(size + 1);
+  if (!text) {
+    fclose(f);
+    return fail_at(diag, 1, 1, ISO_ENOMEM, "out of memory reading the file", NULL);
+  }
+  size_t got = fread(text, 1, size, f);
+  int err = ferror(f);
+  fclose(f);
+  if (err || got != size) {
+    free(text);
+    return fail_at(diag, 1, 1, ISO_EIO, "cannot read the file", NULL);
+  }
+  text[size] = '\0';
+  iso_status s = iso_problem_load_string(path, text, size, out, diag);
+  free(text);
+  return s;
+}
+
+void iso_problem_free(iso_problem *p)
+{
+  if (!p)
+    return;
+  iso_model_free(p->model);
+  free(p);
+}
+
+const iso_model *iso_problem_model(const iso_problem *p) { return p->model; }

@@ -1,0 +1,35 @@
+/*
+ * problem_int.h - helpers the problem-file readers share: diagnostics at a
+ * node, key checking with "did you mean", typed scalar and vector reads.
+ * Every helper returns 0 on success and -1 after filling the diagnostic.
+ */
+#ifndef ISOLAYOUT_PROBLEM_INT_H
+#define ISOLAYOUT_PROBLEM_INT_H
+
+#include "isolayout/problem.h"
+#include "yaml_int.h"
+
+typedef struct iso_pctx {
+  iso_diag *diag;
+} iso_pctx;
+
+int iso__pfail(iso_pctx *c, const ynode *n, const char *fmt, ...) ISO_PRINTF(3, 4);
+/* The value under key in map, or NULL. */
+const ynode *iso__pget(const ynode *map, const char *key);
+/* n must be a mapping (what names it in the message). */
+int iso__pexpect_map(iso_pctx *c, const ynode *n, const char *what);
+int iso__pexpect_seq(iso_pctx *c, const ynode *n, const char *what);
+/* Rejects duplicate keys, non-scalar keys and keys not in allowed
+ * (NULL-terminated), suggesting the closest allowed key. */
+int iso__pcheck_keys(iso_pctx *c, const ynode *map, const char *what,
+                     const char *const *allowed);
+/* A required key: its node, or NULL after a "missing key" diagnostic. */
+const ynode *iso__prequire(iso_pctx *c, const ynode *map, const char *what,
+                           const char *key);
+int iso__pnumber(iso_pctx *c, const ynode *n, const char *what, double *out);
+int iso__pvector(iso_pctx *c, const ynode *n, const char *what, size_t len,
+                 double *out);
+int iso__pstring(iso_pctx *c, const ynode *n, const char *what, const char **out);
+int iso__pbool(iso_pctx *c, const ynode *n, const char *what, int *out);
+
+#endif

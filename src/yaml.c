@@ -1,0 +1,270 @@
+/*
+ * yaml.c - build a position-carrying tree from libfyaml's parse events
+ * (see yaml_int.h).  Nodes and scalar text live in one arena freed at once.
+ */
+#include <stdarg.h>
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <libfyaml.h>
+
+#include "yaml_int.h"
+
+typedef struct block {
+  struct block *next;
+  size_t used, size;
+  /* data follows, max_align_t aligned */
+} block;
+
+struct ytree {
+  block *blocks;
+  size_t n_nodes;
+  ynode *root;
+  ynode *containers; /* every SEQ and MAP, linked through ->next */
+};
+
+static void *arena_alloc(ytree *t, size_t n)
+{
+  n = (n + 15) & ~(size_t)15;
+  block *b = t->blocks;
+  if (!b || b->size - b->used < n) {
+    size_t size = n > 65536 ? n : 65536;
+    b = malloc(sizeof(block) + 16 + size);
+    if (!b)
+      return NULL;
+    b->size = size;
+    b->used = 0;
+    b->next = t->blocks;
+    t->blocks = b;
+  }
+  char *base = (char *)b + ((sizeof(block) + 15) & ~(size_t)15);
+  void *p = base + b->used;
+  b->used += n;
+  return p;
+}
+
+/* Makes room for need item pointers without losing the array on failure. */
+static int reserve(ynode *parent, size_t need)
+{
+  if (need <= parent->cap)
+    return 0;
+  size_t cap = parent->cap ? 2 * parent->cap : 8;
+  while (cap < need)
+    cap *= 2;
+  ynode **p = realloc(parent->item, cap * sizeof *p);
+  if (!p)
+    return -1;
+  parent->item = p;
+  parent->cap = cap;
+  return 0;
+}
+
+void iso__ytree_free(ytree *t)
+{
+  if (!t)
+    return;
+  for (ynode *c = t->containers; c; c = c->next)
+    free(c->item);
+  block *b = t->blocks;
+  while (b) {
+    block *next = b->next;
+    free(b);
+    b = next;
+  }
+  free(t);
+}
+
+const ynode *iso__ytree_root(const ytree *t) { return t->root; }
+
+static void set_diag(iso_diag *d, int line, int col, const char *fmt, ...) ISO_PRINTF(4, 5);
+static void set_diag(iso_diag *d, int line, int col, const char *fmt, ...)
+{
+  va_list ap;
+  d->line = line;
+  d->column = col;
+  va_start(ap, fmt);
+  vsnprintf(d->message, sizeof d->message, fmt, ap);
+  va_end(ap);
+}
+
+/* Swallows libfyaml's own printing; errors are collected instead. */
+static void diag_silent(struct fy_diag *diag, void *user, const char *buf, size_t len)
+{
+  (void)diag;
+  (void)user;
+  (void)buf;
+  (void)len;
+}
+
+/* A building frame: the open container and, for mappings, a pending key. */
+typedef struct frame {
+  ynode *node;
+  ynode *key;
+} frame;
+
+static int attach(ytree *t, frame *stack, int depth, ynode *child)
+{
+  if (depth == 0) {
+    t->root = child;
+    return 0;
+  }
+  frame *f = &stack[depth - 1];
+  ynode *p = f->node;
+  if (p->kind == YN_SEQ) {
+    if (reserve(p, p->n + 1))
+      return -1;
+    p->item[p->n++] = child;
+    return 0;
+  }
+  if (!f->key) { /* a key; its value comes next */
+    f->key = child;
+    return 0;
+  }
+  if (reserve(p, 2 * p->n + 2))
+    return -1;
+  p->item[2 * p->n] = f->key;
+  p->item[2 * p->n + 1] = child;
+  p->n++;
+  f->key = NULL;
+  return 0;
+}
+
+static ynode *new_node(ytree *t, ynode_kind kind, struct fy_event *ev)
+{
+  ynode *n = arena_alloc(t, sizeof *n);
+  if (!n)
+    return NULL;
+  memset(n, 0, sizeof *n);
+  n->kind = kind;
+  const struct fy_mark *mk = fy_event_start_mark(ev);
+  n->line = mk ? mk->line + 1 : 1;
+  n->col = mk ? mk->column + 1 : 1;
+  t->n_nodes++;
+  if (kind != YN_SCALAR) {
+    n->next = t->containers;
+    t->containers = n;
+  }
+  return n;
+}
+
+ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
+{
+  ytree *t = calloc(1, sizeof *t);
+  struct fy_diag *fyd = NULL;
+  struct fy_parser *fyp = NULL;
+  frame stack[ISO_PROBLEM_MAX_DEPTH + 1];
+  int depth = 0, docs = 0, failed = 0;
+  if (!t)
+    goto oom;
+
+  struct fy_diag_cfg dcfg;
+  fy_diag_cfg_default(&dcfg);
+  dcfg.output_fn = diag_silent;
+  dcfg.fp = NULL;
+  fyd = fy_diag_create(&dcfg);
+  if (!fyd)
+    goto oom;
+  fy_diag_set_collect_errors(fyd, true);
+  struct fy_parse_cfg cfg = {.search_path = "",
+                             .flags = FYPCF_QUIET | FYPCF_DEFAULT_VERSION_1_2 |
+                                      FYPCF_DISABLE_RECYCLING,
+                             .userdata = NULL,
+                             .diag = fyd};
+  fyp = fy_parser_create(&cfg);
+  if (!fyp || fy_parser_set_string(fyp, text, len))
+    goto oom;
+
+  struct fy_event *ev;
+  while (!failed && (ev = fy_parser_parse(fyp)) != NULL) {
+    ynode *n = NULL;
+    const struct fy_mark *mk = fy_event_start_mark(ev);
+    int line = mk ? mk->line + 1 : 1, col = mk ? mk->column + 1 : 1;
+    switch (ev->type) {
+    case FYET_DOCUMENT_START:
+      if (++docs > 1) {
+        set_diag(diag, line, col, "more than one YAML document in the file");
+        failed = 1;
+      }
+      break;
+    case FYET_ALIAS:
+      set_diag(diag, line, col, "YAML aliases are not supported in problem files");
+      failed = 1;
+      break;
+    case FYET_SCALAR: {
+      n = new_node(t, YN_SCALAR, ev);
+      size_t sl = 0;
+      const char *s = fy_token_get_text(ev->scalar.value, &sl);
+      if (!n || !(n->text = arena_alloc(t, sl + 1)))
+        goto oom_ev;
+      if (sl)
+        memcpy(n->text, s, sl);
+      n->text[sl] = '\0';
+      n->len = sl;
+      enum fy_scalar_style st = fy_token_scalar_style(ev->scalar.value);
+      n->quoted = st != FYSS_PLAIN && st != FYSS_ANY;
+      if (attach(t, stack, depth, n))
+        goto oom_ev;
+      break;
+    }
+    case FYET_SEQUENCE_START:
+    case FYET_MAPPING_START:
+      if (depth >= ISO_PROBLEM_MAX_DEPTH) {
+        set_diag(diag, line, col, "nesting deeper than %d levels", ISO_PROBLEM_MAX_DEPTH);
+        failed = 1;
+        break;
+      }
+      n = new_node(t, ev->type == FYET_MAPPING_START ? YN_MAP : YN_SEQ, ev);
+      if (!n || attach(t, stack, depth, n))
+        goto oom_ev;
+      stack[depth].node = n;
+      stack[depth].key = NULL;
+      depth++;
+      break;
+    case FYET_SEQUENCE_END:
+    case FYET_MAPPING_END:
+      depth--;
+      break;
+    default:
+      break;
+    }
+    if (!failed && t->n_nodes > ISO_PROBLEM_MAX_NODES) {
+      set_diag(diag, line, col, "more than %zu YAML nodes", (size_t)ISO_PROBLEM_MAX_NODES);
+      failed = 1;
+    }
+    fy_parser_event_free(fyp, ev);
+    continue;
+  oom_ev:
+    fy_parser_event_free(fyp, ev);
+    goto oom;
+  }
+
+  if (!failed && fy_parser_get_stream_error(fyp)) {
+    void *it = NULL;
+    struct fy_diag_error *e = fy_diag_errors_iterate(fyd, &it);
+    if (e)
+      set_diag(diag, e->line + 1, e->column + 1, "invalid YAML: %s", e->msg);
+    else
+      set_diag(diag, 1, 1, "invalid YAML");
+    failed = 1;
+  }
+  if (!failed && !t->root) {
+    set_diag(diag, 1, 1, "the file is empty (no YAML document)");
+    failed = 1;
+  }
+  fy_parser_destroy(fyp);
+  fy_diag_destroy(fyd);
+  if (failed) {
+    iso__ytree_free(t);
+    return NULL;
+  }
+  return t;
+
+oom:
+  fy_parser_destroy(fyp);
+  fy_diag_destroy(fyd);
+  iso__ytree_free(t);
+  set_diag(diag, 1, 1, "out of memory while reading the file");
+  return NULL;
+}
