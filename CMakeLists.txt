@@ -12,6 +12,7 @@ set(CMAKE_C_EXTENSIONS ON) # strncasecmp, strdup-style POSIX calls
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 find_package(NLopt REQUIRED CONFIG)
 
 set(ISO_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion
@@ -37,11 +38,16 @@ add_library(isolayout
   src/yaml.c
   src/problem_read.c
   src/problem.c
+  src/design.c
+  src/objective.c
+  src/optimize.c
+  src/problem_write.c
+  src/plot.c
 )
 target_include_directories(isolayout
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(isolayout PUBLIC PkgConfig::LAPACKE PRIVATE PkgConfig::FYAML NLopt::nlopt m ${CMAKE_DL_LIBS})
+target_link_libraries(isolayout PUBLIC PkgConfig::LAPACKE PRIVATE PkgConfig::FYAML PkgConfig::PLPLOT NLopt::nlopt m ${CMAKE_DL_LIBS})
 target_compile_options(isolayout PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
 set_target_properties(isolayout PROPERTIES C_VISIBILITY_PRESET hidden VERSION ${PROJECT_VERSION})
 
@@ -51,6 +57,7 @@ add_executable(isolayout_cli
   src/cli/cmd_modes.c
   src/cli/cmd_frf.c
   src/cli/cmd_bench.c
+  src/cli/cmd_optimize.c
 )
 target_include_directories(isolayout_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 target_link_libraries(isolayout_cli PRIVATE isolayout m)

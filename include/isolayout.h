@@ -10,6 +10,9 @@
 #include "isolayout/modal.h"
 #include "isolayout/response.h"
 #include "isolayout/problem.h"
+#include "isolayout/design.h"
+#include "isolayout/objective.h"
+#include "isolayout/optimize.h"
 
 #define ISOLAYOUT_VERSION "0.1.0"
 

@@ -22,7 +22,7 @@
 #                            Only downloads are cached: the root is always new.
 #   ISOLAYOUT_FRESH_KEEP     1 = keep the root after the run (default: kept only on failure)
 #   ISOLAYOUT_FRESH_TIMEOUT  seconds allowed for the command in the root (default 3000)
-#   ISOLAYOUT_FRESH_MIN_FREE_MB  free disk needed to try at all (default 6000; else SKIP)
+#   ISOLAYOUT_FRESH_MIN_FREE_MB  free disk needed to try at all (default 4000; else SKIP)
 set -euo pipefail
 
 SUITE=bookworm
@@ -34,7 +34,7 @@ ROOT="${ISOLAYOUT_FRESH_ROOT:-$TMPBASE/isolayout-fresh-root}"
 CACHE="${ISOLAYOUT_FRESH_CACHE:-$TMPBASE/isolayout-fresh-cache}"
 KEEP="${ISOLAYOUT_FRESH_KEEP:-0}"
 CMD_TIMEOUT="${ISOLAYOUT_FRESH_TIMEOUT:-3000}"
-MIN_FREE_MB="${ISOLAYOUT_FRESH_MIN_FREE_MB:-6000}"
+MIN_FREE_MB="${ISOLAYOUT_FRESH_MIN_FREE_MB:-4000}"
 
 log()  { printf '[fresh-debian-check] %s\n' "$*"; }
 skip() { printf 'SKIP: %s\n' "$*"; exit 0; }
@@ -166,15 +166,39 @@ remove_root() {
   rm -rf --one-file-system "$ROOT"
 }
 
+# Run a long command in the background and wait for it, so that a TERM/INT sent
+# to this script runs the cleanup trap at once (bash defers traps while a
+# foreground child runs).  Sets RUN_RC.
+CHILD=""
+run_waited() {
+  set +e
+  "$@" &
+  CHILD=$!
+  wait "$CHILD"
+  RUN_RC=$?
+  CHILD=""
+  set -e
+}
+
 STATUS=1
 cleanup() {
   local rc=$?
   set +e
+  if [[ -n "$CHILD" ]]; then
+    # timeout(1) runs in its own process group: end it and everything under it
+    kill -TERM -- "-$CHILD" 2>/dev/null || kill -TERM "$CHILD" 2>/dev/null
+    sleep 2
+    kill -KILL -- "-$CHILD" 2>/dev/null
+  fi
   unmount_all
   if [[ "$KEEP" == 1 || ( $STATUS -ne 0 && -d "$ROOT/isolayout" ) ]]; then
     log "fresh root kept for inspection: $ROOT (chroot $ROOT /bin/bash)"
   elif [[ -d "$ROOT" ]]; then
-    rm -rf --one-file-system "$ROOT"
+    if [[ -n "$(mounts_under_root)" ]]; then
+      log "warning: something is still mounted under $ROOT; not deleting it"
+    else
+      rm -rf --one-file-system "$ROOT"
+    fi
   fi
   exit "$rc"
 }
@@ -199,10 +223,8 @@ fi
 DB_LOG="$(mktemp "$TMPBASE/isolayout-debootstrap.XXXXXX.log")"
 log "debootstrap ${DB_ARGS[*]} $SUITE $ROOT $MIRROR"
 t0=$(date +%s)
-set +e
-timeout 1800 debootstrap "${DB_ARGS[@]}" "$SUITE" "$ROOT" "$MIRROR" >"$DB_LOG" 2>&1
-db_rc=$?
-set -e
+run_waited timeout 1800 debootstrap "${DB_ARGS[@]}" "$SUITE" "$ROOT" "$MIRROR" >"$DB_LOG" 2>&1
+db_rc=$RUN_RC
 t_db=$(( $(date +%s) - t0 ))
 if [[ $db_rc -ne 0 ]]; then
   tail -n 30 "$DB_LOG"
@@ -280,14 +302,12 @@ done
 
 log "running in the fresh root: $FRESH_CMD"
 t1=$(date +%s)
-set +e
-timeout --kill-after=30 "$CMD_TIMEOUT" \
-  chroot "$ROOT" /usr/bin/env "${ENV_ARGS[@]}" /bin/bash -c "cd /isolayout && $FRESH_CMD" </dev/null
-rc=$?
-set -e
+run_waited timeout --kill-after=30 "$CMD_TIMEOUT" \
+  chroot "$ROOT" /usr/bin/env "${ENV_ARGS[@]}" /bin/bash -c "cd /isolayout || exit 97; $FRESH_CMD" </dev/null
+rc=$RUN_RC
 t_cmd=$(( $(date +%s) - t1 ))
 
-log "timings: debootstrap ${t_db}s, command in root ${t_cmd}s; root size $(du -sm --one-file-system "$ROOT" | cut -f1) MB"
+log "timings: debootstrap ${t_db}s, command in root ${t_cmd}s; root size $(du -sm --one-file-system --exclude="$ROOT/var/cache/apt/archives" "$ROOT" | cut -f1) MB"
 if [[ $rc -eq 124 ]]; then
   die "the command in the fresh root timed out after ${CMD_TIMEOUT}s"
 elif [[ $rc -ne 0 ]]; then

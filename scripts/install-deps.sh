@@ -17,6 +17,8 @@ set -euo pipefail
 #   cmake, pkg-config      build system; pkg-config modules used:
 #                          lapacke, libfyaml, nlopt, plplot (+ ompi-c / MPI via CMake)
 #   liblapacke-dev, liblapack-dev, libblas-dev   LAPACKE / LAPACK / BLAS
+#   libopenblas-dev        the BLAS/LAPACK in use everywhere (CI, fresh root, dev
+#                          machines), so committed results reproduce bit for bit
 #   libnlopt-dev           optimiser
 #   libfyaml-dev           YAML problem files
 #   libplplot-dev          plotting; plplot-driver-cairo gives the pngcairo /
@@ -30,6 +32,7 @@ PKGS=(
   liblapacke-dev
   liblapack-dev
   libblas-dev
+  libopenblas-dev
   libnlopt-dev
   libfyaml-dev
   libplplot-dev
@@ -46,7 +49,7 @@ check_only=0
 case "${1:-}" in
   --check) check_only=1 ;;
   "") ;;
-  -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+  -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
   *) echo "install-deps.sh: unknown argument: $1" >&2; exit 2 ;;
 esac
 

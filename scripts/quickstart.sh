@@ -5,7 +5,7 @@ set -euo pipefail
 
 # ---------------------------------------------------------------------------
 # MAIN JOB — the one command the Quick start runs after building.
-MAIN_JOB=(build/isolayout modes problems/seed_example1.yaml)
+MAIN_JOB=(build/isolayout optimize problems/seed_band_study.yaml --out out/seed_band_study)
 # ---------------------------------------------------------------------------
 
 ROOT_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -22,3 +22,5 @@ cmake --build build -j"$JOBS"
 
 echo "==> [3/3] Running: ${MAIN_JOB[*]}"
 "${MAIN_JOB[@]}"
+echo
+echo "==> Report: out/seed_band_study/report.md (pictures beside it)"

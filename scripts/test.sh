@@ -2,7 +2,7 @@
 # README Quick start, command 2: (re)build and run the test suite with ctest.
 # Extra arguments are passed to ctest, e.g. scripts/test.sh -R modes -V
 # Works from any directory (it cd's to the repository root).
-# Exit status is ctest's.
+# Exit status is ctest's (non-zero also when no test is registered).
 set -euo pipefail
 
 ROOT_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -24,5 +24,6 @@ if [[ $(id -u) -eq 0 ]]; then
   export OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="${OMPI_ALLOW_RUN_AS_ROOT_CONFIRM:-1}"
 fi
 
-echo "==> Running tests (ctest --test-dir build --output-on-failure $*)"
-exec ctest --test-dir build --output-on-failure "$@"
+# --no-tests=error: a build that registers no test at all is a failure, not a pass.
+echo "==> Running tests (ctest --test-dir build --output-on-failure --no-tests=error $*)"
+exec ctest --test-dir build --output-on-failure --no-tests=error "$@"

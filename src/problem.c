@@ -13,12 +13,14 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "design_int.h"
 #include "isolayout/problem.h"
 #include "model_int.h"
 #include "problem_int.h"
 
 struct iso_problem {
-  iso_model *model;
+  iso_model *model;   /* at the design's start point when there is a design */
+  iso_design *design; /* NULL without a design section */
 };
 
 /* ---- sections ------------------------------------------------------------ */
@@ -257,11 +259,12 @@ static int read_damping(iso_pctx *c, const ynode *n, iso_model *m)
   return 0;
 }
 
-static int read_problem(iso_pctx *c, const ynode *root, iso_model **out)
+static int read_problem(iso_pctx *c, const ynode *root, iso_model **out, iso_design **dout)
 {
-  static const char *const keys[] = {"name",      "units",   "gravity", "body",
-                                     "defaults", "isolators", "damping", NULL};
+  static const char *const keys[] = {"name",      "units",     "gravity", "body",   "defaults",
+                                     "isolators", "damping",   "design",  NULL};
   *out = NULL;
+  *dout = NULL;
   if (iso__pexpect_map(c, root, "the problem file") ||
       iso__pcheck_keys(c, root, "the problem file", keys))
     return -1;
@@ -313,9 +316,29 @@ static int read_problem(iso_pctx *c, const ynode *root, iso_model **out)
     goto fail;
   if ((n = iso__pget(root, "damping")) && read_damping(c, n, m))
     goto fail;
+  if ((n = iso__pget(root, "design"))) {
+    if (iso__design_read(c, n, m, dout))
+      goto fail;
+    /* The model is the layout at the start point. */
+    double *x = malloc((*dout)->n_var * sizeof *x);
+    if (!x) {
+      iso__pfail(c, n, "out of memory");
+      goto fail;
+    }
+    for (size_t i = 0; i < (*dout)->n_var; i++)
+      x[i] = (*dout)->var[i].start;
+    iso_status st = iso_design_apply(*dout, x, m);
+    free(x);
+    if (st) {
+      iso__pfail(c, n, "design start point: %s", iso_model_errmsg(m));
+      goto fail;
+    }
+  }
   *out = m;
   return 0;
 fail:
+  iso__design_free(*dout);
+  *dout = NULL;
   iso_model_free(m);
   return -1;
 }
@@ -372,16 +395,19 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
     return ISO_EPARSE;
   iso_pctx c = {diag};
   iso_model *m = NULL;
-  int rc = read_problem(&c, iso__ytree_root(t), &m);
+  iso_design *d = NULL;
+  int rc = read_problem(&c, iso__ytree_root(t), &m, &d);
   iso__ytree_free(t);
   if (rc)
     return ISO_EPARSE;
   iso_problem *p = calloc(1, sizeof *p);
   if (!p) {
+    iso__design_free(d);
     iso_model_free(m);
     return fail_at(diag, 1, 1, ISO_ENOMEM, "out of memory", NULL);
   }
   p->model = m;
+  p->design = d;
   *out = p;
   return ISO_OK;
 }
@@ -428,8 +454,11 @@ void iso_problem_free(iso_problem *p)
 {
   if (!p)
     return;
+  iso__design_free(p->design);
   iso_model_free(p->model);
   free(p);
 }
 
 const iso_model *iso_problem_model(const iso_problem *p) { return p->model; }
+
+const iso_design *iso_problem_design(const iso_problem *p) { return p->design; }

@@ -16,6 +16,7 @@
 
 #include <stddef.h>
 
+#include "isolayout/design.h"
 #include "isolayout/export.h"
 #include "isolayout/model.h"
 #include "isolayout/status.h"
@@ -51,7 +52,10 @@ ISO_API iso_status iso_problem_load_string(const char *name, const char *text,
 
 ISO_API void iso_problem_free(iso_problem *p);
 
+/* The layout; with a design section, at the design's start point. */
 ISO_API const iso_model *iso_problem_model(const iso_problem *p);
+/* The design section, or NULL when the file has none. */
+ISO_API const iso_design *iso_problem_design(const iso_problem *p);
 
 #ifdef __cplusplus
 }

@@ -18,6 +18,9 @@ static const command commands[] = {
     {"frf", cmd_frf,
      "frf FILE --input x|y|z [--fmin F] [--fmax F] [--points N] [--at X,Y,Z]... [--csv|--json]\n"
      "                              acceleration transmissibility for base input"},
+    {"optimize", cmd_optimize,
+     "optimize FILE [--out DIR] [--json] [--algorithm NAME] [--max-evaluations N]\n"
+     "                  [--seed S] [--max-seconds T]   search the design section"},
     {"bench", cmd_bench, "bench FILE [--evaluations N] [--json]   modal solutions per second"},
 };
 

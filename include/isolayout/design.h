@@ -1,0 +1,88 @@
+/*
+ * isolayout/design.h - the design section: variables, goals, optimizer
+ * settings (problem file key `design:`; format in docs/problem-format.md).
+ *
+ * A variable is one scalar x_i in [lo, hi] that drives one or more
+ * isolator fields: field = sign * x_i (sign -1 for a set entry written
+ * with a leading '-').  A goal scores the modal solution (objective.h).
+ *
+ * Ownership: a design belongs to the problem it was read with
+ * (iso_problem_design()); the pointers returned here stay valid as long as
+ * the problem does.
+ */
+#ifndef ISOLAYOUT_DESIGN_H
+#define ISOLAYOUT_DESIGN_H
+
+#include <stddef.h>
+
+#include "isolayout/export.h"
+#include "isolayout/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define ISO_MAX_GOALS 64
+
+typedef struct iso_link {
+  size_t isolator; /* index in the model */
+  iso_field field;
+  double sign;     /* +1 or -1 */
+} iso_link;
+
+typedef struct iso_variable {
+  const char *name;
+  size_t n_links;
+  const iso_link *links;
+  double lo, hi;   /* bounds, lo < hi */
+  double start;    /* in [lo, hi] */
+} iso_variable;
+
+typedef enum iso_goal_kind {
+  ISO_GOAL_BAND = 0,   /* frequencies of modes inside [min_hz, max_hz] */
+  ISO_GOAL_TARGET,     /* one mode at hz within a relative tolerance */
+  ISO_GOAL_DECOUPLING, /* KED share of each mode's assigned DOF >= min_fraction */
+  ISO_GOAL_SEPARATION, /* consecutive frequency ratios >= min_ratio */
+  ISO_GOAL_KIND_COUNT
+} iso_goal_kind;
+
+typedef struct iso_goal {
+  iso_goal_kind kind;
+  double weight;       /* > 0, default 1 */
+  int hard;            /* a constraint rather than a penalty */
+  unsigned modes;      /* band: bit j selects mode j+1 (ascending) */
+  int dof;             /* band: the mode assigned to this DOF, or -1 */
+  int mode;            /* target: 0-based mode index */
+  unsigned dofs;       /* decoupling: bit k selects modes assigned to DOF k */
+  double min_hz, max_hz; /* band */
+  double hz, tolerance;  /* target */
+  double min_fraction;   /* decoupling */
+  double min_ratio;      /* separation */
+  int line;              /* where the goal is in the file (1-based) */
+} iso_goal;
+
+typedef struct iso_optimizer_settings {
+  char algorithm[64];       /* "auto" or an NLopt name, e.g. "LN_BOBYQA" */
+  char local_algorithm[64]; /* for G_MLSL*, AUGLAG*; "" = default */
+  size_t max_evaluations;   /* default 20000 */
+  double max_seconds;       /* default 60; 0 = no limit */
+  unsigned long seed;       /* default 1 */
+} iso_optimizer_settings;
+
+typedef struct iso_design iso_design;
+
+ISO_API size_t iso_design_variable_count(const iso_design *d);
+ISO_API const iso_variable *iso_design_variable(const iso_design *d, size_t i);
+ISO_API size_t iso_design_goal_count(const iso_design *d);
+ISO_API const iso_goal *iso_design_goal(const iso_design *d, size_t i);
+ISO_API const iso_optimizer_settings *iso_design_settings(const iso_design *d);
+/* "band", "target", "decoupling", "separation". */
+ISO_API const char *iso_goal_kind_name(iso_goal_kind k);
+
+/* Sets every linked field of m to sign * x[i]. */
+ISO_API iso_status iso_design_apply(const iso_design *d, const double *x, iso_model *m);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

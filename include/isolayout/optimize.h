@@ -1,0 +1,91 @@
+/*
+ * isolayout/optimize.h - search the design variables with NLopt.
+ *
+ * algorithm "auto": a global stage that evaluates the start point and a
+ * Halton low-discrepancy sample covering the bounds, then local polishes
+ * (NLopt LN_BOBYQA in the unit-scaled box) from the best points in turn,
+ * until every goal is satisfied (objective 0) or the budget is spent.
+ * Hard goals enter its objective weighted by ISO_HARD_WEIGHT.
+ *
+ * Any other name is an NLopt algorithm ("LN_BOBYQA", "LD_MMA",
+ * "GN_ISRES", "G_MLSL_LDS", "AUGLAG", ...), looked up with
+ * nlopt_algorithm_from_string().  Gradient-based ones get the analytic
+ * gradient; algorithms that take inequality constraints get the hard goals
+ * as constraints; G_MLSL* and AUGLAG* use local_algorithm (default
+ * LN_BOBYQA, or LD_MMA under a gradient-based outer algorithm).
+ *
+ * Deterministic: the same problem, settings and seed give the same result
+ * bit for bit (nlopt_srand(seed) before each NLopt run).
+ *
+ * Ownership: the result's arrays are allocated by iso_optimize() and freed
+ * by iso_optimize_result_free().
+ */
+#ifndef ISOLAYOUT_OPTIMIZE_H
+#define ISOLAYOUT_OPTIMIZE_H
+
+#include <signal.h>
+#include <stddef.h>
+
+#include "isolayout/design.h"
+#include "isolayout/export.h"
+#include "isolayout/model.h"
+#include "isolayout/objective.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum iso_opt_outcome {
+  ISO_OPT_SATISFIED = 0, /* every goal met at the best point */
+  ISO_OPT_UNSATISFIED,   /* budget spent or search ended with goals unmet */
+  ISO_OPT_FAILED         /* no valid layout evaluated, or NLopt failed */
+} iso_opt_outcome;
+
+typedef struct iso_progress {
+  size_t evaluations;
+  double best_objective;
+  size_t goals_met, goals;
+  double elapsed_seconds;
+} iso_progress;
+
+typedef struct iso_optimize_options {
+  iso_optimizer_settings settings;          /* start from iso_design_settings() */
+  const volatile sig_atomic_t *stop;        /* set non-zero to stop (SIGINT); may be NULL */
+  void (*progress)(const iso_progress *p, void *user); /* may be NULL */
+  void *user;
+  double progress_interval;                 /* seconds between progress calls */
+} iso_optimize_options;
+
+typedef struct iso_optimize_result {
+  iso_opt_outcome outcome;
+  int interrupted;           /* stopped by *stop */
+  size_t n;                  /* variables */
+  double *x;                 /* [n] best point */
+  double *x_start;           /* [n] start point */
+  double objective;          /* at x */
+  size_t evaluations;
+  double wall_seconds;
+  int nlopt_code;            /* last NLopt result code */
+  char message[256];         /* how the search ended, one line */
+  iso_evaluation best;       /* full scoring at x */
+  double *history;           /* [evaluations] objective of each evaluation */
+  double *history_best;      /* [evaluations] best so far */
+  size_t local_runs;         /* auto: local polishes started */
+} iso_optimize_result;
+
+/* Runs the search.  OUT: *res (free with iso_optimize_result_free()).
+ * Returns ISO_OK when a search ran (see res->outcome), ISO_EINVAL for an
+ * unknown algorithm, ISO_ENOMEM. */
+ISO_API iso_status iso_optimize(const iso_model *base, const iso_design *d,
+                                const iso_optimize_options *opt, iso_optimize_result *res);
+ISO_API void iso_optimize_result_free(iso_optimize_result *res);
+ISO_API const char *iso_opt_outcome_name(iso_opt_outcome o); /* "satisfied", ... */
+/* 1 when name is an NLopt algorithm name (or "auto"), else 0. */
+ISO_API int iso_optimize_algorithm_known(const char *name);
+/* NLopt's name of a result code ("SUCCESS", "MAXEVAL_REACHED", ...). */
+ISO_API const char *iso_optimize_code_name(int code);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

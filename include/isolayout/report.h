@@ -1,0 +1,51 @@
+/*
+ * isolayout/report.h - files that describe a layout: the problem file
+ * writer (best.yaml) and the pictures (PLplot, SVG device).
+ *
+ * Pictures are written to a temporary name beside path and renamed into
+ * place only when complete, so a failure leaves no partial file.  PLplot
+ * keeps global state: call these from one thread at a time.
+ */
+#ifndef ISOLAYOUT_REPORT_H
+#define ISOLAYOUT_REPORT_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "isolayout/design.h"
+#include "isolayout/export.h"
+#include "isolayout/modal.h"
+#include "isolayout/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Writes m (and d, with each variable's start set to x[i]; x may be NULL
+ * for the design's own starts) as a complete problem file that
+ * iso_problem_load() reads back to the same model.  Numbers are written
+ * with 17 significant digits.  Returns ISO_OK or ISO_EIO. */
+ISO_API iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d,
+                                     const double *x);
+
+/* Three views (X-Y, X-Z, Y-Z) of the isolators with their names, the CG,
+ * and for every isolator whose position a variable drives, the box its
+ * position can take within the bounds.  d may be NULL. */
+ISO_API iso_status iso_plot_layout(const char *path, const iso_model *m, const iso_design *d);
+
+/* Objective of every evaluation and the best so far, log scale. */
+ISO_API iso_status iso_plot_convergence(const char *path, const double *history,
+                                        const double *best, size_t n);
+
+/* |T| of the six CG DOFs (translations G/G, rotations rad/s^2 per
+ * length/s^2) for base input along axis input (0..2), log-log between
+ * fmin and fmax, with the frequency band of each band goal of d (NULL: none)
+ * shaded and the natural frequencies marked. */
+ISO_API iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
+                                             const double zeta[6], int input, double fmin,
+                                             double fmax, const iso_design *d);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

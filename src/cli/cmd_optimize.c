@@ -1,0 +1,459 @@
+/*
+ * cmd_optimize.c - `isolayout optimize`: search the design section's
+ * variables, then write the best layout and its report:
+ *   DIR/best.yaml      complete problem file at the best point
+ *   DIR/report.md      summary, variables, goals, modes, convergence, pictures
+ *   DIR/history.csv    evaluation, objective, best so far
+ *   DIR/summary.json   the --json summary
+ *   DIR/layout.svg, convergence.svg, transmissibility_{x,y,z}.svg
+ * Every file is written under a temporary name and renamed when complete.
+ * Ctrl-C stops the search; the best layout found so far is still written.
+ */
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "isolayout/report.h"
+
+static volatile sig_atomic_t interrupted;
+
+static void on_sigint(int sig)
+{
+  (void)sig;
+  interrupted = 1;
+}
+
+typedef struct opt_args {
+  const char *path, *out, *algorithm;
+  size_t max_evals;
+  int has_max_evals, has_seed, has_max_seconds, json;
+  unsigned long seed;
+  double max_seconds;
+} opt_args;
+
+static int parse_args(int argc, char **argv, opt_args *a)
+{
+  memset(a, 0, sizeof *a);
+  for (int i = 1; i < argc; i++) {
+    const char *s = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+    size_t sz;
+    double dv;
+    if (!strcmp(s, "--json")) {
+      a->json = 1;
+      continue;
+    }
+    if (!strcmp(s, "--out") || !strcmp(s, "--algorithm") || !strcmp(s, "--max-evaluations") ||
+        !strcmp(s, "--seed") || !strcmp(s, "--max-seconds")) {
+      if (!v)
+        return cli_usage_error("optimize", "%s needs a value", s);
+      i++;
+      if (!strcmp(s, "--out")) {
+        a->out = v;
+      } else if (!strcmp(s, "--algorithm")) {
+        a->algorithm = v;
+      } else if (!strcmp(s, "--max-evaluations")) {
+        if (cli_parse_size(v, &sz) || sz == 0)
+          return cli_usage_error("optimize", "--max-evaluations needs a positive integer");
+        a->max_evals = sz;
+        a->has_max_evals = 1;
+      } else if (!strcmp(s, "--seed")) {
+        if (cli_parse_size(v, &sz) || sz > 4294967295u)
+          return cli_usage_error("optimize", "--seed needs an integer in [0, 2^32)");
+        a->seed = (unsigned long)sz;
+        a->has_seed = 1;
+      } else {
+        if (cli_parse_double(v, &dv) || dv < 0)
+          return cli_usage_error("optimize", "--max-seconds needs a number >= 0");
+        a->max_seconds = dv;
+        a->has_max_seconds = 1;
+      }
+      continue;
+    }
+    if (s[0] == '-' && s[1])
+      return cli_usage_error("optimize", "unknown option '%s'", s);
+    if (a->path)
+      return cli_usage_error("optimize", "more than one FILE");
+    a->path = s;
+  }
+  if (!a->path)
+    return cli_usage_error("optimize", "missing FILE");
+  return CLI_OK;
+}
+
+/* DIR defaults to the problem file's stem + ".out" in the working directory. */
+static void default_out(const char *path, char *buf, size_t n)
+{
+  const char *base = strrchr(path, '/');
+  base = base ? base + 1 : path;
+  const char *dot = strrchr(base, '.');
+  size_t len = dot && dot != base ? (size_t)(dot - base) : strlen(base);
+  snprintf(buf, n, "%.*s.out", (int)len, base);
+}
+
+static void show_progress(const iso_progress *p, void *user)
+{
+  (void)user;
+  fprintf(stderr, "\r  %8zu evaluations  best %-12.6g  goals met %zu/%zu  %7.1f s ",
+          p->evaluations, p->best_objective, p->goals_met, p->goals, p->elapsed_seconds);
+  fflush(stderr);
+}
+
+/* ---- files --------------------------------------------------------------- */
+
+typedef struct outdir {
+  char dir[1024];
+  char tmp[1100], dst[1100];
+} outdir;
+
+static FILE *open_out(outdir *o, const char *name)
+{
+  snprintf(o->dst, sizeof o->dst, "%s/%s", o->dir, name);
+  snprintf(o->tmp, sizeof o->tmp, "%s/.%s.tmp", o->dir, name);
+  return fopen(o->tmp, "w");
+}
+
+static int close_out(outdir *o, FILE *f)
+{
+  int bad = ferror(f);
+  if (fclose(f) != 0 || bad || rename(o->tmp, o->dst) != 0) {
+    remove(o->tmp);
+    fprintf(stderr, "isolayout optimize: error: cannot write %s\n", o->dst);
+    return -1;
+  }
+  return 0;
+}
+
+static void path_in(const outdir *o, const char *name, char *buf, size_t n)
+{
+  snprintf(buf, n, "%s/%s", o->dir, name);
+}
+
+static const char *goal_text(const iso_goal *g, char *buf, size_t n)
+{
+  switch (g->kind) {
+  case ISO_GOAL_BAND:
+    if (g->dof >= 0)
+      snprintf(buf, n, "band: mode of DOF %s in [%g, %g] Hz", iso_dof_name(g->dof), g->min_hz,
+               g->max_hz);
+    else if (g->modes == 0x3f)
+      snprintf(buf, n, "band: all modes in [%g, %g] Hz", g->min_hz, g->max_hz);
+    else {
+      int len = snprintf(buf, n, "band: modes");
+      for (int j = 0; j < 6 && len < (int)n; j++)
+        if ((g->modes >> j) & 1u)
+          len += snprintf(buf + len, n - (size_t)len, " %d", j + 1);
+      if (len < (int)n)
+        snprintf(buf + len, n - (size_t)len, " in [%g, %g] Hz", g->min_hz, g->max_hz);
+    }
+    break;
+  case ISO_GOAL_TARGET:
+    snprintf(buf, n, "target: mode %d at %g Hz +/- %g %%", g->mode + 1, g->hz,
+             100 * g->tolerance);
+    break;
+  case ISO_GOAL_DECOUPLING:
+    snprintf(buf, n, "decoupling: KED share >= %g%s", g->min_fraction,
+             g->dofs == 0x3f ? " (all modes)" : " (selected DOFs)");
+    break;
+  case ISO_GOAL_SEPARATION:
+    snprintf(buf, n, "separation: consecutive ratio >= %g", g->min_ratio);
+    break;
+  case ISO_GOAL_KIND_COUNT:
+    buf[0] = 0;
+    break;
+  }
+  return buf;
+}
+
+static void write_summary_json(FILE *f, const iso_design *d, const iso_optimize_result *r,
+                               const char *best_file)
+{
+  fprintf(f, "{\"status\": \"%s\", \"objective\": ", iso_opt_outcome_name(r->outcome));
+  cli_json_number(f, r->objective);
+  fprintf(f, ", \"evaluations\": %zu, \"wall_seconds\": %.3f, \"variables\": {",
+          r->evaluations, r->wall_seconds);
+  for (size_t i = 0; i < r->n; i++) {
+    fprintf(f, "%s", i ? ", " : "");
+    cli_json_string(f, iso_design_variable(d, i)->name);
+    fprintf(f, ": ");
+    cli_json_number(f, r->x[i]);
+  }
+  fprintf(f, "}, \"frequencies_hz\": ");
+  cli_json_array(f, r->best.modes.freq_hz, 6);
+  fprintf(f, ", \"goals\": [");
+  for (size_t g = 0; g < r->best.n_goals; g++) {
+    const iso_goal_result *gr = &r->best.goal[g];
+    fprintf(f, "%s{\"kind\": \"%s\", \"hard\": %s, \"satisfied\": %s, \"value\": ", g ? ", " : "",
+            iso_goal_kind_name(iso_design_goal(d, g)->kind),
+            iso_design_goal(d, g)->hard ? "true" : "false", gr->satisfied ? "true" : "false");
+    cli_json_number(f, gr->value);
+    fprintf(f, ", \"margin\": ");
+    cli_json_number(f, gr->margin);
+    fprintf(f, ", \"penalty\": ");
+    cli_json_number(f, gr->penalty);
+    fprintf(f, "}");
+  }
+  fprintf(f, "], \"best_file\": ");
+  cli_json_string(f, best_file);
+  fprintf(f, "}\n");
+}
+
+static void md_modes(FILE *f, const iso_modes *md, const int assign[6])
+{
+  fprintf(f, "| mode | f (Hz) | assigned DOF | KED x | y | z | rx | ry | rz |\n");
+  fprintf(f, "|---:|---:|:---:|---:|---:|---:|---:|---:|---:|\n");
+  for (int j = 0; j < 6; j++) {
+    fprintf(f, "| %d | %.4f | %s |", j + 1, md->freq_hz[j], iso_dof_name(assign[j]));
+    for (int k = 0; k < 6; k++)
+      fprintf(f, " %.1f%s |", fabs(md->ked[j][k]) < 5e-4 ? 0.0 : 100 * md->ked[j][k],
+              k == assign[j] ? " *" : "");
+    fprintf(f, "\n");
+  }
+  fprintf(f, "\nKED in percent of each mode's kinetic energy; * marks the DOF the mode is "
+             "assigned to (one-to-one assignment maximizing the total share).\n\n");
+  fprintf(f, "Mode shapes (mass-normalized, largest entry positive):\n\n");
+  fprintf(f, "| mode | x | y | z | rx | ry | rz |\n|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (int j = 0; j < 6; j++) {
+    double big = 0;
+    for (int k = 0; k < 6; k++)
+      big = fabs(md->shape[j][k]) > big ? fabs(md->shape[j][k]) : big;
+    fprintf(f, "| %d |", j + 1);
+    for (int k = 0; k < 6; k++)
+      fprintf(f, " %.4g |", fabs(md->shape[j][k]) <= 1e-12 * big ? 0.0 : md->shape[j][k]);
+    fprintf(f, "\n");
+  }
+  fprintf(f, "\nEffective modal mass (input mass units; rotations mass x length^2):\n\n");
+  fprintf(f, "| mode | x | y | z | rx | ry | rz |\n|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (int j = 0; j < 6; j++) {
+    fprintf(f, "| %d |", j + 1);
+    for (int k = 0; k < 6; k++)
+      fprintf(f, " %.5g |", md->effective_mass[j][k] < 1e-12 * md->effective_mass_total[k]
+                                ? 0.0
+                                : md->effective_mass[j][k]);
+    fprintf(f, "\n");
+  }
+  fprintf(f, "| total |");
+  for (int k = 0; k < 6; k++)
+    fprintf(f, " %.5g |", md->effective_mass_total[k]);
+  fprintf(f, "\n\n");
+}
+
+static void write_report(FILE *f, const char *path, const iso_model *m, const iso_design *d,
+                         const iso_optimize_result *r, int have_damping)
+{
+  iso_units u = iso_model_units(m);
+  fprintf(f, "# isolayout optimize: %s\n\n", iso_model_name(m)[0] ? iso_model_name(m) : path);
+  fprintf(f, "Problem `%s`: %zu isolators, mass %g %s, units %s; %zu variables, %zu goals.\n\n",
+          path, iso_model_isolator_count(m), iso_model_mass(m), iso_units_mass(u),
+          iso_units_name(u), iso_design_variable_count(d), iso_design_goal_count(d));
+  fprintf(f, "**Result: %s** - objective %.6g after %zu evaluations (%s).\n\n",
+          iso_opt_outcome_name(r->outcome), r->objective, r->evaluations, r->message);
+  fprintf(f, "## Variables\n\n| variable | drives | start | best | bounds | on a bound |\n");
+  fprintf(f, "|---|---|---:|---:|---|:---:|\n");
+  for (size_t i = 0; i < r->n; i++) {
+    const iso_variable *v = iso_design_variable(d, i);
+    fprintf(f, "| %s | %zu field%s | %.6g | %.6g | [%g, %g] | %s |\n", v->name, v->n_links,
+            v->n_links == 1 ? "" : "s", r->x_start[i], r->x[i], v->lo, v->hi,
+            (r->x[i] - v->lo <= 1e-9 * (v->hi - v->lo)) ? "lower"
+            : (v->hi - r->x[i] <= 1e-9 * (v->hi - v->lo)) ? "upper"
+                                                           : "");
+  }
+  fprintf(f, "\n## Goals\n\n| # | goal | hard | value | margin | penalty | satisfied |\n");
+  fprintf(f, "|---:|---|:---:|---:|---:|---:|:---:|\n");
+  for (size_t g = 0; g < r->best.n_goals; g++) {
+    const iso_goal_result *gr = &r->best.goal[g];
+    char buf[160];
+    fprintf(f, "| %zu | %s | %s | %.6g | %.4g | %.4g | %s |\n", g + 1,
+            goal_text(iso_design_goal(d, g), buf, sizeof buf),
+            iso_design_goal(d, g)->hard ? "yes" : "", gr->value, gr->margin, gr->penalty,
+            gr->satisfied ? "yes" : "**no**");
+  }
+  fprintf(f, "\nPenalties: band and target use squared log distances, decoupling the "
+             "squared shortfall of the KED share, separation the squared log shortfall of "
+             "the ratio (formulas in docs/optimizer.md).\n\n");
+  fprintf(f, "## Modes of the best layout\n\n");
+  md_modes(f, &r->best.modes, r->best.assignment);
+  fprintf(f, "## Convergence\n\n");
+  size_t first_sat = 0;
+  for (size_t e = 0; e < r->evaluations; e++)
+    if (r->history_best[e] <= 0) {
+      first_sat = e + 1;
+      break;
+    }
+  fprintf(f, "- evaluations: %zu; local polishes (auto): %zu; NLopt's last code: %s\n",
+          r->evaluations, r->local_runs, iso_optimize_code_name(r->nlopt_code));
+  fprintf(f, "- objective at the start: %.6g; best: %.6g\n",
+          r->evaluations ? r->history[0] : NAN, r->objective);
+  if (first_sat)
+    fprintf(f, "- every goal met first at evaluation %zu\n", first_sat);
+  fprintf(f, "- wall time: %.2f s\n\n", r->wall_seconds);
+  fprintf(f, "![convergence](convergence.svg)\n\n## Pictures\n\n![layout](layout.svg)\n\n");
+  if (have_damping)
+    for (int a = 0; a < 3; a++)
+      fprintf(f, "![transmissibility, base input along %s](transmissibility_%s.svg)\n\n",
+              iso_dof_name(a), iso_dof_name(a));
+  else
+    fprintf(f, "(No damping section: transmissibility pictures are not drawn.)\n");
+}
+
+static int write_outputs(const opt_args *a, const char *dir, const iso_model *base,
+                         const iso_design *d, const iso_optimize_result *r)
+{
+  outdir o;
+  snprintf(o.dir, sizeof o.dir, "%s", dir);
+  if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+    fprintf(stderr, "isolayout optimize: error: cannot create %s: %s\n", dir, strerror(errno));
+    return -1;
+  }
+  iso_model *best = iso_model_clone(base);
+  if (!best || iso_design_apply(d, r->x, best) != ISO_OK) {
+    iso_model_free(best);
+    return -1;
+  }
+  int rc = -1;
+  FILE *f;
+  char pic[1100];
+  if (!(f = open_out(&o, "best.yaml")))
+    goto done;
+  iso_problem_write(f, best, d, r->x);
+  if (close_out(&o, f))
+    goto done;
+  char best_path[1100];
+  path_in(&o, "best.yaml", best_path, sizeof best_path);
+  if (!(f = open_out(&o, "history.csv")))
+    goto done;
+  fprintf(f, "evaluation,objective,best\n");
+  for (size_t e = 0; e < r->evaluations; e++)
+    fprintf(f, "%zu,%.17g,%.17g\n", e + 1, r->history[e], r->history_best[e]);
+  if (close_out(&o, f))
+    goto done;
+  if (!(f = open_out(&o, "summary.json")))
+    goto done;
+  write_summary_json(f, d, r, best_path);
+  if (close_out(&o, f))
+    goto done;
+  double zeta[6];
+  int have_damping = iso_model_get_damping(best, zeta) == ISO_OK;
+  path_in(&o, "layout.svg", pic, sizeof pic);
+  if (iso_plot_layout(pic, best, d) != ISO_OK)
+    fprintf(stderr, "isolayout optimize: warning: could not draw %s\n", pic);
+  path_in(&o, "convergence.svg", pic, sizeof pic);
+  if (iso_plot_convergence(pic, r->history, r->history_best, r->evaluations) != ISO_OK)
+    fprintf(stderr, "isolayout optimize: warning: could not draw %s\n", pic);
+  if (have_damping && r->best.status == ISO_OK) {
+    double fmin = 1e300, fmax = 0;
+    for (int j = 0; j < 6; j++)
+      if (r->best.modes.freq_hz[j] > 0) {
+        fmin = fmin < r->best.modes.freq_hz[j] ? fmin : r->best.modes.freq_hz[j];
+        fmax = fmax > r->best.modes.freq_hz[j] ? fmax : r->best.modes.freq_hz[j];
+      }
+    if (fmax <= 0)
+      fmin = fmax = 1;
+    for (int ax = 0; ax < 3; ax++) {
+      char name[64];
+      snprintf(name, sizeof name, "transmissibility_%s.svg", iso_dof_name(ax));
+      path_in(&o, name, pic, sizeof pic);
+      if (iso_plot_transmissibility(pic, &r->best.modes, zeta, ax, fmin / 10, fmax * 10, d) !=
+          ISO_OK)
+        fprintf(stderr, "isolayout optimize: warning: could not draw %s\n", pic);
+    }
+  }
+  if (!(f = open_out(&o, "report.md")))
+    goto done;
+  write_report(f, a->path, best, d, r, have_damping);
+  if (close_out(&o, f))
+    goto done;
+  rc = 0;
+done:
+  iso_model_free(best);
+  return rc;
+}
+
+int cmd_optimize(int argc, char **argv)
+{
+  opt_args a;
+  int rc = parse_args(argc, argv, &a);
+  if (rc)
+    return rc;
+  iso_problem *p = cli_load(a.path);
+  if (!p)
+    return CLI_BAD_INPUT;
+  const iso_design *d = iso_problem_design(p);
+  if (!d) {
+    fprintf(stderr, "%s:1:1: error: optimize needs a 'design' section (variables and goals)\n",
+            a.path);
+    iso_problem_free(p);
+    return CLI_BAD_INPUT;
+  }
+  iso_optimize_options o = {*iso_design_settings(d), &interrupted, NULL, NULL, 0.25};
+  if (a.algorithm) {
+    if (strlen(a.algorithm) >= sizeof o.settings.algorithm ||
+        (strcmp(a.algorithm, "auto") && iso_optimize_algorithm_known(a.algorithm) == 0)) {
+      iso_problem_free(p);
+      return cli_usage_error("optimize", "unknown algorithm '%s'", a.algorithm);
+    }
+    strcpy(o.settings.algorithm, a.algorithm);
+  }
+  if (a.has_max_evals)
+    o.settings.max_evaluations = a.max_evals;
+  if (a.has_seed)
+    o.settings.seed = a.seed;
+  if (a.has_max_seconds)
+    o.settings.max_seconds = a.max_seconds;
+  int tty = isatty(STDERR_FILENO);
+  if (tty)
+    o.progress = show_progress;
+  struct sigaction sa, old;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_sigint;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, &old);
+
+  iso_optimize_result r;
+  iso_status st = iso_optimize(iso_problem_model(p), d, &o, &r);
+  sigaction(SIGINT, &old, NULL);
+  if (tty)
+    fprintf(stderr, "\n");
+  if (st) {
+    fprintf(stderr, "isolayout optimize: error: %s\n", iso_strerror(st));
+    iso_problem_free(p);
+    return st == ISO_EINVAL ? CLI_BAD_INPUT : CLI_FAILED;
+  }
+  char dir[1024];
+  if (a.out)
+    snprintf(dir, sizeof dir, "%s", a.out);
+  else
+    default_out(a.path, dir, sizeof dir);
+  if (write_outputs(&a, dir, iso_problem_model(p), d, &r)) {
+    rc = CLI_FAILED;
+    goto done;
+  }
+  if (a.json) {
+    char best_path[1100];
+    snprintf(best_path, sizeof best_path, "%s/best.yaml", dir);
+    write_summary_json(stdout, d, &r, best_path);
+  } else {
+    printf("%s: %s\n", a.path, r.message);
+    printf("objective %.6g; goals met %zu of %zu%s\n", r.objective, r.best.n_satisfied,
+           r.best.n_goals, r.interrupted ? " (interrupted: best so far written)" : "");
+    printf("frequencies (Hz):");
+    for (int j = 0; j < 6; j++)
+      printf(" %.3f", r.best.modes.freq_hz[j]);
+    printf("\nvariables:");
+    for (size_t i = 0; i < r.n; i++)
+      printf(" %s=%.6g", iso_design_variable(d, i)->name, r.x[i]);
+    printf("\nwrote %s/best.yaml, report.md, history.csv, summary.json and pictures\n", dir);
+  }
+  rc = r.outcome == ISO_OPT_SATISFIED ? CLI_OK
+       : r.outcome == ISO_OPT_UNSATISFIED ? CLI_UNMET
+                                          : CLI_FAILED;
+done:
+  iso_optimize_result_free(&r);
+  iso_problem_free(p);
+  return rc;
+}

@@ -1,0 +1,32 @@
+/*
+ * design_int.h - the design's private layout and its reader.
+ */
+#ifndef ISOLAYOUT_DESIGN_INT_H
+#define ISOLAYOUT_DESIGN_INT_H
+
+#include "isolayout/design.h"
+#include "problem_int.h"
+
+typedef struct iso_var_int {
+  char *name;
+  iso_link *links;
+  size_t n_links;
+  double lo, hi, start;
+  char **set_text;       /* [n_links], the set entries as written */
+} iso_var_int;
+
+struct iso_design {
+  size_t n_var;
+  iso_var_int *var;
+  iso_variable *pub; /* public views of var, [n_var] */
+  size_t n_goal;
+  iso_goal goal[ISO_MAX_GOALS];
+  iso_optimizer_settings opt;
+
+};
+
+/* Reads `design:` against the model (isolator names).  0 or -1. */
+int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design **out);
+void iso__design_free(iso_design *d);
+
+#endif

@@ -1,0 +1,478 @@
+/*
+ * objective.c - goal penalties and their analytic gradients
+ * (formulas in isolayout/objective.h).
+ *
+ * Eigen-derivatives, with M independent of the variables and the modes
+ * mass-normalized:
+ *   d lambda_j / dp = phi_j^T K' phi_j
+ *   d phi_j / dp    = sum_{k != j} phi_k (phi_k^T K' phi_j) / (lambda_j - lambda_k)
+ * With Q = Phi K' Phi^T (Q_kj = phi_k^T K' phi_j) both come from one 6x6
+ * product per variable.  KED_jk = phi_jk (M phi_j)_k differentiates to
+ * phi'_jk (M phi_j)_k + phi_jk (M phi'_j)_k.  For repeated roots the
+ * derivative does not exist; pairs closer than 1e-9 of the largest root are
+ * left out of the sum.
+ *
+ * K' for one isolator field, with K_i = T^T kb T, T = [I | A(r)], A = -[r]x:
+ *   position r_a:   T' = [0 | A(e_a)],  K' = T'^T kb T + T^T kb T'
+ *   stiffness k_l:  kb' = u u^T with u = R e_l,  K' = (T^T u)(T^T u)^T
+ *   rotation angle: kb' = R' D R^T + R D R'^T (R' from the Euler factors,
+ *                   per degree),  K' = T^T kb' T
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "design_int.h"
+#include "isolayout/objective.h"
+#include "model_int.h"
+
+#define PI 3.14159265358979323846
+
+struct iso_objective {
+  const iso_design *d;
+  iso_model *m;      /* the working layout */
+  iso_modal_work *w;
+  double M[6][6];    /* constant: no variable touches the body */
+  int hard_as_constraints;
+  int need_assign;   /* some goal uses the mode -> DOF assignment */
+  int need_ked_grad; /* some goal differentiates KED shares */
+  size_t n;          /* variables */
+  double *dlnf;      /* [n][6]    d ln f_j / dx_i */
+  double *dked;      /* [n][6][6] d KED_jk / dx_i */
+  double *scratch;   /* [3n] penalty, worst-item and item gradients */
+  iso_evaluation ev; /* scratch when the caller passes none */
+};
+
+/* ---- assignment ---------------------------------------------------------- */
+
+void iso_assign_modes(const double ked[6][6], int assign[6])
+{
+  /* Exact: best[mask] is the largest total share giving modes
+   * 0..popcount(mask)-1 the DOFs in mask (64 subsets x 6). */
+  double best[64];
+  signed char pick[64];
+  best[0] = 0;
+  for (int mask = 1; mask < 64; mask++) {
+    int j = __builtin_popcount((unsigned)mask) - 1; /* the mode placed last */
+    best[mask] = -1e300;
+    pick[mask] = -1;
+    for (int k = 0; k < 6; k++)
+      if (mask & (1 << k)) {
+        double v = best[mask ^ (1 << k)] + ked[j][k];
+        if (v > best[mask]) {
+          best[mask] = v;
+          pick[mask] = (signed char)k;
+        }
+      }
+  }
+  int mask = 63;
+  for (int j = 5; j >= 0; j--) {
+    assign[j] = pick[mask];
+    mask ^= 1 << pick[mask];
+  }
+}
+
+/* ---- construction -------------------------------------------------------- */
+
+iso_objective *iso_objective_new(const iso_model *base, const iso_design *d,
+                                 int hard_as_constraints)
+{
+  iso_objective *o = calloc(1, sizeof *o);
+  if (!o)
+    return NULL;
+  o->d = d;
+  o->n = d->n_var;
+  o->hard_as_constraints = hard_as_constraints;
+  o->m = iso_model_clone(base);
+  o->w = iso_modal_work_new();
+  o->dlnf = calloc(o->n * 6, sizeof *o->dlnf);
+  o->dked = calloc(o->n * 36, sizeof *o->dked);
+  o->scratch = calloc(o->n * 3, sizeof *o->scratch);
+  if (!o->m || !o->w || !o->dlnf || !o->dked || !o->scratch) {
+    iso_objective_free(o);
+    return NULL;
+  }
+  iso_model_mass_matrix(o->m, o->M);
+  for (size_t g = 0; g < d->n_goal; g++) {
+    if (d->goal[g].kind == ISO_GOAL_DECOUPLING)
+      o->need_assign = o->need_ked_grad = 1;
+    if (d->goal[g].kind == ISO_GOAL_BAND && d->goal[g].dof >= 0)
+      o->need_assign = 1;
+  }
+  return o;
+}
+
+void iso_objective_free(iso_objective *o)
+{
+  if (!o)
+    return;
+  iso_model_free(o->m);
+  iso_modal_work_free(o->w);
+  free(o->dlnf);
+  free(o->dked);
+  free(o->scratch);
+  free(o);
+}
+
+size_t iso_objective_dimension(const iso_objective *o) { return o->n; }
+
+iso_status iso_objective_model_at(const iso_objective *o, const double *x, iso_model *m)
+{
+  return iso_design_apply(o->d, x, m);
+}
+
+/* ---- K' ------------------------------------------------------------------ */
+
+static void t_matrix(const double r[3], double T[3][6])
+{
+  const double a = r[0], b = r[1], c = r[2];
+  const double A[3][3] = {{0, c, -b}, {-c, 0, a}, {b, -a, 0}};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      T[i][j] = i == j;
+      T[i][3 + j] = A[i][j];
+    }
+}
+
+/* dK += s * T^T X T for a 3x3 X. */
+static void add_congruence(const double T[3][6], const double X[3][3], double s,
+                           double dK[6][6])
+{
+  double XT[3][6];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 6; j++)
+      XT[i][j] = X[i][0] * T[0][j] + X[i][1] * T[1][j] + X[i][2] * T[2][j];
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 6; j++)
+      dK[i][j] += s * (T[0][i] * XT[0][j] + T[1][i] * XT[1][j] + T[2][i] * XT[2][j]);
+}
+
+/* R' = dR/d(angle f) per degree, for R = Rz Ry Rx. */
+static void rotation_derivative(const double deg[3], int f, double dR[3][3])
+{
+  const double d2r = PI / 180.0;
+  double c[3], s[3];
+  for (int i = 0; i < 3; i++) {
+    c[i] = cos(deg[i] * d2r);
+    s[i] = sin(deg[i] * d2r);
+  }
+  double Rx[3][3] = {{1, 0, 0}, {0, c[0], -s[0]}, {0, s[0], c[0]}};
+  double Ry[3][3] = {{c[1], 0, s[1]}, {0, 1, 0}, {-s[1], 0, c[1]}};
+  double Rz[3][3] = {{c[2], -s[2], 0}, {s[2], c[2], 0}, {0, 0, 1}};
+  double dX[3][3] = {{0, 0, 0}, {0, -s[0], -c[0]}, {0, c[0], -s[0]}};
+  double dY[3][3] = {{-s[1], 0, c[1]}, {0, 0, 0}, {-c[1], 0, -s[1]}};
+  double dZ[3][3] = {{-s[2], -c[2], 0}, {c[2], -s[2], 0}, {0, 0, 0}};
+  double (*F[3])[3] = {Rz, Ry, Rx}; /* factors, left to right */
+  if (f == 0)
+    F[2] = dX;
+  else if (f == 1)
+    F[1] = dY;
+  else
+    F[0] = dZ;
+  double P[3][3];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      P[i][j] = F[0][i][0] * F[1][0][j] + F[0][i][1] * F[1][1][j] + F[0][i][2] * F[1][2][j];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      dR[i][j] = d2r * (P[i][0] * F[2][0][j] + P[i][1] * F[2][1][j] + P[i][2] * F[2][2][j]);
+}
+
+/* dK += s * dK/d(field) for one isolator. */
+static void add_field_derivative(const iso_model *m, size_t iso, iso_field f, double s,
+                                 double dK[6][6])
+{
+  const iso_mount *mt = &m->iso[iso];
+  double r[3] = {mt->pos[0] - m->cg[0], mt->pos[1] - m->cg[1], mt->pos[2] - m->cg[2]};
+  double T[3][6];
+  t_matrix(r, T);
+  if (f <= ISO_FIELD_Z) {
+    double e[3] = {0, 0, 0}, Td[3][6];
+    e[f - ISO_FIELD_X] = 1;
+    t_matrix(e, Td);
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++)
+        Td[i][j] = 0; /* T' = [0 | A(e_a)] */
+    /* T'^T kb T + T^T kb T' */
+    double P[3][6];
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 6; j++)
+        P[i][j] = mt->kb[i][0] * T[0][j] + mt->kb[i][1] * T[1][j] + mt->kb[i][2] * T[2][j];
+    for (int i = 0; i < 6; i++)
+      for (int j = 0; j < 6; j++) {
+        double v = 0;
+        for (int l = 0; l < 3; l++)
+          v += Td[l][i] * P[l][j] + P[l][i] * Td[l][j];
+        dK[i][j] += s * v;
+      }
+    return;
+  }
+  double R[3][3];
+  iso__rotation(mt->rot, R);
+  double X[3][3];
+  if (f <= ISO_FIELD_KZ) {
+    int l = f - ISO_FIELD_KX;
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++)
+        X[i][j] = R[i][l] * R[j][l];
+  } else {
+    double dR[3][3];
+    rotation_derivative(mt->rot, f - ISO_FIELD_RX, dR);
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++) {
+        double v = 0;
+        for (int l = 0; l < 3; l++)
+          v += mt->k[l] * (dR[i][l] * R[j][l] + R[i][l] * dR[j][l]);
+        X[i][j] = v;
+      }
+  }
+  add_congruence(T, X, s, dK);
+}
+
+/* d ln f and d KED for every variable at the current solution. */
+static void mode_derivatives(iso_objective *o, const iso_modes *md)
+{
+  const double (*phi)[6] = md->shape;
+  double lmax = md->lambda[5];
+  for (size_t i = 0; i < o->n; i++) {
+    const iso_var_int *v = &o->d->var[i];
+    double dK[6][6];
+    memset(dK, 0, sizeof dK);
+    for (size_t l = 0; l < v->n_links; l++)
+      add_field_derivative(o->m, v->links[l].isolator, v->links[l].field, v->links[l].sign,
+                           dK);
+    /* Q = Phi K' Phi^T */
+    double KP[6][6], Q[6][6];
+    for (int a = 0; a < 6; a++)
+      for (int j = 0; j < 6; j++) {
+        double s = 0;
+        for (int b = 0; b < 6; b++)
+          s += dK[a][b] * phi[j][b];
+        KP[a][j] = s; /* (K' phi_j)_a */
+      }
+    for (int k = 0; k < 6; k++)
+      for (int j = 0; j < 6; j++) {
+        double s = 0;
+        for (int a = 0; a < 6; a++)
+          s += phi[k][a] * KP[a][j];
+        Q[k][j] = s;
+      }
+    for (int j = 0; j < 6; j++)
+      o->dlnf[6 * i + j] = md->lambda[j] > 0 ? Q[j][j] / (2.0 * md->lambda[j]) : 0.0;
+    if (!o->need_ked_grad)
+      continue;
+    for (int j = 0; j < 6; j++) {
+      double dphi[6] = {0, 0, 0, 0, 0, 0};
+      for (int k = 0; k < 6; k++) {
+        double gap = md->lambda[j] - md->lambda[k];
+        if (k == j || fabs(gap) <= 1e-9 * lmax)
+          continue;
+        double c = Q[k][j] / gap;
+        for (int a = 0; a < 6; a++)
+          dphi[a] += c * phi[k][a];
+      }
+      for (int k = 0; k < 6; k++) {
+        double mp = 0, mdp = 0;
+        for (int a = 0; a < 6; a++) {
+          mp += o->M[k][a] * phi[j][a];
+          mdp += o->M[k][a] * dphi[a];
+        }
+        o->dked[36 * i + 6 * j + k] = dphi[k] * mp + phi[j][k] * mdp;
+      }
+    }
+  }
+}
+
+/* ---- goals --------------------------------------------------------------- */
+
+/* One goal's items.  For each item: g and, with grad, dg/dx into dg[n].
+ * Accumulates the penalty sum max(0,g)^2 and its gradient, and the worst
+ * item (violation, with its gradient for constraints). */
+typedef struct scorer {
+  const iso_objective *o;
+  int want_grad;
+  double pen, worst;
+  double *dpen;   /* [n] */
+  double *dworst; /* [n] */
+  double *dg;     /* [n] scratch */
+} scorer;
+
+static void item(scorer *s, double g)
+{
+  size_t n = s->o->n;
+  if (g > 0) {
+    s->pen += g * g;
+    if (s->want_grad)
+      for (size_t i = 0; i < n; i++)
+        s->dpen[i] += 2.0 * g * s->dg[i];
+  }
+  if (g > s->worst) {
+    s->worst = g;
+    if (s->want_grad)
+      memcpy(s->dworst, s->dg, n * sizeof *s->dg);
+  }
+}
+
+static double floor_hz(double f) { return f > ISO_FREQ_FLOOR_HZ ? f : ISO_FREQ_FLOOR_HZ; }
+
+/* d ln f_j (0 when the floor is active) times c into s->dg. */
+static void dg_lnf(scorer *s, const iso_modes *md, int j, double c, int add)
+{
+  const iso_objective *o = s->o;
+  int live = md->freq_hz[j] > ISO_FREQ_FLOOR_HZ;
+  for (size_t i = 0; i < o->n; i++)
+    s->dg[i] = (add ? s->dg[i] : 0.0) + (live ? c * o->dlnf[6 * i + j] : 0.0);
+}
+
+static void score_band(scorer *s, const iso_goal *g, const iso_evaluation *ev,
+                       iso_goal_result *r)
+{
+  const iso_modes *md = &ev->modes;
+  double lmin = log(g->min_hz > 0 ? g->min_hz : ISO_FREQ_FLOOR_HZ), lmax = log(g->max_hz);
+  r->margin = INFINITY;
+  for (int j = 0; j < 6; j++) {
+    int sel = g->dof >= 0 ? ev->assignment[j] == g->dof : (int)((g->modes >> j) & 1u);
+    if (!sel)
+      continue;
+    double f = md->freq_hz[j], lf = log(floor_hz(f));
+    double below = lmin - lf, above = lf - lmax;
+    if (s->want_grad)
+      dg_lnf(s, md, j, below > above ? -1.0 : 1.0, 0);
+    item(s, below > above ? below : above);
+    double m = f - g->min_hz < g->max_hz - f ? f - g->min_hz : g->max_hz - f;
+    if (m < r->margin) {
+      r->margin = m;
+      r->value = f;
+    }
+  }
+}
+
+static void score_target(scorer *s, const iso_goal *g, const iso_evaluation *ev,
+                         iso_goal_result *r)
+{
+  double f = ev->modes.freq_hz[g->mode];
+  double l = log(floor_hz(f) / g->hz);
+  if (s->want_grad)
+    dg_lnf(s, &ev->modes, g->mode, l >= 0 ? 1.0 : -1.0, 0);
+  item(s, fabs(l) - log1p(g->tolerance));
+  r->value = f;
+  r->margin = g->tolerance - fabs(f / g->hz - 1.0);
+}
+
+static void score_decoupling(scorer *s, const iso_goal *g, const iso_evaluation *ev,
+                             iso_goal_result *r)
+{
+  const iso_objective *o = s->o;
+  r->value = INFINITY;
+  for (int j = 0; j < 6; j++) {
+    int k = ev->assignment[j];
+    if (!((g->dofs >> k) & 1u))
+      continue;
+    double share = ev->modes.ked[j][k];
+    if (s->want_grad)
+      for (size_t i = 0; i < o->n; i++)
+        s->dg[i] = -o->dked[36 * i + 6 * j + k];
+    item(s, g->min_fraction - share);
+    if (share < r->value)
+      r->value = share;
+  }
+  r->margin = r->value - g->min_fraction;
+}
+
+static void score_separation(scorer *s, const iso_goal *g, const iso_evaluation *ev,
+                             iso_goal_result *r)
+{
+  const iso_modes *md = &ev->modes;
+  double lr = log(g->min_ratio);
+  r->value = INFINITY;
+  for (int j = 0; j + 1 < 6; j++) {
+    double ratio = floor_hz(md->freq_hz[j + 1]) / floor_hz(md->freq_hz[j]);
+    if (s->want_grad) {
+      dg_lnf(s, md, j + 1, -1.0, 0);
+      dg_lnf(s, md, j, 1.0, 1);
+    }
+    item(s, lr - log(ratio));
+    if (ratio < r->value)
+      r->value = ratio;
+  }
+  r->margin = r->value - g->min_ratio;
+}
+
+typedef void (*score_fn)(scorer *, const iso_goal *, const iso_evaluation *,
+                         iso_goal_result *);
+static const score_fn scorers[ISO_GOAL_KIND_COUNT] = {score_band, score_target,
+                                                      score_decoupling, score_separation};
+
+/* Solves at x and scores every goal.  With grad, fills df/dx (objective) or,
+ * for only_goal >= 0, the constraint's gradient.  Returns f or c. */
+static double evaluate(iso_objective *o, const double *x, double *grad, iso_evaluation *ev,
+                       long only_goal)
+{
+  const iso_design *d = o->d;
+  size_t n = o->n;
+  ev->n_goals = d->n_goal;
+  ev->n_satisfied = 0;
+  if (grad)
+    memset(grad, 0, n * sizeof *grad);
+  double K[6][6];
+  ev->status = iso_design_apply(d, x, o->m);
+  if (ev->status == ISO_OK) {
+    iso_model_stiffness_matrix(o->m, K);
+    ev->status = iso_modal_solve_matrices(o->w, o->M, K, o->m->gravity, &ev->modes);
+  }
+  if (ev->status != ISO_OK) {
+    for (size_t g = 0; g < d->n_goal; g++)
+      ev->goal[g] = (iso_goal_result){NAN, -INFINITY, INFINITY, ISO_DEGENERATE_PENALTY, 0};
+    ev->objective = ISO_DEGENERATE_PENALTY;
+    return only_goal >= 0 ? ISO_DEGENERATE_PENALTY : ev->objective;
+  }
+  if (o->need_assign)
+    iso_assign_modes(ev->modes.ked, ev->assignment);
+  else
+    for (int j = 0; j < 6; j++)
+      ev->assignment[j] = ev->modes.dominant_dof[j];
+  if (grad)
+    mode_derivatives(o, &ev->modes);
+
+  double *dpen = o->scratch, *dworst = o->scratch + n, *dg = o->scratch + 2 * n;
+  double f = 0, c = 0;
+  for (size_t gi = 0; gi < d->n_goal; gi++) {
+    const iso_goal *g = &d->goal[gi];
+    int want = grad && (only_goal < 0 ? !(g->hard && o->hard_as_constraints)
+                                      : (long)gi == only_goal);
+    scorer s = {o, want, 0.0, -INFINITY, dpen, dworst, dg};
+    if (want)
+      memset(dpen, 0, n * sizeof *dpen);
+    iso_goal_result *r = &ev->goal[gi];
+    scorers[g->kind](&s, g, ev, r);
+    r->violation = s.worst;
+    r->penalty = g->weight * s.pen;
+    r->satisfied = s.worst <= 0;
+    ev->n_satisfied += (size_t)r->satisfied;
+    if ((long)gi == only_goal) {
+      c = s.worst;
+      if (want)
+        memcpy(grad, dworst, n * sizeof *grad);
+      continue;
+    }
+    if (g->hard && o->hard_as_constraints)
+      continue;
+    double w = g->weight * (g->hard ? ISO_HARD_WEIGHT : 1.0);
+    f += w * s.pen;
+    if (want && only_goal < 0)
+      for (size_t i = 0; i < n; i++)
+        grad[i] += w * dpen[i];
+  }
+  ev->objective = f;
+  return only_goal >= 0 ? c : f;
+}
+
+double iso_objective_eval(iso_objective *o, const double *x, double *grad, iso_evaluation *ev)
+{
+  return evaluate(o, x, grad, ev ? ev : &o->ev, -1);
+}
+
+double iso_objective_constraint(iso_objective *o, size_t goal, const double *x, double *grad)
+{
+  return evaluate(o, x, grad, &o->ev, (long)goal);
+}

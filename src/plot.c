@@ -1,0 +1,917 @@
+/*
+ * plot.c - the pictures of a layout, drawn with PLplot's "svg" device.
+ *
+ *   iso_plot_layout            three orthographic views (X-Y, X-Z, Y-Z) of
+ *                              the isolators (dots with their names), the
+ *                              CG (circled cross) and, for every isolator a
+ *                              design variable moves, the box its position
+ *                              can take within the bounds; a key in the
+ *                              fourth quarter of the page.
+ *   iso_plot_convergence       objective of every evaluation (thin line)
+ *                              and the best so far (thick line), log y.
+ *   iso_plot_transmissibility  |T| of the CG translations (G/G, top) and
+ *                              rotations (bottom) against frequency,
+ *                              log-log, with band goals shaded and the
+ *                              natural frequencies as dashed lines.
+ *
+ * Every picture uses a stream of its own (plmkstrm ... plend1) that renders
+ * into memory (open_memstream handed over with plsfile, so PLplot never
+ * opens a file, never prompts and cannot fail half-way through a file of
+ * ours).  The bytes are then written to PATH.tmp and renamed onto PATH.
+ * PLplot's recoverable errors (plabort) are caught by a handler that marks
+ * the picture failed instead of printing.  The svg device writes no dates
+ * or random ids, so the same input gives the same bytes.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <plplot.h>
+
+#include "isolayout/report.h"
+#include "isolayout/response.h"
+
+/* ---- palette (cmap0 indices) ----------------------------------------------- */
+
+enum {
+  C_WHITE = 0,
+  C_BLACK,
+  C_GRID,
+  C_RED,
+  C_GREEN,
+  C_BLUE,
+  C_BAND,       /* band goal shading, translucent */
+  C_RANGE,      /* position range fill, translucent */
+  C_RANGE_EDGE, /* position range outline */
+  C_MODE,       /* natural frequency lines */
+  C_HISTORY,    /* objective per evaluation */
+  C_COUNT
+};
+
+static void set_palette(void)
+{
+  static const struct {
+    PLINT r, g, b;
+    PLFLT a;
+  } pal[C_COUNT] = {
+      [C_WHITE] = {255, 255, 255, 1.0},  [C_BLACK] = {0, 0, 0, 1.0},
+      [C_GRID] = {215, 215, 215, 1.0},   [C_RED] = {200, 30, 30, 1.0},
+      [C_GREEN] = {20, 140, 40, 1.0},    [C_BLUE] = {30, 70, 210, 1.0},
+      [C_BAND] = {90, 190, 90, 0.22},    [C_RANGE] = {255, 160, 0, 0.22},
+      [C_RANGE_EDGE] = {215, 120, 0, 1.0}, [C_MODE] = {110, 110, 110, 1.0},
+      [C_HISTORY] = {120, 150, 220, 1.0},
+  };
+  plscmap0n(16);
+  for (int i = 0; i < C_COUNT; i++)
+    plscol0a(i, pal[i].r, pal[i].g, pal[i].b, pal[i].a);
+}
+
+/* ---- one picture: stream, memory buffer, file ------------------------------ */
+
+#define LOG_FLOOR 1e-16 /* |values| below this are drawn at it on log axes */
+
+typedef struct picture {
+  PLINT prev_stream; /* restored when done */
+  FILE *mem;         /* PLplot's output file; PLplot closes it */
+  char *buf;         /* what open_memstream collected */
+  size_t len;
+} picture;
+
+/* Set by on_abort() when PLplot rejected a call (it would print otherwise). */
+static int pl_failed;
+
+static void on_abort(PLCHAR_VECTOR msg)
+{
+  (void)msg;
+  pl_failed = 1;
+}
+
+/* Is the "svg" device there?  Asking first keeps PLplot from falling back
+ * to a device whose name merely starts with "svg", or from prompting on
+ * stdin for one. */
+static int svg_available(void)
+{
+  PLCHAR_VECTOR menu_list[128], name_list[128];
+  PLCHAR_VECTOR *menu = menu_list, *names = name_list;
+  int n = 128;
+  plgDevs(&menu, &names, &n);
+  for (int i = 0; i < n && i < 128; i++)
+    if (names[i] && strcmp(names[i], "svg") == 0)
+      return 1;
+  return 0;
+}
+
+/* Opens a w x h point page on a fresh stream.  On ISO_OK the caller draws
+ * and then calls pic_end(), which tears everything down. */
+static iso_status pic_begin(picture *p, PLINT w, PLINT h)
+{
+  memset(p, 0, sizeof *p);
+  if (!svg_available())
+    return ISO_EIO;
+  p->mem = open_memstream(&p->buf, &p->len);
+  if (!p->mem)
+    return ISO_ENOMEM;
+  plgstrm(&p->prev_stream);
+  PLINT s = -1;
+  plmkstrm(&s);
+  if (s < 0) { /* no free stream; plmkstrm did not switch */
+    fclose(p->mem);
+    free(p->buf);
+    return ISO_EIO;
+  }
+  pl_failed = 0;
+  plsabort(on_abort);
+  plsdev("svg");
+  plsfile(p->mem);
+  plspage(0.0, 0.0, w, h, 0, 0);
+  plspause(0);
+  set_palette();
+  plinit();
+  pladv(0);
+  plschr(0.0, 0.8);
+  return ISO_OK;
+}
+
+static iso_status write_file(const char *path, const char *buf, size_t len)
+{
+  size_t n = strlen(path);
+  char *tmp = malloc(n + 5);
+  if (!tmp)
+    return ISO_ENOMEM;
+  memcpy(tmp, path, n);
+  memcpy(tmp + n, ".tmp", 5);
+  int ok = 0;
+  FILE *f = fopen(tmp, "wb");
+  if (f) {
+    ok = fwrite(buf, 1, len, f) == len;
+    ok = fflush(f) == 0 && ok;
+    ok = !ferror(f) && ok;
+    ok = fclose(f) == 0 && ok;
+    ok = ok && rename(tmp, path) == 0;
+    if (!ok)
+      remove(tmp);
+  }
+  free(tmp);
+  return ok ? ISO_OK : ISO_EIO;
+}
+
+/* Ends the stream (which closes p->mem) and, when everything went well,
+ * writes the picture to path. */
+static iso_status pic_end(picture *p, const char *path)
+{
+  plend1();
+  plsstrm(p->prev_stream);
+  plsabort(NULL);
+  static const char tail[] = "</svg>\n";
+  iso_status st = ISO_EIO;
+  if (!pl_failed && p->buf && p->len >= sizeof tail - 1 &&
+      memcmp(p->buf + p->len - (sizeof tail - 1), tail, sizeof tail - 1) == 0)
+    st = write_file(path, p->buf, p->len);
+  free(p->buf);
+  p->buf = NULL;
+  return st;
+}
+
+/* ---- small drawing helpers ---------------------------------------------------- */
+
+/* Copies text for PLplot: '#' (PLplot's escape) doubled, control bytes and
+ * invalid UTF-8 replaced by '?', cut (at a character boundary) to fit. */
+static void pl_escape(char *out, size_t cap, const char *in)
+{
+  size_t j = 0;
+  const unsigned char *s = (const unsigned char *)(in ? in : "");
+  while (*s) {
+    unsigned char c = *s;
+    size_t len = 1;
+    int valid = 1;
+    if (c >= 0x80) {
+      len = c >= 0xC2 && c <= 0xDF ? 2 : c >= 0xE0 && c <= 0xEF ? 3 : c >= 0xF0 && c <= 0xF4 ? 4 : 0;
+      if (len == 0) {
+        valid = 0;
+        len = 1;
+      } else {
+        for (size_t k = 1; k < len; k++)
+          if ((s[k] & 0xC0) != 0x80) {
+            valid = 0;
+            break;
+          }
+        if (valid && ((c == 0xE0 && s[1] < 0xA0) || (c == 0xED && s[1] >= 0xA0) ||
+                      (c == 0xF0 && s[1] < 0x90) || (c == 0xF4 && s[1] >= 0x90)))
+          valid = 0;
+        if (!valid)
+          len = 1;
+      }
+    }
+    const char *src = (const char *)s;
+    size_t add = len;
+    if (!valid || c < 0x20 || c == 0x7F) {
+      src = "?";
+      add = 1;
+    } else if (c == '#') {
+      src = "##";
+      add = 2;
+    }
+    if (j + add >= cap)
+      break;
+    memcpy(out + j, src, add);
+    j += add;
+    s += len;
+  }
+  out[j] = '\0';
+}
+
+/* plptex with escaped text; nothing for an empty string (the svg device
+ * prints a complaint to stdout for those). */
+static void text_at(PLFLT x, PLFLT y, PLFLT just, const char *raw)
+{
+  char t[256];
+  pl_escape(t, sizeof t, raw);
+  if (t[0])
+    plptex(x, y, 1.0, 0.0, just, t);
+}
+
+/* Same for plmtex, whose text is ours (already in PLplot syntax). */
+static void mtext(const char *side, PLFLT disp, PLFLT pos, PLFLT just, const char *text)
+{
+  if (text && text[0])
+    plmtex(side, disp, pos, just, text);
+}
+
+static void line2(PLFLT x0, PLFLT y0, PLFLT x1, PLFLT y1)
+{
+  PLFLT x[2] = {x0, x1}, y[2] = {y0, y1};
+  plline(2, x, y);
+}
+
+/* Light grid, then the box and labels in black. */
+static void axes(const char *xopt, const char *yopt)
+{
+  char xg[16], yg[16];
+  snprintf(xg, sizeof xg, "g%s", strchr(xopt, 'l') ? "l" : "");
+  snprintf(yg, sizeof yg, "g%s", strchr(yopt, 'l') ? "l" : "");
+  plcol0(C_GRID);
+  plwidth(0.5);
+  plbox(xg, 0.0, 0, yg, 0.0, 0);
+  plcol0(C_BLACK);
+  plwidth(1.0);
+  plbox(xopt, 0.0, 0, yopt, 0.0, 0);
+}
+
+/* log10 of a value for a log axis: clamped to LOG_FLOOR; NAN if not finite. */
+static double log_value(double v)
+{
+  if (!isfinite(v))
+    return NAN;
+  return log10(v > LOG_FLOOR ? v : LOG_FLOOR);
+}
+
+/* Decade-aligned [lo, hi] (log10) covering the finite entries of v[n];
+ * entries below hi - max_decades are let go (they are clipped).  [-1, 1]
+ * when there is none. */
+static void log_range(const double *v, size_t n, double max_decades, double *lo, double *hi)
+{
+  double a = INFINITY, b = -INFINITY;
+  for (size_t i = 0; i < n; i++)
+    if (isfinite(v[i])) {
+      a = v[i] < a ? v[i] : a;
+      b = v[i] > b ? v[i] : b;
+    }
+  if (!(a <= b)) {
+    *lo = -1.0;
+    *hi = 1.0;
+    return;
+  }
+  if (a < b - max_decades)
+    a = b - max_decades;
+  *lo = floor(a + 1e-9);
+  *hi = ceil(b - 1e-9);
+  if (*hi <= *lo) {
+    *lo -= 1.0;
+    *hi += 1.0;
+  }
+}
+
+/* Draws the finite points of (x[i], y[i]) as one line (non-finite points
+ * are skipped).  Works in place on copies held by the caller. */
+static void line_finite(size_t n, PLFLT *x, PLFLT *y)
+{
+  size_t k = 0;
+  for (size_t i = 0; i < n; i++)
+    if (isfinite(x[i]) && isfinite(y[i])) {
+      x[k] = x[i];
+      y[k] = y[i];
+      k++;
+    }
+  if (k >= 2)
+    plline((PLINT)k, x, y);
+  else if (k == 1)
+    plpoin(1, x, y, 1);
+}
+
+/* ---- layout ------------------------------------------------------------------- */
+
+/* The box each isolator's position can take: per axis [lo, hi] and whether
+ * a variable drives it. */
+typedef struct iso_span {
+  double lo[3], hi[3];
+  int driven[3];
+} iso_span;
+
+typedef struct layout_data {
+  size_t n;
+  double (*pos)[3];
+  char (*name)[64];
+  iso_span *span;
+  int any_driven;
+  double cg[3];
+  double lo[3], hi[3]; /* plotted range per axis, shared by the views */
+  const char *len_unit;
+} layout_data;
+
+static void layout_spans(layout_data *L, const iso_design *d)
+{
+  for (size_t i = 0; i < L->n; i++)
+    for (int a = 0; a < 3; a++) {
+      L->span[i].lo[a] = L->span[i].hi[a] = L->pos[i][a];
+      L->span[i].driven[a] = 0;
+    }
+  if (!d)
+    return;
+  size_t nv = iso_design_variable_count(d);
+  for (size_t v = 0; v < nv; v++) {
+    const iso_variable *var = iso_design_variable(d, v);
+    if (!var || !var->links || !isfinite(var->lo) || !isfinite(var->hi))
+      continue;
+    for (size_t l = 0; l < var->n_links; l++) {
+      const iso_link *k = &var->links[l];
+      if (k->isolator >= L->n || k->field < ISO_FIELD_X || k->field > ISO_FIELD_Z ||
+          !isfinite(k->sign))
+        continue;
+      int a = (int)k->field - (int)ISO_FIELD_X;
+      double p = k->sign * var->lo, q = k->sign * var->hi;
+      double lo = p < q ? p : q, hi = p < q ? q : p;
+      iso_span *s = &L->span[k->isolator];
+      if (!s->driven[a]) {
+        s->lo[a] = lo;
+        s->hi[a] = hi;
+        s->driven[a] = 1;
+      } else { /* a field driven twice: not from a valid file; take the union */
+        s->lo[a] = lo < s->lo[a] ? lo : s->lo[a];
+        s->hi[a] = hi > s->hi[a] ? hi : s->hi[a];
+      }
+      L->any_driven = 1;
+    }
+  }
+}
+
+/* The plotted range of each axis: everything drawn, padded by a share of
+ * the largest extent so that no view is empty, flat or cramped. */
+static void layout_ranges(layout_data *L)
+{
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; a++) {
+    lo[a] = isfinite(L->cg[a]) ? L->cg[a] : 0.0;
+    hi[a] = lo[a];
+    for (size_t i = 0; i < L->n; i++) {
+      double p = L->span[i].lo[a], q = L->span[i].hi[a];
+      if (isfinite(p) && p < lo[a])
+        lo[a] = p;
+      if (isfinite(q) && q > hi[a])
+        hi[a] = q;
+    }
+  }
+  double size = 0.0;
+  for (int a = 0; a < 3; a++)
+    if (hi[a] - lo[a] > size)
+      size = hi[a] - lo[a];
+  if (!(size > 0.0) || !isfinite(size)) { /* one point: a unit around it */
+    double m = 0.0;
+    for (int a = 0; a < 3; a++)
+      m = fabs(lo[a]) > m ? fabs(lo[a]) : m;
+    size = m > 0.0 && isfinite(m) ? 0.5 * m : 1.0;
+  }
+  for (int a = 0; a < 3; a++) {
+    double c = 0.5 * (lo[a] + hi[a]);
+    double half = 0.5 * (hi[a] - lo[a]) + 0.12 * size;
+    if (half < 0.3 * size)
+      half = 0.3 * size;
+    L->lo[a] = c - half;
+    L->hi[a] = c + half;
+  }
+}
+
+/* One view: axis a across, axis b up. */
+static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1, PLFLT vy0,
+                        PLFLT vy1)
+{
+  static const char *const axis_name[3] = {"X", "Y", "Z"};
+  double xr = L->hi[a] - L->lo[a], yr = L->hi[b] - L->lo[b];
+  plvpas(vx0, vx1, vy0, vy1, yr / xr);
+  plwind(L->lo[a], L->hi[a], L->lo[b], L->hi[b]);
+
+  /* ranges first, so markers and names sit on top */
+  for (size_t i = 0; i < L->n; i++) {
+    const iso_span *s = &L->span[i];
+    if (!s->driven[a] && !s->driven[b])
+      continue;
+    PLFLT x0 = s->lo[a], x1 = s->hi[a], y0 = s->lo[b], y1 = s->hi[b];
+    if (x1 > x0 && y1 > y0) {
+      PLFLT px[4] = {x0, x1, x1, x0}, py[4] = {y0, y0, y1, y1};
+      plcol0(C_RANGE);
+      plfill(4, px, py);
+      PLFLT ox[5] = {x0, x1, x1, x0, x0}, oy[5] = {y0, y0, y1, y1, y0};
+      plcol0(C_RANGE_EDGE);
+      plwidth(1.0);
+      plline(5, ox, oy);
+    } else { /* moves along one axis of this view only: a segment */
+      plcol0(C_RANGE_EDGE);
+      plwidth(3.0);
+      line2(x0, y0, x1, y1);
+      plwidth(1.0);
+    }
+  }
+
+  char xl[64], yl[64];
+  snprintf(xl, sizeof xl, "%s (%s)", axis_name[a], L->len_unit);
+  snprintf(yl, sizeof yl, "%s (%s)", axis_name[b], L->len_unit);
+  axes("bcnst", "bcnstv");
+  mtext("b", 3.0, 0.5, 0.5, xl);
+  mtext("l", 3.5, 0.5, 0.5, yl);
+  char title[32];
+  snprintf(title, sizeof title, "%s-%s view", axis_name[a], axis_name[b]);
+  mtext("t", 1.0, 0.5, 0.5, title);
+
+  /* CG, then isolators; isolators that coincide in this view share a label */
+  PLFLT gx = L->cg[a], gy = L->cg[b];
+  plcol0(C_RED);
+  plssym(0.0, 2.2);
+  plpoin(1, &gx, &gy, 8);
+  const double tol = 1e-9 * (xr > yr ? xr : yr);
+  plssym(0.0, 1.6);
+  plschr(0.0, 0.65);
+  for (size_t i = 0; i < L->n; i++) {
+    PLFLT x = L->pos[i][a], y = L->pos[i][b];
+    plcol0(C_BLUE);
+    plpoin(1, &x, &y, 17);
+    int first = 1;
+    for (size_t j = 0; j < i && first; j++)
+      if (fabs(L->pos[j][a] - x) <= tol && fabs(L->pos[j][b] - y) <= tol)
+        first = 0;
+    if (!first)
+      continue;
+    char label[200];
+    size_t used = 0;
+    label[0] = '\0';
+    for (size_t j = i; j < L->n; j++) {
+      if (!(fabs(L->pos[j][a] - x) <= tol && fabs(L->pos[j][b] - y) <= tol))
+        continue;
+      size_t need = strlen(L->name[j]) + (used ? 2 : 0);
+      if (used + need + 4 >= sizeof label) {
+        memcpy(label + used, ", \xe2\x80\xa6", 6); /* ", ..." (ellipsis) */
+        used += 5;
+        break;
+      }
+      used += (size_t)snprintf(label + used, sizeof label - used, "%s%s", used ? ", " : "",
+                               L->name[j]);
+    }
+    plcol0(C_BLACK);
+    text_at(x + 0.025 * xr, y + 0.025 * yr, 0.0, label);
+  }
+  plschr(0.0, 0.8);
+  plssym(0.0, 1.0);
+}
+
+/* The fourth quarter: what the marks mean, units, the CG. */
+static void layout_key(const layout_data *L, PLFLT vx0, PLFLT vx1, PLFLT vy0, PLFLT vy1)
+{
+  plvpor(vx0, vx1, vy0, vy1);
+  plwind(0.0, 1.0, 0.0, 1.0);
+  char buf[160];
+  PLFLT x = 0.08, y = 0.85;
+  plcol0(C_BLUE);
+  plssym(0.0, 1.6);
+  plpoin(1, &x, &y, 17);
+  plcol0(C_BLACK);
+  plptex(0.16, y, 1.0, 0.0, 0.0, "isolator (name beside)");
+  y = 0.72;
+  plcol0(C_RED);
+  plssym(0.0, 2.2);
+  plpoin(1, &x, &y, 8);
+  plcol0(C_BLACK);
+  plptex(0.16, y, 1.0, 0.0, 0.0, "CG");
+  plssym(0.0, 1.0);
+  if (L->any_driven) {
+    PLFLT bx[4] = {0.04, 0.12, 0.12, 0.04}, by[4] = {0.555, 0.555, 0.625, 0.625};
+    plcol0(C_RANGE);
+    plfill(4, bx, by);
+    PLFLT ox[5] = {0.04, 0.12, 0.12, 0.04, 0.04}, oy[5] = {0.555, 0.555, 0.625, 0.625, 0.555};
+    plcol0(C_RANGE_EDGE);
+    plline(5, ox, oy);
+    plcol0(C_BLACK);
+    plptex(0.16, 0.59, 1.0, 0.0, 0.0, "positions the design variables allow");
+  } else {
+    plcol0(C_BLACK);
+    plptex(0.16, 0.59, 1.0, 0.0, 0.0, "no position is a design variable");
+  }
+  snprintf(buf, sizeof buf, "%zu isolator%s; lengths in %s", L->n, L->n == 1 ? "" : "s",
+           L->len_unit);
+  text_at(0.04, 0.42, 0.0, buf);
+  snprintf(buf, sizeof buf, "CG at (%.4g, %.4g, %.4g)", L->cg[0], L->cg[1], L->cg[2]);
+  text_at(0.04, 0.31, 0.0, buf);
+}
+
+iso_status iso_plot_layout(const char *path, const iso_model *m, const iso_design *d)
+{
+  if (!path || !*path || !m)
+    return ISO_EINVAL;
+  layout_data L;
+  memset(&L, 0, sizeof L);
+  L.n = iso_model_isolator_count(m);
+  size_t cells = L.n ? L.n : 1;
+  L.pos = calloc(cells, sizeof *L.pos);
+  L.name = calloc(cells, sizeof *L.name);
+  L.span = calloc(cells, sizeof *L.span);
+  iso_status st = ISO_ENOMEM;
+  if (!L.pos || !L.name || !L.span)
+    goto done;
+  for (size_t i = 0; i < L.n; i++) {
+    iso_isolator iso;
+    if (iso_model_get_isolator(m, i, &iso) != ISO_OK) {
+      st = ISO_EINVAL;
+      goto done;
+    }
+    memcpy(L.pos[i], iso.position, sizeof L.pos[i]);
+    snprintf(L.name[i], sizeof L.name[i], "%s", iso.name ? iso.name : "?");
+  }
+  iso_model_get_cg(m, L.cg);
+  L.len_unit = iso_units_length(iso_model_units(m));
+  layout_spans(&L, d);
+  layout_ranges(&L);
+
+  picture pic;
+  if ((st = pic_begin(&pic, 1000, 860)) != ISO_OK)
+    goto done;
+  plvpor(0.0, 1.0, 0.0, 1.0);
+  plwind(0.0, 1.0, 0.0, 1.0);
+  plcol0(C_BLACK);
+  plschr(0.0, 1.1);
+  char title[160];
+  const char *name = iso_model_name(m);
+  snprintf(title, sizeof title, "Isolator layout%s%s", name && *name ? ": " : "",
+           name ? name : "");
+  text_at(0.5, 0.962, 0.5, title);
+  plschr(0.0, 0.8);
+  layout_view(&L, 0, 1, 0.08, 0.48, 0.52, 0.90); /* X-Y */
+  layout_view(&L, 0, 2, 0.58, 0.98, 0.52, 0.90); /* X-Z */
+  layout_view(&L, 1, 2, 0.08, 0.48, 0.06, 0.44); /* Y-Z */
+  layout_key(&L, 0.58, 0.98, 0.06, 0.44);
+  st = pic_end(&pic, path);
+done:
+  free(L.pos);
+  free(L.name);
+  free(L.span);
+  return st;
+}
+
+/* ---- convergence -------------------------------------------------------------- */
+
+/* Keeps at most this many points per curve (min and max of each bucket). */
+#define CONV_MAX_POINTS 4000
+
+/* Fills x[], y[] (log10) with the curve v[n], thinned to CONV_MAX_POINTS by
+ * keeping the extremes of each bucket in order.  Returns the count. */
+static size_t conv_points(const double *v, size_t n, PLFLT *x, PLFLT *y)
+{
+  if (n <= CONV_MAX_POINTS) {
+    for (size_t i = 0; i < n; i++) {
+      x[i] = (PLFLT)(i + 1);
+      y[i] = log_value(v[i]);
+    }
+    return n;
+  }
+  size_t buckets = CONV_MAX_POINTS / 2, k = 0;
+  for (size_t b = 0; b < buckets; b++) {
+    size_t i0 = (size_t)((double)b * (double)n / (double)buckets);
+    size_t i1 = (size_t)((double)(b + 1) * (double)n / (double)buckets);
+    if (i1 > n)
+      i1 = n;
+    size_t imin = n, imax = n;
+    for (size_t i = i0; i < i1; i++) {
+      double lv = log_value(v[i]);
+      if (!isfinite(lv))
+        continue;
+      if (imin == n || lv < log_value(v[imin]))
+        imin = i;
+      if (imax == n || lv > log_value(v[imax]))
+        imax = i;
+    }
+    if (imin == n)
+      continue;
+    size_t first = imin < imax ? imin : imax, second = imin < imax ? imax : imin;
+    x[k] = (PLFLT)(first + 1);
+    y[k++] = log_value(v[first]);
+    if (second != first) {
+      x[k] = (PLFLT)(second + 1);
+      y[k++] = log_value(v[second]);
+    }
+  }
+  return k;
+}
+
+static void conv_panel(const double *history, const double *best, size_t n)
+{
+  plvpor(0.10, 0.95, 0.12, 0.88);
+  size_t cap = n < CONV_MAX_POINTS ? n : CONV_MAX_POINTS;
+  PLFLT *hx = NULL, *hy = NULL, *bx = NULL, *by = NULL;
+  size_t nh = 0, nb = 0;
+  if (n > 0) {
+    hx = malloc(cap * sizeof *hx);
+    hy = malloc(cap * sizeof *hy);
+    bx = malloc(cap * sizeof *bx);
+    by = malloc(cap * sizeof *by);
+    if (!hx || !hy || !bx || !by) {
+      pl_failed = 1;
+      goto out;
+    }
+    nh = conv_points(history, n, hx, hy);
+    nb = conv_points(best, n, bx, by);
+  }
+
+  double ylo = -1.0, yhi = 1.0;
+  if (nh + nb > 0) {
+    double *all = malloc((nh + nb) * sizeof *all);
+    if (!all) {
+      pl_failed = 1;
+      goto out;
+    }
+    memcpy(all, hy, nh * sizeof *all);
+    memcpy(all + nh, by, nb * sizeof *all);
+    log_range(all, nh + nb, 16.0, &ylo, &yhi);
+    free(all);
+  }
+  double xlo = 1.0, xhi = n > 1 ? (double)n : 2.0;
+  if (n <= 1)
+    xlo = 0.0;
+  plwind(xlo, xhi, ylo, yhi);
+  axes("bcnst", "bclnstv");
+  mtext("b", 3.0, 0.5, 0.5, "evaluation");
+  mtext("l", 4.0, 0.5, 0.5, "objective");
+  char title[96];
+  snprintf(title, sizeof title, "Convergence: %zu evaluation%s", n, n == 1 ? "" : "s");
+  plschr(0.0, 1.0);
+  mtext("t", 1.5, 0.5, 0.5, title);
+  plschr(0.0, 0.8);
+  if (n == 0) {
+    plptex(0.5 * (xlo + xhi), 0.5 * (ylo + yhi), 1.0, 0.0, 0.5, "no evaluations");
+    goto out;
+  }
+
+  plcol0(C_HISTORY);
+  plwidth(0.8);
+  line_finite(nh, hx, hy);
+  if (n <= 500) { /* few enough to mark each one */
+    plssym(0.0, 0.6);
+    size_t k = conv_points(history, n, hx, hy);
+    for (size_t i = 0; i < k; i++)
+      if (isfinite(hy[i]))
+        plpoin(1, &hx[i], &hy[i], 17);
+    plssym(0.0, 1.0);
+  }
+  plcol0(C_RED);
+  plwidth(2.5);
+  line_finite(nb, bx, by);
+  plwidth(1.0);
+
+  PLINT opt[2] = {PL_LEGEND_LINE, PL_LEGEND_LINE};
+  PLINT tcol[2] = {C_BLACK, C_BLACK}, lcol[2] = {C_HISTORY, C_RED}, lsty[2] = {1, 1};
+  PLFLT lw[2] = {0.8, 2.5};
+  PLCHAR_VECTOR text[2] = {"objective per evaluation", "best so far"};
+  PLFLT lgw, lgh;
+  pllegend(&lgw, &lgh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+           PL_POSITION_VIEWPORT | PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_RIGHT,
+           0.02, 0.03, 0.08, C_WHITE, C_BLACK, 1, 0, 0, 2, opt, 1.0, 0.8, 2.0, 0.0, tcol, text,
+           NULL, NULL, NULL, NULL, lcol, lsty, lw, NULL, NULL, NULL, NULL);
+out:
+  free(hx);
+  free(hy);
+  free(bx);
+  free(by);
+}
+
+iso_status iso_plot_convergence(const char *path, const double *history, const double *best,
+                                size_t n)
+{
+  if (!path || !*path || (n > 0 && !history) || n > (size_t)0x7fffffff)
+    return ISO_EINVAL;
+  double *own = NULL;
+  if (n > 0 && !best) { /* derive the best so far */
+    own = malloc(n * sizeof *own);
+    if (!own)
+      return ISO_ENOMEM;
+    double b = NAN;
+    for (size_t i = 0; i < n; i++) {
+      if (isfinite(history[i]) && !(history[i] >= b))
+        b = history[i];
+      own[i] = b;
+    }
+    best = own;
+  }
+  picture pic;
+  iso_status st = pic_begin(&pic, 900, 600);
+  if (st == ISO_OK) {
+    conv_panel(history, best, n);
+    st = pic_end(&pic, path);
+  }
+  free(own);
+  return st;
+}
+
+/* ---- transmissibility --------------------------------------------------------- */
+
+#define TR_POINTS 400
+
+typedef struct tr_data {
+  PLFLT lf[TR_POINTS];       /* log10 f */
+  double lt[6][TR_POINTS];   /* log10 |T| per DOF, NAN where not finite */
+  double flo, fhi;           /* requested range, Hz */
+  double wlo, whi;           /* window, log10 Hz */
+  const iso_modes *modes;
+  const iso_design *d;
+  int n_bands;
+} tr_data;
+
+static int tr_band(const tr_data *T, size_t i, double *lo, double *hi)
+{
+  const iso_goal *g = iso_design_goal(T->d, i);
+  if (!g || g->kind != ISO_GOAL_BAND)
+    return 0;
+  *lo = g->min_hz > T->flo ? g->min_hz : T->flo;
+  *hi = g->max_hz < T->fhi ? g->max_hz : T->fhi;
+  return isfinite(*lo) && isfinite(*hi) && *lo > 0.0 && *lo < *hi;
+}
+
+/* One panel: DOFs first..first+2 of T. */
+static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const char *ylabel,
+                     const char *title)
+{
+  static const PLINT colour[3] = {C_RED, C_GREEN, C_BLUE};
+  double ylo, yhi;
+  log_range(T->lt[first], 3 * TR_POINTS, 7.0, &ylo, &yhi);
+  plvpor(0.11, 0.95, vy0, vy1);
+  plwind(T->wlo, T->whi, ylo, yhi);
+
+  /* band goals, behind everything */
+  size_t ng = T->d ? iso_design_goal_count(T->d) : 0;
+  plcol0(C_BAND);
+  for (size_t i = 0; i < ng; i++) {
+    double lo, hi;
+    if (!tr_band(T, i, &lo, &hi))
+      continue;
+    PLFLT x0 = log10(lo), x1 = log10(hi);
+    PLFLT px[4] = {x0, x1, x1, x0}, py[4] = {ylo, ylo, yhi, yhi};
+    plfill(4, px, py);
+  }
+  axes("bclnst", "bclnstv");
+  mtext("l", 4.0, 0.5, 0.5, ylabel);
+  mtext("t", 0.8, 0.5, 0.5, title);
+
+  /* natural frequencies */
+  plcol0(C_MODE);
+  pllsty(2);
+  plschr(0.0, 0.6);
+  for (int j = 0; j < 6; j++) {
+    double f = T->modes->freq_hz[j];
+    if (!(isfinite(f) && f > 0.0 && f >= T->flo && f <= T->fhi))
+      continue;
+    PLFLT x = log10(f);
+    line2(x, ylo, x, yhi);
+    char lab[16];
+    snprintf(lab, sizeof lab, "f%d", j + 1);
+    plptex(x, yhi - (j % 2 ? 0.09 : 0.04) * (yhi - ylo), 1.0, 0.0, 0.5, lab);
+  }
+  pllsty(1);
+  plschr(0.0, 0.8);
+
+  for (int k = 0; k < 3; k++) {
+    PLFLT x[TR_POINTS], y[TR_POINTS];
+    memcpy(x, T->lf, sizeof x);
+    for (int i = 0; i < TR_POINTS; i++)
+      y[i] = T->lt[first + k][i];
+    plcol0(colour[k]);
+    plwidth(1.6);
+    line_finite(TR_POINTS, x, y);
+  }
+  plwidth(1.0);
+
+  int all_floor = 1;
+  for (int k = 0; k < 3 && all_floor; k++)
+    for (int i = 0; i < TR_POINTS; i++)
+      if (isfinite(T->lt[first + k][i]) && T->lt[first + k][i] > log10(LOG_FLOOR)) {
+        all_floor = 0;
+        break;
+      }
+  if (all_floor) {
+    plcol0(C_BLACK);
+    plptex(0.5 * (T->wlo + T->whi), 0.5 * (ylo + yhi), 1.0, 0.0, 0.5,
+           "|T| below 1e-16 (or not finite) everywhere");
+  }
+
+  PLINT opt[4], tcol[4], lcol[4], lsty[4], bcol[4], bpat[4];
+  PLFLT lw[4], bsc[4], blw[4];
+  PLCHAR_VECTOR text[4];
+  static const char *const dof[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  int nl = 0;
+  for (int k = 0; k < 3; k++, nl++) {
+    opt[nl] = PL_LEGEND_LINE;
+    tcol[nl] = C_BLACK;
+    lcol[nl] = colour[k];
+    lsty[nl] = 1;
+    lw[nl] = 1.6;
+    bcol[nl] = C_WHITE;
+    bpat[nl] = 0;
+    bsc[nl] = 0.5;
+    blw[nl] = 1.0;
+    text[nl] = dof[first + k];
+  }
+  if (T->n_bands) {
+    opt[nl] = PL_LEGEND_COLOR_BOX;
+    tcol[nl] = C_BLACK;
+    lcol[nl] = C_BLACK;
+    lsty[nl] = 1;
+    lw[nl] = 1.0;
+    bcol[nl] = C_BAND;
+    bpat[nl] = 0;
+    bsc[nl] = 0.6;
+    blw[nl] = 1.0;
+    text[nl] = "band goal";
+    nl++;
+  }
+  PLFLT lgw, lgh;
+  pllegend(&lgw, &lgh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+           PL_POSITION_VIEWPORT | PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_RIGHT,
+           0.015, 0.03, 0.06, C_WHITE, C_BLACK, 1, 0, 0, nl, opt, 0.8, 0.75, 1.8, 0.0, tcol,
+           text, bcol, bpat, bsc, blw, lcol, lsty, lw, NULL, NULL, NULL, NULL);
+}
+
+iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
+                                     const double zeta[6], int input, double fmin, double fmax,
+                                     const iso_design *d)
+{
+  if (!path || !*path || !modes || !zeta || input < 0 || input > 2 || !isfinite(fmin) ||
+      !isfinite(fmax) || !(fmin > 0.0) || !(fmax > fmin))
+    return ISO_EINVAL;
+  tr_data *T = calloc(1, sizeof *T);
+  if (!T)
+    return ISO_ENOMEM;
+  T->modes = modes;
+  T->d = d;
+  T->flo = fmin;
+  T->fhi = fmax;
+  double l0 = log10(fmin), l1 = log10(fmax);
+  for (int i = 0; i < TR_POINTS; i++) {
+    double lf = l0 + (l1 - l0) * (double)i / (double)(TR_POINTS - 1);
+    double f = i == TR_POINTS - 1 ? fmax : i == 0 ? fmin : pow(10.0, lf);
+    T->lf[i] = lf;
+    double re[6], im[6];
+    int ok = iso_transmissibility(modes, zeta, input, f, re, im) == ISO_OK;
+    for (int k = 0; k < 6; k++)
+      T->lt[k][i] = ok ? log_value(hypot(re[k], im[k])) : NAN;
+  }
+  /* less than a decade: widen the window to whole decades so the log axis
+   * has labels (the curves still span fmin..fmax) */
+  T->wlo = l0;
+  T->whi = l1;
+  if (l1 - l0 < 1.0) {
+    T->wlo = floor(l0);
+    T->whi = ceil(l1);
+    if (T->whi - T->wlo < 1.0)
+      T->whi = T->wlo + 1.0;
+  }
+  size_t ng = d ? iso_design_goal_count(d) : 0;
+  for (size_t i = 0; i < ng; i++) {
+    double lo, hi;
+    T->n_bands += tr_band(T, i, &lo, &hi);
+  }
+
+  picture pic;
+  iso_status st = pic_begin(&pic, 900, 860);
+  if (st == ISO_OK) {
+    static const char *const axis[3] = {"x", "y", "z"};
+    char title[64];
+    plvpor(0.0, 1.0, 0.0, 1.0);
+    plwind(0.0, 1.0, 0.0, 1.0);
+    plcol0(C_BLACK);
+    plschr(0.0, 1.1);
+    snprintf(title, sizeof title, "Transmissibility, base input along %s", axis[input]);
+    plptex(0.5, 0.965, 1.0, 0.0, 0.5, title);
+    plschr(0.0, 0.8);
+    tr_panel(T, 0, 0.53, 0.90, "|T| (G/G)", "CG translations");
+    tr_panel(T, 3, 0.09, 0.46, "|T| (rad/s#u2#d per length/s#u2#d)", "CG rotations");
+    plcol0(C_BLACK);
+    mtext("b", 3.0, 0.5, 0.5, "frequency (Hz)");
+    st = pic_end(&pic, path);
+  }
+  free(T);
+  return st;
+}
