@@ -319,7 +319,7 @@ static iso_status run_nlopt(search *s, const char *name)
   nlopt_set_upper_bounds(o, s->hi);
   nlopt_set_min_objective(o, nlopt_objective, s);
   nlopt_set_maxeval(o, (int)s->budget);
-  nlopt_set_stopval(o, 0.0);
+  nlopt_set_stopval(o, s->opt->full_budget ? -HUGE_VAL : 0.0);
   nlopt_set_xtol_rel(o, 1e-10);
   const char *lname = s->opt->settings.local_algorithm;
   if (!strncmp(name, "G_MLSL", 6) || !strncmp(name, "AUGLAG", 6)) {

@@ -54,6 +54,8 @@ typedef struct iso_optimize_options {
   void (*progress)(const iso_progress *p, void *user); /* may be NULL */
   void *user;
   double progress_interval;                 /* seconds between progress calls */
+  int full_budget;                          /* do not stop when every goal is met
+                                               (benchmarks) */
 } iso_optimize_options;
 
 typedef struct iso_optimize_result {

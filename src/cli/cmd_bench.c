@@ -5,6 +5,7 @@
  * offset, then assembles, solves and derives everything iso_modes holds,
  * so no evaluation repeats the previous one.  A benchmark, not a test.
  */
+#include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
@@ -15,6 +16,75 @@ static double now_seconds(void)
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Objective evaluations (modal solve + goals, then + gradients) at points
+ * spread over the bounds, and two whole searches: GN_ISRES with 20000
+ * evaluations and the file's own settings. */
+static int bench_design(const iso_problem *p, size_t n, double solve_seconds, int json)
+{
+  const iso_model *m = iso_problem_model(p);
+  const iso_design *d = iso_problem_design(p);
+  size_t nv = iso_design_variable_count(d);
+  iso_objective *o = iso_objective_new(m, d, 0);
+  double *x = malloc(nv * sizeof *x), *g = malloc(nv * sizeof *g);
+  if (!o || !x || !g) {
+    iso_objective_free(o);
+    free(x);
+    free(g);
+    return CLI_FAILED;
+  }
+  double sum = 0, t[2];
+  for (int with_grad = 0; with_grad < 2; with_grad++) {
+    size_t count = with_grad ? n / 4 + 1 : n;
+    double t0 = now_seconds();
+    for (size_t e = 0; e < count; e++) {
+      for (size_t i = 0; i < nv; i++) {
+        const iso_variable *v = iso_design_variable(d, i);
+        double u = (double)((e * 7919 + i * 104729) % 1000) / 999.0;
+        x[i] = v->lo + u * (v->hi - v->lo);
+      }
+      sum += iso_objective_eval(o, x, with_grad ? g : NULL, NULL);
+    }
+    t[with_grad] = (now_seconds() - t0) / (double)count;
+  }
+  iso_objective_free(o);
+  free(x);
+  free(g);
+  iso_optimize_options opt = {*iso_design_settings(d), NULL, NULL, NULL, 1.0, 1};
+  iso_optimize_result r;
+  double isres = -1, own = -1;
+  size_t own_evals = 0;
+  strcpy(opt.settings.algorithm, "GN_ISRES");
+  opt.settings.max_evaluations = 20000;
+  opt.settings.max_seconds = 0;
+  if (iso_optimize(m, d, &opt, &r) == ISO_OK) {
+    isres = r.wall_seconds;
+    iso_optimize_result_free(&r);
+  }
+  opt.settings = *iso_design_settings(d);
+  opt.full_budget = 0;
+  if (iso_optimize(m, d, &opt, &r) == ISO_OK) {
+    own = r.wall_seconds;
+    own_evals = r.evaluations;
+    iso_optimize_result_free(&r);
+  }
+  if (json) {
+    printf(", \"objective_per_second\": %.1f, \"objective_gradient_per_second\": %.1f, "
+           "\"goal_overhead\": %.4f, \"isres_20000_seconds\": %.4f, \"study_seconds\": %.4f, "
+           "\"study_evaluations\": %zu",
+           1 / t[0], 1 / t[1], t[0] / solve_seconds - 1, isres, own, own_evals);
+  } else {
+    printf("objective (solve + %zu goals): %.0f per second (%.2f us; goal layer adds %.0f %% "
+           "to the bare solve)\n",
+           iso_design_goal_count(d), 1 / t[0], 1e6 * t[0], 100 * (t[0] / solve_seconds - 1));
+    printf("objective + analytic gradient (%zu variables): %.0f per second (%.2f us)\n", nv,
+           1 / t[1], 1e6 * t[1]);
+    printf("GN_ISRES, 20000 evaluations: %.3f s\n", isres);
+    printf("the study with its own settings (%s): %.3f s, %zu evaluations (checksum %.3g)\n",
+           iso_design_settings(d)->algorithm, own, own_evals, sum);
+  }
+  return CLI_OK;
 }
 
 int cmd_bench(int argc, char **argv)
@@ -66,12 +136,16 @@ int cmd_bench(int argc, char **argv)
   }
   double dt = now_seconds() - t0;
   if (json)
-    printf("{\"evaluations\": %zu, \"seconds\": %.6f, \"per_second\": %.1f, \"isolators\": %zu}\n",
+    printf("{\"evaluations\": %zu, \"seconds\": %.6f, \"per_second\": %.1f, \"isolators\": %zu",
            n, dt, (double)n / dt, n_iso);
   else
     printf("%zu modal solutions of %s (%zu isolators) in %.3f s: %.0f per second "
            "(%.2f us each; checksum %.6g)\n",
            n, path, n_iso, dt, (double)n / dt, 1e6 * dt / (double)n, checksum);
+  if (iso_problem_design(p))
+    rc = bench_design(p, n, dt / (double)n, json);
+  if (json)
+    printf("}\n");
 done:
   iso_modal_work_free(w);
   iso_model_free(m);

@@ -390,7 +390,7 @@ int cmd_optimize(int argc, char **argv)
     iso_problem_free(p);
     return CLI_BAD_INPUT;
   }
-  iso_optimize_options o = {*iso_design_settings(d), &interrupted, NULL, NULL, 0.25};
+  iso_optimize_options o = {*iso_design_settings(d), &interrupted, NULL, NULL, 0.25, 0};
   if (a.algorithm) {
     if (strlen(a.algorithm) >= sizeof o.settings.algorithm ||
         (strcmp(a.algorithm, "auto") && iso_optimize_algorithm_known(a.algorithm) == 0)) {
