@@ -76,3 +76,8 @@ if(ISOLAYOUT_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# Benchmarks (programs, never tests).
+add_executable(isolayout_bench_auto bench/bench_auto.c)
+target_link_libraries(isolayout_bench_auto PRIVATE isolayout m)
+target_compile_options(isolayout_bench_auto PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
