@@ -12,22 +12,22 @@ iso_status iso_transmissibility(const iso_modes *modes, const double zeta[6],
   if (input < 0 || input > 2 || !isfinite(f_hz) || f_hz < 0)
     return ISO_EINVAL;
   const double w = 2.0 * 3.14159265358979323846 * f_hz;
-  const double w2 = w * w;
   for (int k = 0; k < 6; k++) {
     re[k] = k == input ? 1.0 : 0.0;
     im[k] = 0.0;
   }
   for (int j = 0; j < 6; j++) {
     double wj = sqrt(modes->lambda[j]);
-    /* H = w^2 / (wj^2 - w^2 + 2 i zeta wj w) */
-    double dr = modes->lambda[j] - w2, di = 2.0 * zeta[j] * wj * w;
-    double den = dr * dr + di * di;
+    /* H = w^2 / (wj^2 - w^2 + 2 i zeta wj w), written as
+     * 1 / ((wj/w)^2 - 1 + 2 i zeta wj/w) so that no square overflows. */
     double hr, hi;
-    if (den > 0) {
-      hr = w2 * dr / den;
-      hi = -w2 * di / den;
-    } else { /* rigid-body mode at f = 0: the limit f -> 0+ */
-      hr = -1.0;
+    if (w > 0) {
+      double q = wj / w, a = q * q - 1.0, b = 2.0 * zeta[j] * q;
+      double den = a * a + b * b;
+      hr = a / den;
+      hi = -b / den;
+    } else { /* f = 0: H = 0, or the limit f -> 0+ (H = -1) for a rigid mode */
+      hr = modes->lambda[j] > 0 ? 0.0 : -1.0;
       hi = 0.0;
     }
     double g = modes->participation[j][input];

@@ -17,7 +17,9 @@
  *                   kg, kg m^2); summed over modes it gives
  *                   effective_mass_total[k] = M[k][k] in input units
  *   ked[j][k]       phi_jk (M phi_j)_k, the kinetic-energy share of DOF k in
- *                   mode j; each row sums to 1
+ *                   mode j; each row sums to 1.  With products of inertia
+ *                   the rotational entries couple through J and one of them
+ *                   can be slightly negative (the row still sums to 1)
  *   dominant_dof[j] argmax_k ked[j][k]
  *   n_rigid         how many roots were rigid-body (0 Hz) modes: a DOF the
  *                   isolators leave unrestrained
