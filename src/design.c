@@ -34,15 +34,25 @@ const iso_goal *iso_design_goal(const iso_design *d, size_t i)
 }
 const iso_optimizer_settings *iso_design_settings(const iso_design *d) { return &d->opt; }
 
+/* Runs inside the objective: fields are written directly and each touched
+ * isolator's body-axis stiffness is recomputed once, not once per field. */
 iso_status iso_design_apply(const iso_design *d, const double *x, iso_model *m)
 {
-  for (size_t i = 0; i < d->n_var; i++)
+  for (size_t i = 0; i < d->n_var; i++) {
+    if (!isfinite(x[i]))
+      return iso__model_error(m, ISO_ERANGE, "variable %s is not finite", d->var[i].name);
     for (size_t l = 0; l < d->var[i].n_links; l++) {
       const iso_link *k = &d->var[i].links[l];
-      iso_status st = iso_model_set_field(m, k->isolator, k->field, k->sign * x[i]);
-      if (st)
-        return st;
+      double v = k->sign * x[i];
+      if (v < 0 && k->field >= ISO_FIELD_KX && k->field <= ISO_FIELD_KZ)
+        return iso__model_error(m, ISO_ERANGE, "variable %s gives %s.%s = %g < 0",
+                                d->var[i].name, m->iso[k->isolator].name,
+                                iso_field_name(k->field), v);
+      *iso__field_slot(&m->iso[k->isolator], k->field) = v;
     }
+  }
+  for (size_t r = 0; r < d->n_refresh; r++)
+    iso__mount_refresh(&m->iso[d->refresh[r]]);
   return ISO_OK;
 }
 
@@ -59,6 +69,7 @@ void iso__design_free(iso_design *d)
   }
   free(d->var);
   free(d->pub);
+  free(d->refresh);
   free(d);
 }
 
@@ -444,6 +455,18 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
   }
   if ((e = iso__pget(n, "optimizer")) && read_optimizer(c, e, &d->opt))
     goto fail;
+  /* The isolators whose kb depends on a variable, each once. */
+  d->refresh = malloc(m->n_iso * sizeof *d->refresh);
+  if (!d->refresh) {
+    iso__pfail(c, n, "out of memory");
+    goto fail;
+  }
+  for (size_t i = 0; i < m->n_iso; i++)
+    for (int f = ISO_FIELD_KX; f < ISO_FIELD_COUNT; f++)
+      if (cl.owner[i * ISO_FIELD_COUNT + (size_t)f]) {
+        d->refresh[d->n_refresh++] = i;
+        break;
+      }
   free(cl.owner);
   *out = d;
   return 0;

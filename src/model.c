@@ -69,7 +69,7 @@ void iso__rotation(const double deg[3], double R[3][3])
 
 /* kb = R diag(k) R^T; exact diag(k) when there is no rotation, so that an
  * unrotated isolator carries no rounding from cos(0) and sin(0). */
-static void update_kb(iso_mount *mt)
+void iso__mount_refresh(iso_mount *mt)
 {
   if (mt->rot[0] == 0 && mt->rot[1] == 0 && mt->rot[2] == 0) {
     memset(mt->kb, 0, sizeof mt->kb);
@@ -265,7 +265,7 @@ iso_status iso_model_add_isolator(iso_model *m, const iso_isolator *iso)
   memcpy(mt->pos, iso->position, sizeof mt->pos);
   memcpy(mt->k, iso->stiffness, sizeof mt->k);
   memcpy(mt->rot, iso->rotation_deg, sizeof mt->rot);
-  update_kb(mt);
+  iso__mount_refresh(mt);
   m->n_iso++;
   return ISO_OK;
 }
@@ -292,7 +292,7 @@ iso_status iso_model_find_isolator(const iso_model *m, const char *name, size_t 
   return ISO_ENOTFOUND;
 }
 
-static double *field_slot(iso_mount *mt, iso_field f)
+double *iso__field_slot(iso_mount *mt, iso_field f)
 {
   switch (f) {
   case ISO_FIELD_X:
@@ -317,7 +317,7 @@ double iso_model_get_field(const iso_model *m, size_t i, iso_field f)
 {
   if (i >= m->n_iso || f >= ISO_FIELD_COUNT || f < 0)
     return NAN;
-  return *field_slot(&((iso_model *)m)->iso[i], f);
+  return *iso__field_slot(&((iso_model *)m)->iso[i], f);
 }
 
 iso_status iso_model_set_field(iso_model *m, size_t i, iso_field f, double value)
@@ -333,9 +333,9 @@ iso_status iso_model_set_field(iso_model *m, size_t i, iso_field f, double value
     return iso__model_error(m, ISO_ERANGE, "%s of %s must be >= 0, got %g",
                             field_names[f], m->iso[i].name, value);
   iso_mount *mt = &m->iso[i];
-  *field_slot(mt, f) = value;
+  *iso__field_slot(mt, f) = value;
   if (f >= ISO_FIELD_KX)
-    update_kb(mt);
+    iso__mount_refresh(mt);
   return ISO_OK;
 }
 

@@ -33,6 +33,11 @@ struct iso_model {
 iso_status iso__model_error(const iso_model *m, iso_status status,
                             const char *fmt, ...) ISO_PRINTF(3, 4);
 
+/* Recomputes mt->kb after a change of mt->k or mt->rot. */
+void iso__mount_refresh(iso_mount *mt);
+/* The storage of one field of an isolator. */
+double *iso__field_slot(iso_mount *mt, iso_field f);
+
 /* R = Rz(rz) Ry(ry) Rx(rx) for angles in degrees. */
 void iso__rotation(const double deg[3], double R[3][3]);
 

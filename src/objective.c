@@ -40,7 +40,10 @@ struct iso_objective {
   double *dlnf;      /* [n][6]    d ln f_j / dx_i */
   double *dked;      /* [n][6][6] d KED_jk / dx_i */
   double *scratch;   /* [3n] penalty, worst-item and item gradients */
-  iso_evaluation ev; /* scratch when the caller passes none */
+  iso_evaluation ev; /* the last evaluation */
+  double *last_x;    /* [n] the point ev belongs to */
+  int have_last;     /* ev and last_x are valid */
+  int last_grad;     /* dlnf and dked belong to last_x too */
 };
 
 /* ---- assignment ---------------------------------------------------------- */
@@ -88,7 +91,8 @@ iso_objective *iso_objective_new(const iso_model *base, const iso_design *d,
   o->dlnf = calloc(o->n * 6, sizeof *o->dlnf);
   o->dked = calloc(o->n * 36, sizeof *o->dked);
   o->scratch = calloc(o->n * 3, sizeof *o->scratch);
-  if (!o->m || !o->w || !o->dlnf || !o->dked || !o->scratch) {
+  o->last_x = calloc(o->n ? o->n : 1, sizeof *o->last_x);
+  if (!o->m || !o->w || !o->dlnf || !o->dked || !o->scratch || !o->last_x) {
     iso_objective_free(o);
     return NULL;
   }
@@ -111,6 +115,7 @@ void iso_objective_free(iso_objective *o)
   free(o->dlnf);
   free(o->dked);
   free(o->scratch);
+  free(o->last_x);
   free(o);
 }
 
@@ -405,34 +410,51 @@ static const score_fn scorers[ISO_GOAL_KIND_COUNT] = {score_band, score_target,
 
 /* Solves at x and scores every goal.  With grad, fills df/dx (objective) or,
  * for only_goal >= 0, the constraint's gradient.  Returns f or c. */
-static double evaluate(iso_objective *o, const double *x, double *grad, iso_evaluation *ev,
-                       long only_goal)
+/* The modal solution at x into o->ev, with the mode derivatives when grad.
+ * NLopt asks for the objective and then each constraint at the same x, so
+ * a repeated x reuses the last solution instead of solving again. */
+static void solve_at(iso_objective *o, const double *x, int grad)
 {
-  const iso_design *d = o->d;
-  size_t n = o->n;
-  ev->n_goals = d->n_goal;
-  ev->n_satisfied = 0;
-  if (grad)
-    memset(grad, 0, n * sizeof *grad);
+  iso_evaluation *ev = &o->ev;
+  if (o->have_last && (o->last_grad || !grad) &&
+      memcmp(o->last_x, x, o->n * sizeof *x) == 0)
+    return;
   double K[6][6];
-  ev->status = iso_design_apply(d, x, o->m);
+  ev->status = iso_design_apply(o->d, x, o->m);
   if (ev->status == ISO_OK) {
     iso_model_stiffness_matrix(o->m, K);
     ev->status = iso_modal_solve_matrices(o->w, o->M, K, o->m->gravity, &ev->modes);
   }
+  if (ev->status == ISO_OK) {
+    if (o->need_assign)
+      iso_assign_modes(ev->modes.ked, ev->assignment);
+    else
+      for (int j = 0; j < 6; j++)
+        ev->assignment[j] = ev->modes.dominant_dof[j];
+    if (grad)
+      mode_derivatives(o, &ev->modes);
+  }
+  memcpy(o->last_x, x, o->n * sizeof *x);
+  o->have_last = 1;
+  o->last_grad = grad;
+}
+
+static double evaluate(iso_objective *o, const double *x, double *grad, long only_goal)
+{
+  const iso_design *d = o->d;
+  size_t n = o->n;
+  iso_evaluation *ev = &o->ev;
+  if (grad)
+    memset(grad, 0, n * sizeof *grad);
+  solve_at(o, x, grad != NULL);
+  ev->n_goals = d->n_goal;
+  ev->n_satisfied = 0;
   if (ev->status != ISO_OK) {
     for (size_t g = 0; g < d->n_goal; g++)
       ev->goal[g] = (iso_goal_result){NAN, -INFINITY, INFINITY, ISO_DEGENERATE_PENALTY, 0};
     ev->objective = ISO_DEGENERATE_PENALTY;
-    return only_goal >= 0 ? ISO_DEGENERATE_PENALTY : ev->objective;
+    return ISO_DEGENERATE_PENALTY;
   }
-  if (o->need_assign)
-    iso_assign_modes(ev->modes.ked, ev->assignment);
-  else
-    for (int j = 0; j < 6; j++)
-      ev->assignment[j] = ev->modes.dominant_dof[j];
-  if (grad)
-    mode_derivatives(o, &ev->modes);
 
   double *dpen = o->scratch, *dworst = o->scratch + n, *dg = o->scratch + 2 * n;
   double f = 0, c = 0;
@@ -457,8 +479,10 @@ static double evaluate(iso_objective *o, const double *x, double *grad, iso_eval
     }
     if (g->hard && o->hard_as_constraints)
       continue;
+    /* The same expression the optimizer's reported objective uses, so the
+     * two agree to the last bit. */
+    f += r->penalty * (g->hard ? ISO_HARD_WEIGHT : 1.0);
     double w = g->weight * (g->hard ? ISO_HARD_WEIGHT : 1.0);
-    f += w * s.pen;
     if (want && only_goal < 0)
       for (size_t i = 0; i < n; i++)
         grad[i] += w * dpen[i];
@@ -469,10 +493,15 @@ static double evaluate(iso_objective *o, const double *x, double *grad, iso_eval
 
 double iso_objective_eval(iso_objective *o, const double *x, double *grad, iso_evaluation *ev)
 {
-  return evaluate(o, x, grad, ev ? ev : &o->ev, -1);
+  double f = evaluate(o, x, grad, -1);
+  if (ev)
+    *ev = o->ev;
+  return f;
 }
 
 double iso_objective_constraint(iso_objective *o, size_t goal, const double *x, double *grad)
 {
-  return evaluate(o, x, grad, &o->ev, (long)goal);
+  return evaluate(o, x, grad, (long)goal);
 }
+
+const iso_evaluation *iso_objective_last(const iso_objective *o) { return &o->ev; }

@@ -6,6 +6,7 @@
  * the caller's stop flag (nlopt_force_stop), and reports progress.  The
  * search strategies only decide where to evaluate.
  */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,11 +27,14 @@ typedef struct search {
   const double *lo, *hi; /* bounds */
   int unit;              /* x given in the unit cube */
   double *xs;            /* [n] scratch: unit -> design scaling */
+  double *xc;            /* [n] the same for constraints */
   size_t budget;
   double t0, last_progress;
   nlopt_opt running;     /* for nlopt_force_stop */
   int stopping;
   size_t best_sat;
+  size_t hist_cap;       /* entries allocated in res->history(_best) */
+  int hist_lost;         /* the history could not grow: it is truncated */
 } search;
 
 static double now_seconds(void)
@@ -107,6 +111,23 @@ static double full_objective(const iso_design *d, const iso_evaluation *ev)
   return f;
 }
 
+/* History grows by doubling (a handful of reallocations per run), so a
+ * huge evaluation budget costs nothing until it is used. */
+static int grow_history(search *s)
+{
+  size_t cap = s->hist_cap ? 2 * s->hist_cap : 4096;
+  double *h = realloc(s->res->history, cap * sizeof *h);
+  if (!h)
+    return -1;
+  s->res->history = h;
+  double *b = realloc(s->res->history_best, cap * sizeof *b);
+  if (!b)
+    return -1;
+  s->res->history_best = b;
+  s->hist_cap = cap;
+  return 0;
+}
+
 /* The one place an evaluation happens. */
 static double evaluate(search *s, const double *xin, double *grad)
 {
@@ -116,21 +137,23 @@ static double evaluate(search *s, const double *xin, double *grad)
       s->xs[i] = s->lo[i] + xin[i] * (s->hi[i] - s->lo[i]);
     x = s->xs;
   }
-  iso_evaluation ev;
-  double f = iso_objective_eval(s->obj, x, grad, &ev);
-  double full = full_objective(s->d, &ev);
+  double f = iso_objective_eval(s->obj, x, grad, NULL);
+  const iso_evaluation *ev = iso_objective_last(s->obj);
+  double full = full_objective(s->d, ev);
   if (grad && s->unit)
     for (size_t i = 0; i < s->n; i++)
       grad[i] *= s->hi[i] - s->lo[i];
   iso_optimize_result *r = s->res;
   size_t e = r->evaluations++;
   if (e == 0 || full < r->objective ||
-      (full == r->objective && ev.n_satisfied > s->best_sat)) {
+      (full == r->objective && ev->n_satisfied > s->best_sat)) {
     r->objective = full;
     memcpy(r->x, x, s->n * sizeof *x);
-    s->best_sat = ev.n_satisfied;
+    s->best_sat = ev->n_satisfied;
   }
-  if (e < s->budget) {
+  if (e >= s->hist_cap && grow_history(s))
+    s->hist_lost = 1;
+  if (e < s->hist_cap) {
     r->history[e] = full;
     r->history_best[e] = r->objective;
   }
@@ -154,12 +177,22 @@ typedef struct hard_ctx {
   size_t goal;
 } hard_ctx;
 
-static double nlopt_constraint(unsigned n, const double *x, double *grad, void *data)
+static double nlopt_constraint(unsigned n, const double *u, double *grad, void *data)
 {
   (void)n;
   hard_ctx *h = data;
-  return iso_objective_constraint(h->s->obj, h->goal, x, grad);
+  search *s = h->s;
+  for (size_t i = 0; i < s->n; i++)
+    s->xc[i] = s->lo[i] + u[i] * (s->hi[i] - s->lo[i]);
+  double c = iso_objective_constraint(s->obj, h->goal, s->xc, grad);
+  if (grad)
+    for (size_t i = 0; i < s->n; i++)
+      grad[i] *= s->hi[i] - s->lo[i];
+  return c;
 }
+
+/* NLopt counts evaluations in an int; our own wrapper enforces the rest. */
+static int clamp_int(size_t v) { return v > (size_t)INT_MAX ? INT_MAX : (int)v; }
 
 /* Radical inverse in base b of i: the Halton sequence's coordinate. */
 static double halton(size_t i, unsigned b)
@@ -222,7 +255,7 @@ static int polish(search *s, double *u, size_t maxeval, double step)
   nlopt_set_initial_step(o, dx);
   nlopt_set_min_objective(o, nlopt_objective, s);
   nlopt_set_stopval(o, 0.0);
-  nlopt_set_maxeval(o, (int)maxeval);
+  nlopt_set_maxeval(o, clamp_int(maxeval));
   nlopt_set_xtol_rel(o, 1e-10);
   nlopt_set_ftol_abs(o, 1e-14);
   double f;
@@ -313,12 +346,18 @@ static iso_status run_nlopt(search *s, const char *name)
   if (!o || !hc || !x)
     goto done;
   st = ISO_OK;
-  s->unit = 0;
+  /* NLopt works in the unit box [0, 1]^n: steps, tolerances and populations
+   * then mean the same for every variable, whatever its units. */
+  s->unit = 1;
   nlopt_srand(s->opt->settings.seed);
-  nlopt_set_lower_bounds(o, s->lo);
-  nlopt_set_upper_bounds(o, s->hi);
+  for (size_t i = 0; i < n; i++) {
+    x[i] = 0;
+    s->xc[i] = 1;
+  }
+  nlopt_set_lower_bounds(o, x);
+  nlopt_set_upper_bounds(o, s->xc);
   nlopt_set_min_objective(o, nlopt_objective, s);
-  nlopt_set_maxeval(o, (int)s->budget);
+  nlopt_set_maxeval(o, clamp_int(s->budget));
   nlopt_set_stopval(o, s->opt->full_budget ? -HUGE_VAL : 0.0);
   nlopt_set_xtol_rel(o, 1e-10);
   const char *lname = s->opt->settings.local_algorithm;
@@ -336,7 +375,7 @@ static iso_status run_nlopt(search *s, const char *name)
     }
     nlopt_set_xtol_rel(local, 1e-8);
     nlopt_set_ftol_abs(local, 1e-14);
-    nlopt_set_maxeval(local, (int)(s->budget / 10 > 100 ? s->budget / 10 : 100));
+    nlopt_set_maxeval(local, clamp_int(s->budget / 10 > 100 ? s->budget / 10 : 100));
     nlopt_set_local_optimizer(o, local);
   }
   /* Hard goals as constraints where the algorithm takes them. */
@@ -350,7 +389,7 @@ static iso_status run_nlopt(search *s, const char *name)
     }
   }
   for (size_t i = 0; i < n; i++)
-    x[i] = s->res->x_start[i];
+    x[i] = (s->res->x_start[i] - s->lo[i]) / (s->hi[i] - s->lo[i]);
   double f;
   s->running = o;
   s->res->nlopt_code = nlopt_optimize(o, x, &f);
@@ -409,14 +448,13 @@ iso_status iso_optimize(const iso_model *base, const iso_design *d,
   res->n = n;
   res->x = calloc(n, sizeof *res->x);
   res->x_start = malloc(n * sizeof *res->x_start);
-  res->history = malloc(s.budget * sizeof *res->history);
-  res->history_best = malloc(s.budget * sizeof *res->history_best);
   double *lo = malloc(n * sizeof *lo), *hi = malloc(n * sizeof *hi);
   s.xs = malloc(n * sizeof *s.xs);
+  s.xc = malloc(n * sizeof *s.xc);
   s.obj = iso_objective_new(base, d, hard_c);
   iso_status st = ISO_ENOMEM;
-  if (!res->x || !res->x_start || !res->history || !res->history_best || !lo || !hi ||
-      !s.xs || !s.obj)
+  if (!res->x || !res->x_start || grow_history(&s) || !lo || !hi ||
+      !s.xs || !s.xc || !s.obj)
     goto done;
   for (size_t i = 0; i < n; i++) {
     lo[i] = d->var[i].lo;
@@ -435,8 +473,7 @@ iso_status iso_optimize(const iso_model *base, const iso_design *d,
     evaluate(&s, res->x_start, NULL);
   }
   res->wall_seconds = now_seconds() - s.t0;
-  if (res->evaluations > s.budget)
-    res->evaluations = s.budget; /* history holds at most the budget */
+  res->history_length = res->evaluations < s.hist_cap ? res->evaluations : s.hist_cap;
   /* Score the best point in full. */
   iso_objective_eval(s.obj, res->x, NULL, &res->best);
   res->best.objective = res->objective = full_objective(d, &res->best);
@@ -456,6 +493,7 @@ done:
   free(lo);
   free(hi);
   free(s.xs);
+  free(s.xc);
   iso_objective_free(s.obj);
   if (st)
     iso_optimize_result_free(res);

@@ -69,7 +69,11 @@ static void set_palette(void)
 
 /* ---- one picture: stream, memory buffer, file ------------------------------ */
 
-#define LOG_FLOOR 1e-16 /* |values| below this are drawn at it on log axes */
+/* On a log axis a value at or below the floor (zero, negative) counts as
+ * zero: objectives below 1e-16, and |T| below 1e-12 (round-off of exact
+ * zeros, e.g. of an unrestrained DOF, is around 1e-16 of the input). */
+#define CONV_FLOOR 1e-16
+#define TR_FLOOR 1e-12
 
 typedef struct picture {
   PLINT prev_stream; /* restored when done */
@@ -123,6 +127,7 @@ static iso_status pic_begin(picture *p, PLINT w, PLINT h)
   pl_failed = 0;
   plsabort(on_abort);
   plsdev("svg");
+  plsetopt("drvopt", "text_clipping=0"); /* labels near an edge stay whole */
   plsfile(p->mem);
   plspage(0.0, 0.0, w, h, 0, 0);
   plspause(0);
@@ -258,32 +263,32 @@ static void axes(const char *xopt, const char *yopt)
   plbox(xopt, 0.0, 0, yopt, 0.0, 0);
 }
 
-/* log10 of a value for a log axis: clamped to LOG_FLOOR; NAN if not finite. */
-static double log_value(double v)
+/* log10 of a value for a log axis: -INFINITY for "zero" (<= floor), NAN
+ * if not finite. */
+static double log_value(double v, double floor_value)
 {
   if (!isfinite(v))
     return NAN;
-  return log10(v > LOG_FLOOR ? v : LOG_FLOOR);
+  return v > floor_value ? log10(v) : -INFINITY;
 }
 
-/* Decade-aligned [lo, hi] (log10) covering the finite entries of v[n];
- * entries below hi - max_decades are let go (they are clipped).  [-1, 1]
- * when there is none. */
+/* Decade-aligned [lo, hi] (log10) for the finite entries of v[n] within
+ * max_decades of the largest (the rest is clipped; a curve that is all far
+ * below the others does not stretch the axis).  [-1, 1] when there is none. */
 static void log_range(const double *v, size_t n, double max_decades, double *lo, double *hi)
 {
   double a = INFINITY, b = -INFINITY;
   for (size_t i = 0; i < n; i++)
-    if (isfinite(v[i])) {
-      a = v[i] < a ? v[i] : a;
-      b = v[i] > b ? v[i] : b;
-    }
+    if (isfinite(v[i]) && v[i] > b)
+      b = v[i];
+  for (size_t i = 0; i < n; i++)
+    if (isfinite(v[i]) && v[i] >= b - max_decades && v[i] < a)
+      a = v[i];
   if (!(a <= b)) {
     *lo = -1.0;
     *hi = 1.0;
     return;
   }
-  if (a < b - max_decades)
-    a = b - max_decades;
   *lo = floor(a + 1e-9);
   *hi = ceil(b - 1e-9);
   if (*hi <= *lo) {
@@ -292,21 +297,61 @@ static void log_range(const double *v, size_t n, double max_decades, double *lo,
   }
 }
 
-/* Draws the finite points of (x[i], y[i]) as one line (non-finite points
- * are skipped).  Works in place on copies held by the caller. */
-static void line_finite(size_t n, PLFLT *x, PLFLT *y)
+/* Draws (x[i], y[i]) as one line through its finite points (NAN and
+ * +-INFINITY are skipped, or -INFINITY, "zero", drawn at zero_y when that
+ * is finite).  Reorders x and y in place. */
+static void line_log(size_t n, PLFLT *x, PLFLT *y, double zero_y)
 {
   size_t k = 0;
-  for (size_t i = 0; i < n; i++)
-    if (isfinite(x[i]) && isfinite(y[i])) {
+  for (size_t i = 0; i < n; i++) {
+    double yi = y[i] == -INFINITY ? zero_y : y[i];
+    if (isfinite(x[i]) && isfinite(yi)) {
       x[k] = x[i];
-      y[k] = y[i];
+      y[k] = yi;
       k++;
     }
+  }
   if (k >= 2)
     plline((PLINT)k, x, y);
-  else if (k == 1)
-    plpoin(1, x, y, 1);
+  else if (k == 1) /* a lone point: a short tick so that it shows */
+    plptex(x[0], y[0], 1.0, 0.0, 0.5, "+");
+}
+
+/* World units per mm in the current viewport, along x and y. */
+static void world_per_mm(double *wx, double *wy)
+{
+  PLFLT w0, w1, w2, w3, v0, v1, v2, v3, s0, s1, s2, s3;
+  plgvpw(&w0, &w1, &w2, &w3);
+  plgvpd(&v0, &v1, &v2, &v3);
+  plgspa(&s0, &s1, &s2, &s3);
+  double mx = (v1 - v0) * (s1 - s0), my = (v3 - v2) * (s3 - s2);
+  *wx = mx > 0.0 ? (w1 - w0) / mx : 0.0;
+  *wy = my > 0.0 ? (w3 - w2) / my : 0.0;
+}
+
+/* An isolator: a filled disc of radius r mm, in the current colour (drawn
+ * as a polygon: plpoin's symbols are font glyphs on this device). */
+static void iso_mark(PLFLT x, PLFLT y, double r)
+{
+  if (!isfinite(x) || !isfinite(y))
+    return;
+  double wx, wy;
+  world_per_mm(&wx, &wy);
+  plarc(x, y, r * wx, r * wy, 0.0, 360.0, 0.0, 1);
+}
+
+/* The CG mark: a circle of radius r mm with a cross, in the current colour. */
+static void cg_mark(PLFLT x, PLFLT y, double r)
+{
+  if (!isfinite(x) || !isfinite(y))
+    return;
+  double wx, wy;
+  world_per_mm(&wx, &wy);
+  plwidth(1.8);
+  plarc(x, y, r * wx, r * wy, 0.0, 360.0, 0.0, 0);
+  line2(x - r * wx, y, x + r * wx, y);
+  line2(x, y - r * wy, x, y + r * wy);
+  plwidth(1.0);
 }
 
 /* ---- layout ------------------------------------------------------------------- */
@@ -442,19 +487,20 @@ static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1
   snprintf(title, sizeof title, "%s-%s view", axis_name[a], axis_name[b]);
   mtext("t", 1.0, 0.5, 0.5, title);
 
-  /* CG, then isolators; isolators that coincide in this view share a label */
-  PLFLT gx = L->cg[a], gy = L->cg[b];
+  /* CG, isolators, then their names (those that coincide in this view
+   * share one label) */
   plcol0(C_RED);
-  plssym(0.0, 2.2);
-  plpoin(1, &gx, &gy, 8);
+  cg_mark(L->cg[a], L->cg[b], 3.0);
+  plcol0(C_BLUE);
+  for (size_t i = 0; i < L->n; i++)
+    iso_mark(L->pos[i][a], L->pos[i][b], 1.4);
+  double wx, wy;
+  world_per_mm(&wx, &wy);
   const double tol = 1e-9 * (xr > yr ? xr : yr);
-  plssym(0.0, 1.6);
   plschr(0.0, 0.65);
   for (size_t i = 0; i < L->n; i++) {
     PLFLT x = L->pos[i][a], y = L->pos[i][b];
-    plcol0(C_BLUE);
-    plpoin(1, &x, &y, 17);
-    int first = 1;
+    int first = isfinite(x) && isfinite(y);
     for (size_t j = 0; j < i && first; j++)
       if (fabs(L->pos[j][a] - x) <= tol && fabs(L->pos[j][b] - y) <= tol)
         first = 0;
@@ -467,7 +513,7 @@ static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1
       if (!(fabs(L->pos[j][a] - x) <= tol && fabs(L->pos[j][b] - y) <= tol))
         continue;
       size_t need = strlen(L->name[j]) + (used ? 2 : 0);
-      if (used + need + 4 >= sizeof label) {
+      if (used + need + 7 >= sizeof label) { /* room for ", ..." and the NUL */
         memcpy(label + used, ", \xe2\x80\xa6", 6); /* ", ..." (ellipsis) */
         used += 5;
         break;
@@ -476,10 +522,11 @@ static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1
                                L->name[j]);
     }
     plcol0(C_BLACK);
-    text_at(x + 0.025 * xr, y + 0.025 * yr, 0.0, label);
+    /* just above the dot: centred, or flush toward the inside near an edge */
+    double u = (x - L->lo[a]) / xr;
+    text_at(x, y + 4.2 * wy, u < 0.25 ? 0.2 : u > 0.75 ? 0.8 : 0.5, label);
   }
   plschr(0.0, 0.8);
-  plssym(0.0, 1.0);
 }
 
 /* The fourth quarter: what the marks mean, units, the CG. */
@@ -490,17 +537,14 @@ static void layout_key(const layout_data *L, PLFLT vx0, PLFLT vx1, PLFLT vy0, PL
   char buf[160];
   PLFLT x = 0.08, y = 0.85;
   plcol0(C_BLUE);
-  plssym(0.0, 1.6);
-  plpoin(1, &x, &y, 17);
+  iso_mark(x, y, 1.4);
   plcol0(C_BLACK);
-  plptex(0.16, y, 1.0, 0.0, 0.0, "isolator (name beside)");
+  plptex(0.16, y, 1.0, 0.0, 0.0, "isolator, its name above");
   y = 0.72;
   plcol0(C_RED);
-  plssym(0.0, 2.2);
-  plpoin(1, &x, &y, 8);
+  cg_mark(x, y, 3.0);
   plcol0(C_BLACK);
   plptex(0.16, y, 1.0, 0.0, 0.0, "CG");
-  plssym(0.0, 1.0);
   if (L->any_driven) {
     PLFLT bx[4] = {0.04, 0.12, 0.12, 0.04}, by[4] = {0.555, 0.555, 0.625, 0.625};
     plcol0(C_RANGE);
@@ -509,12 +553,12 @@ static void layout_key(const layout_data *L, PLFLT vx0, PLFLT vx1, PLFLT vy0, PL
     plcol0(C_RANGE_EDGE);
     plline(5, ox, oy);
     plcol0(C_BLACK);
-    plptex(0.16, 0.59, 1.0, 0.0, 0.0, "positions the design variables allow");
+    plptex(0.16, 0.59, 1.0, 0.0, 0.0, "range the variables allow");
   } else {
     plcol0(C_BLACK);
-    plptex(0.16, 0.59, 1.0, 0.0, 0.0, "no position is a design variable");
+    plptex(0.16, 0.59, 1.0, 0.0, 0.0, "(no position is a variable)");
   }
-  snprintf(buf, sizeof buf, "%zu isolator%s; lengths in %s", L->n, L->n == 1 ? "" : "s",
+  snprintf(buf, sizeof buf, "%zu isolator%s, model frame, %s", L->n, L->n == 1 ? "" : "s",
            L->len_unit);
   text_at(0.04, 0.42, 0.0, buf);
   snprintf(buf, sizeof buf, "CG at (%.4g, %.4g, %.4g)", L->cg[0], L->cg[1], L->cg[2]);
@@ -562,10 +606,10 @@ iso_status iso_plot_layout(const char *path, const iso_model *m, const iso_desig
            name ? name : "");
   text_at(0.5, 0.962, 0.5, title);
   plschr(0.0, 0.8);
-  layout_view(&L, 0, 1, 0.08, 0.48, 0.52, 0.90); /* X-Y */
-  layout_view(&L, 0, 2, 0.58, 0.98, 0.52, 0.90); /* X-Z */
-  layout_view(&L, 1, 2, 0.08, 0.48, 0.06, 0.44); /* Y-Z */
-  layout_key(&L, 0.58, 0.98, 0.06, 0.44);
+  layout_view(&L, 0, 1, 0.08, 0.48, 0.56, 0.90); /* X-Y */
+  layout_view(&L, 0, 2, 0.58, 0.98, 0.56, 0.90); /* X-Z */
+  layout_view(&L, 1, 2, 0.08, 0.48, 0.09, 0.43); /* Y-Z */
+  layout_key(&L, 0.58, 0.98, 0.09, 0.43);
   st = pic_end(&pic, path);
 done:
   free(L.pos);
@@ -586,7 +630,7 @@ static size_t conv_points(const double *v, size_t n, PLFLT *x, PLFLT *y)
   if (n <= CONV_MAX_POINTS) {
     for (size_t i = 0; i < n; i++) {
       x[i] = (PLFLT)(i + 1);
-      y[i] = log_value(v[i]);
+      y[i] = log_value(v[i], CONV_FLOOR);
     }
     return n;
   }
@@ -598,22 +642,22 @@ static size_t conv_points(const double *v, size_t n, PLFLT *x, PLFLT *y)
       i1 = n;
     size_t imin = n, imax = n;
     for (size_t i = i0; i < i1; i++) {
-      double lv = log_value(v[i]);
-      if (!isfinite(lv))
+      double lv = log_value(v[i], CONV_FLOOR);
+      if (isnan(lv)) /* -INFINITY (zero) is a value, the lowest */
         continue;
-      if (imin == n || lv < log_value(v[imin]))
+      if (imin == n || lv < log_value(v[imin], CONV_FLOOR))
         imin = i;
-      if (imax == n || lv > log_value(v[imax]))
+      if (imax == n || lv > log_value(v[imax], CONV_FLOOR))
         imax = i;
     }
     if (imin == n)
       continue;
     size_t first = imin < imax ? imin : imax, second = imin < imax ? imax : imin;
     x[k] = (PLFLT)(first + 1);
-    y[k++] = log_value(v[first]);
+    y[k++] = log_value(v[first], CONV_FLOOR);
     if (second != first) {
       x[k] = (PLFLT)(second + 1);
-      y[k++] = log_value(v[second]);
+      y[k++] = log_value(v[second], CONV_FLOOR);
     }
   }
   return k;
@@ -654,6 +698,7 @@ static void conv_panel(const double *history, const double *best, size_t n)
   if (n <= 1)
     xlo = 0.0;
   plwind(xlo, xhi, ylo, yhi);
+  plsxax(7, 0); /* evaluation numbers in full, not "(x10^5)" */
   axes("bcnst", "bclnstv");
   mtext("b", 3.0, 0.5, 0.5, "evaluation");
   mtext("l", 4.0, 0.5, 0.5, "objective");
@@ -667,20 +712,31 @@ static void conv_panel(const double *history, const double *best, size_t n)
     goto out;
   }
 
+  int zeros = 0, values = 0; /* values <= 0 go on the bottom axis */
+  for (size_t i = 0; i < nh; i++) {
+    zeros |= hy[i] == -INFINITY;
+    values |= !isnan(hy[i]);
+  }
+  for (size_t i = 0; i < nb; i++) {
+    zeros |= by[i] == -INFINITY;
+    values |= !isnan(by[i]);
+  }
+  if (!values) {
+    plcol0(C_BLACK);
+    plptex(0.5 * (xlo + xhi), 0.5 * (ylo + yhi), 1.0, 0.0, 0.5, "no finite objective values");
+  }
+  if (zeros) {
+    plschr(0.0, 0.6);
+    plcol0(C_BLACK);
+    mtext("b", 4.5, 0.0, 0.0, "values <= 0 are drawn on the bottom axis");
+    plschr(0.0, 0.8);
+  }
   plcol0(C_HISTORY);
   plwidth(0.8);
-  line_finite(nh, hx, hy);
-  if (n <= 500) { /* few enough to mark each one */
-    plssym(0.0, 0.6);
-    size_t k = conv_points(history, n, hx, hy);
-    for (size_t i = 0; i < k; i++)
-      if (isfinite(hy[i]))
-        plpoin(1, &hx[i], &hy[i], 17);
-    plssym(0.0, 1.0);
-  }
+  line_log(nh, hx, hy, ylo);
   plcol0(C_RED);
   plwidth(2.5);
-  line_finite(nb, bx, by);
+  line_log(nb, bx, by, ylo);
   plwidth(1.0);
 
   PLINT opt[2] = {PL_LEGEND_LINE, PL_LEGEND_LINE};
@@ -702,7 +758,7 @@ out:
 iso_status iso_plot_convergence(const char *path, const double *history, const double *best,
                                 size_t n)
 {
-  if (!path || !*path || (n > 0 && !history) || n > (size_t)0x7fffffff)
+  if (!path || !*path || (n > 0 && !history))
     return ISO_EINVAL;
   double *own = NULL;
   if (n > 0 && !best) { /* derive the best so far */
@@ -735,7 +791,7 @@ typedef struct tr_data {
   PLFLT lf[TR_POINTS];       /* log10 f */
   double lt[6][TR_POINTS];   /* log10 |T| per DOF, NAN where not finite */
   double flo, fhi;           /* requested range, Hz */
-  double wlo, whi;           /* window, log10 Hz */
+  double wlo, whi;           /* the same in log10 Hz: the plot window */
   const iso_modes *modes;
   const iso_design *d;
   int n_bands;
@@ -751,6 +807,43 @@ static int tr_band(const tr_data *T, size_t i, double *lo, double *hi)
   return isfinite(*lo) && isfinite(*hi) && *lo > 0.0 && *lo < *hi;
 }
 
+/* Labels for a log frequency axis [wlo, whi] (log10 Hz) holding fewer
+ * than two powers of ten, where PLplot writes one label or none: at the
+ * 1, 2, 5 multiples inside when there are two or more, else at every
+ * multiple 1..9 inside and, when that makes fewer than two, at the ends. */
+static void freq_label(double lv, double wlo, double whi)
+{
+  char t[32];
+  snprintf(t, sizeof t, "%.3g", pow(10.0, lv));
+  plmtex("b", 1.6, (lv - wlo) / (whi - wlo), 0.5, t);
+}
+
+static void freq_labels(double wlo, double whi)
+{
+  double inside[2][24]; /* [0]: 1, 2, 5 multiples; [1]: all */
+  int n[2] = {0, 0};
+  for (double k = floor(wlo); k <= floor(whi) + 0.5; k += 1.0)
+    for (int m = 1; m <= 9; m++) {
+      double lv = k + log10((double)m);
+      if (lv < wlo - 1e-9 || lv > whi + 1e-9)
+        continue;
+      if (n[0] < 24 && (m == 1 || m == 2 || m == 5))
+        inside[0][n[0]++] = lv;
+      if (n[1] < 24)
+        inside[1][n[1]++] = lv;
+    }
+  int use = n[0] >= 2 ? 0 : 1;
+  for (int i = 0; i < n[use]; i++)
+    freq_label(inside[use][i], wlo, whi);
+  if (n[use] >= 2)
+    return;
+  double gap = 0.15 * (whi - wlo);
+  if (n[use] == 0 || inside[use][0] - wlo > gap)
+    freq_label(wlo, wlo, whi);
+  if (n[use] == 0 || whi - inside[use][0] > gap)
+    freq_label(whi, wlo, whi);
+}
+
 /* One panel: DOFs first..first+2 of T. */
 static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const char *ylabel,
                      const char *title)
@@ -758,7 +851,7 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
   static const PLINT colour[3] = {C_RED, C_GREEN, C_BLUE};
   double ylo, yhi;
   log_range(T->lt[first], 3 * TR_POINTS, 7.0, &ylo, &yhi);
-  plvpor(0.11, 0.95, vy0, vy1);
+  plvpor(0.11, 0.79, vy0, vy1);
   plwind(T->wlo, T->whi, ylo, yhi);
 
   /* band goals, behind everything */
@@ -772,7 +865,10 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
     PLFLT px[4] = {x0, x1, x1, x0}, py[4] = {ylo, ylo, yhi, yhi};
     plfill(4, px, py);
   }
-  axes("bclnst", "bclnstv");
+  int decades = floor(T->whi + 1e-9) - ceil(T->wlo - 1e-9) >= 1.0; /* two or more */
+  axes(decades ? "bclnst" : "bclst", "bclnstv");
+  if (!decades)
+    freq_labels(T->wlo, T->whi);
   mtext("l", 4.0, 0.5, 0.5, ylabel);
   mtext("t", 0.8, 0.5, 0.5, title);
 
@@ -793,34 +889,37 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
   pllsty(1);
   plschr(0.0, 0.8);
 
+  int shown[3], zero[3], any_shown = 0; /* does the curve reach the range? */
   for (int k = 0; k < 3; k++) {
     PLFLT x[TR_POINTS], y[TR_POINTS];
     memcpy(x, T->lf, sizeof x);
-    for (int i = 0; i < TR_POINTS; i++)
+    shown[k] = 0;
+    zero[k] = 1;
+    for (int i = 0; i < TR_POINTS; i++) {
       y[i] = T->lt[first + k][i];
+      shown[k] |= isfinite(y[i]) && y[i] >= ylo;
+      zero[k] &= y[i] == -INFINITY;
+    }
+    any_shown |= shown[k];
     plcol0(colour[k]);
     plwidth(1.6);
-    line_finite(TR_POINTS, x, y);
+    line_log(TR_POINTS, x, y, NAN);
   }
   plwidth(1.0);
-
-  int all_floor = 1;
-  for (int k = 0; k < 3 && all_floor; k++)
-    for (int i = 0; i < TR_POINTS; i++)
-      if (isfinite(T->lt[first + k][i]) && T->lt[first + k][i] > log10(LOG_FLOOR)) {
-        all_floor = 0;
-        break;
-      }
-  if (all_floor) {
+  if (!any_shown) {
     plcol0(C_BLACK);
     plptex(0.5 * (T->wlo + T->whi), 0.5 * (ylo + yhi), 1.0, 0.0, 0.5,
-           "|T| below 1e-16 (or not finite) everywhere");
+           "|T| is zero (below 1e-12) everywhere");
   }
 
   PLINT opt[4], tcol[4], lcol[4], lsty[4], bcol[4], bpat[4];
   PLFLT lw[4], bsc[4], blw[4];
   PLCHAR_VECTOR text[4];
   static const char *const dof[6] = {"x", "y", "z", "rx", "ry", "rz"};
+  static const char *const dof_off[6] = {"x (off scale)",  "y (off scale)",  "z (off scale)",
+                                         "rx (off scale)", "ry (off scale)", "rz (off scale)"};
+  static const char *const dof_zero[6] = {"x (zero)",  "y (zero)",  "z (zero)",
+                                          "rx (zero)", "ry (zero)", "rz (zero)"};
   int nl = 0;
   for (int k = 0; k < 3; k++, nl++) {
     opt[nl] = PL_LEGEND_LINE;
@@ -832,7 +931,9 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
     bpat[nl] = 0;
     bsc[nl] = 0.5;
     blw[nl] = 1.0;
-    text[nl] = dof[first + k];
+    text[nl] = shown[k] || !any_shown ? dof[first + k]
+               : zero[k]                ? dof_zero[first + k]
+                                        : dof_off[first + k];
   }
   if (T->n_bands) {
     opt[nl] = PL_LEGEND_COLOR_BOX;
@@ -849,9 +950,9 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
   }
   PLFLT lgw, lgh;
   pllegend(&lgw, &lgh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           PL_POSITION_VIEWPORT | PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_RIGHT,
-           0.015, 0.03, 0.06, C_WHITE, C_BLACK, 1, 0, 0, nl, opt, 0.8, 0.75, 1.8, 0.0, tcol,
-           text, bcol, bpat, bsc, blw, lcol, lsty, lw, NULL, NULL, NULL, NULL);
+           PL_POSITION_VIEWPORT | PL_POSITION_OUTSIDE | PL_POSITION_RIGHT, 0.015, 0.0, 0.04,
+           C_WHITE, C_BLACK, 1, 0, 0, nl, opt, 0.8, 0.7, 1.8, 0.0, tcol, text, bcol, bpat, bsc,
+           blw, lcol, lsty, lw, NULL, NULL, NULL, NULL);
 }
 
 iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
@@ -876,18 +977,10 @@ iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
     double re[6], im[6];
     int ok = iso_transmissibility(modes, zeta, input, f, re, im) == ISO_OK;
     for (int k = 0; k < 6; k++)
-      T->lt[k][i] = ok ? log_value(hypot(re[k], im[k])) : NAN;
+      T->lt[k][i] = ok ? log_value(hypot(re[k], im[k]), TR_FLOOR) : NAN;
   }
-  /* less than a decade: widen the window to whole decades so the log axis
-   * has labels (the curves still span fmin..fmax) */
   T->wlo = l0;
   T->whi = l1;
-  if (l1 - l0 < 1.0) {
-    T->wlo = floor(l0);
-    T->whi = ceil(l1);
-    if (T->whi - T->wlo < 1.0)
-      T->whi = T->wlo + 1.0;
-  }
   size_t ng = d ? iso_design_goal_count(d) : 0;
   for (size_t i = 0; i < ng; i++) {
     double lo, hi;

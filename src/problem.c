@@ -11,7 +11,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "design_int.h"
 #include "isolayout/problem.h"
@@ -379,6 +381,23 @@ static int find_nul(const char *text, size_t len, int *line, int *col)
   return 1;
 }
 
+/* Control characters from the file would break the one-line diagnostic:
+ * they are written as \xNN. */
+static void sanitize_message(iso_diag *diag)
+{
+  char out[sizeof diag->message];
+  size_t o = 0;
+  for (const unsigned char *p = (const unsigned char *)diag->message; *p && o + 5 < sizeof out;
+       p++) {
+    if (*p < 0x20 || *p == 0x7f)
+      o += (size_t)snprintf(out + o, sizeof out - o, "\\x%02x", *p);
+    else
+      out[o++] = (char)*p;
+  }
+  out[o] = '\0';
+  memcpy(diag->message, out, o + 1);
+}
+
 iso_status iso_problem_load_string(const char *name, const char *text, size_t len,
                                    iso_problem **out, iso_diag *diag)
 {
@@ -391,15 +410,19 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
     return fail_at(diag, line, col, ISO_EPARSE,
                    "the file holds binary data (a NUL byte); expected YAML text", NULL);
   ytree *t = iso__ytree_parse(text, len, diag);
-  if (!t)
+  if (!t) {
+    sanitize_message(diag);
     return ISO_EPARSE;
+  }
   iso_pctx c = {diag};
   iso_model *m = NULL;
   iso_design *d = NULL;
   int rc = read_problem(&c, iso__ytree_root(t), &m, &d);
   iso__ytree_free(t);
-  if (rc)
+  if (rc) {
+    sanitize_message(diag);
     return ISO_EPARSE;
+  }
   iso_problem *p = calloc(1, sizeof *p);
   if (!p) {
     iso__design_free(d);
@@ -416,33 +439,46 @@ iso_status iso_problem_load(const char *path, iso_problem **out, iso_diag *diag)
 {
   *out = NULL;
   set_file(diag, path);
-  FILE *f = fopen(path, "rb");
-  if (!f)
+  /* O_NONBLOCK: a FIFO or device must not hang the open; only regular files
+   * are read. */
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
     return fail_at(diag, 1, 1, ISO_EIO, "cannot open the file", strerror(errno));
   struct stat st;
-  if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
-    fclose(f);
+  if (fstat(fd, &st) != 0) {
+    close(fd);
+    return fail_at(diag, 1, 1, ISO_EIO, "cannot read the file", strerror(errno));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    close(fd);
     return fail_at(diag, 1, 1, ISO_EIO,
                    S_ISDIR(st.st_mode) ? "is a directory, not a problem file"
                                        : "not a regular file",
                    NULL);
   }
   if ((unsigned long long)st.st_size > ISO_PROBLEM_MAX_BYTES) {
-    fclose(f);
+    close(fd);
     return fail_at(diag, 1, 1, ISO_EPARSE, "the file is larger than the 64 MiB limit", NULL);
   }
   size_t size = (size_t)st.st_size;
   char *text = malloc(size + 1);
   if (!text) {
-    fclose(f);
+    close(fd);
     return fail_at(diag, 1, 1, ISO_ENOMEM, "out of memory reading the file", NULL);
   }
-  size_t got = fread(text, 1, size, f);
-  int err = ferror(f);
-  fclose(f);
-  if (err || got != size) {
+  size_t got = 0;
+  while (got < size) {
+    ssize_t k = read(fd, text + got, size - got);
+    if (k < 0 && errno == EINTR)
+      continue;
+    if (k <= 0)
+      break;
+    got += (size_t)k;
+  }
+  close(fd);
+  if (got != size) {
     free(text);
-    return fail_at(diag, 1, 1, ISO_EIO, "cannot read the file", NULL);
+    return fail_at(diag, 1, 1, ISO_EIO, "cannot read the file (it changed while read?)", NULL);
   }
   text[size] = '\0';
   iso_status s = iso_problem_load_string(path, text, size, out, diag);

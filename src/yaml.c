@@ -89,6 +89,16 @@ static void set_diag(iso_diag *d, int line, int col, const char *fmt, ...)
   va_end(ap);
 }
 
+/* Lines in text as YAML counts them (a last line without a newline too). */
+static int count_lines(const char *text, size_t len)
+{
+  int n = 1;
+  for (size_t i = 0; i < len; i++)
+    if (text[i] == '\n' && i + 1 < len)
+      n++;
+  return n;
+}
+
 /* Swallows libfyaml's own printing; errors are collected instead. */
 static void diag_silent(struct fy_diag *diag, void *user, const char *buf, size_t len)
 {
@@ -131,16 +141,41 @@ static int attach(ytree *t, frame *stack, int depth, ynode *child)
   return 0;
 }
 
-static ynode *new_node(ytree *t, ynode_kind kind, struct fy_event *ev)
+/* Where an event starts, 1-based.  libfyaml marks a quoted scalar or an
+ * alias after its opening quote or '*'; an empty scalar has no mark, and
+ * then the position is that of the key it is the value of, or of its
+ * sequence. */
+static void event_position(struct fy_event *ev, const frame *stack, int depth, int *line,
+                           int *col)
+{
+  const struct fy_mark *mk = fy_event_start_mark(ev);
+  if (!mk) {
+    const frame *f = depth > 0 ? &stack[depth - 1] : NULL;
+    const ynode *at = f ? (f->key ? f->key : f->node) : NULL;
+    *line = at ? at->line : 1;
+    *col = at ? at->col : 1;
+    return;
+  }
+  *line = mk->line + 1;
+  *col = mk->column + 1;
+  int back = ev->type == FYET_ALIAS;
+  if (ev->type == FYET_SCALAR) {
+    enum fy_scalar_style st = fy_token_scalar_style(ev->scalar.value);
+    back = st == FYSS_SINGLE_QUOTED || st == FYSS_DOUBLE_QUOTED;
+  }
+  if (back && *col > 1)
+    --*col;
+}
+
+static ynode *new_node(ytree *t, ynode_kind kind, int line, int col)
 {
   ynode *n = arena_alloc(t, sizeof *n);
   if (!n)
     return NULL;
   memset(n, 0, sizeof *n);
   n->kind = kind;
-  const struct fy_mark *mk = fy_event_start_mark(ev);
-  n->line = mk ? mk->line + 1 : 1;
-  n->col = mk ? mk->column + 1 : 1;
+  n->line = line;
+  n->col = col;
   t->n_nodes++;
   if (kind != YN_SCALAR) {
     n->next = t->containers;
@@ -179,8 +214,23 @@ ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
   struct fy_event *ev;
   while (!failed && (ev = fy_parser_parse(fyp)) != NULL) {
     ynode *n = NULL;
-    const struct fy_mark *mk = fy_event_start_mark(ev);
-    int line = mk ? mk->line + 1 : 1, col = mk ? mk->column + 1 : 1;
+    int line, col;
+    event_position(ev, stack, depth, &line, &col);
+    struct fy_token *tag = ev->type == FYET_SCALAR           ? ev->scalar.tag
+                           : ev->type == FYET_MAPPING_START  ? ev->mapping_start.tag
+                           : ev->type == FYET_SEQUENCE_START ? ev->sequence_start.tag
+                                                             : NULL;
+    if (tag) {
+      const struct fy_mark *tm = fy_token_start_mark(tag);
+      if (tm) {
+        line = tm->line + 1;
+        col = tm->column + 1;
+      }
+      set_diag(diag, line, col, "YAML tags (such as !!str) are not supported in problem files");
+      failed = 1;
+      fy_parser_event_free(fyp, ev);
+      break;
+    }
     switch (ev->type) {
     case FYET_DOCUMENT_START:
       if (++docs > 1) {
@@ -193,7 +243,7 @@ ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
       failed = 1;
       break;
     case FYET_SCALAR: {
-      n = new_node(t, YN_SCALAR, ev);
+      n = new_node(t, YN_SCALAR, line, col);
       size_t sl = 0;
       const char *s = fy_token_get_text(ev->scalar.value, &sl);
       if (!n || !(n->text = arena_alloc(t, sl + 1)))
@@ -215,7 +265,7 @@ ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
         failed = 1;
         break;
       }
-      n = new_node(t, ev->type == FYET_MAPPING_START ? YN_MAP : YN_SEQ, ev);
+      n = new_node(t, ev->type == FYET_MAPPING_START ? YN_MAP : YN_SEQ, line, col);
       if (!n || attach(t, stack, depth, n))
         goto oom_ev;
       stack[depth].node = n;
@@ -243,10 +293,17 @@ ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
   if (!failed && fy_parser_get_stream_error(fyp)) {
     void *it = NULL;
     struct fy_diag_error *e = fy_diag_errors_iterate(fyd, &it);
-    if (e)
-      set_diag(diag, e->line + 1, e->column + 1, "invalid YAML: %s", e->msg);
-    else
-      set_diag(diag, 1, 1, "invalid YAML");
+    int line = e ? e->line : 1, col = e ? e->column : 1;
+    if (line > count_lines(text, len) && depth > 0) {
+      /* past the end: the input stops inside an open mapping or sequence */
+      line = stack[depth - 1].node->line;
+      col = stack[depth - 1].node->col;
+      set_diag(diag, line, col, "invalid YAML: the file ends inside this %s (truncated?)",
+               stack[depth - 1].node->kind == YN_MAP ? "mapping" : "sequence");
+    } else {
+      set_diag(diag, line > 0 ? line : 1, col > 0 ? col : 1, "invalid YAML: %s",
+               e ? e->msg : "syntax error");
+    }
     failed = 1;
   }
   if (!failed && !t->root) {

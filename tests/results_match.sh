@@ -9,7 +9,7 @@ tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 committed="$root/results/$study"
 [ -d "$committed" ] || { echo "missing $committed (run scripts/regen-results.sh)"; exit 1; }
-"$bin" optimize "$root/problems/$study.yaml" --out "$tmp/out" >"$tmp/stdout" 2>"$tmp/stderr"
+(cd "$root" && "$bin" optimize "problems/$study.yaml" --out "$tmp/out") >"$tmp/stdout" 2>"$tmp/stderr"
 st=$?
 if [ $st -ne 0 ]; then
   echo "optimize $study exited $st (the shipped studies must be satisfied)"; cat "$tmp/stderr"; exit 1

@@ -78,6 +78,9 @@ ISO_API size_t iso_objective_dimension(const iso_objective *o);
  * OUT: *ev (may be NULL) the full scoring. */
 ISO_API double iso_objective_eval(iso_objective *o, const double *x, double *grad,
                                   iso_evaluation *ev);
+/* The scoring of the last iso_objective_eval() or _constraint() call; valid
+ * until the next call.  Reading it avoids copying an iso_evaluation. */
+ISO_API const iso_evaluation *iso_objective_last(const iso_objective *o);
 /* The hard goal g (index into the design's goals) as c(x) <= 0. */
 ISO_API double iso_objective_constraint(iso_objective *o, size_t goal, const double *x,
                                         double *grad);

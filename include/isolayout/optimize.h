@@ -70,8 +70,9 @@ typedef struct iso_optimize_result {
   int nlopt_code;            /* last NLopt result code */
   char message[256];         /* how the search ended, one line */
   iso_evaluation best;       /* full scoring at x */
-  double *history;           /* [evaluations] objective of each evaluation */
-  double *history_best;      /* [evaluations] best so far */
+  double *history;           /* [history_length] objective of each evaluation */
+  double *history_best;      /* [history_length] best so far */
+  size_t history_length;     /* = evaluations unless memory ran out */
   size_t local_runs;         /* auto: local polishes started */
 } iso_optimize_result;
 

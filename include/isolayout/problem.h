@@ -27,7 +27,7 @@ extern "C" {
 
 #define ISO_PROBLEM_MAX_BYTES ((size_t)64 << 20) /* 64 MiB */
 #define ISO_PROBLEM_MAX_DEPTH 32
-#define ISO_PROBLEM_MAX_NODES ((size_t)8 << 20)
+#define ISO_PROBLEM_MAX_NODES ((size_t)2 << 20) /* 100,000 isolators need ~1.4 Mi */
 
 /* Where and what: FILE:LINE:COL: error: MESSAGE. */
 typedef struct iso_diag {

@@ -34,9 +34,14 @@ static int bench_design(const iso_problem *p, size_t n, double solve_seconds, in
     free(g);
     return CLI_FAILED;
   }
-  double sum = 0, t[2];
-  for (int with_grad = 0; with_grad < 2; with_grad++) {
-    size_t count = with_grad ? n / 4 + 1 : n;
+  /* The same points three ways: the bare modal solve of the layout at x
+   * (apply + assemble + solve), the objective, the objective + gradient. */
+  iso_model *bare = iso_model_clone(m);
+  iso_modal_work *w = iso_modal_work_new();
+  iso_modes r0;
+  double sum = 0, t[3];
+  for (int way = 0; way < 3 && bare && w; way++) {
+    size_t count = way == 2 ? n / 4 + 1 : n;
     double t0 = now_seconds();
     for (size_t e = 0; e < count; e++) {
       for (size_t i = 0; i < nv; i++) {
@@ -44,10 +49,19 @@ static int bench_design(const iso_problem *p, size_t n, double solve_seconds, in
         double u = (double)((e * 7919 + i * 104729) % 1000) / 999.0;
         x[i] = v->lo + u * (v->hi - v->lo);
       }
-      sum += iso_objective_eval(o, x, with_grad ? g : NULL, NULL);
+      if (way == 0) {
+        iso_design_apply(d, x, bare);
+        iso_modal_solve(w, bare, &r0);
+        sum += r0.freq_hz[0];
+      } else {
+        sum += iso_objective_eval(o, x, way == 2 ? g : NULL, NULL);
+      }
     }
-    t[with_grad] = (now_seconds() - t0) / (double)count;
+    t[way] = (now_seconds() - t0) / (double)count;
   }
+  iso_model_free(bare);
+  iso_modal_work_free(w);
+  (void)solve_seconds;
   iso_objective_free(o);
   free(x);
   free(g);
@@ -73,13 +87,14 @@ static int bench_design(const iso_problem *p, size_t n, double solve_seconds, in
     printf(", \"objective_per_second\": %.1f, \"objective_gradient_per_second\": %.1f, "
            "\"goal_overhead\": %.4f, \"isres_20000_seconds\": %.4f, \"study_seconds\": %.4f, "
            "\"study_evaluations\": %zu",
-           1 / t[0], 1 / t[1], t[0] / solve_seconds - 1, isres, own, own_evals);
+           1 / t[1], 1 / t[2], t[1] / t[0] - 1, isres, own, own_evals);
   } else {
-    printf("objective (solve + %zu goals): %.0f per second (%.2f us; goal layer adds %.0f %% "
-           "to the bare solve)\n",
-           iso_design_goal_count(d), 1 / t[0], 1e6 * t[0], 100 * (t[0] / solve_seconds - 1));
+    printf("bare modal solve at the design's points: %.0f per second (%.2f us)\n", 1 / t[0],
+           1e6 * t[0]);
+    printf("objective (solve + %zu goals): %.0f per second (%.2f us; the goal layer adds %.0f %%)\n",
+           iso_design_goal_count(d), 1 / t[1], 1e6 * t[1], 100 * (t[1] / t[0] - 1));
     printf("objective + analytic gradient (%zu variables): %.0f per second (%.2f us)\n", nv,
-           1 / t[1], 1e6 * t[1]);
+           1 / t[2], 1e6 * t[2]);
     printf("GN_ISRES, 20000 evaluations: %.3f s\n", isres);
     printf("the study with its own settings (%s): %.3f s, %zu evaluations (checksum %.3g)\n",
            iso_design_settings(d)->algorithm, own, own_evals, sum);

@@ -209,8 +209,9 @@ int cmd_check(int argc, char **argv)
   if (!p)
     return CLI_BAD_INPUT;
   const iso_model *m = iso_problem_model(p);
-  printf("%s: ok (%s, %zu isolators)\n", argv[1], iso_units_name(iso_model_units(m)),
-         iso_model_isolator_count(m));
+  size_t n = iso_model_isolator_count(m);
+  printf("%s: ok (%s, %zu isolator%s%s)\n", argv[1], iso_units_name(iso_model_units(m)), n,
+         n == 1 ? "" : "s", iso_problem_design(p) ? ", with a design section" : "");
   iso_problem_free(p);
   return CLI_OK;
 }

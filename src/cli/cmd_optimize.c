@@ -280,7 +280,7 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
   md_modes(f, &r->best.modes, r->best.assignment);
   fprintf(f, "## Convergence\n\n");
   size_t first_sat = 0;
-  for (size_t e = 0; e < r->evaluations; e++)
+  for (size_t e = 0; e < r->history_length; e++)
     if (r->history_best[e] <= 0) {
       first_sat = e + 1;
       break;
@@ -288,7 +288,7 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
   fprintf(f, "- evaluations: %zu; local polishes (auto): %zu; NLopt's last code: %s\n",
           r->evaluations, r->local_runs, iso_optimize_code_name(r->nlopt_code));
   fprintf(f, "- objective at the start: %.6g; best: %.6g\n",
-          r->evaluations ? r->history[0] : NAN, r->objective);
+          r->history_length ? r->history[0] : NAN, r->objective);
   if (first_sat)
     fprintf(f, "- every goal met first at evaluation %zu\n", first_sat);
   fprintf(f, "- wall time: %.2f s\n\n", r->wall_seconds);
@@ -328,7 +328,7 @@ static int write_outputs(const opt_args *a, const char *dir, const iso_model *ba
   if (!(f = open_out(&o, "history.csv")))
     goto done;
   fprintf(f, "evaluation,objective,best\n");
-  for (size_t e = 0; e < r->evaluations; e++)
+  for (size_t e = 0; e < r->history_length; e++)
     fprintf(f, "%zu,%.17g,%.17g\n", e + 1, r->history[e], r->history_best[e]);
   if (close_out(&o, f))
     goto done;
@@ -343,7 +343,7 @@ static int write_outputs(const opt_args *a, const char *dir, const iso_model *ba
   if (iso_plot_layout(pic, best, d) != ISO_OK)
     fprintf(stderr, "isolayout optimize: warning: could not draw %s\n", pic);
   path_in(&o, "convergence.svg", pic, sizeof pic);
-  if (iso_plot_convergence(pic, r->history, r->history_best, r->evaluations) != ISO_OK)
+  if (iso_plot_convergence(pic, r->history, r->history_best, r->history_length) != ISO_OK)
     fprintf(stderr, "isolayout optimize: warning: could not draw %s\n", pic);
   if (have_damping && r->best.status == ISO_OK) {
     double fmin = 1e300, fmax = 0;
