@@ -290,37 +290,42 @@ static iso_status run_auto(search *s)
     base[i] = nth_prime(i);
     u[i] = (r->x_start[i] - s->lo[i]) / (s->hi[i] - s->lo[i]);
   }
-  /* Global stage: the start, then the Halton points 1..samples. */
-  size_t have = 0;
-  for (size_t k = 0; k <= samples && !s->stopping; k++) {
-    double *uk = u + k * n;
-    if (k > 0)
-      for (size_t i = 0; i < n; i++)
-        uk[i] = halton(k, base[i]);
-    c[k].f = evaluate(s, uk, NULL);
-    c[k].index = k;
-    have = k + 1;
-    if (r->objective <= 0)
-      break;
-  }
-  qsort(c, have, sizeof *c, cmp_candidate);
-  /* Local stage: polish from the best candidates until satisfied or out of
-   * budget; each polish gets a share of what is left, at least 40 n. */
   double *x0 = malloc(n * sizeof *x0);
   if (!x0) {
     free(u), free(c), free(base);
     return ISO_ENOMEM;
   }
-  for (size_t k = 0; k < have && !s->stopping && r->objective > 0; k++) {
-    memcpy(x0, u + c[k].index * n, n * sizeof *x0);
-    size_t left = s->budget - r->evaluations;
-    size_t share = left / 4 > 40 * n ? left / 4 : 40 * n;
-    if (share > left)
-      share = left;
-    if (share < 2 * n + 2)
-      break;
-    if (polish(s, x0, share, 0.1))
-      break;
+  /* Rounds until satisfied, out of budget or stopped.  Each round: a
+   * global stage (round 0: the start and Halton points 1..samples; later
+   * rounds: the next samples points of the sequence), then a local stage
+   * that polishes from the round's best candidates in turn, each polish
+   * getting a quarter of what is left, at least 40 n evaluations. */
+  for (size_t round = 0; !s->stopping && (round == 0 || r->objective > 0); round++) {
+    size_t have = 0;
+    for (size_t k = round ? 1 : 0; k <= samples && !s->stopping; k++) {
+      double *uk = u + k * n;
+      if (k > 0)
+        for (size_t i = 0; i < n; i++)
+          uk[i] = halton(round * samples + k, base[i]);
+      c[have].f = evaluate(s, uk, NULL);
+      c[have].index = k;
+      have++;
+      if (r->objective <= 0)
+        break;
+    }
+    qsort(c, have, sizeof *c, cmp_candidate);
+    size_t k;
+    for (k = 0; k < have && !s->stopping && r->objective > 0; k++) {
+      memcpy(x0, u + c[k].index * n, n * sizeof *x0);
+      size_t left = s->budget - r->evaluations;
+      size_t share = left / 4 > 40 * n ? left / 4 : 40 * n;
+      if (share > left)
+        share = left;
+      if (share < 2 * n + 2 || polish(s, x0, share, 0.1))
+        break;
+    }
+    if (k < have && !s->stopping && r->objective > 0)
+      break; /* the budget is too small for another polish */
   }
   free(x0), free(u), free(c), free(base);
   return ISO_OK;

@@ -1,10 +1,11 @@
 /*
  * isolayout/optimize.h - search the design variables with NLopt.
  *
- * algorithm "auto": a global stage that evaluates the start point and a
- * Halton low-discrepancy sample covering the bounds, then local polishes
- * (NLopt LN_BOBYQA in the unit-scaled box) from the best points in turn,
- * until every goal is satisfied (objective 0) or the budget is spent.
+ * algorithm "auto": rounds of a global stage that evaluates a Halton
+ * low-discrepancy sample covering the bounds (and, first, the start point)
+ * and local polishes (NLopt LN_BOBYQA in the unit-scaled box) from the
+ * round's best points in turn, until every goal is satisfied (objective
+ * 0), the budget is spent or the caller stops it.
  * Hard goals enter its objective weighted by ISO_HARD_WEIGHT.
  *
  * Any other name is an NLopt algorithm ("LN_BOBYQA", "LD_MMA",
