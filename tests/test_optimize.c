@@ -653,8 +653,11 @@ static void test_degenerate_all_rejected(void)
       "    - band: {modes: all, min_hz: 10, max_hz: 40}\n");
   if (!p)
     return;
-  const char *algs[] = {"auto", "LD_MMA", "LN_COBYLA"};
-  for (size_t a = 0; a < 3; a++) {
+  /* Not LN_COBYLA: with NLopt 2.7.1 its cobyla() loops forever on a box
+   * this far out without calling the objective again, so neither the
+   * budget, max_seconds nor the stop flag can end it. */
+  const char *algs[] = {"auto", "LD_MMA", "LN_BOBYQA", "GN_ISRES"};
+  for (size_t a = 0; a < 4; a++) {
     iso_optimize_options opt = options_for(p, algs[a], 200);
     iso_optimize_result r;
     ASSERT_EQ_INT(iso_optimize(iso_problem_model(p), iso_problem_design(p), &opt, &r), ISO_OK);

@@ -301,12 +301,28 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
     fprintf(f, "(No damping section: transmissibility pictures are not drawn.)\n");
 }
 
+/* mkdir -p: creates dir and any missing parents. */
+static int make_dirs(const char *dir)
+{
+  char buf[1024];
+  if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf)
+    return -1;
+  for (char *p = buf + 1; *p; p++)
+    if (*p == '/') {
+      *p = '\0';
+      if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+        return -1;
+      *p = '/';
+    }
+  return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
+}
+
 static int write_outputs(const opt_args *a, const char *dir, const iso_model *base,
                          const iso_design *d, const iso_optimize_result *r)
 {
   outdir o;
   snprintf(o.dir, sizeof o.dir, "%s", dir);
-  if (mkdir(dir, 0777) != 0 && errno != EEXIST) {
+  if (make_dirs(dir) != 0) {
     fprintf(stderr, "isolayout optimize: error: cannot create %s: %s\n", dir, strerror(errno));
     return -1;
   }

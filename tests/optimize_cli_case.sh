@@ -1,0 +1,52 @@
+#!/bin/sh
+# optimize_cli_case.sh BIN ROOT CASE - command-level checks of `isolayout optimize`.
+set -u
+bin=$1 root=$2 case=$3
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+cd "$root" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+case $case in
+nested_out_dir)
+  "$bin" optimize problems/seed_band_study.yaml --out "$tmp/a/b/c" >/dev/null || fail "exit $?"
+  [ -s "$tmp/a/b/c/best.yaml" ] || fail "no best.yaml in a new nested directory" ;;
+json_is_the_summary)
+  "$bin" optimize problems/avionics_box_si.yaml --out "$tmp/o" --json >"$tmp/stdout" || fail "exit $?"
+  [ "$(wc -l <"$tmp/stdout")" -eq 1 ] || fail "--json printed more than one line"
+  grep -q '^{"status": "satisfied", "objective": 0, ' "$tmp/stdout" || fail "not the summary: $(cat "$tmp/stdout")"
+  cmp -s "$tmp/stdout" "$tmp/o/summary.json" || fail "stdout differs from summary.json" ;;
+best_reanalyzes_to_same_modes)
+  for s in seed_band_study avionics_box_si decoupling_study; do
+    "$bin" optimize "problems/$s.yaml" --out "$tmp/$s" --json >"$tmp/sum" || fail "$s exit $?"
+    want=$(sed 's/.*"frequencies_hz": \(\[[^]]*\]\).*/\1/' "$tmp/sum")
+    "$bin" modes "$tmp/$s/best.yaml" --json >"$tmp/modes" || fail "modes of best.yaml: exit $?"
+    got=$(sed 's/.*"frequencies_hz": \(\[[^]]*\]\).*/\1/' "$tmp/modes")
+    [ -n "$want" ] && [ "$want" = "$got" ] || fail "$s: optimize reported $want, best.yaml gives $got"
+  done ;;
+unmet_exit_1)
+  sed 's/min_hz: 40, max_hz: 80/min_hz: 400, max_hz: 410/' problems/seed_band_study.yaml >"$tmp/p.yaml"
+  "$bin" optimize "$tmp/p.yaml" --out "$tmp/o" --max-evaluations 300 >/dev/null
+  st=$?
+  [ $st -eq 1 ] || fail "exit $st, expected 1 for unmet goals"
+  grep -q '"status": "unsatisfied"' "$tmp/o/summary.json" || fail "summary status" ;;
+bad_input_no_output)
+  printf 'units: SI\nbody: {mass: -1, inertia: [1, 1, 1]}\n' >"$tmp/bad.yaml"
+  "$bin" optimize "$tmp/bad.yaml" --out "$tmp/o" >"$tmp/stdout" 2>"$tmp/stderr"
+  st=$?
+  [ $st -eq 2 ] || fail "exit $st, expected 2"
+  [ ! -e "$tmp/o" ] || fail "an output directory was created for bad input"
+  [ ! -s "$tmp/stdout" ] || fail "stdout not empty"
+  grep -q "bad.yaml:2:14: error: body.mass must be > 0" "$tmp/stderr" || fail "stderr: $(cat "$tmp/stderr")" ;;
+no_design_section)
+  "$bin" optimize problems/seed_example1.yaml --out "$tmp/o" >"$tmp/stdout" 2>"$tmp/stderr"
+  st=$?
+  [ $st -eq 2 ] || fail "exit $st, expected 2"
+  grep -q "seed_example1.yaml:1:1: error: optimize needs a 'design' section" "$tmp/stderr" || fail "stderr: $(cat "$tmp/stderr")" ;;
+deterministic)
+  "$bin" optimize problems/decoupling_study.yaml --out "$tmp/a" --algorithm GN_ISRES --max-evaluations 3000 >/dev/null
+  "$bin" optimize problems/decoupling_study.yaml --out "$tmp/b" --algorithm GN_ISRES --max-evaluations 3000 >/dev/null
+  cmp -s "$tmp/a/best.yaml" "$tmp/b/best.yaml" || fail "best.yaml differs between two runs"
+  cmp -s "$tmp/a/history.csv" "$tmp/b/history.csv" || fail "history.csv differs between two runs" ;;
+*) fail "unknown case $case" ;;
+esac
+echo "PASS $case"
