@@ -78,16 +78,20 @@ void iso__design_free(iso_design *d)
 /* The fields already driven, [n_iso * ISO_FIELD_COUNT]: variable index + 1. */
 typedef struct claim_map {
   size_t *owner;
+  const iso_var_int *vars; /* to name the owner */
 } claim_map;
 
 static int add_link(iso_pctx *c, const ynode *at, iso_var_int *v, size_t vi, claim_map *cl,
                     size_t iso, iso_field f, double sign, const iso_model *m)
 {
   size_t slot = iso * ISO_FIELD_COUNT + (size_t)f;
+  if (cl->owner[slot] == vi + 1)
+    return iso__pfail(c, at, "%s.%s is listed twice in variable '%s'", m->iso[iso].name,
+                      iso_field_name(f), v->name);
   if (cl->owner[slot])
-    return iso__pfail(c, at, "%s.%s is already driven by variable %zu; a field can have "
+    return iso__pfail(c, at, "%s.%s is already driven by variable '%s'; a field can have "
                              "only one variable",
-                      m->iso[iso].name, iso_field_name(f), cl->owner[slot]);
+                      m->iso[iso].name, iso_field_name(f), cl->vars[cl->owner[slot] - 1].name);
   cl->owner[slot] = vi + 1;
   iso_link *p = realloc(v->links, (v->n_links + 1) * sizeof *p);
   if (!p)
@@ -187,8 +191,10 @@ static int read_variable(iso_pctx *c, const ynode *n, size_t vi, iso_design *d,
       return -1;
   }
   if (!(v->start >= v->lo && v->start <= v->hi))
-    return iso__pfail(c, e ? e : n, "start %g of variable '%s' is outside its bounds [%g, %g]",
-                      v->start, v->name, v->lo, v->hi);
+    return iso__pfail(c, e ? e : n,
+                      "start %.17g of variable '%s'%s is outside its bounds [%.17g, %.17g]",
+                      v->start, v->name, e ? "" : " (the layout's value, as no start is given)",
+                      v->lo, v->hi);
   for (size_t l = 0; l < v->n_links; l++) {
     const iso_link *k = &v->links[l];
     double lowest = k->sign > 0 ? v->lo : -v->hi; /* smallest field value */
@@ -384,7 +390,7 @@ static int read_optimizer(iso_pctx *c, const ynode *n, iso_optimizer_settings *o
     if (iso__pnumber(c, e, "max_evaluations", &v))
       return -1;
     if (v != floor(v) || v < 1 || v > 1e12)
-      return iso__pfail(c, e, "max_evaluations must be a positive integer, got %g", v);
+      return iso__pfail(c, e, "max_evaluations must be an integer in [1, 1e12], got %g", v);
     o->max_evaluations = (size_t)v;
   }
   if ((e = iso__pget(n, "max_seconds"))) {
@@ -412,7 +418,7 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
   if (iso__pexpect_map(c, n, "design") || iso__pcheck_keys(c, n, "design", keys))
     return -1;
   iso_design *d = calloc(1, sizeof *d);
-  claim_map cl = {NULL};
+  claim_map cl = {NULL, NULL};
   if (!d)
     return iso__pfail(c, n, "out of memory");
   strcpy(d->opt.algorithm, "auto");
@@ -430,6 +436,7 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
   cl.owner = calloc(m->n_iso * ISO_FIELD_COUNT, sizeof *cl.owner);
   d->var = calloc(vars->n, sizeof *d->var);
   d->pub = calloc(vars->n, sizeof *d->pub);
+  cl.vars = d->var;
   if (!cl.owner || !d->var || !d->pub) {
     iso__pfail(c, n, "out of memory");
     goto fail;

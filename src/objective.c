@@ -355,11 +355,14 @@ static void score_band(scorer *s, const iso_goal *g, const iso_evaluation *ev,
 static void score_target(scorer *s, const iso_goal *g, const iso_evaluation *ev,
                          iso_goal_result *r)
 {
-  double f = ev->modes.freq_hz[g->mode];
-  double l = log(floor_hz(f) / g->hz);
+  /* Met inside [hz (1 - tol), hz (1 + tol)]; outside, the log distance to
+   * the nearer end. */
+  double f = ev->modes.freq_hz[g->mode], lf = log(floor_hz(f));
+  double above = lf - log(g->hz * (1.0 + g->tolerance));
+  double below = log(g->hz * (1.0 - g->tolerance)) - lf;
   if (s->want_grad)
-    dg_lnf(s, &ev->modes, g->mode, l >= 0 ? 1.0 : -1.0, 0);
-  item(s, fabs(l) - log1p(g->tolerance));
+    dg_lnf(s, &ev->modes, g->mode, above >= below ? 1.0 : -1.0, 0);
+  item(s, above >= below ? above : below);
   r->value = f;
   r->margin = g->tolerance - fabs(f / g->hz - 1.0);
 }

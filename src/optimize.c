@@ -128,13 +128,21 @@ static int grow_history(search *s)
   return 0;
 }
 
+/* Unit box -> bounds.  lo + u (hi - lo) can round past hi at u = 1: clamp,
+ * so the best point always lies inside the bounds best.yaml declares. */
+static double unscale(const search *s, size_t i, double u)
+{
+  double x = s->lo[i] + u * (s->hi[i] - s->lo[i]);
+  return x < s->lo[i] ? s->lo[i] : x > s->hi[i] ? s->hi[i] : x;
+}
+
 /* The one place an evaluation happens. */
 static double evaluate(search *s, const double *xin, double *grad)
 {
   const double *x = xin;
   if (s->unit) {
     for (size_t i = 0; i < s->n; i++)
-      s->xs[i] = s->lo[i] + xin[i] * (s->hi[i] - s->lo[i]);
+      s->xs[i] = unscale(s, i, xin[i]);
     x = s->xs;
   }
   double f = iso_objective_eval(s->obj, x, grad, NULL);
@@ -183,7 +191,7 @@ static double nlopt_constraint(unsigned n, const double *u, double *grad, void *
   hard_ctx *h = data;
   search *s = h->s;
   for (size_t i = 0; i < s->n; i++)
-    s->xc[i] = s->lo[i] + u[i] * (s->hi[i] - s->lo[i]);
+    s->xc[i] = unscale(s, i, u[i]);
   double c = iso_objective_constraint(s->obj, h->goal, s->xc, grad);
   if (grad)
     for (size_t i = 0; i < s->n; i++)

@@ -204,5 +204,7 @@ int iso__pbool(iso_pctx *c, const ynode *n, const char *what, int *out)
       return 0;
     }
   }
+  if (n->kind == YN_SCALAR)
+    return iso__pfail(c, n, "%s must be true or false, got '%.40s'", what, n->text);
   return iso__pfail(c, n, "%s must be true or false", what);
 }

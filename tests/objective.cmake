@@ -16,6 +16,7 @@ set(ISO_OBJECTIVE_CASES
   gradient_fd
   gradient_lnf
   assign_on_layouts
+  repeated_points
   degenerate_zero_stiffness
   degenerate_rejected_layout
 )

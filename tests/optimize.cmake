@@ -4,6 +4,7 @@ set(ISO_OPTIMIZE_CASES
   known_bounce_target
   known_rocking_position
   known_compromise
+  known_upper_bound
   determinism_auto
   determinism_isres
   determinism_cobyla

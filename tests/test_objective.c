@@ -7,7 +7,7 @@
  * modal solution of the same layout (iso_modal_solve on a clone of the
  * problem's model with the design applied) and the formulas of the header:
  *   band        per selected mode: g = max(ln(min_hz/f), ln(f/max_hz))
- *   target      g = |ln(f/hz)| - ln(1 + tolerance)
+ *   target      g = max(ln(f / (hz (1 + tol))), ln(hz (1 - tol) / f))
  *   decoupling  per selected mode: g = min_fraction - KED share of its DOF
  *   separation  per consecutive pair: g = ln(min_ratio) - ln(f_{j+1}/f_j)
  *   penalty = weight * sum max(0, g)^2, f = sum penalties (hard goals times
@@ -282,7 +282,11 @@ static void ref_score(const iso_goal *g, const iso_modes *md, const int assign[6
     }
     break;
   case ISO_GOAL_TARGET:
-    r->item[r->n++] = fabs(log(floor_hz(md->freq_hz[g->mode]) / g->hz)) - log(1 + g->tolerance);
+  {
+    double lf = log(floor_hz(md->freq_hz[g->mode]));
+    double above = lf - log(g->hz * (1 + g->tolerance)), below = log(g->hz * (1 - g->tolerance)) - lf;
+    r->item[r->n++] = above > below ? above : below;
+  }
     break;
   case ISO_GOAL_DECOUPLING:
     for (int j = 0; j < 6; j++)
@@ -598,7 +602,8 @@ static void test_goal_target(void)
     const double hz[6] = {f[0] * 1.005, f[1] / 1.04, f[2], f[3] * 1.2, f[4] / 1.3, f[5] * 1.02};
     const double tol[6] = {0.01, 0.05, 0, 0.05, 0.1, 0.01};
     for (int i = 0; i < 6; i++) {
-      double g = fabs(log(f[i] / hz[i])) - log(1 + tol[i]);
+      double above = log(f[i] / (hz[i] * (1 + tol[i]))), below = log(hz[i] * (1 - tol[i]) / f[i]);
+      double g = above > below ? above : below;
       double pen = g > 0 ? g * g : 0;
       ASSERT_NEAR(ev.goal[i].penalty, pen, 1e-12 * pen);
       ASSERT_NEAR(ev.goal[i].value, f[i], 1e-12 * f[i]);
@@ -789,7 +794,7 @@ static void test_hard_goals(void)
   ASSERT_REL(e0.objective, pen[0] + ISO_HARD_WEIGHT * (pen[1] + pen[2] + pen[3]) + pen[4], 1e-14);
   ASSERT_REL(e1.objective, pen[0] + pen[4], 1e-14);
   /* The documented target penalty of the hard goal, weight 2. */
-  double g = log(1.5) - log(1.01);
+  double g = log(1.5) + log(0.99); /* below the target: ln(hz (1 - tol) / f) */
   ASSERT_REL(pen[1], 2 * g * g, 1e-12);
 
   /* Constraints: the max item violation, negative when met. */
@@ -1197,6 +1202,76 @@ static void test_assign_on_layouts(void)
   ASSERT_TRUE(shared >= 20);
 }
 
+/* The objective reuses the last modal solution for a repeated x: any
+ * order of eval / constraint calls, with and without gradients, gives what
+ * a fresh objective gives. */
+static void test_repeated_points(void)
+{
+  uint64_t rng = 31337;
+  sample s = {{0}, 0, {0}, {0}, {0}};
+  random_layout(&rng, &s);
+  iso_problem *p = sample_with_goals(&s, "    - band: {modes: all, min_hz: 30, max_hz: 35}\n"
+                                         "    - decoupling: {min_fraction: 0.99, hard: true}\n"
+                                         "    - separation: {min_ratio: 1.5, hard: true}\n");
+  sb_free(&s.lay);
+  if (!p)
+    return;
+  const iso_design *d = iso_problem_design(p);
+  size_t n = iso_design_variable_count(d);
+  double x0[16], x1[16];
+  start_point(d, x0);
+  memcpy(x1, x0, sizeof x0);
+  x1[3] *= 1.1;
+  x1[0] += 0.5;
+  /* Fresh references, one objective per value. */
+  double f0, g0[16], f1, g1[16], c0, cg0[16], c1, cg1[16];
+  for (int hac = 0; hac <= 1; hac++) {
+    iso_objective *r = iso_objective_new(iso_problem_model(p), d, hac);
+    f0 = iso_objective_eval(r, x0, g0, NULL);
+    iso_objective_free(r);
+    r = iso_objective_new(iso_problem_model(p), d, hac);
+    f1 = iso_objective_eval(r, x1, g1, NULL);
+    iso_objective_free(r);
+    r = iso_objective_new(iso_problem_model(p), d, hac);
+    c0 = iso_objective_constraint(r, 1, x0, cg0);
+    iso_objective_free(r);
+    r = iso_objective_new(iso_problem_model(p), d, hac);
+    c1 = iso_objective_constraint(r, 2, x1, cg1);
+    iso_objective_free(r);
+
+    iso_objective *o = iso_objective_new(iso_problem_model(p), d, hac);
+    double g[16], f;
+    iso_evaluation ev;
+    /* value first, then the gradient at the same x */
+    f = iso_objective_eval(o, x0, NULL, &ev);
+    ASSERT_NEAR(f, f0, 0);
+    f = iso_objective_eval(o, x0, g, &ev);
+    ASSERT_NEAR(f, f0, 0);
+    ASSERT_TRUE(memcmp(g, g0, n * sizeof *g) == 0);
+    ASSERT_NEAR(iso_objective_last(o)->objective, f0, 0);
+    /* constraints in between, at the same x and elsewhere */
+    ASSERT_NEAR(iso_objective_constraint(o, 1, x0, g), c0, 0);
+    ASSERT_TRUE(memcmp(g, cg0, n * sizeof *g) == 0);
+    ASSERT_NEAR(iso_objective_eval(o, x0, g, NULL), f0, 0);
+    ASSERT_TRUE(memcmp(g, g0, n * sizeof *g) == 0);
+    ASSERT_NEAR(iso_objective_constraint(o, 2, x1, NULL), c1, 0);
+    ASSERT_NEAR(iso_objective_eval(o, x1, g, &ev), f1, 0);
+    ASSERT_TRUE(memcmp(g, g1, n * sizeof *g) == 0);
+    ASSERT_NEAR(ev.objective, f1, 0);
+    ASSERT_NEAR(iso_objective_constraint(o, 2, x1, g), c1, 0);
+    ASSERT_TRUE(memcmp(g, cg1, n * sizeof *g) == 0);
+    ASSERT_NEAR(iso_objective_eval(o, x0, NULL, &ev), f0, 0);
+    ASSERT_NEAR(ev.objective, f0, 0);
+    /* the same x in a different array */
+    double x0b[16];
+    memcpy(x0b, x0, sizeof x0b);
+    ASSERT_NEAR(iso_objective_eval(o, x0b, g, NULL), f0, 0);
+    ASSERT_TRUE(memcmp(g, g0, n * sizeof *g) == 0);
+    iso_objective_free(o);
+  }
+  iso_problem_free(p);
+}
+
 /* ---- degenerate layouts ---------------------------------------------------- */
 
 #define ZERO_K_TEXT \
@@ -1258,7 +1333,7 @@ static void test_degenerate_zero_stiffness(void)
       ASSERT_REL(ev.goal[0].penalty, 6 * g * g, 1e-12);
       ASSERT_NEAR(ev.goal[1].penalty, 0, 0);
       ASSERT_REL(ev.goal[2].penalty, g * g, 1e-12);
-      g = log(15 / ISO_FREQ_FLOOR_HZ) - log(1.01);
+      g = log(15 * 0.99 / ISO_FREQ_FLOOR_HZ);
       ASSERT_REL(ev.goal[3].penalty, g * g, 1e-12);
       g = log(1.2);
       ASSERT_REL(ev.goal[5].penalty, 5 * g * g, 1e-12);
@@ -1336,6 +1411,7 @@ static const test_case cases[] = {
     {"gradient_fd", test_gradient_fd},
     {"gradient_lnf", test_gradient_lnf},
     {"assign_on_layouts", test_assign_on_layouts},
+    {"repeated_points", test_repeated_points},
     {"degenerate_zero_stiffness", test_degenerate_zero_stiffness},
     {"degenerate_rejected_layout", test_degenerate_rejected_layout},
 };

@@ -96,8 +96,10 @@ static void check_result(const iso_problem *p, const iso_optimize_options *opt,
   if (r->best.n_satisfied != ev.n_satisfied)
     FAILF("%s: best.n_satisfied %zu, recomputed %zu", what, r->best.n_satisfied, ev.n_satisfied);
   /* History: every evaluation's objective, and the best so far. */
+  if (r->history_length != r->evaluations)
+    FAILF("%s: history_length %zu, evaluations %zu", what, r->history_length, r->evaluations);
   double lo = INFINITY;
-  for (size_t e = 0; e < r->evaluations; e++) {
+  for (size_t e = 0; e < r->history_length; e++) {
     if (isnan(r->history[e]) || isnan(r->history_best[e])) {
       FAILF("%s: NaN in the history at %zu", what, e);
       break;
@@ -406,6 +408,50 @@ static void test_known_compromise(void)
   iso_problem_free(p);
 }
 
+/* (4) An optimum on a bound.  Target 60 Hz on the bounce mode is out of
+ * reach (ky's upper bound gives 35.9 Hz), so the optimum is ky = hi.  The
+ * bounds are chosen so that lo + 1 * (hi - lo) rounds above hi (1644.7 +
+ * 2 ulp): a search in the unit box must still report x inside the bounds,
+ * and best.yaml must read back. */
+static void test_known_upper_bound(void)
+{
+  const double lo = 482.9, hi = 1644.7;
+  volatile double span = hi - lo; /* the unit box's scaling, as the search does it */
+  ASSERT_TRUE(lo + 1.0 * span > hi);
+  char text[4096];
+  snprintf(text, sizeof text,
+           "units: in-lbf\n"
+           "gravity: 386.089\n"
+           "body: {mass: 50, inertia: [300, 400, 300]}\n"
+           "defaults: {stiffness: [20000, 1000, 20000]}\n"
+           "isolators:\n"
+           "  - {name: I1, position: [6, 0, 5]}\n"
+           "  - {name: I2, position: [6, 0, -5]}\n"
+           "  - {name: I3, position: [-6, 0, 5]}\n"
+           "  - {name: I4, position: [-6, 0, -5]}\n"
+           "design:\n"
+           "  variables:\n"
+           "    - {name: ky, set: [\"*.ky\"], bounds: [%.17g, %.17g], start: 1000}\n"
+           "  goals:\n"
+           "    - target: {mode: 1, hz: 60, tolerance: 0.001}\n",
+           lo, hi);
+  iso_problem *p = load_text(text);
+  if (!p)
+    return;
+  const char *algs[] = {"auto", "LN_BOBYQA", "LD_MMA", "LN_COBYLA", "LD_SLSQP"};
+  for (size_t a = 0; a < 5; a++) {
+    iso_optimize_options opt = options_for(p, algs[a], 500);
+    iso_optimize_result r;
+    ASSERT_EQ_INT(iso_optimize(iso_problem_model(p), iso_problem_design(p), &opt, &r), ISO_OK);
+    check_result(p, &opt, &r, algs[a]);
+    ASSERT_EQ_INT(r.outcome, ISO_OPT_UNSATISFIED);
+    ASSERT_REL(r.x[0], hi, 1e-9);
+    check_written_best(p, &r);
+    iso_optimize_result_free(&r);
+  }
+  iso_problem_free(p);
+}
+
 /* ---- a 7-variable study (the band study of problems/) ---------------------- */
 
 #define STUDY_TEXT \
@@ -440,7 +486,8 @@ static int same_result(const iso_optimize_result *a, const iso_optimize_result *
   return a->n == b->n && a->evaluations == b->evaluations &&
          memcmp(a->x, b->x, a->n * sizeof *a->x) == 0 &&
          memcmp(&a->objective, &b->objective, sizeof a->objective) == 0 &&
-         memcmp(a->history, b->history, a->evaluations * sizeof *a->history) == 0 &&
+         a->history_length == b->history_length &&
+         memcmp(a->history, b->history, a->history_length * sizeof *a->history) == 0 &&
          a->nlopt_code == b->nlopt_code && a->outcome == b->outcome &&
          a->local_runs == b->local_runs;
 }
@@ -543,7 +590,7 @@ static void stop_run(const char *alg, const char *local)
   /* x is the best seen. */
   double best = INFINITY;
   size_t at = 0;
-  for (size_t e = 0; e < r.evaluations; e++)
+  for (size_t e = 0; e < r.history_length; e++)
     if (r.history[e] < best)
       best = r.history[e], at = e;
   ASSERT_NEAR(r.objective, best, 0);
@@ -609,7 +656,7 @@ static void degenerate_run(const char *alg, int hard)
   iso_optimize_result r;
   ASSERT_EQ_INT(iso_optimize(iso_problem_model(p), iso_problem_design(p), &opt, &r), ISO_OK);
   check_result(p, &opt, &r, alg);
-  for (size_t e = 0; e < r.evaluations; e++)
+  for (size_t e = 0; e < r.history_length; e++)
     if (!isfinite(r.history[e])) {
       FAILF("%s: evaluation %zu scored %g", alg, e, r.history[e]);
       break;
@@ -653,11 +700,11 @@ static void test_degenerate_all_rejected(void)
       "    - band: {modes: all, min_hz: 10, max_hz: 40}\n");
   if (!p)
     return;
-  /* Not LN_COBYLA: with NLopt 2.7.1 its cobyla() loops forever on a box
-   * this far out without calling the objective again, so neither the
-   * budget, max_seconds nor the stop flag can end it. */
-  const char *algs[] = {"auto", "LD_MMA", "LN_BOBYQA", "GN_ISRES"};
-  for (size_t a = 0; a < 4; a++) {
+  /* LN_COBYLA in the variables' own units looped forever inside NLopt's
+   * cobyla() on a box this far out (never calling back, so no budget, time
+   * limit or stop flag could end it); in the unit box it must finish. */
+  const char *algs[] = {"auto", "LD_MMA", "LN_BOBYQA", "GN_ISRES", "LN_COBYLA"};
+  for (size_t a = 0; a < 5; a++) {
     iso_optimize_options opt = options_for(p, algs[a], 200);
     iso_optimize_result r;
     ASSERT_EQ_INT(iso_optimize(iso_problem_model(p), iso_problem_design(p), &opt, &r), ISO_OK);
@@ -843,6 +890,7 @@ static const test_case cases[] = {
     {"known_bounce_target", test_known_bounce_target},
     {"known_rocking_position", test_known_rocking_position},
     {"known_compromise", test_known_compromise},
+    {"known_upper_bound", test_known_upper_bound},
     {"determinism_auto", test_determinism_auto},
     {"determinism_isres", test_determinism_isres},
     {"determinism_cobyla", test_determinism_cobyla},

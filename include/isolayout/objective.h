@@ -8,7 +8,7 @@
  * Each goal is a set of items with a signed violation g (g <= 0 when the
  * item is met) and penalty = sum max(0, g)^2:
  *   band        per selected mode: g = max(ln(min_hz/f), ln(f/max_hz))
- *   target      g = |ln(f/hz)| - ln(1 + tolerance)
+ *   target      g = max(ln(f / (hz (1 + tol))), ln(hz (1 - tol) / f))
  *   decoupling  per selected mode: g = min_fraction - KED share of the DOF
  *               the mode is assigned to
  *   separation  per consecutive pair: g = ln(min_ratio) - ln(f_{j+1}/f_j)

@@ -1,0 +1,121 @@
+/*
+ * isolayout/environment.h - the environments a layout must survive, and
+ * the responses to them (problem file key `environments:`; isolator keys
+ * `rated_load`, `sway_space`).  Format in docs/environments.md.
+ *
+ * Kinds: psd (random base acceleration, G^2/Hz, log-log between points),
+ * half_sine (a base acceleration pulse), time_history (a recorded base
+ * acceleration, piecewise linear between samples), sine (steady-state base
+ * acceleration, a sweep or a list of frequencies), static (quasi-static load
+ * factors on the body).  "G" is the file's gravity (in-lbf: the gravity
+ * divisor, in/s^2) or 9.80665 m/s^2 (SI): iso_model_g().
+ *
+ * Every response is a linear output of the modal solution (modal.h).  For
+ * base acceleration a along axis d and mode j with D_j = w_j^2 - w^2 +
+ * 2 i zeta_j w_j w, the relative modal coordinate is q_j = -Gamma_jd a / D_j;
+ * an output is
+ *   absolute acceleration along unit u at offset r:  u_d a + sum_j c_j q_j''
+ *   relative displacement along u at offset r:       sum_j c_j q_j
+ * with c_j = (u, r x u) . phi_j, the output's modal coefficients.  CG DOFs
+ * are u = e_k at r = 0 (rotations use the rotational components), points
+ * are translations at r = point - cg, and an isolator's deflection along its
+ * local axis l is u = R e_l at its offset; its force is k_l times that.
+ *
+ * Ownership: environments belong to the problem (iso_problem_environment());
+ * iso_env_result arrays are allocated by iso_env_analyze() and released by
+ * iso_env_result_free().
+ */
+#ifndef ISOLAYOUT_ENVIRONMENT_H
+#define ISOLAYOUT_ENVIRONMENT_H
+
+#include <stddef.h>
+
+#include "isolayout/export.h"
+#include "isolayout/modal.h"
+#include "isolayout/model.h"
+#include "isolayout/status.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum iso_env_kind {
+  ISO_ENV_PSD = 0,
+  ISO_ENV_HALF_SINE,
+  ISO_ENV_TIME_HISTORY,
+  ISO_ENV_SINE,
+  ISO_ENV_STATIC,
+  ISO_ENV_KIND_COUNT
+} iso_env_kind;
+
+typedef struct iso_environment {
+  const char *name;
+  iso_env_kind kind;
+  int axis;              /* base input axis 0..2 (x, y, z); -1 for static */
+  size_t n;              /* psd: breakpoints; time_history: samples; sine: frequencies */
+  const double *f_hz;    /* psd breakpoints (ascending), sine frequencies (ascending) */
+  const double *value;   /* psd: G^2/Hz (> 0); time_history: acceleration, G */
+  const double *t_s;     /* time_history: seconds, strictly ascending */
+  double peak_g;         /* half_sine */
+  double duration_s;     /* half_sine */
+  double amplitude_g;    /* sine */
+  int sweep;             /* sine: f_hz[0]..f_hz[1] log-swept (n == 2) */
+  double load_g[3];      /* static: load factors along x, y, z, G */
+  int line;              /* where it is in the file (1-based) */
+} iso_environment;
+
+ISO_API const char *iso_env_kind_name(iso_env_kind k); /* "psd", "half_sine", ... */
+
+/* ---- isolator limits (stored in the model) ------------------------------- */
+/* 0 means "no limit".  rated_load in force units, sway_space in length. */
+ISO_API iso_status iso_model_set_isolator_limits(iso_model *m, size_t i, double rated_load,
+                                                 double sway_space);
+ISO_API void iso_model_get_isolator_limits(const iso_model *m, size_t i, double *rated_load,
+                                           double *sway_space);
+
+/* ---- analyses ------------------------------------------------------------ */
+
+typedef struct iso_env_isolator {
+  double deflection[3]; /* local axes: RMS (psd), peak |.| (half_sine, time_history,
+                           sine), signed value (static); length */
+  double force[3];      /* k_l * deflection_l; force */
+  double sway_fraction; /* max_l |deflection_l| (3 x RMS for psd) / sway_space; NaN: no limit */
+  double load_fraction; /* |force| (vector magnitude) / rated_load; NaN: no limit */
+} iso_env_isolator;
+
+typedef struct iso_env_result {
+  iso_env_kind kind;
+  /* CG DOFs: GRMS (psd), peak absolute acceleration (half_sine,
+   * time_history), largest steady-state amplitude (sine), in G for
+   * translations and rad/s^2 for rotations; static: deflection (length,
+   * rad). */
+  double cg[6];
+  size_t n_points;
+  double (*point)[3];      /* [n_points]: the same for each point's translations, G or length */
+  size_t n_iso;
+  iso_env_isolator *iso;   /* [n_iso] */
+  /* Curves for pictures and CSV (NULL for static):
+   *   psd: frequency grid, response PSD of the CG DOFs (G^2/Hz, (rad/s^2)^2/Hz)
+   *   transient: time, absolute acceleration of the CG DOFs
+   *   sine: frequency grid, steady-state amplitude of the CG DOFs */
+  size_t n_curve;
+  double *curve_x;         /* [n_curve] */
+  double *curve[6];        /* [6][n_curve] */
+  double *curve_input;     /* [n_curve]: the input (PSD, G; acceleration; amplitude) */
+  double max_sway_fraction, max_load_fraction; /* over isolators with limits; NaN if none */
+} iso_env_result;
+
+/* Analyzes one environment for a solved layout.  points: n_points offsets
+ * in the model frame (may be NULL).  zeta: modal damping (ignored for
+ * static).  OUT: *res.  Returns ISO_OK, ISO_EINVAL (bad environment),
+ * ISO_ERANGE (static load on an unrestrained layout), ISO_ENOMEM. */
+ISO_API iso_status iso_env_analyze(const iso_model *m, const iso_modes *modes,
+                                   const double zeta[6], const iso_environment *env,
+                                   const double (*points)[3], size_t n_points,
+                                   iso_env_result *res);
+ISO_API void iso_env_result_free(iso_env_result *res);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

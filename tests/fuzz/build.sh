@@ -1,0 +1,35 @@
+#!/bin/sh
+# Builds the libFuzzer target for the problem-file loader.
+#   tests/fuzz/build.sh [OUT]      (OUT defaults to build-fuzz/fuzz_problem)
+# Environment: CC (default clang), EXTRA_CFLAGS, SANITIZERS
+# (default fuzzer,address,undefined).
+# The library sources are compiled directly into the fuzzer with the
+# sanitizers (src/plot.c needs PLplot and is left out; the CLI too).
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+out=${1:-"$root/build-fuzz/fuzz_problem"}
+CC=${CC:-clang}
+SANITIZERS=${SANITIZERS:-fuzzer,address,undefined}
+mkdir -p "$(dirname "$out")"
+
+srcs=""
+for f in "$root"/src/*.c; do
+  case "$(basename "$f")" in
+    plot.c) ;;
+    *) srcs="$srcs $f" ;;
+  esac
+done
+
+# -fno-sanitize-recover: any UBSan finding aborts, so libFuzzer keeps it.
+# -ffp-contract=off as in CMakeLists.txt (bit-exact round trips).
+# shellcheck disable=SC2086
+$CC -std=gnu11 -g -O1 -fno-omit-frame-pointer -ffp-contract=off \
+  -fsanitize="$SANITIZERS" -fno-sanitize-recover=all \
+  -I"$root/include" -I"$root/src" \
+  $(pkg-config --cflags lapacke libfyaml nlopt) \
+  ${EXTRA_CFLAGS:-} \
+  $srcs "$here/fuzz_problem.c" \
+  -o "$out" \
+  $(pkg-config --libs lapacke libfyaml nlopt) -lm -ldl
+echo "built $out"
