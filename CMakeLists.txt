@@ -35,14 +35,18 @@ add_library(isolayout
   src/model.c
   src/modal.c
   src/response.c
+  src/transient.c
   src/yaml.c
   src/problem_read.c
   src/problem.c
+  src/environment_read.c
   src/design.c
   src/objective.c
   src/optimize.c
   src/problem_write.c
   src/plot.c
+  src/plot_env.c
+  src/environment.c
 )
 target_include_directories(isolayout
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
@@ -58,6 +62,7 @@ add_executable(isolayout_cli
   src/cli/cmd_frf.c
   src/cli/cmd_bench.c
   src/cli/cmd_optimize.c
+  src/cli/cmd_response.c
 )
 target_include_directories(isolayout_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 target_link_libraries(isolayout_cli PRIVATE isolayout m)

@@ -12,10 +12,12 @@
 #include <string.h>
 
 #include "design_int.h"
+#include "env_int.h"
 #include "model_int.h"
 
-static const char *const goal_names[ISO_GOAL_KIND_COUNT] = {"band", "target", "decoupling",
-                                                            "separation"};
+static const char *const goal_names[ISO_GOAL_KIND_COUNT] = {
+    "band", "target", "decoupling", "separation", "grms", "peak_acceleration", "sway",
+    "isolator_load", "static_deflection", "transmissibility"};
 
 const char *iso_goal_kind_name(iso_goal_kind k)
 {
@@ -93,11 +95,22 @@ static int add_link(iso_pctx *c, const ynode *at, iso_var_int *v, size_t vi, cla
                              "only one variable",
                       m->iso[iso].name, iso_field_name(f), cl->vars[cl->owner[slot] - 1].name);
   cl->owner[slot] = vi + 1;
-  iso_link *p = realloc(v->links, (v->n_links + 1) * sizeof *p);
-  if (!p)
-    return iso__pfail(c, at, "out of memory");
-  v->links = p;
-  p[v->n_links++] = (iso_link){iso, f, sign};
+  /* links and set_text grow together, so that they always have n_links
+   * entries (set_text NULL but for the first link of each entry). */
+  if (v->n_links == v->cap_links) {
+    size_t cap = v->cap_links ? 2 * v->cap_links : 4;
+    iso_link *p = realloc(v->links, cap * sizeof *p);
+    if (!p)
+      return iso__pfail(c, at, "out of memory");
+    v->links = p;
+    char **t = realloc(v->set_text, cap * sizeof *t);
+    if (!t)
+      return iso__pfail(c, at, "out of memory");
+    v->set_text = t;
+    v->cap_links = cap;
+  }
+  v->links[v->n_links] = (iso_link){iso, f, sign};
+  v->set_text[v->n_links++] = NULL;
   return 0;
 }
 
@@ -136,17 +149,12 @@ static int read_set_entry(iso_pctx *c, const ynode *e, iso_var_int *v, size_t vi
     if (add_link(c, e, v, vi, cl, i, f, sign, m))
       return -1;
   }
-  /* Keep the entry's text for each link it made (best.yaml writes it back). */
-  char **t = realloc(v->set_text, v->n_links * sizeof *t);
-  if (!t)
+  /* Keep the entry's text with its first link (best.yaml writes it back). */
+  char *text = malloc(strlen(s) + 1);
+  if (!text)
     return iso__pfail(c, e, "out of memory");
-  v->set_text = t;
-  for (size_t l = before; l < v->n_links; l++)
-    t[l] = NULL;
-  t[before] = malloc(strlen(s) + 1);
-  if (!t[before])
-    return iso__pfail(c, e, "out of memory");
-  strcpy(t[before], s);
+  strcpy(text, s);
+  v->set_text[before] = text;
   return 0;
 }
 
@@ -248,18 +256,136 @@ static int positive(iso_pctx *c, const ynode *n, const char *what, double *v)
   return 0;
 }
 
+/* dof: or at: (+ axis:) for goals on a CG DOF or a body point. */
+static int read_output(iso_pctx *c, const ynode *p, const char *what, iso_goal *g, int need)
+{
+  const ynode *dof = iso__pget(p, "dof"), *at = iso__pget(p, "at"), *axis = iso__pget(p, "axis");
+  if (need && !!dof == !!at)
+    return iso__pfail(c, p, "a %s takes exactly one of dof or at", what);
+  if (dof && at)
+    return iso__pfail(c, at, "a %s takes dof or at, not both", what);
+  if (dof && read_dof(c, dof, &g->dof))
+    return -1;
+  if (at) {
+    if (iso__pvector(c, at, "at", 3, g->at))
+      return -1;
+    g->has_at = 1;
+  }
+  if (axis) {
+    if (!at)
+      return iso__pfail(c, axis, "axis applies to a point (at)");
+    int a;
+    if (read_dof(c, axis, &a))
+      return -1;
+    if (a > 2)
+      return iso__pfail(c, axis, "axis of a point is x, y or z");
+    g->axis = a;
+  }
+  return 0;
+}
+
+static int read_env_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g)
+{
+  const ynode *e;
+  const char *s;
+  if (g->kind != ISO_GOAL_TRANSMISSIBILITY) {
+    if (!(e = iso__prequire(c, p, what, "environment")) ||
+        iso__pstring(c, e, "environment", &s))
+      return -1;
+    if (strlen(s) >= sizeof g->environment)
+      return iso__pfail(c, e, "environment name is too long");
+    strcpy(g->environment, s);
+    g->env_line = e->line;
+    g->env_col = e->col;
+  }
+  const char *limit = g->kind == ISO_GOAL_PEAK_ACCELERATION ? "max_g"
+                      : g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD
+                          ? "max_fraction"
+                          : "max";
+  if (!(e = iso__prequire(c, p, what, limit)) || positive(c, e, limit, &g->max))
+    return -1;
+  switch (g->kind) {
+  case ISO_GOAL_GRMS:
+  case ISO_GOAL_PEAK_ACCELERATION:
+    return read_output(c, p, what, g, 1);
+  case ISO_GOAL_STATIC_DEFLECTION:
+    return read_output(c, p, what, g, 0);
+  case ISO_GOAL_TRANSMISSIBILITY:
+    if (!(e = iso__prequire(c, p, what, "input")) || read_dof(c, e, &g->input))
+      return -1;
+    if (g->input > 2)
+      return iso__pfail(c, e, "input is a base excitation axis: x, y or z");
+    if (!(e = iso__prequire(c, p, what, "at_hz")) || positive(c, e, "at_hz", &g->at_hz))
+      return -1;
+    return read_output(c, p, what, g, 1);
+  default:
+    return 0;
+  }
+}
+
+int iso__design_bind(iso_pctx *c, iso_design *d, const iso_env_set *envs, const iso_model *m,
+                     const ynode *at)
+{
+  for (size_t i = 0; i < d->n_goal; i++) {
+    iso_goal *g = &d->goal[i];
+    if (g->kind < ISO_GOAL_GRMS)
+      continue;
+    ynode pos = {YN_SCALAR, g->env_line, g->env_col, 0, NULL, 0, 0, NULL, 0, NULL};
+    ynode gpos = {YN_SCALAR, g->line, g->col, 0, NULL, 0, 0, NULL, 0, NULL};
+    if (g->kind != ISO_GOAL_TRANSMISSIBILITY) {
+      const iso_environment *env = NULL;
+      for (size_t k = 0; envs && k < envs->n; k++)
+        if (strcmp(envs->env[k].name, g->environment) == 0)
+          env = &envs->env[k];
+      if (!env)
+        return iso__pfail(c, &pos, "no environment named '%s'", g->environment);
+      iso_env_kind k = env->kind;
+      int ok = g->kind == ISO_GOAL_GRMS                ? k == ISO_ENV_PSD
+               : g->kind == ISO_GOAL_PEAK_ACCELERATION ? (k == ISO_ENV_HALF_SINE ||
+                                                          k == ISO_ENV_TIME_HISTORY)
+               : g->kind == ISO_GOAL_ISOLATOR_LOAD ||
+                       g->kind == ISO_GOAL_STATIC_DEFLECTION
+                   ? k == ISO_ENV_STATIC
+                   : 1;
+      if (!ok)
+        return iso__pfail(c, &pos, "a %s goal cannot use the %s environment '%s'",
+                          goal_names[g->kind], iso_env_kind_name(k), env->name);
+      g->env = env;
+    }
+    if (g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD) {
+      int any = 0;
+      for (size_t k = 0; k < m->n_iso; k++)
+        any |= g->kind == ISO_GOAL_SWAY ? m->iso[k].sway_space > 0 : m->iso[k].rated_load > 0;
+      if (!any)
+        return iso__pfail(c, &gpos, "a %s goal needs isolators with a %s", goal_names[g->kind],
+                          g->kind == ISO_GOAL_SWAY ? "sway_space" : "rated_load");
+    }
+    int dynamic = g->kind == ISO_GOAL_TRANSMISSIBILITY || (g->env && g->env->kind != ISO_ENV_STATIC);
+    if (dynamic && !m->has_damping)
+      return iso__pfail(c, at, "a %s goal needs a damping section", goal_names[g->kind]);
+  }
+  return 0;
+}
+
 static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
 {
-  static const char *const kinds[] = {"band", "target", "decoupling", "separation", NULL};
+  static const char *const kinds[] = {"band",          "target",           "decoupling",
+                                      "separation",    "grms",             "peak_acceleration",
+                                      "sway",          "isolator_load",    "static_deflection",
+                                      "transmissibility", NULL};
   if (iso__pexpect_map(c, n, "a goal") || iso__pcheck_keys(c, n, "a goal", kinds))
     return -1;
   if (n->n != 1)
-    return iso__pfail(c, n, "a goal is one of band, target, decoupling, separation");
+    return iso__pfail(c, n, "a goal is a mapping with exactly one kind (band, target, "
+                            "decoupling, separation, grms, peak_acceleration, sway, "
+                            "isolator_load, static_deflection, transmissibility)");
   const ynode *key = n->item[0], *p = n->item[1], *e;
   memset(g, 0, sizeof *g);
   g->weight = 1;
   g->dof = -1;
   g->line = key->line;
+  g->col = key->col;
+  g->axis = -1;
   for (int k = 0; k < ISO_GOAL_KIND_COUNT; k++)
     if (strcmp(key->text, goal_names[k]) == 0)
       g->kind = (iso_goal_kind)k;
@@ -267,7 +393,14 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
   static const char *const target_keys[] = {"mode", "hz", "tolerance", "weight", "hard", NULL};
   static const char *const dec_keys[] = {"min_fraction", "dofs", "weight", "hard", NULL};
   static const char *const sep_keys[] = {"min_ratio", "weight", "hard", NULL};
-  static const char *const *const keysets[] = {band_keys, target_keys, dec_keys, sep_keys};
+  static const char *const grms_keys[] = {"environment", "dof", "at", "axis", "max", "weight", "hard", NULL};
+  static const char *const peak_keys[] = {"environment", "dof", "at", "axis", "max_g", "weight", "hard", NULL};
+  static const char *const frac_keys[] = {"environment", "max_fraction", "weight", "hard", NULL};
+  static const char *const defl_keys[] = {"environment", "dof", "max", "weight", "hard", NULL};
+  static const char *const tr_keys[] = {"input", "dof", "at", "axis", "at_hz", "max", "weight", "hard", NULL};
+  static const char *const *const keysets[] = {band_keys, target_keys, dec_keys,  sep_keys,
+                                               grms_keys, peak_keys,   frac_keys, frac_keys,
+                                               defl_keys, tr_keys};
   char what[32];
   snprintf(what, sizeof what, "%s goal", key->text);
   if (iso__pexpect_map(c, p, what) || iso__pcheck_keys(c, p, what, keysets[g->kind]))
@@ -342,6 +475,13 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
     if (!(g->min_ratio >= 1))
       return iso__pfail(c, e, "min_ratio must be >= 1, got %g", g->min_ratio);
     break;
+  case ISO_GOAL_GRMS:
+  case ISO_GOAL_PEAK_ACCELERATION:
+  case ISO_GOAL_SWAY:
+  case ISO_GOAL_ISOLATOR_LOAD:
+  case ISO_GOAL_STATIC_DEFLECTION:
+  case ISO_GOAL_TRANSMISSIBILITY:
+    return read_env_goal(c, p, what, g);
   case ISO_GOAL_KIND_COUNT:
     break;
   }

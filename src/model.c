@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isolayout/environment.h"
 #include "model_int.h"
 
 static const char *const field_names[ISO_FIELD_COUNT] = {
@@ -265,6 +266,7 @@ iso_status iso_model_add_isolator(iso_model *m, const iso_isolator *iso)
   memcpy(mt->pos, iso->position, sizeof mt->pos);
   memcpy(mt->k, iso->stiffness, sizeof mt->k);
   memcpy(mt->rot, iso->rotation_deg, sizeof mt->rot);
+  mt->rated_load = mt->sway_space = 0;
   iso__mount_refresh(mt);
   m->n_iso++;
   return ISO_OK;
@@ -350,6 +352,25 @@ iso_field iso_field_from_name(const char *name)
     if (strcmp(name, field_names[f]) == 0)
       return (iso_field)f;
   return ISO_FIELD_COUNT;
+}
+
+iso_status iso_model_set_isolator_limits(iso_model *m, size_t i, double rated_load,
+                                         double sway_space)
+{
+  if (i >= m->n_iso)
+    return iso__model_error(m, ISO_ENOTFOUND, "no isolator %zu", i + 1);
+  if (!(rated_load >= 0 && isfinite(rated_load)) || !(sway_space >= 0 && isfinite(sway_space)))
+    return iso__model_error(m, ISO_ERANGE, "rated_load and sway_space must be finite and >= 0");
+  m->iso[i].rated_load = rated_load;
+  m->iso[i].sway_space = sway_space;
+  return ISO_OK;
+}
+
+void iso_model_get_isolator_limits(const iso_model *m, size_t i, double *rated_load,
+                                   double *sway_space)
+{
+  *rated_load = i < m->n_iso ? m->iso[i].rated_load : 0;
+  *sway_space = i < m->n_iso ? m->iso[i].sway_space : 0;
 }
 
 /* ---- damping ------------------------------------------------------------- */

@@ -13,6 +13,8 @@ typedef struct iso_mount {
   double k[3];     /* local axes */
   double rot[3];   /* degrees */
   double kb[3][3]; /* R diag(k) R^T, body axes; kept current by setters */
+  double rated_load; /* force units; 0 = no limit */
+  double sway_space; /* length; 0 = no limit */
 } iso_mount;
 
 struct iso_model {

@@ -23,7 +23,9 @@
 #include <string.h>
 
 #include "design_int.h"
+#include "env_int.h"
 #include "isolayout/objective.h"
+#include "isolayout/response.h"
 #include "model_int.h"
 
 #define PI 3.14159265358979323846
@@ -44,6 +46,13 @@ struct iso_objective {
   double *last_x;    /* [n] the point ev belongs to */
   int have_last;     /* ev and last_x are valid */
   int last_grad;     /* dlnf and dked belong to last_x too */
+  /* environment goals */
+  int has_env_goals;
+  iso_env_ws *ws;    /* response buffers, kept between evaluations */
+  iso_model *m2;     /* scratch layout for their finite differences */
+  iso_modes md2;
+  double *x2;        /* [n] */
+  const double *cur_x; /* the point being scored */
 };
 
 /* ---- assignment ---------------------------------------------------------- */
@@ -97,6 +106,17 @@ iso_objective *iso_objective_new(const iso_model *base, const iso_design *d,
     return NULL;
   }
   iso_model_mass_matrix(o->m, o->M);
+  for (size_t g = 0; g < d->n_goal; g++)
+    o->has_env_goals |= d->goal[g].kind >= ISO_GOAL_GRMS;
+  if (o->has_env_goals) {
+    o->ws = iso__env_ws_new();
+    o->m2 = iso_model_clone(base);
+    o->x2 = calloc(o->n ? o->n : 1, sizeof *o->x2);
+    if (!o->ws || !o->m2 || !o->x2) {
+      iso_objective_free(o);
+      return NULL;
+    }
+  }
   for (size_t g = 0; g < d->n_goal; g++) {
     if (d->goal[g].kind == ISO_GOAL_DECOUPLING)
       o->need_assign = o->need_ked_grad = 1;
@@ -116,6 +136,9 @@ void iso_objective_free(iso_objective *o)
   free(o->dked);
   free(o->scratch);
   free(o->last_x);
+  iso__env_ws_free(o->ws);
+  iso_model_free(o->m2);
+  free(o->x2);
   free(o);
 }
 
@@ -294,7 +317,7 @@ static void mode_derivatives(iso_objective *o, const iso_modes *md)
  * Accumulates the penalty sum max(0,g)^2 and its gradient, and the worst
  * item (violation, with its gradient for constraints). */
 typedef struct scorer {
-  const iso_objective *o;
+  iso_objective *o;
   int want_grad;
   double pen, worst;
   double *dpen;   /* [n] */
@@ -406,10 +429,111 @@ static void score_separation(scorer *s, const iso_goal *g, const iso_evaluation 
   r->margin = r->value - g->min_ratio;
 }
 
+/* ---- environment goals -------------------------------------------------- */
+
+/* The goal's response value for layout m with modes md. */
+static iso_status env_goal_value(iso_objective *o, const iso_goal *g, const iso_model *m,
+                                 const iso_modes *md, double *v)
+{
+  double zeta[6] = {0, 0, 0, 0, 0, 0};
+  iso_model_get_damping(m, zeta);
+  if (g->kind == ISO_GOAL_TRANSMISSIBILITY) {
+    double re[6], im[6];
+    iso_status st = iso_transmissibility(md, zeta, g->input, g->at_hz, re, im);
+    if (st)
+      return st;
+    if (!g->has_at) {
+      *v = hypot(re[g->dof], im[g->dof]);
+      return ISO_OK;
+    }
+    double r[3] = {g->at[0] - m->cg[0], g->at[1] - m->cg[1], g->at[2] - m->cg[2]};
+    double pr[3], pi[3];
+    iso_point_motion(re, r, pr);
+    iso_point_motion(im, r, pi);
+    *v = 0;
+    for (int l = 0; l < 3; l++)
+      if (g->axis < 0 || g->axis == l)
+        *v = fmax(*v, hypot(pr[l], pi[l]));
+    return ISO_OK;
+  }
+  iso_env_query q = {ISO_EQ_CG, g->dof, {g->at[0], g->at[1], g->at[2]}};
+  switch (g->kind) {
+  case ISO_GOAL_GRMS:
+  case ISO_GOAL_PEAK_ACCELERATION:
+    if (g->has_at) {
+      q.what = ISO_EQ_POINT;
+      q.dof = g->axis;
+    }
+    break;
+  case ISO_GOAL_SWAY:
+    q.what = ISO_EQ_SWAY;
+    break;
+  case ISO_GOAL_ISOLATOR_LOAD:
+    q.what = ISO_EQ_LOAD;
+    break;
+  case ISO_GOAL_STATIC_DEFLECTION:
+    if (g->dof < 0)
+      q.what = ISO_EQ_DEFLECTION;
+    break;
+  default:
+    return ISO_EINVAL;
+  }
+  return iso__env_query(o->ws, m, md, zeta, g->env, &q, v);
+}
+
+/* g = ln(value / max); a response the layout cannot have (unrestrained
+ * under a static load, an undamped resonance in a PSD band) scores like a
+ * rejected layout. */
+static double env_violation(iso_status st, double v, double max)
+{
+  if (st != ISO_OK || !isfinite(v))
+    return sqrt(ISO_DEGENERATE_PENALTY);
+  return log(fmax(v, 1e-300) / max);
+}
+
+/* Environment goals have no analytic gradient: central differences of g,
+ * each a modal solve and a response at x +/- h e_i, h = 1e-6 of the
+ * variable's range. */
+static void env_goal_gradient(iso_objective *o, const iso_goal *g, double *dg)
+{
+  const iso_design *d = o->d;
+  memcpy(o->x2, o->cur_x, o->n * sizeof *o->x2);
+  for (size_t i = 0; i < o->n; i++) {
+    double h = 1e-6 * (d->var[i].hi - d->var[i].lo), gs[2];
+    for (int side = 0; side < 2; side++) {
+      o->x2[i] = o->cur_x[i] + (side ? h : -h);
+      double v = 0, K[6][6];
+      iso_status st = iso_design_apply(d, o->x2, o->m2);
+      if (st == ISO_OK) {
+        iso_model_stiffness_matrix(o->m2, K);
+        st = iso_modal_solve_matrices(o->w, o->M, K, o->m2->gravity, &o->md2);
+      }
+      if (st == ISO_OK)
+        st = env_goal_value(o, g, o->m2, &o->md2, &v);
+      gs[side] = env_violation(st, v, g->max);
+    }
+    o->x2[i] = o->cur_x[i];
+    dg[i] = (gs[1] - gs[0]) / (2 * h);
+  }
+}
+
+static void score_env(scorer *s, const iso_goal *g, const iso_evaluation *ev, iso_goal_result *r)
+{
+  iso_objective *o = s->o;
+  double v = NAN;
+  iso_status st = env_goal_value(o, g, o->m, &ev->modes, &v);
+  if (s->want_grad)
+    env_goal_gradient(o, g, s->dg);
+  item(s, env_violation(st, v, g->max));
+  r->value = st == ISO_OK ? v : NAN;
+  r->margin = st == ISO_OK ? g->max - v : -INFINITY;
+}
+
 typedef void (*score_fn)(scorer *, const iso_goal *, const iso_evaluation *,
                          iso_goal_result *);
-static const score_fn scorers[ISO_GOAL_KIND_COUNT] = {score_band, score_target,
-                                                      score_decoupling, score_separation};
+static const score_fn scorers[ISO_GOAL_KIND_COUNT] = {
+    score_band, score_target, score_decoupling, score_separation, score_env,
+    score_env,  score_env,    score_env,        score_env,        score_env};
 
 /* Solves at x and scores every goal.  With grad, fills df/dx (objective) or,
  * for only_goal >= 0, the constraint's gradient.  Returns f or c. */
@@ -450,6 +574,7 @@ static double evaluate(iso_objective *o, const double *x, double *grad, long onl
   if (grad)
     memset(grad, 0, n * sizeof *grad);
   solve_at(o, x, grad != NULL);
+  o->cur_x = x;
   ev->n_goals = d->n_goal;
   ev->n_satisfied = 0;
   if (ev->status != ISO_OK) {

@@ -21,6 +21,9 @@
  * PLplot's recoverable errors (plabort) are caught by a handler that marks
  * the picture failed instead of printing.  The svg device writes no dates
  * or random ids, so the same input gives the same bytes.
+ *
+ * That machinery and the small drawing helpers are shared (plot_int.h)
+ * with the files that draw pictures of their own (plot_env.c).
  */
 #include <math.h>
 #include <stdio.h>
@@ -31,23 +34,9 @@
 
 #include "isolayout/report.h"
 #include "isolayout/response.h"
+#include "plot_int.h"
 
-/* ---- palette (cmap0 indices) ----------------------------------------------- */
-
-enum {
-  C_WHITE = 0,
-  C_BLACK,
-  C_GRID,
-  C_RED,
-  C_GREEN,
-  C_BLUE,
-  C_BAND,       /* band goal shading, translucent */
-  C_RANGE,      /* position range fill, translucent */
-  C_RANGE_EDGE, /* position range outline */
-  C_MODE,       /* natural frequency lines */
-  C_HISTORY,    /* objective per evaluation */
-  C_COUNT
-};
+/* ---- palette -------------------------------------------------------------- */
 
 static void set_palette(void)
 {
@@ -60,7 +49,8 @@ static void set_palette(void)
       [C_GREEN] = {20, 140, 40, 1.0},    [C_BLUE] = {30, 70, 210, 1.0},
       [C_BAND] = {90, 190, 90, 0.22},    [C_RANGE] = {255, 160, 0, 0.22},
       [C_RANGE_EDGE] = {215, 120, 0, 1.0}, [C_MODE] = {110, 110, 110, 1.0},
-      [C_HISTORY] = {120, 150, 220, 1.0},
+      [C_HISTORY] = {120, 150, 220, 1.0}, [C_BAR] = {70, 120, 200, 1.0},
+      [C_BAR_OVER] = {210, 50, 40, 1.0},  [C_BAR_OTHER] = {150, 150, 150, 1.0},
   };
   plscmap0n(16);
   for (int i = 0; i < C_COUNT; i++)
@@ -74,13 +64,6 @@ static void set_palette(void)
  * zeros, e.g. of an unrestrained DOF, is around 1e-16 of the input). */
 #define CONV_FLOOR 1e-16
 #define TR_FLOOR 1e-12
-
-typedef struct picture {
-  PLINT prev_stream; /* restored when done */
-  FILE *mem;         /* PLplot's output file; PLplot closes it */
-  char *buf;         /* what open_memstream collected */
-  size_t len;
-} picture;
 
 /* Set by on_abort() when PLplot rejected a call (it would print otherwise). */
 static int pl_failed;
@@ -107,8 +90,8 @@ static int svg_available(void)
 }
 
 /* Opens a w x h point page on a fresh stream.  On ISO_OK the caller draws
- * and then calls pic_end(), which tears everything down. */
-static iso_status pic_begin(picture *p, PLINT w, PLINT h)
+ * and then calls iso__pic_end(), which tears everything down. */
+iso_status iso__pic_begin(iso_picture *p, PLINT w, PLINT h)
 {
   memset(p, 0, sizeof *p);
   if (!svg_available())
@@ -163,7 +146,7 @@ static iso_status write_file(const char *path, const char *buf, size_t len)
 
 /* Ends the stream (which closes p->mem) and, when everything went well,
  * writes the picture to path. */
-static iso_status pic_end(picture *p, const char *path)
+iso_status iso__pic_end(iso_picture *p, const char *path)
 {
   plend1();
   plsstrm(p->prev_stream);
@@ -182,7 +165,7 @@ static iso_status pic_end(picture *p, const char *path)
 
 /* Copies text for PLplot: '#' (PLplot's escape) doubled, control bytes and
  * invalid UTF-8 replaced by '?', cut (at a character boundary) to fit. */
-static void pl_escape(char *out, size_t cap, const char *in)
+void iso__pl_escape(char *out, size_t cap, const char *in)
 {
   size_t j = 0;
   const unsigned char *s = (const unsigned char *)(in ? in : "");
@@ -228,29 +211,29 @@ static void pl_escape(char *out, size_t cap, const char *in)
 
 /* plptex with escaped text; nothing for an empty string (the svg device
  * prints a complaint to stdout for those). */
-static void text_at(PLFLT x, PLFLT y, PLFLT just, const char *raw)
+void iso__text_at(PLFLT x, PLFLT y, PLFLT just, const char *raw)
 {
   char t[256];
-  pl_escape(t, sizeof t, raw);
+  iso__pl_escape(t, sizeof t, raw);
   if (t[0])
     plptex(x, y, 1.0, 0.0, just, t);
 }
 
 /* Same for plmtex, whose text is ours (already in PLplot syntax). */
-static void mtext(const char *side, PLFLT disp, PLFLT pos, PLFLT just, const char *text)
+void iso__mtext(const char *side, PLFLT disp, PLFLT pos, PLFLT just, const char *text)
 {
   if (text && text[0])
     plmtex(side, disp, pos, just, text);
 }
 
-static void line2(PLFLT x0, PLFLT y0, PLFLT x1, PLFLT y1)
+void iso__line2(PLFLT x0, PLFLT y0, PLFLT x1, PLFLT y1)
 {
   PLFLT x[2] = {x0, x1}, y[2] = {y0, y1};
   plline(2, x, y);
 }
 
 /* Light grid, then the box and labels in black. */
-static void axes(const char *xopt, const char *yopt)
+void iso__axes(const char *xopt, const char *yopt)
 {
   char xg[16], yg[16];
   snprintf(xg, sizeof xg, "g%s", strchr(xopt, 'l') ? "l" : "");
@@ -265,7 +248,7 @@ static void axes(const char *xopt, const char *yopt)
 
 /* log10 of a value for a log axis: -INFINITY for "zero" (<= floor), NAN
  * if not finite. */
-static double log_value(double v, double floor_value)
+double iso__log_value(double v, double floor_value)
 {
   if (!isfinite(v))
     return NAN;
@@ -275,7 +258,7 @@ static double log_value(double v, double floor_value)
 /* Decade-aligned [lo, hi] (log10) for the finite entries of v[n] within
  * max_decades of the largest (the rest is clipped; a curve that is all far
  * below the others does not stretch the axis).  [-1, 1] when there is none. */
-static void log_range(const double *v, size_t n, double max_decades, double *lo, double *hi)
+void iso__log_range(const double *v, size_t n, double max_decades, double *lo, double *hi)
 {
   double a = INFINITY, b = -INFINITY;
   for (size_t i = 0; i < n; i++)
@@ -300,7 +283,7 @@ static void log_range(const double *v, size_t n, double max_decades, double *lo,
 /* Draws (x[i], y[i]) as one line through its finite points (NAN and
  * +-INFINITY are skipped, or -INFINITY, "zero", drawn at zero_y when that
  * is finite).  Reorders x and y in place. */
-static void line_log(size_t n, PLFLT *x, PLFLT *y, double zero_y)
+void iso__line_log(size_t n, PLFLT *x, PLFLT *y, double zero_y)
 {
   size_t k = 0;
   for (size_t i = 0; i < n; i++) {
@@ -329,9 +312,9 @@ static void world_per_mm(double *wx, double *wy)
   *wy = my > 0.0 ? (w3 - w2) / my : 0.0;
 }
 
-/* An isolator: a filled disc of radius r mm, in the current colour (drawn
- * as a polygon: plpoin's symbols are font glyphs on this device). */
-static void iso_mark(PLFLT x, PLFLT y, double r)
+/* A filled disc of radius r mm, in the current colour (drawn as a polygon:
+ * plpoin's symbols are font glyphs on this device); an isolator. */
+void iso__disc(PLFLT x, PLFLT y, double r)
 {
   if (!isfinite(x) || !isfinite(y))
     return;
@@ -349,8 +332,8 @@ static void cg_mark(PLFLT x, PLFLT y, double r)
   world_per_mm(&wx, &wy);
   plwidth(1.8);
   plarc(x, y, r * wx, r * wy, 0.0, 360.0, 0.0, 0);
-  line2(x - r * wx, y, x + r * wx, y);
-  line2(x, y - r * wy, x, y + r * wy);
+  iso__line2(x - r * wx, y, x + r * wx, y);
+  iso__line2(x, y - r * wy, x, y + r * wy);
   plwidth(1.0);
 }
 
@@ -472,7 +455,7 @@ static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1
     } else { /* moves along one axis of this view only: a segment */
       plcol0(C_RANGE_EDGE);
       plwidth(3.0);
-      line2(x0, y0, x1, y1);
+      iso__line2(x0, y0, x1, y1);
       plwidth(1.0);
     }
   }
@@ -480,12 +463,12 @@ static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1
   char xl[64], yl[64];
   snprintf(xl, sizeof xl, "%s (%s)", axis_name[a], L->len_unit);
   snprintf(yl, sizeof yl, "%s (%s)", axis_name[b], L->len_unit);
-  axes("bcnst", "bcnstv");
-  mtext("b", 3.0, 0.5, 0.5, xl);
-  mtext("l", 3.5, 0.5, 0.5, yl);
+  iso__axes("bcnst", "bcnstv");
+  iso__mtext("b", 3.0, 0.5, 0.5, xl);
+  iso__mtext("l", 3.5, 0.5, 0.5, yl);
   char title[32];
   snprintf(title, sizeof title, "%s-%s view", axis_name[a], axis_name[b]);
-  mtext("t", 1.0, 0.5, 0.5, title);
+  iso__mtext("t", 1.0, 0.5, 0.5, title);
 
   /* CG, isolators, then their names (those that coincide in this view
    * share one label) */
@@ -493,7 +476,7 @@ static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1
   cg_mark(L->cg[a], L->cg[b], 3.0);
   plcol0(C_BLUE);
   for (size_t i = 0; i < L->n; i++)
-    iso_mark(L->pos[i][a], L->pos[i][b], 1.4);
+    iso__disc(L->pos[i][a], L->pos[i][b], 1.4);
   double wx, wy;
   world_per_mm(&wx, &wy);
   const double tol = 1e-9 * (xr > yr ? xr : yr);
@@ -524,7 +507,7 @@ static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1
     plcol0(C_BLACK);
     /* just above the dot: centred, or flush toward the inside near an edge */
     double u = (x - L->lo[a]) / xr;
-    text_at(x, y + 4.2 * wy, u < 0.25 ? 0.2 : u > 0.75 ? 0.8 : 0.5, label);
+    iso__text_at(x, y + 4.2 * wy, u < 0.25 ? 0.2 : u > 0.75 ? 0.8 : 0.5, label);
   }
   plschr(0.0, 0.8);
 }
@@ -537,7 +520,7 @@ static void layout_key(const layout_data *L, PLFLT vx0, PLFLT vx1, PLFLT vy0, PL
   char buf[160];
   PLFLT x = 0.08, y = 0.85;
   plcol0(C_BLUE);
-  iso_mark(x, y, 1.4);
+  iso__disc(x, y, 1.4);
   plcol0(C_BLACK);
   plptex(0.16, y, 1.0, 0.0, 0.0, "isolator, its name above");
   y = 0.72;
@@ -560,9 +543,9 @@ static void layout_key(const layout_data *L, PLFLT vx0, PLFLT vx1, PLFLT vy0, PL
   }
   snprintf(buf, sizeof buf, "%zu isolator%s, model frame, %s", L->n, L->n == 1 ? "" : "s",
            L->len_unit);
-  text_at(0.04, 0.42, 0.0, buf);
+  iso__text_at(0.04, 0.42, 0.0, buf);
   snprintf(buf, sizeof buf, "CG at (%.4g, %.4g, %.4g)", L->cg[0], L->cg[1], L->cg[2]);
-  text_at(0.04, 0.31, 0.0, buf);
+  iso__text_at(0.04, 0.31, 0.0, buf);
 }
 
 iso_status iso_plot_layout(const char *path, const iso_model *m, const iso_design *d)
@@ -593,8 +576,8 @@ iso_status iso_plot_layout(const char *path, const iso_model *m, const iso_desig
   layout_spans(&L, d);
   layout_ranges(&L);
 
-  picture pic;
-  if ((st = pic_begin(&pic, 1000, 860)) != ISO_OK)
+  iso_picture pic;
+  if ((st = iso__pic_begin(&pic, 1000, 860)) != ISO_OK)
     goto done;
   plvpor(0.0, 1.0, 0.0, 1.0);
   plwind(0.0, 1.0, 0.0, 1.0);
@@ -604,13 +587,13 @@ iso_status iso_plot_layout(const char *path, const iso_model *m, const iso_desig
   const char *name = iso_model_name(m);
   snprintf(title, sizeof title, "Isolator layout%s%s", name && *name ? ": " : "",
            name ? name : "");
-  text_at(0.5, 0.962, 0.5, title);
+  iso__text_at(0.5, 0.962, 0.5, title);
   plschr(0.0, 0.8);
   layout_view(&L, 0, 1, 0.08, 0.48, 0.56, 0.90); /* X-Y */
   layout_view(&L, 0, 2, 0.58, 0.98, 0.56, 0.90); /* X-Z */
   layout_view(&L, 1, 2, 0.08, 0.48, 0.09, 0.43); /* Y-Z */
   layout_key(&L, 0.58, 0.98, 0.09, 0.43);
-  st = pic_end(&pic, path);
+  st = iso__pic_end(&pic, path);
 done:
   free(L.pos);
   free(L.name);
@@ -630,7 +613,7 @@ static size_t conv_points(const double *v, size_t n, PLFLT *x, PLFLT *y)
   if (n <= CONV_MAX_POINTS) {
     for (size_t i = 0; i < n; i++) {
       x[i] = (PLFLT)(i + 1);
-      y[i] = log_value(v[i], CONV_FLOOR);
+      y[i] = iso__log_value(v[i], CONV_FLOOR);
     }
     return n;
   }
@@ -642,22 +625,22 @@ static size_t conv_points(const double *v, size_t n, PLFLT *x, PLFLT *y)
       i1 = n;
     size_t imin = n, imax = n;
     for (size_t i = i0; i < i1; i++) {
-      double lv = log_value(v[i], CONV_FLOOR);
+      double lv = iso__log_value(v[i], CONV_FLOOR);
       if (isnan(lv)) /* -INFINITY (zero) is a value, the lowest */
         continue;
-      if (imin == n || lv < log_value(v[imin], CONV_FLOOR))
+      if (imin == n || lv < iso__log_value(v[imin], CONV_FLOOR))
         imin = i;
-      if (imax == n || lv > log_value(v[imax], CONV_FLOOR))
+      if (imax == n || lv > iso__log_value(v[imax], CONV_FLOOR))
         imax = i;
     }
     if (imin == n)
       continue;
     size_t first = imin < imax ? imin : imax, second = imin < imax ? imax : imin;
     x[k] = (PLFLT)(first + 1);
-    y[k++] = log_value(v[first], CONV_FLOOR);
+    y[k++] = iso__log_value(v[first], CONV_FLOOR);
     if (second != first) {
       x[k] = (PLFLT)(second + 1);
-      y[k++] = log_value(v[second], CONV_FLOOR);
+      y[k++] = iso__log_value(v[second], CONV_FLOOR);
     }
   }
   return k;
@@ -691,7 +674,7 @@ static void conv_panel(const double *history, const double *best, size_t n)
     }
     memcpy(all, hy, nh * sizeof *all);
     memcpy(all + nh, by, nb * sizeof *all);
-    log_range(all, nh + nb, 16.0, &ylo, &yhi);
+    iso__log_range(all, nh + nb, 16.0, &ylo, &yhi);
     free(all);
   }
   double xlo = 1.0, xhi = n > 1 ? (double)n : 2.0;
@@ -699,13 +682,13 @@ static void conv_panel(const double *history, const double *best, size_t n)
     xlo = 0.0;
   plwind(xlo, xhi, ylo, yhi);
   plsxax(7, 0); /* evaluation numbers in full, not "(x10^5)" */
-  axes("bcnst", "bclnstv");
-  mtext("b", 3.0, 0.5, 0.5, "evaluation");
-  mtext("l", 4.0, 0.5, 0.5, "objective");
+  iso__axes("bcnst", "bclnstv");
+  iso__mtext("b", 3.0, 0.5, 0.5, "evaluation");
+  iso__mtext("l", 4.0, 0.5, 0.5, "objective");
   char title[96];
   snprintf(title, sizeof title, "Convergence: %zu evaluation%s", n, n == 1 ? "" : "s");
   plschr(0.0, 1.0);
-  mtext("t", 1.5, 0.5, 0.5, title);
+  iso__mtext("t", 1.5, 0.5, 0.5, title);
   plschr(0.0, 0.8);
   if (n == 0) {
     plptex(0.5 * (xlo + xhi), 0.5 * (ylo + yhi), 1.0, 0.0, 0.5, "no evaluations");
@@ -728,15 +711,15 @@ static void conv_panel(const double *history, const double *best, size_t n)
   if (zeros) {
     plschr(0.0, 0.6);
     plcol0(C_BLACK);
-    mtext("b", 4.5, 0.0, 0.0, "values <= 0 are drawn on the bottom axis");
+    iso__mtext("b", 4.5, 0.0, 0.0, "values <= 0 are drawn on the bottom axis");
     plschr(0.0, 0.8);
   }
   plcol0(C_HISTORY);
   plwidth(0.8);
-  line_log(nh, hx, hy, ylo);
+  iso__line_log(nh, hx, hy, ylo);
   plcol0(C_RED);
   plwidth(2.5);
-  line_log(nb, bx, by, ylo);
+  iso__line_log(nb, bx, by, ylo);
   plwidth(1.0);
 
   PLINT opt[2] = {PL_LEGEND_LINE, PL_LEGEND_LINE};
@@ -773,11 +756,11 @@ iso_status iso_plot_convergence(const char *path, const double *history, const d
     }
     best = own;
   }
-  picture pic;
-  iso_status st = pic_begin(&pic, 900, 600);
+  iso_picture pic;
+  iso_status st = iso__pic_begin(&pic, 900, 600);
   if (st == ISO_OK) {
     conv_panel(history, best, n);
-    st = pic_end(&pic, path);
+    st = iso__pic_end(&pic, path);
   }
   free(own);
   return st;
@@ -818,7 +801,7 @@ static void freq_label(double lv, double wlo, double whi)
   plmtex("b", 1.6, (lv - wlo) / (whi - wlo), 0.5, t);
 }
 
-static void freq_labels(double wlo, double whi)
+void iso__freq_labels(double wlo, double whi)
 {
   double inside[2][24]; /* [0]: 1, 2, 5 multiples; [1]: all */
   int n[2] = {0, 0};
@@ -850,7 +833,7 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
 {
   static const PLINT colour[3] = {C_RED, C_GREEN, C_BLUE};
   double ylo, yhi;
-  log_range(T->lt[first], 3 * TR_POINTS, 7.0, &ylo, &yhi);
+  iso__log_range(T->lt[first], 3 * TR_POINTS, 7.0, &ylo, &yhi);
   plvpor(0.11, 0.79, vy0, vy1);
   plwind(T->wlo, T->whi, ylo, yhi);
 
@@ -866,11 +849,11 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
     plfill(4, px, py);
   }
   int decades = floor(T->whi + 1e-9) - ceil(T->wlo - 1e-9) >= 1.0; /* two or more */
-  axes(decades ? "bclnst" : "bclst", "bclnstv");
+  iso__axes(decades ? "bclnst" : "bclst", "bclnstv");
   if (!decades)
-    freq_labels(T->wlo, T->whi);
-  mtext("l", 4.0, 0.5, 0.5, ylabel);
-  mtext("t", 0.8, 0.5, 0.5, title);
+    iso__freq_labels(T->wlo, T->whi);
+  iso__mtext("l", 4.0, 0.5, 0.5, ylabel);
+  iso__mtext("t", 0.8, 0.5, 0.5, title);
 
   /* natural frequencies */
   plcol0(C_MODE);
@@ -881,7 +864,7 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
     if (!(isfinite(f) && f > 0.0 && f >= T->flo && f <= T->fhi))
       continue;
     PLFLT x = log10(f);
-    line2(x, ylo, x, yhi);
+    iso__line2(x, ylo, x, yhi);
     char lab[16];
     snprintf(lab, sizeof lab, "f%d", j + 1);
     plptex(x, yhi - (j % 2 ? 0.09 : 0.04) * (yhi - ylo), 1.0, 0.0, 0.5, lab);
@@ -903,7 +886,7 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
     any_shown |= shown[k];
     plcol0(colour[k]);
     plwidth(1.6);
-    line_log(TR_POINTS, x, y, NAN);
+    iso__line_log(TR_POINTS, x, y, NAN);
   }
   plwidth(1.0);
   if (!any_shown) {
@@ -977,7 +960,7 @@ iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
     double re[6], im[6];
     int ok = iso_transmissibility(modes, zeta, input, f, re, im) == ISO_OK;
     for (int k = 0; k < 6; k++)
-      T->lt[k][i] = ok ? log_value(hypot(re[k], im[k]), TR_FLOOR) : NAN;
+      T->lt[k][i] = ok ? iso__log_value(hypot(re[k], im[k]), TR_FLOOR) : NAN;
   }
   T->wlo = l0;
   T->whi = l1;
@@ -987,8 +970,8 @@ iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
     T->n_bands += tr_band(T, i, &lo, &hi);
   }
 
-  picture pic;
-  iso_status st = pic_begin(&pic, 900, 860);
+  iso_picture pic;
+  iso_status st = iso__pic_begin(&pic, 900, 860);
   if (st == ISO_OK) {
     static const char *const axis[3] = {"x", "y", "z"};
     char title[64];
@@ -1002,8 +985,8 @@ iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
     tr_panel(T, 0, 0.53, 0.90, "|T| (G/G)", "CG translations");
     tr_panel(T, 3, 0.09, 0.46, "|T| (rad/s#u2#d per length/s#u2#d)", "CG rotations");
     plcol0(C_BLACK);
-    mtext("b", 3.0, 0.5, 0.5, "frequency (Hz)");
-    st = pic_end(&pic, path);
+    iso__mtext("b", 3.0, 0.5, 0.5, "frequency (Hz)");
+    st = iso__pic_end(&pic, path);
   }
   free(T);
   return st;

@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "design_int.h"
+#include "env_int.h"
 #include "isolayout/problem.h"
 #include "model_int.h"
 #include "problem_int.h"
@@ -23,6 +24,7 @@
 struct iso_problem {
   iso_model *model;   /* at the design's start point when there is a design */
   iso_design *design; /* NULL without a design section */
+  iso_env_set *envs;  /* NULL without an environments section */
 };
 
 /* ---- sections ------------------------------------------------------------ */
@@ -100,9 +102,20 @@ static int read_body(iso_pctx *c, const ynode *body, iso_model *m)
 }
 
 typedef struct defaults {
-  int has_k, has_rot;
+  int has_k, has_rot, has_rated, has_sway;
   double k[3], rot[3];
+  double rated_load, sway_space;
 } defaults;
+
+/* rated_load, sway_space: numbers >= 0 (0 = no limit). */
+static int read_limit(iso_pctx *c, const ynode *n, const char *what, double *v)
+{
+  if (iso__pnumber(c, n, what, v))
+    return -1;
+  if (!(*v >= 0))
+    return iso__pfail(c, n, "%s must be >= 0 (0 = no limit), got %g", what, *v);
+  return 0;
+}
 
 static int check_stiffness(iso_pctx *c, const ynode *n, const char *what, const double k[3])
 {
@@ -115,7 +128,7 @@ static int check_stiffness(iso_pctx *c, const ynode *n, const char *what, const 
 
 static int read_defaults(iso_pctx *c, const ynode *n, defaults *d)
 {
-  static const char *const keys[] = {"stiffness", "rotation", NULL};
+  static const char *const keys[] = {"stiffness", "rotation", "rated_load", "sway_space", NULL};
   if (iso__pexpect_map(c, n, "defaults") || iso__pcheck_keys(c, n, "defaults", keys))
     return -1;
   const ynode *v;
@@ -129,6 +142,16 @@ static int read_defaults(iso_pctx *c, const ynode *n, defaults *d)
     if (iso__pvector(c, v, "defaults.rotation", 3, d->rot))
       return -1;
     d->has_rot = 1;
+  }
+  if ((v = iso__pget(n, "rated_load"))) {
+    if (read_limit(c, v, "defaults.rated_load", &d->rated_load))
+      return -1;
+    d->has_rated = 1;
+  }
+  if ((v = iso__pget(n, "sway_space"))) {
+    if (read_limit(c, v, "defaults.sway_space", &d->sway_space))
+      return -1;
+    d->has_sway = 1;
   }
   return 0;
 }
@@ -151,7 +174,8 @@ static int cmp_name_ref(const void *a, const void *b)
 
 static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso_model *m)
 {
-  static const char *const keys[] = {"name", "position", "stiffness", "rotation", NULL};
+  static const char *const keys[] = {"name",       "position",   "stiffness", "rotation",
+                                     "rated_load", "sway_space", NULL};
   if (iso__pexpect_seq(c, list, "isolators"))
     return -1;
   if (list->n == 0)
@@ -201,7 +225,16 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
     } else if (d->has_rot) {
       memcpy(iso.rotation_deg, d->rot, sizeof iso.rotation_deg);
     }
+    double rated = d->has_rated ? d->rated_load : 0, sway = d->has_sway ? d->sway_space : 0;
+    if ((v = iso__pget(e, "rated_load")) && read_limit(c, v, "rated_load", &rated))
+      goto done;
+    if ((v = iso__pget(e, "sway_space")) && read_limit(c, v, "sway_space", &sway))
+      goto done;
     if (iso_model_add_isolator(m, &iso)) {
+      iso__pfail(c, e, "%s: %s", what, iso_model_errmsg(m));
+      goto done;
+    }
+    if (iso_model_set_isolator_limits(m, i, rated, sway)) {
       iso__pfail(c, e, "%s: %s", what, iso_model_errmsg(m));
       goto done;
     }
@@ -261,12 +294,14 @@ static int read_damping(iso_pctx *c, const ynode *n, iso_model *m)
   return 0;
 }
 
-static int read_problem(iso_pctx *c, const ynode *root, iso_model **out, iso_design **dout)
+static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, iso_model **out,
+                        iso_design **dout, iso_env_set **eout)
 {
-  static const char *const keys[] = {"name",      "units",     "gravity", "body",   "defaults",
-                                     "isolators", "damping",   "design",  NULL};
+  static const char *const keys[] = {"name",      "units",   "gravity",      "body",   "defaults",
+                                     "isolators", "damping", "environments", "design", NULL};
   *out = NULL;
   *dout = NULL;
+  *eout = NULL;
   if (iso__pexpect_map(c, root, "the problem file") ||
       iso__pcheck_keys(c, root, "the problem file", keys))
     return -1;
@@ -310,7 +345,7 @@ static int read_problem(iso_pctx *c, const ynode *root, iso_model **out, iso_des
   }
   if (!(n = iso__prequire(c, root, "the problem file", "body")) || read_body(c, n, m))
     goto fail;
-  defaults d = {0, 0, {0, 0, 0}, {0, 0, 0}};
+  defaults d = {0, 0, 0, 0, {0, 0, 0}, {0, 0, 0}, 0, 0};
   if ((n = iso__pget(root, "defaults")) && read_defaults(c, n, &d))
     goto fail;
   if (!(n = iso__prequire(c, root, "the problem file", "isolators")) ||
@@ -318,8 +353,11 @@ static int read_problem(iso_pctx *c, const ynode *root, iso_model **out, iso_des
     goto fail;
   if ((n = iso__pget(root, "damping")) && read_damping(c, n, m))
     goto fail;
+  /* Before the design: design goals may name environments. */
+  if ((n = iso__pget(root, "environments")) && iso__env_read(c, n, base_dir, m, eout))
+    goto fail;
   if ((n = iso__pget(root, "design"))) {
-    if (iso__design_read(c, n, m, dout))
+    if (iso__design_read(c, n, m, dout) || iso__design_bind(c, *dout, *eout, m, n))
       goto fail;
     /* The model is the layout at the start point. */
     double *x = malloc((*dout)->n_var * sizeof *x);
@@ -341,6 +379,8 @@ static int read_problem(iso_pctx *c, const ynode *root, iso_model **out, iso_des
 fail:
   iso__design_free(*dout);
   *dout = NULL;
+  iso__env_free(*eout);
+  *eout = NULL;
   iso_model_free(m);
   return -1;
 }
@@ -414,10 +454,23 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
     sanitize_message(diag);
     return ISO_EPARSE;
   }
+  /* Relative time-history files are found beside the problem file: the
+   * directory part of name ("" when it has none). */
+  const char *slash = strrchr(name, '/');
+  size_t dlen = slash ? (size_t)(slash - name) + 1 : 0;
+  char *base_dir = malloc(dlen + 1);
+  if (!base_dir) {
+    iso__ytree_free(t);
+    return fail_at(diag, 1, 1, ISO_ENOMEM, "out of memory", NULL);
+  }
+  memcpy(base_dir, name, dlen);
+  base_dir[dlen] = '\0';
   iso_pctx c = {diag};
   iso_model *m = NULL;
   iso_design *d = NULL;
-  int rc = read_problem(&c, iso__ytree_root(t), &m, &d);
+  iso_env_set *e = NULL;
+  int rc = read_problem(&c, iso__ytree_root(t), base_dir, &m, &d, &e);
+  free(base_dir);
   iso__ytree_free(t);
   if (rc) {
     sanitize_message(diag);
@@ -426,11 +479,13 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   iso_problem *p = calloc(1, sizeof *p);
   if (!p) {
     iso__design_free(d);
+    iso__env_free(e);
     iso_model_free(m);
     return fail_at(diag, 1, 1, ISO_ENOMEM, "out of memory", NULL);
   }
   p->model = m;
   p->design = d;
+  p->envs = e;
   *out = p;
   return ISO_OK;
 }
@@ -491,6 +546,7 @@ void iso_problem_free(iso_problem *p)
   if (!p)
     return;
   iso__design_free(p->design);
+  iso__env_free(p->envs);
   iso_model_free(p->model);
   free(p);
 }
@@ -498,3 +554,23 @@ void iso_problem_free(iso_problem *p)
 const iso_model *iso_problem_model(const iso_problem *p) { return p->model; }
 
 const iso_design *iso_problem_design(const iso_problem *p) { return p->design; }
+
+size_t iso_problem_environment_count(const iso_problem *p) { return p->envs ? p->envs->n : 0; }
+
+const iso_environment *iso_problem_environment(const iso_problem *p, size_t i)
+{
+  return p->envs && i < p->envs->n ? &p->envs->env[i] : NULL;
+}
+
+iso_status iso_problem_find_environment(const iso_problem *p, const char *name, size_t *index)
+{
+  if (!name)
+    return ISO_EINVAL;
+  for (size_t i = 0; i < iso_problem_environment_count(p); i++)
+    if (strcmp(p->envs->env[i].name, name) == 0) {
+      if (index)
+        *index = i;
+      return ISO_OK;
+    }
+  return ISO_ENOTFOUND;
+}

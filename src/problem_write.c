@@ -74,6 +74,32 @@ static void write_goal(FILE *f, const iso_goal *g)
   case ISO_GOAL_SEPARATION:
     fprintf(f, "min_ratio: %.17g", g->min_ratio);
     break;
+  case ISO_GOAL_GRMS:
+  case ISO_GOAL_PEAK_ACCELERATION:
+  case ISO_GOAL_SWAY:
+  case ISO_GOAL_ISOLATOR_LOAD:
+  case ISO_GOAL_STATIC_DEFLECTION:
+  case ISO_GOAL_TRANSMISSIBILITY:
+    if (g->kind == ISO_GOAL_TRANSMISSIBILITY) {
+      fprintf(f, "input: %s, at_hz: %.17g", iso_dof_name(g->input), g->at_hz);
+    } else {
+      fprintf(f, "environment: ");
+      quote(f, g->environment);
+    }
+    if (g->has_at) {
+      fprintf(f, ", at: ");
+      vec(f, g->at, 3);
+      if (g->axis >= 0)
+        fprintf(f, ", axis: %s", iso_dof_name(g->axis));
+    } else if (g->dof >= 0) {
+      fprintf(f, ", dof: %s", iso_dof_name(g->dof));
+    }
+    fprintf(f, ", %s: %.17g",
+            g->kind == ISO_GOAL_PEAK_ACCELERATION ? "max_g"
+            : g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD ? "max_fraction"
+                                                                             : "max",
+            g->max);
+    break;
   case ISO_GOAL_KIND_COUNT:
     break;
   }
@@ -142,6 +168,10 @@ iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d, c
     vec(f, mt->k, 3);
     fprintf(f, ", rotation: ");
     vec(f, mt->rot, 3);
+    if (mt->rated_load > 0)
+      fprintf(f, ", rated_load: %.17g", mt->rated_load);
+    if (mt->sway_space > 0)
+      fprintf(f, ", sway_space: %.17g", mt->sway_space);
     fprintf(f, "}\n");
   }
   if (m->has_damping) {

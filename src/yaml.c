@@ -184,8 +184,97 @@ static ynode *new_node(ytree *t, ynode_kind kind, int line, int col)
   return n;
 }
 
+/* Length of the valid UTF-8 sequence at p (1..4), or 0 when it is not
+ * one (overlong forms, surrogates and code points past U+10FFFF are not). */
+static size_t utf8_length(const unsigned char *p, size_t left)
+{
+  unsigned c = p[0];
+  size_t n;
+  unsigned min;
+  if (c < 0x80)
+    return 1;
+  if (c >= 0xc2 && c <= 0xdf)
+    n = 2, min = 0x80;
+  else if (c >= 0xe0 && c <= 0xef)
+    n = 3, min = 0x800;
+  else if (c >= 0xf0 && c <= 0xf4)
+    n = 4, min = 0x10000;
+  else
+    return 0;
+  if (left < n)
+    return 0;
+  unsigned cp = c & (0x3fu >> (n - 1));
+  for (size_t i = 1; i < n; i++) {
+    if ((p[i] & 0xc0) != 0x80)
+      return 0;
+    cp = (cp << 6) | (p[i] & 0x3fu);
+  }
+  if (cp < min || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff))
+    return 0;
+  return n;
+}
+
+/* Checks made before libfyaml sees the text, each against a weakness of
+ * libfyaml 0.7.12: invalid UTF-8 (some sequences make its scanner loop
+ * forever), and flow brackets nested past the depth limit (it tokenizes a
+ * whole run of '[' before the first event, about 340 bytes of memory per
+ * bracket).  The bracket count skips comments and quoted scalars; it can
+ * only undercount what libfyaml would nest. */
+static int prescan(const char *text, size_t len, iso_diag *diag)
+{
+  const unsigned char *p = (const unsigned char *)text;
+  int line = 1, col = 1, depth = 0;
+  char quote = 0;
+  int comment = 0;
+  unsigned char prev = '\n';
+  for (size_t i = 0; i < len;) {
+    size_t n = utf8_length(p + i, len - i);
+    if (!n) {
+      set_diag(diag, line, col, "the file is not valid UTF-8 text (byte 0x%02x)", p[i]);
+      return -1;
+    }
+    unsigned char ch = p[i];
+    if (ch == '\n') {
+      line++;
+      col = 1;
+      comment = 0;
+    } else {
+      col++;
+    }
+    if (n == 1 && !comment) {
+      if (quote) {
+        if (quote == '"' && ch == '\\' && i + 1 < len) {
+          i += 2;
+          col++;
+          prev = 'a';
+          continue;
+        }
+        if (ch == (unsigned char)quote)
+          quote = 0;
+      } else if (ch == '#' && (prev == ' ' || prev == '\t' || prev == '\n')) {
+        comment = 1;
+      } else if ((ch == '\'' || ch == '"') &&
+                 strchr(" \t\n[{,:-", prev ? prev : ' ')) {
+        quote = (char)ch;
+      } else if (ch == '[' || ch == '{') {
+        if (++depth > ISO_PROBLEM_MAX_DEPTH) {
+          set_diag(diag, line, col - 1, "nesting deeper than %d levels", ISO_PROBLEM_MAX_DEPTH);
+          return -1;
+        }
+      } else if ((ch == ']' || ch == '}') && depth > 0) {
+        depth--;
+      }
+    }
+    prev = ch;
+    i += n;
+  }
+  return 0;
+}
+
 ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
 {
+  if (prescan(text, len, diag))
+    return NULL;
   ytree *t = calloc(1, sizeof *t);
   struct fy_diag *fyd = NULL;
   struct fy_parser *fyp = NULL;
@@ -244,6 +333,14 @@ ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
       break;
     case FYET_SCALAR: {
       n = new_node(t, YN_SCALAR, line, col);
+      /* Block scalars cost libfyaml 0.7.12 quadratic time to format
+       * (many blank lines in one): problem files have no use for them. */
+      enum fy_scalar_style bst = fy_token_scalar_style(ev->scalar.value);
+      if (bst == FYSS_LITERAL || bst == FYSS_FOLDED) {
+        set_diag(diag, line, col, "block scalars (| and >) are not supported in problem files");
+        failed = 1;
+        break; /* the event is freed below */
+      }
       size_t sl = 0;
       const char *s = fy_token_get_text(ev->scalar.value, &sl);
       if (!n || !(n->text = arena_alloc(t, sl + 1)))

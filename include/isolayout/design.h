@@ -43,6 +43,13 @@ typedef enum iso_goal_kind {
   ISO_GOAL_TARGET,     /* one mode at hz within a relative tolerance */
   ISO_GOAL_DECOUPLING, /* KED share of each mode's assigned DOF >= min_fraction */
   ISO_GOAL_SEPARATION, /* consecutive frequency ratios >= min_ratio */
+  /* environment goals (environment.h); each "value <= max" */
+  ISO_GOAL_GRMS,              /* psd: GRMS of a CG DOF or a point */
+  ISO_GOAL_PEAK_ACCELERATION, /* half_sine, time_history: peak absolute acceleration, G */
+  ISO_GOAL_SWAY,              /* largest isolator deflection / sway space */
+  ISO_GOAL_ISOLATOR_LOAD,     /* static: largest isolator load / rated load */
+  ISO_GOAL_STATIC_DEFLECTION, /* static: a CG DOF, or the largest isolator deflection */
+  ISO_GOAL_TRANSMISSIBILITY,  /* |T| of a CG DOF or a point at one frequency */
   ISO_GOAL_KIND_COUNT
 } iso_goal_kind;
 
@@ -58,7 +65,17 @@ typedef struct iso_goal {
   double hz, tolerance;  /* target */
   double min_fraction;   /* decoupling */
   double min_ratio;      /* separation */
-  int line;              /* where the goal is in the file (1-based) */
+  /* environment goals */
+  char environment[64];  /* the environment's name */
+  const struct iso_environment *env; /* bound by the problem loader */
+  int has_at;            /* a point (at) rather than a CG DOF (dof) */
+  double at[3];          /* model frame */
+  int axis;              /* the point's axis, -1 = the largest of the three */
+  double max;            /* the limit: GRMS, G, fraction, length, |T| */
+  int input;             /* transmissibility: base input axis 0..2 */
+  double at_hz;          /* transmissibility: frequency */
+  int line, col;         /* where the goal is in the file (1-based) */
+  int env_line, env_col; /* where its environment name is */
 } iso_goal;
 
 typedef struct iso_optimizer_settings {

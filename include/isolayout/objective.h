@@ -12,11 +12,19 @@
  *   decoupling  per selected mode: g = min_fraction - KED share of the DOF
  *               the mode is assigned to
  *   separation  per consecutive pair: g = ln(min_ratio) - ln(f_{j+1}/f_j)
+ *   environment goals (grms, peak_acceleration, sway, isolator_load,
+ *               static_deflection, transmissibility): g = ln(value / max),
+ *               the value from environment.h's analyses (sqrt of the
+ *               degenerate penalty when the response does not exist, e.g. a
+ *               static load on an unrestrained layout)
  * So the objective is 0 exactly when every goal is met.  As a constraint a
  * hard goal is c(x) = max over its items of g <= 0.  Frequencies below
  * ISO_FREQ_FLOOR_HZ are taken as that floor in the logarithms, so a
  * rigid-body mode gives a large but finite penalty; a layout the solver
  * rejects scores ISO_DEGENERATE_PENALTY.
+ *
+ * Gradients are analytic for the modal goals; environment goals are
+ * differentiated by central differences (h = 1e-6 of each variable's range).
  *
  * Modes are tied to DOFs one-to-one by the assignment that maximizes the
  * total KED share (a 6x6 assignment problem, solved exactly).

@@ -17,6 +17,7 @@
 #include <stddef.h>
 
 #include "isolayout/design.h"
+#include "isolayout/environment.h"
 #include "isolayout/export.h"
 #include "isolayout/model.h"
 #include "isolayout/status.h"
@@ -56,6 +57,13 @@ ISO_API void iso_problem_free(iso_problem *p);
 ISO_API const iso_model *iso_problem_model(const iso_problem *p);
 /* The design section, or NULL when the file has none. */
 ISO_API const iso_design *iso_problem_design(const iso_problem *p);
+
+/* The environments section (environment.h): count, i-th, and by name
+ * (ISO_ENOTFOUND when there is none of that name). */
+ISO_API size_t iso_problem_environment_count(const iso_problem *p);
+ISO_API const iso_environment *iso_problem_environment(const iso_problem *p, size_t i);
+ISO_API iso_status iso_problem_find_environment(const iso_problem *p, const char *name,
+                                                size_t *index);
 
 #ifdef __cplusplus
 }

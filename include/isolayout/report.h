@@ -13,6 +13,7 @@
 #include <stdio.h>
 
 #include "isolayout/design.h"
+#include "isolayout/environment.h"
 #include "isolayout/export.h"
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
@@ -27,6 +28,12 @@ extern "C" {
  * with 17 significant digits.  Returns ISO_OK or ISO_EIO. */
 ISO_API iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d,
                                      const double *x);
+
+/* Appends the problem's `environments:` section (if any) in a form
+ * iso_problem_load() reads back to the same values: after
+ * iso_problem_write(), this makes best.yaml complete. */
+struct iso_problem;
+ISO_API iso_status iso_problem_write_environments(FILE *f, const struct iso_problem *p);
 
 /* Three views (X-Y, X-Z, Y-Z) of the isolators with their names, the CG,
  * and for every isolator whose position a variable drives, the box its
@@ -44,6 +51,15 @@ ISO_API iso_status iso_plot_convergence(const char *path, const double *history,
 ISO_API iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
                                              const double zeta[6], int input, double fmin,
                                              double fmax, const iso_design *d);
+
+/* One environment's response (environment.h): psd, the response PSDs of
+ * the CG DOFs over the input PSD with each curve's GRMS in the legend;
+ * half_sine and time_history, the input and the CG absolute accelerations
+ * against time; sine, the steady-state amplitudes against frequency;
+ * static, a bar chart of the isolators' deflections against their sway
+ * space.  Same file handling as the other pictures. */
+ISO_API iso_status iso_plot_environment(const char *path, const iso_model *m,
+                                        const iso_environment *env, const iso_env_result *res);
 
 #ifdef __cplusplus
 }

@@ -37,5 +37,6 @@ int cmd_check(int argc, char **argv);
 int cmd_frf(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
 int cmd_optimize(int argc, char **argv);
+int cmd_response(int argc, char **argv);
 
 #endif

@@ -163,6 +163,26 @@ static const char *goal_text(const iso_goal *g, char *buf, size_t n)
   case ISO_GOAL_SEPARATION:
     snprintf(buf, n, "separation: consecutive ratio >= %g", g->min_ratio);
     break;
+  case ISO_GOAL_GRMS:
+  case ISO_GOAL_PEAK_ACCELERATION:
+  case ISO_GOAL_SWAY:
+  case ISO_GOAL_ISOLATOR_LOAD:
+  case ISO_GOAL_STATIC_DEFLECTION:
+  case ISO_GOAL_TRANSMISSIBILITY: {
+    char where[96] = "";
+    if (g->has_at)
+      snprintf(where, sizeof where, " at (%g, %g, %g)%s%s", g->at[0], g->at[1], g->at[2],
+               g->axis >= 0 ? " along " : "", g->axis >= 0 ? iso_dof_name(g->axis) : "");
+    else if (g->dof >= 0)
+      snprintf(where, sizeof where, " of CG %s", iso_dof_name(g->dof));
+    if (g->kind == ISO_GOAL_TRANSMISSIBILITY)
+      snprintf(buf, n, "transmissibility%s at %g Hz, input %s, <= %g", where, g->at_hz,
+               iso_dof_name(g->input), g->max);
+    else
+      snprintf(buf, n, "%s%s in %s <= %g", iso_goal_kind_name(g->kind), where, g->environment,
+               g->max);
+    break;
+  }
   case ISO_GOAL_KIND_COUNT:
     buf[0] = 0;
     break;

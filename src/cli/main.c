@@ -21,6 +21,9 @@ static const command commands[] = {
     {"optimize", cmd_optimize,
      "optimize FILE [--out DIR] [--json] [--algorithm NAME] [--max-evaluations N]\n"
      "                  [--seed S] [--max-seconds T]   search the design section"},
+    {"response", cmd_response,
+     "response FILE [--environment NAME] [--at X,Y,Z]... [--json] [--out DIR]\n"
+     "                              responses to the environments, with isolator limits"},
     {"bench", cmd_bench, "bench FILE [--evaluations N] [--json]   modal solutions per second"},
 };
 

@@ -2,13 +2,14 @@
 # Builds the libFuzzer target for the problem-file loader.
 #   tests/fuzz/build.sh [OUT]      (OUT defaults to build-fuzz/fuzz_problem)
 # Environment: CC (default clang), EXTRA_CFLAGS, SANITIZERS
-# (default fuzzer,address,undefined).
+# (default fuzzer,address,undefined), ISO_ROOT (a tree with src/ and
+# include/ to build instead of this checkout, e.g. a snapshot).
 # The library sources are compiled directly into the fuzzer with the
 # sanitizers (src/plot.c needs PLplot and is left out; the CLI too).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
-root=$(cd "$here/../.." && pwd)
-out=${1:-"$root/build-fuzz/fuzz_problem"}
+root=$(cd "${ISO_ROOT:-$here/../..}" && pwd)
+out=${1:-"$here/../../build-fuzz/fuzz_problem"}
 CC=${CC:-clang}
 SANITIZERS=${SANITIZERS:-fuzzer,address,undefined}
 mkdir -p "$(dirname "$out")"

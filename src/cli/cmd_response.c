@@ -1,0 +1,354 @@
+/*
+ * cmd_response.c - `isolayout response`: the layout's responses to the
+ * environments of its problem file (random vibration, shock, sine, static)
+ * with the isolator limit checks.
+ *
+ *   isolayout response FILE [--environment NAME] [--at X,Y,Z ...] [--json] [--out DIR]
+ *
+ * --out DIR writes DIR/response.json, a CSV per environment
+ * (<name>.csv: the curve of the CG responses) and a picture per
+ * environment (<name>.svg), each under a temporary name renamed when done.
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "cli.h"
+#include "isolayout/report.h"
+
+#define MAX_AT 16
+
+typedef struct resp_args {
+  const char *path, *env_name, *out;
+  int json;
+  size_t n_at;
+  double at[MAX_AT][3];
+} resp_args;
+
+static int parse_args(int argc, char **argv, resp_args *a)
+{
+  memset(a, 0, sizeof *a);
+  for (int i = 1; i < argc; i++) {
+    const char *s = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!strcmp(s, "--json")) {
+      a->json = 1;
+    } else if (!strcmp(s, "--environment") || !strcmp(s, "--out") || !strcmp(s, "--at")) {
+      if (!v)
+        return cli_usage_error("response", "%s needs a value", s);
+      i++;
+      if (!strcmp(s, "--environment"))
+        a->env_name = v;
+      else if (!strcmp(s, "--out"))
+        a->out = v;
+      else if (a->n_at == MAX_AT)
+        return cli_usage_error("response", "at most %d --at points", MAX_AT);
+      else if (cli_parse_point(v, a->at[a->n_at++]))
+        return cli_usage_error("response", "--at must be X,Y,Z, got '%s'", v);
+    } else if (s[0] == '-' && s[1]) {
+      return cli_usage_error("response", "unknown option '%s'", s);
+    } else if (a->path) {
+      return cli_usage_error("response", "more than one FILE");
+    } else {
+      a->path = s;
+    }
+  }
+  if (!a->path)
+    return cli_usage_error("response", "missing FILE");
+  return CLI_OK;
+}
+
+static const char *value_unit(iso_env_kind k, int rotation, iso_units u, char *buf, size_t n)
+{
+  const char *len = iso_units_length(u);
+  switch (k) {
+  case ISO_ENV_PSD:
+    snprintf(buf, n, "%s", rotation ? "rad/s^2 RMS" : "GRMS");
+    break;
+  case ISO_ENV_HALF_SINE:
+  case ISO_ENV_TIME_HISTORY:
+    snprintf(buf, n, "%s", rotation ? "peak rad/s^2" : "peak G");
+    break;
+  case ISO_ENV_SINE:
+    snprintf(buf, n, "%s", rotation ? "amplitude rad/s^2" : "amplitude G");
+    break;
+  case ISO_ENV_STATIC:
+    snprintf(buf, n, "%s", rotation ? "rad" : len);
+    break;
+  case ISO_ENV_KIND_COUNT:
+    buf[0] = 0;
+    break;
+  }
+  return buf;
+}
+
+static const char *defl_kind(iso_env_kind k)
+{
+  return k == ISO_ENV_PSD ? "RMS" : k == ISO_ENV_STATIC ? "static" : "peak";
+}
+
+static void print_text(const iso_model *m, const iso_environment *e, const resp_args *a,
+                       const iso_env_result *r)
+{
+  iso_units u = iso_model_units(m);
+  char b1[32], b2[32];
+  printf("Environment %s (%s", e->name, iso_env_kind_name(e->kind));
+  if (e->axis >= 0)
+    printf(", base input along %s", iso_dof_name(e->axis));
+  printf(")\n");
+  printf("  CG: translations %s, rotations %s\n", value_unit(e->kind, 0, u, b1, sizeof b1),
+         value_unit(e->kind, 1, u, b2, sizeof b2));
+  printf("   ");
+  for (int k = 0; k < 6; k++)
+    printf(" %12s", iso_dof_name(k));
+  printf("\n   ");
+  for (int k = 0; k < 6; k++)
+    printf(" %12.5g", r->cg[k]);
+  printf("\n");
+  for (size_t p = 0; p < a->n_at; p++)
+    printf("  point (%g, %g, %g): %12.5g %12.5g %12.5g %s\n", a->at[p][0], a->at[p][1],
+           a->at[p][2], r->point[p][0], r->point[p][1], r->point[p][2], b1);
+  printf("  isolators (%s deflection along local axes, %s; force %s; sway and load%s):\n",
+         defl_kind(e->kind), iso_units_length(u), iso_units_force(u),
+         e->kind == ISO_ENV_PSD ? " at 3 sigma" : "");
+  printf("  %-10s %11s %11s %11s %11s %11s %11s %8s %8s\n", "name", "dx", "dy", "dz", "fx", "fy",
+         "fz", "sway", "load");
+  for (size_t i = 0; i < r->n_iso; i++) {
+    iso_isolator iso;
+    iso_model_get_isolator(m, i, &iso);
+    const iso_env_isolator *q = &r->iso[i];
+    printf("  %-10.10s", iso.name);
+    for (int l = 0; l < 3; l++)
+      printf(" %11.4g", q->deflection[l]);
+    for (int l = 0; l < 3; l++)
+      printf(" %11.4g", q->force[l]);
+    if (isnan(q->sway_fraction))
+      printf(" %8s", "-");
+    else
+      printf(" %7.1f%%", 100 * q->sway_fraction);
+    if (isnan(q->load_fraction))
+      printf(" %8s", "-");
+    else
+      printf(" %7.1f%%", 100 * q->load_fraction);
+    if (q->sway_fraction > 1 || q->load_fraction > 1)
+      printf("  OVER LIMIT");
+    printf("\n");
+  }
+  if (!isnan(r->max_sway_fraction) || !isnan(r->max_load_fraction)) {
+    printf("  limits: ");
+    if (!isnan(r->max_sway_fraction))
+      printf("sway %s (largest %.1f %% of the sway space, margin %.1f %%)  ",
+             r->max_sway_fraction <= 1 ? "ok" : "EXCEEDED", 100 * r->max_sway_fraction,
+             100 * (1 - r->max_sway_fraction));
+    if (!isnan(r->max_load_fraction))
+      printf("load %s (largest %.1f %% of the rated load, margin %.1f %%)",
+             r->max_load_fraction <= 1 ? "ok" : "EXCEEDED", 100 * r->max_load_fraction,
+             100 * (1 - r->max_load_fraction));
+    printf("\n");
+  }
+  printf("\n");
+}
+
+static void json_env(FILE *f, const iso_model *m, const iso_environment *e, const resp_args *a,
+                     const iso_env_result *r)
+{
+  fprintf(f, "{\"name\": ");
+  cli_json_string(f, e->name);
+  fprintf(f, ", \"kind\": \"%s\", \"cg\": {", iso_env_kind_name(e->kind));
+  for (int k = 0; k < 6; k++) {
+    fprintf(f, "%s\"%s\": ", k ? ", " : "", iso_dof_name(k));
+    cli_json_number(f, r->cg[k]);
+  }
+  fprintf(f, "}, \"points\": [");
+  for (size_t p = 0; p < a->n_at; p++) {
+    fprintf(f, "%s{\"at\": ", p ? ", " : "");
+    cli_json_array(f, a->at[p], 3);
+    fprintf(f, ", \"value\": ");
+    cli_json_array(f, r->point[p], 3);
+    fprintf(f, "}");
+  }
+  fprintf(f, "], \"isolators\": [");
+  for (size_t i = 0; i < r->n_iso; i++) {
+    iso_isolator iso;
+    iso_model_get_isolator(m, i, &iso);
+    fprintf(f, "%s{\"name\": ", i ? ", " : "");
+    cli_json_string(f, iso.name);
+    fprintf(f, ", \"deflection\": ");
+    cli_json_array(f, r->iso[i].deflection, 3);
+    fprintf(f, ", \"force\": ");
+    cli_json_array(f, r->iso[i].force, 3);
+    fprintf(f, ", \"sway_fraction\": ");
+    cli_json_number(f, r->iso[i].sway_fraction);
+    fprintf(f, ", \"load_fraction\": ");
+    cli_json_number(f, r->iso[i].load_fraction);
+    fprintf(f, "}");
+  }
+  fprintf(f, "], \"max_sway_fraction\": ");
+  cli_json_number(f, r->max_sway_fraction);
+  fprintf(f, ", \"max_load_fraction\": ");
+  cli_json_number(f, r->max_load_fraction);
+  fprintf(f, "}");
+}
+
+/* Writes DIR/<name>.csv with the environment's curve. */
+static int write_curve_csv(const char *dir, const iso_environment *e, const iso_env_result *r)
+{
+  if (!r->n_curve)
+    return 0;
+  char tmp[1200], dst[1200];
+  snprintf(dst, sizeof dst, "%s/%s.csv", dir, e->name);
+  snprintf(tmp, sizeof tmp, "%s/.%s.csv.tmp", dir, e->name);
+  FILE *f = fopen(tmp, "w");
+  if (!f)
+    return -1;
+  const char *x = e->kind == ISO_ENV_PSD || e->kind == ISO_ENV_SINE ? "frequency_hz" : "time_s";
+  const char *in = e->kind == ISO_ENV_PSD    ? "input_g2_per_hz"
+                   : e->kind == ISO_ENV_SINE ? "input_amplitude_g"
+                                             : "input_g";
+  fprintf(f, "%s,%s", x, in);
+  for (int k = 0; k < 6; k++)
+    fprintf(f, ",%s", iso_dof_name(k));
+  fprintf(f, "\n");
+  for (size_t i = 0; i < r->n_curve; i++) {
+    fprintf(f, "%.10g,%.10g", r->curve_x[i], r->curve_input[i]);
+    for (int k = 0; k < 6; k++)
+      fprintf(f, ",%.10g", r->curve[k][i]);
+    fprintf(f, "\n");
+  }
+  int bad = ferror(f);
+  if (fclose(f) != 0 || bad || rename(tmp, dst) != 0) {
+    remove(tmp);
+    return -1;
+  }
+  return 0;
+}
+
+int cmd_response(int argc, char **argv)
+{
+  resp_args a;
+  int rc = parse_args(argc, argv, &a);
+  if (rc)
+    return rc;
+  iso_problem *p = cli_load(a.path);
+  if (!p)
+    return CLI_BAD_INPUT;
+  const iso_model *m = iso_problem_model(p);
+  size_t n_env = iso_problem_environment_count(p), only = (size_t)-1;
+  iso_modal_work *w = NULL;
+  iso_env_result *res = NULL;
+  double zeta[6];
+  iso_modes md;
+  rc = CLI_BAD_INPUT;
+  if (n_env == 0) {
+    fprintf(stderr, "%s:1:1: error: response needs an 'environments' section\n", a.path);
+    goto done;
+  }
+  if (a.env_name && iso_problem_find_environment(p, a.env_name, &only) != ISO_OK) {
+    fprintf(stderr, "isolayout response: error: %s has no environment named '%s'\n", a.path,
+            a.env_name);
+    goto done;
+  }
+  int needs_damping = 0;
+  for (size_t e = 0; e < n_env; e++)
+    if ((only == (size_t)-1 || e == only) &&
+        iso_problem_environment(p, e)->kind != ISO_ENV_STATIC)
+      needs_damping = 1;
+  if (iso_model_get_damping(m, zeta) != ISO_OK) {
+    if (needs_damping) {
+      fprintf(stderr, "%s:1:1: error: response needs a 'damping' section for dynamic environments\n",
+              a.path);
+      goto done;
+    }
+    memset(zeta, 0, sizeof zeta);
+  }
+  rc = CLI_FAILED;
+  w = iso_modal_work_new();
+  res = calloc(n_env, sizeof *res);
+  if (!w || !res)
+    goto done;
+  iso_status st = iso_modal_solve(w, m, &md);
+  if (st) {
+    fprintf(stderr, "%s:1:1: error: modal solution failed: %s\n", a.path, iso_strerror(st));
+    goto done;
+  }
+  cli_warn_rigid(a.path, &md);
+  for (size_t e = 0; e < n_env; e++) {
+    if (only != (size_t)-1 && e != only)
+      continue;
+    const iso_environment *env = iso_problem_environment(p, e);
+    st = iso_env_analyze(m, &md, zeta, env, (const double(*)[3])a.at, a.n_at, &res[e]);
+    if (st) {
+      fprintf(stderr, "%s:%d:1: error: environment '%s': %s\n", a.path, env->line, env->name,
+              st == ISO_ERANGE ? "the layout is unrestrained: no static equilibrium"
+              : st == ISO_EINVAL ? "an undamped mode inside the PSD band (infinite response)"
+                                 : iso_strerror(st));
+      rc = st == ISO_ENOMEM ? CLI_FAILED : CLI_BAD_INPUT;
+      goto done;
+    }
+  }
+  if (a.out) {
+    if (mkdir(a.out, 0777) != 0 && errno != EEXIST) {
+      fprintf(stderr, "isolayout response: error: cannot create %s: %s\n", a.out, strerror(errno));
+      goto done;
+    }
+    for (size_t e = 0; e < n_env; e++) {
+      if (only != (size_t)-1 && e != only)
+        continue;
+      const iso_environment *env = iso_problem_environment(p, e);
+      if (write_curve_csv(a.out, env, &res[e])) {
+        fprintf(stderr, "isolayout response: error: cannot write %s/%s.csv\n", a.out, env->name);
+        goto done;
+      }
+      char pic[1200];
+      snprintf(pic, sizeof pic, "%s/%s.svg", a.out, env->name);
+      if (iso_plot_environment(pic, m, env, &res[e]) != ISO_OK)
+        fprintf(stderr, "isolayout response: warning: could not draw %s\n", pic);
+    }
+    char tmp[1200], dst[1200];
+    snprintf(dst, sizeof dst, "%s/response.json", a.out);
+    snprintf(tmp, sizeof tmp, "%s/.response.json.tmp", a.out);
+    FILE *f = fopen(tmp, "w");
+    if (!f)
+      goto done;
+    fprintf(f, "{\"environments\": [");
+    for (size_t e = 0, k = 0; e < n_env; e++)
+      if (only == (size_t)-1 || e == only) {
+        fprintf(f, "%s", k++ ? ", " : "");
+        json_env(f, m, iso_problem_environment(p, e), &a, &res[e]);
+      }
+    fprintf(f, "]}\n");
+    int bad = ferror(f);
+    if (fclose(f) != 0 || bad || rename(tmp, dst) != 0) {
+      remove(tmp);
+      fprintf(stderr, "isolayout response: error: cannot write %s\n", dst);
+      goto done;
+    }
+  }
+  if (a.json) {
+    printf("{\"environments\": [");
+    for (size_t e = 0, k = 0; e < n_env; e++)
+      if (only == (size_t)-1 || e == only) {
+        printf("%s", k++ ? ", " : "");
+        json_env(stdout, m, iso_problem_environment(p, e), &a, &res[e]);
+      }
+    printf("]}\n");
+  } else {
+    for (size_t e = 0; e < n_env; e++)
+      if (only == (size_t)-1 || e == only)
+        print_text(m, iso_problem_environment(p, e), &a, &res[e]);
+  }
+  rc = CLI_OK;
+  /* Exceeded limits are a result the engineer must see in the status too. */
+  for (size_t e = 0; e < n_env; e++)
+    if (res[e].max_sway_fraction > 1 || res[e].max_load_fraction > 1)
+      rc = CLI_UNMET;
+done:
+  if (res)
+    for (size_t e = 0; e < n_env; e++)
+      iso_env_result_free(&res[e]);
+  free(res);
+  iso_modal_work_free(w);
+  iso_problem_free(p);
+  return rc;
+}

@@ -1,0 +1,62 @@
+/*
+ * env_int.h - environments inside the library: the parsed set a problem
+ * owns, its reader and writer, and the modal transient integrator.
+ */
+#ifndef ISOLAYOUT_ENV_INT_H
+#define ISOLAYOUT_ENV_INT_H
+
+#include <stdio.h>
+
+#include "isolayout/environment.h"
+#include "problem_int.h"
+
+typedef struct iso_env_set {
+  size_t n;
+  iso_environment *env; /* [n]; names and arrays owned (freed by iso__env_free) */
+} iso_env_set;
+
+/* Reads `environments:` (a sequence).  base_dir: directory that relative
+ * time_history `file:` paths are resolved against ("" = working dir).
+ * 0, or -1 after a positioned diagnostic (CSV errors name the CSV file and
+ * its line in the message, at the position of the `file:` value). */
+int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_model *m,
+                  iso_env_set **out);
+void iso__env_free(iso_env_set *s);
+/* Writes `environments:` so that iso__env_read reads it back to the same
+ * values (time histories inline as `samples:`, 17 significant digits). */
+void iso__env_write(FILE *f, const iso_env_set *s);
+
+/* Modal transient response to a base acceleration along axis (0..2) that is
+ * piecewise linear through (t[k], a[k]), k < n, a in length/s^2, starting at
+ * rest.  For every mode j, with q_j'' + 2 zeta_j w_j q_j' + w_j^2 q_j =
+ * -Gamma_j,axis a(t), writes q[j*n + k] = q_j(t[k]) and qd[j*n + k] =
+ * q_j'(t[k]), exactly for piecewise-linear input (first-order-hold /
+ * ramp-invariant discretization; rigid modes, w_j = 0, integrated exactly
+ * too).  t strictly ascending, t[0] is the start.  No allocation. */
+void iso__modal_transient(const iso_modes *md, const double zeta[6], int axis,
+                          const double *t, const double *a, size_t n, double *q, double *qd);
+
+/* A scalar response for a design goal, computed with a workspace that keeps
+ * its buffers between evaluations. */
+typedef enum iso_env_quantity {
+  ISO_EQ_CG,        /* |value| of CG DOF dof */
+  ISO_EQ_POINT,     /* largest |value| of the point's translations (dof = axis or -1) */
+  ISO_EQ_SWAY,      /* largest sway fraction over isolators with a sway space */
+  ISO_EQ_LOAD,      /* largest load fraction over isolators with a rated load */
+  ISO_EQ_DEFLECTION /* largest |deflection| of an isolator along its local axes */
+} iso_env_quantity;
+
+typedef struct iso_env_query {
+  iso_env_quantity what;
+  int dof;
+  double at[3]; /* model frame */
+} iso_env_query;
+
+typedef struct iso_env_ws iso_env_ws;
+iso_env_ws *iso__env_ws_new(void);
+void iso__env_ws_free(iso_env_ws *ws);
+iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
+                          const double zeta[6], const iso_environment *env,
+                          const iso_env_query *q, double *value);
+
+#endif

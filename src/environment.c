@@ -1,0 +1,862 @@
+/*
+ * environment.c - responses of a solved layout to its environments
+ * (see isolayout/environment.h for the output equations and units).
+ *
+ * Every output is a linear functional of the modes: modal coefficients c_j
+ * and a kind (absolute acceleration or relative displacement).  Per unit
+ * base acceleration (length/s^2) along axis d, with
+ * D_j = w_j^2 - w^2 + 2 i zeta_j w_j w:
+ *   acceleration  Y = u_d + sum_j c_j Gamma_jd w^2 / D_j
+ *   displacement  Y =      -sum_j c_j Gamma_jd / D_j
+ *
+ * psd: mean square = integral of |Y|^2 S(f) df over the PSD's band, S
+ * log-log between its points (a power law on each segment).  The integral
+ * is Gauss-Legendre on sub-intervals cut at the PSD's points, on a
+ * logarithmic grid and densely around every natural frequency (steps that
+ * scale with zeta_j f_j), so the resonance peaks are resolved whatever the
+ * damping; all modes and their cross terms are in Y (no sum of squares).
+ * half_sine, time_history: modal transient (transient.c, exact for
+ * piecewise-linear input) with 100 steps per shortest period; each peak is
+ * refined by the parabola through the largest sample and its neighbours.
+ * sine: |Y| times the amplitude at each frequency; a sweep is evaluated on
+ * a grid dense around the modes and each output's peak is refined by
+ * golden-section search.  static: K u = F with F the body's inertial load
+ * m a on the translations.
+ */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <lapacke.h>
+
+#include "env_int.h"
+#include "model_int.h"
+
+#define PI 3.14159265358979323846
+
+enum { OUT_ACC = 0, OUT_DISP = 1 };
+
+/* One output: c_j, kind, and for acceleration u_d per input axis. */
+typedef struct output {
+  double P[6]; /* the output is P . (t, theta): P = (u, r x u) */
+  double c[6]; /* c_j = P . phi_j */
+  int kind;
+  double ud[3]; /* u . e_d for d = x, y, z */
+} output;
+
+/* The six CG DOFs (acceleration). */
+static void cg_output(const iso_modes *md, int k, output *o)
+{
+  for (int j = 0; j < 6; j++) {
+    o->P[j] = j == k;
+    o->c[j] = md->shape[j][k];
+  }
+  o->kind = OUT_ACC;
+  for (int d = 0; d < 3; d++)
+    o->ud[d] = k == d;
+}
+
+/* Motion along unit u (body axes) of the body point at offset r. */
+static void along(const iso_modes *md, const double u[3], const double r[3], int kind,
+                  output *o)
+{
+  double P[6] = {u[0], u[1], u[2], r[1] * u[2] - r[2] * u[1], r[2] * u[0] - r[0] * u[2],
+                 r[0] * u[1] - r[1] * u[0]};
+  memcpy(o->P, P, sizeof P);
+  for (int j = 0; j < 6; j++) {
+    const double *p = md->shape[j];
+    o->c[j] = P[0] * p[0] + P[1] * p[1] + P[2] * p[2] + P[3] * p[3] + P[4] * p[4] + P[5] * p[5];
+  }
+  o->kind = kind;
+  for (int d = 0; d < 3; d++)
+    o->ud[d] = u[d];
+}
+
+/* Each isolator's deflection along its three local axes: o[3 i + l]. */
+static void isolator_outputs(const iso_model *m, const iso_modes *md, output *o)
+{
+  for (size_t i = 0; i < m->n_iso; i++) {
+    const iso_mount *mt = &m->iso[i];
+    double r[3] = {mt->pos[0] - m->cg[0], mt->pos[1] - m->cg[1], mt->pos[2] - m->cg[2]};
+    double R[3][3];
+    iso__rotation(mt->rot, R);
+    for (int l = 0; l < 3; l++) {
+      double u[3] = {R[0][l], R[1][l], R[2][l]};
+      along(md, u, r, OUT_DISP, &o[3 * i + (size_t)l]);
+    }
+  }
+}
+
+/* The output list of an analysis: 6 CG DOFs, 3 per point, 3 per isolator
+ * (local-axis deflections).  Returns the count or 0 when out of memory. */
+static output *make_outputs(const iso_model *m, const iso_modes *md, const double (*pts)[3],
+                            size_t n_pts, size_t *count)
+{
+  size_t n = 6 + 3 * n_pts + 3 * m->n_iso;
+  output *o = malloc(n * sizeof *o);
+  if (!o)
+    return NULL;
+  for (int k = 0; k < 6; k++)
+    cg_output(md, k, &o[k]);
+  for (size_t p = 0; p < n_pts; p++) {
+    double r[3] = {pts[p][0] - m->cg[0], pts[p][1] - m->cg[1], pts[p][2] - m->cg[2]};
+    for (int l = 0; l < 3; l++) {
+      double u[3] = {l == 0, l == 1, l == 2};
+      along(md, u, r, OUT_ACC, &o[6 + 3 * p + (size_t)l]);
+    }
+  }
+  isolator_outputs(m, md, o + 6 + 3 * n_pts);
+  *count = n;
+  return o;
+}
+
+/* Gamma_jd H_j at w for every mode: the acceleration factor w^2 / D_j
+ * (ha) and the displacement factor -1 / D_j (hd), both times Gamma_jd. */
+typedef struct modal_factors {
+  double ar[6], ai[6], dr[6], di[6];
+} modal_factors;
+
+static void factors_at(const iso_modes *md, const double zeta[6], int d, double w,
+                       modal_factors *mf)
+{
+  for (int j = 0; j < 6; j++) {
+    double g = md->participation[j][d];
+    double wj = sqrt(md->lambda[j]);
+    double re = md->lambda[j] - w * w, im = 2.0 * zeta[j] * wj * w;
+    double den = re * re + im * im;
+    if (den > 0) {
+      /* -1/D = -(re - i im)/den */
+      mf->dr[j] = -g * re / den;
+      mf->di[j] = g * im / den;
+      mf->ar[j] = -w * w * mf->dr[j];
+      mf->ai[j] = -w * w * mf->di[j];
+    } else { /* a rigid mode at w = 0 */
+      mf->dr[j] = mf->di[j] = 0;
+      mf->ar[j] = -g;
+      mf->ai[j] = 0;
+    }
+  }
+}
+
+/* Y of an output per unit base acceleration (length/s^2). */
+static void output_at(const output *o, const modal_factors *mf, int d, double *re, double *im)
+{
+  const double *fr = o->kind == OUT_ACC ? mf->ar : mf->dr;
+  const double *fi = o->kind == OUT_ACC ? mf->ai : mf->di;
+  double yr = o->kind == OUT_ACC ? o->ud[d] : 0.0, yi = 0;
+  for (int j = 0; j < 6; j++) {
+    yr += o->c[j] * fr[j];
+    yi += o->c[j] * fi[j];
+  }
+  *re = yr;
+  *im = yi;
+}
+
+/* ---- psd ----------------------------------------------------------------- */
+
+/* Cut points for the integral over [fa, fb]: the ends, a log grid with
+ * per_decade points, and around each natural frequency f_j inside,
+ * f_j (1 + zeta_j u) for the offsets below. */
+static const double window_u[] = {-24, -12, -6, -3, -2, -1.5, -1, -0.6, -0.3, 0,
+                                  0.3, 0.6, 1,  1.5, 2,  3,   6,  12,   24};
+#define N_WINDOW (sizeof window_u / sizeof window_u[0])
+
+static int cmp_double(const void *a, const void *b)
+{
+  double x = *(const double *)a, y = *(const double *)b;
+  return x < y ? -1 : x > y;
+}
+
+/* Gauss-Legendre, 5 points on [-1, 1]. */
+static const double gl_x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
+                               0.5384693101056831, 0.9061798459386640};
+static const double gl_w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                               0.4786286704993665, 0.2369268850561891};
+
+typedef struct psd_plan {
+  size_t n_nodes, cap;
+  double *f, *wS; /* node frequency and weight * S(f) (G^2/Hz * Hz) */
+} psd_plan;
+
+static int plan_push(psd_plan *p, double f, double ws)
+{
+  if (p->n_nodes == p->cap) {
+    size_t cap = p->cap ? 2 * p->cap : 1024;
+    double *a = realloc(p->f, cap * sizeof *a);
+    if (!a)
+      return -1;
+    p->f = a;
+    double *b = realloc(p->wS, cap * sizeof *b);
+    if (!b)
+      return -1;
+    p->wS = b;
+    p->cap = cap;
+  }
+  p->f[p->n_nodes] = f;
+  p->wS[p->n_nodes] = ws;
+  p->n_nodes++;
+  return 0;
+}
+
+/* Quadrature nodes and weights (times S) for the PSD environment. */
+static iso_status psd_nodes(const iso_modes *md, const double zeta[6],
+                            const iso_environment *env, psd_plan *p)
+{
+  const double per_decade = 32;
+  double cuts[4096];
+  p->n_nodes = 0;
+  for (size_t s = 0; s + 1 < env->n; s++) {
+    double fa = env->f_hz[s], fb = env->f_hz[s + 1];
+    double la = log(fa), lb = log(fb);
+    double alpha = log(env->value[s + 1] / env->value[s]) / (lb - la);
+    size_t nc = 0;
+    cuts[nc++] = fa;
+    cuts[nc++] = fb;
+    size_t ng = (size_t)ceil((lb - la) / log(10.0) * per_decade);
+    for (size_t k = 1; k < ng && nc < 4000; k++)
+      cuts[nc++] = exp(la + (lb - la) * (double)k / (double)ng);
+    for (int j = 0; j < 6; j++) {
+      double fj = md->freq_hz[j];
+      if (fj <= 0)
+        continue;
+      if (zeta[j] <= 0 && fj >= fa && fj <= fb)
+        return ISO_EINVAL; /* undamped resonance in the band: infinite response */
+      for (size_t u = 0; u < N_WINDOW && nc < 4090; u++) {
+        double f = fj * (1.0 + zeta[j] * window_u[u]);
+        if (f > fa && f < fb)
+          cuts[nc++] = f;
+      }
+    }
+    qsort(cuts, nc, sizeof *cuts, cmp_double);
+    for (size_t k = 0; k + 1 < nc; k++) {
+      double a = cuts[k], b = cuts[k + 1];
+      if (!(b > a))
+        continue;
+      double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+      for (int g = 0; g < 5; g++) {
+        double f = mid + half * gl_x[g];
+        double S = env->value[s] * exp(alpha * (log(f) - la));
+        if (plan_push(p, f, half * gl_w[g] * S))
+          return ISO_ENOMEM;
+      }
+    }
+  }
+  return ISO_OK;
+}
+
+/* Mean squares of the outputs (per G^2 of input, i.e. in output units^2
+ * when multiplied by G_len^2 for physical outputs). */
+static iso_status psd_mean_squares(const iso_modes *md, const double zeta[6],
+                                   const iso_environment *env, const output *o, size_t n_out,
+                                   double *ms, psd_plan *plan)
+{
+  iso_status st = psd_nodes(md, zeta, env, plan);
+  if (st)
+    return st;
+  memset(ms, 0, n_out * sizeof *ms);
+  for (size_t k = 0; k < plan->n_nodes; k++) {
+    modal_factors mf;
+    factors_at(md, zeta, env->axis, 2 * PI * plan->f[k], &mf);
+    for (size_t i = 0; i < n_out; i++) {
+      double re, im;
+      output_at(&o[i], &mf, env->axis, &re, &im);
+      ms[i] += plan->wS[k] * (re * re + im * im);
+    }
+  }
+  return ISO_OK;
+}
+
+/* Physical scale of an output per G of input: translational
+ * accelerations are G per G; rotational accelerations and displacements
+ * are per length/s^2 and take G in length/s^2. */
+static double output_scale(size_t index, const output *o, double g_len)
+{
+  if (o->kind == OUT_DISP)
+    return g_len;
+  return index >= 3 && index < 6 ? g_len : 1.0;
+}
+
+/* ---- transient ----------------------------------------------------------- */
+
+/* Sampling of a transient: uniform steps no longer than a 100th of the
+ * shortest period (and a 200th of a pulse), continued 1.5 longest periods
+ * past the end of the input so that the residual response is seen. */
+static double shortest_period(const iso_modes *md)
+{
+  double fmax = 0;
+  for (int j = 0; j < 6; j++)
+    fmax = md->freq_hz[j] > fmax ? md->freq_hz[j] : fmax;
+  return fmax > 0 ? 1.0 / fmax : INFINITY;
+}
+
+static double longest_period(const iso_modes *md)
+{
+  double fmin = INFINITY;
+  for (int j = 0; j < 6; j++)
+    if (md->freq_hz[j] > 0 && md->freq_hz[j] < fmin)
+      fmin = md->freq_hz[j];
+  return isfinite(fmin) ? 1.0 / fmin : 0.0;
+}
+
+typedef struct samples {
+  size_t n, cap;
+  double *t, *a; /* s, length/s^2 */
+} samples;
+
+static int push_sample(samples *s, double t, double a)
+{
+  if (s->n == s->cap) {
+    size_t cap = s->cap ? 2 * s->cap : 4096;
+    double *x = realloc(s->t, cap * sizeof *x);
+    if (!x)
+      return -1;
+    s->t = x;
+    double *y = realloc(s->a, cap * sizeof *y);
+    if (!y)
+      return -1;
+    s->a = y;
+    s->cap = cap;
+  }
+  s->t[s->n] = t;
+  s->a[s->n] = a;
+  s->n++;
+  return 0;
+}
+
+/* The base input of a transient environment as piecewise-linear samples. */
+static iso_status transient_input(const iso_modes *md, const iso_environment *env, double g_len,
+                                  samples *s)
+{
+  double tmin = shortest_period(md), tail = 1.5 * longest_period(md);
+  double h = tmin / 100;
+  if (env->kind == ISO_ENV_HALF_SINE) {
+    double tau = env->duration_s;
+    if (tau / 200 < h)
+      h = tau / 200;
+    size_t np = (size_t)ceil(tau / h);
+    h = tau / (double)np;
+    size_t nt = np + (size_t)ceil(tail / h);
+    if (nt > 50000000)
+      return ISO_ERANGE;
+    /* t accumulated, not k h: equal steps stay bitwise equal, and the
+     * integrator reuses its step coefficients (transient.c). */
+    double t = 0;
+    for (size_t k = 0; k <= nt; k++, t += h) {
+      double a = k <= np ? env->peak_g * g_len * sin(PI * (double)k / (double)np) : 0.0;
+      if (k == np)
+        a = 0.0;
+      if (push_sample(s, t, a))
+        return ISO_ENOMEM;
+    }
+    return ISO_OK;
+  }
+  /* time_history: the record, each step subdivided to at most h (exact:
+   * the input is linear between samples), then a step back to zero and
+   * zero input for the tail. */
+  for (size_t k = 0; k < env->n; k++) {
+    if (k > 0) {
+      double t0 = env->t_s[k - 1], t1 = env->t_s[k];
+      size_t sub = (size_t)ceil((t1 - t0) / h);
+      if (sub > 1000000)
+        return ISO_ERANGE;
+      double step = (t1 - t0) / (double)sub, t = t0;
+      for (size_t q = 1; q < sub; q++) {
+        double u = (double)q / (double)sub;
+        t += step;
+        if (push_sample(s, t,
+                        g_len * (env->value[k - 1] + u * (env->value[k] - env->value[k - 1]))))
+          return ISO_ENOMEM;
+      }
+    }
+    if (push_sample(s, env->t_s[k], g_len * env->value[k]))
+      return ISO_ENOMEM;
+  }
+  double t_end = env->t_s[env->n - 1];
+  double step = isfinite(h) ? h : (t_end - env->t_s[0]) / (double)(env->n - 1);
+  size_t nt = (size_t)ceil(tail / step);
+  if (s->n + nt > 50000000)
+    return ISO_ERANGE;
+  double t = t_end;
+  for (size_t k = 1; k <= nt + 1; k++)
+    if (push_sample(s, t += step, 0.0))
+      return ISO_ENOMEM;
+  return ISO_OK;
+}
+
+/* y(t_k) of an output from the modal q and q'. */
+static double transient_value(const iso_modes *md, const double zeta[6], const output *o,
+                              const double *q, const double *qd, size_t n, size_t k)
+{
+  double y = 0;
+  for (int j = 0; j < 6; j++) {
+    if (o->kind == OUT_DISP) {
+      y += o->c[j] * q[(size_t)j * n + k];
+    } else {
+      double wj = sqrt(md->lambda[j]);
+      y -= o->c[j] * (2.0 * zeta[j] * wj * qd[(size_t)j * n + k] + md->lambda[j] * q[(size_t)j * n + k]);
+    }
+  }
+  return y;
+}
+
+/* ---- static -------------------------------------------------------------- */
+
+static iso_status static_deflection(const iso_model *m, const iso_modes *md,
+                                    const iso_environment *env, double g_len, double u[6])
+{
+  if (md->n_rigid > 0)
+    return ISO_ERANGE;
+  double K[36], F[6] = {0, 0, 0, 0, 0, 0};
+  memcpy(K, md->stiffness, sizeof K);
+  for (int a = 0; a < 3; a++)
+    F[a] = md->mass[a][a] * env->load_g[a] * g_len;
+  lapack_int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'U', 6, 1, K, 6, F, 6); /* K symmetric */
+  (void)m;
+  if (info != 0)
+    return ISO_ERANGE;
+  memcpy(u, F, sizeof F);
+  return ISO_OK;
+}
+
+/* ---- sine ---------------------------------------------------------------- */
+
+/* |Y| of output o at f_hz (per unit base acceleration). */
+static double amplitude_at(const iso_modes *md, const double zeta[6], int d, const output *o,
+                           double f_hz)
+{
+  modal_factors mf;
+  factors_at(md, zeta, d, 2 * PI * f_hz, &mf);
+  double re, im;
+  output_at(o, &mf, d, &re, &im);
+  return hypot(re, im);
+}
+
+/* The sweep grid: 200 points per decade plus every natural frequency's
+ * window; sorted. */
+static size_t sine_grid(const iso_modes *md, const double zeta[6], double fa, double fb,
+                        double *g, size_t cap)
+{
+  size_t n = 0;
+  double la = log(fa), lb = log(fb);
+  size_t ng = (size_t)ceil((lb - la) / log(10.0) * 200);
+  if (ng + 1 > cap / 2)
+    ng = cap / 2 - 1;
+  for (size_t k = 0; k <= ng; k++)
+    g[n++] = exp(la + (lb - la) * (double)k / (double)ng);
+  g[0] = fa;
+  g[ng] = fb;
+  for (int j = 0; j < 6; j++)
+    for (size_t u = 0; u < N_WINDOW && n < cap; u++) {
+      double f = md->freq_hz[j] * (1.0 + zeta[j] * window_u[u] / 4);
+      if (f > fa && f < fb)
+        g[n++] = f;
+    }
+  qsort(g, n, sizeof *g, cmp_double);
+  return n;
+}
+
+/* Largest |Y| over [fa, fb]: grid maximum, then golden-section search on
+ * the bracket around it. */
+static double sweep_peak(const iso_modes *md, const double zeta[6], int d, const output *o,
+                         const double *g, size_t n)
+{
+  size_t best = 0;
+  double top = -1;
+  for (size_t k = 0; k < n; k++) {
+    double v = amplitude_at(md, zeta, d, o, g[k]);
+    if (v > top) {
+      top = v;
+      best = k;
+    }
+  }
+  if (best == 0 || best + 1 >= n)
+    return top;
+  double a = g[best - 1], b = g[best + 1];
+  const double r = 0.6180339887498949;
+  double x1 = b - r * (b - a), x2 = a + r * (b - a);
+  double f1 = amplitude_at(md, zeta, d, o, x1), f2 = amplitude_at(md, zeta, d, o, x2);
+  for (int it = 0; it < 60 && b - a > 1e-13 * b; it++) {
+    if (f1 > f2) {
+      b = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = b - r * (b - a);
+      f1 = amplitude_at(md, zeta, d, o, x1);
+    } else {
+      a = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = a + r * (b - a);
+      f2 = amplitude_at(md, zeta, d, o, x2);
+    }
+  }
+  double v = f1 > f2 ? f1 : f2;
+  return v > top ? v : top;
+}
+
+/* ---- values of outputs, with a reusable workspace ------------------------ */
+
+struct iso_env_ws {
+  psd_plan plan;
+  samples in;
+  double *q, *qd; /* [6 n] modal transient */
+  size_t qcap;
+  double *grid;   /* sine sweep grid */
+  output *out;    /* query outputs */
+  double *val;
+  size_t ocap;
+};
+
+iso_env_ws *iso__env_ws_new(void) { return calloc(1, sizeof(iso_env_ws)); }
+
+void iso__env_ws_free(iso_env_ws *ws)
+{
+  if (!ws)
+    return;
+  free(ws->plan.f);
+  free(ws->plan.wS);
+  free(ws->in.t);
+  free(ws->in.a);
+  free(ws->q);
+  free(ws->qd);
+  free(ws->grid);
+  free(ws->out);
+  free(ws->val);
+  free(ws);
+}
+
+#define SINE_GRID_CAP 8192
+
+/* Physical values of n_out outputs under env (see the header comment for
+ * their meaning per kind).  Buffers in ws grow as needed and are kept. */
+static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
+                             const double zeta[6], const iso_environment *env, const output *o,
+                             size_t n_out, double *val)
+{
+  const double g_len = iso_model_g(m);
+  const int d = env->axis;
+  iso_status st;
+  switch (env->kind) {
+  case ISO_ENV_PSD:
+    if ((st = psd_mean_squares(md, zeta, env, o, n_out, val, &ws->plan)))
+      return st;
+    for (size_t i = 0; i < n_out; i++)
+      val[i] = sqrt(val[i]) * output_scale(i, &o[i], g_len);
+    return ISO_OK;
+  case ISO_ENV_HALF_SINE:
+  case ISO_ENV_TIME_HISTORY: {
+    ws->in.n = 0;
+    if ((st = transient_input(md, env, g_len, &ws->in)))
+      return st;
+    size_t n = ws->in.n;
+    if (6 * n > ws->qcap) {
+      free(ws->q);
+      free(ws->qd);
+      ws->q = malloc(6 * n * sizeof *ws->q);
+      ws->qd = malloc(6 * n * sizeof *ws->qd);
+      ws->qcap = ws->q && ws->qd ? 6 * n : 0;
+      if (!ws->qcap)
+        return ISO_ENOMEM;
+    }
+    iso__modal_transient(md, zeta, d, ws->in.t, ws->in.a, n, ws->q, ws->qd);
+    for (size_t i = 0; i < n_out; i++) {
+      double peak = 0;
+      size_t at = 0;
+      for (size_t k = 0; k < n; k++) {
+        double y = fabs(transient_value(md, zeta, &o[i], ws->q, ws->qd, n, k));
+        if (y > peak) {
+          peak = y;
+          at = k;
+        }
+      }
+      /* Between samples: the vertex of the parabola through the largest
+       * sample and its neighbours (uniform steps around it), so the peak
+       * is not cut by the sampling. */
+      if (at > 0 && at + 1 < n) {
+        double y0 = transient_value(md, zeta, &o[i], ws->q, ws->qd, n, at - 1);
+        double y1 = transient_value(md, zeta, &o[i], ws->q, ws->qd, n, at);
+        double y2 = transient_value(md, zeta, &o[i], ws->q, ws->qd, n, at + 1);
+        double h0 = ws->in.t[at] - ws->in.t[at - 1], h1 = ws->in.t[at + 1] - ws->in.t[at];
+        double curv = y0 - 2 * y1 + y2;
+        if (fabs(h0 - h1) <= 1e-9 * h1 && curv != 0) {
+          double v = y1 - (y2 - y0) * (y2 - y0) / (8 * curv);
+          if (fabs(v) > peak && fabs(v) < 2 * peak)
+            peak = fabs(v);
+        }
+      }
+      /* translational accelerations in G; rotations rad/s^2; displacements */
+      int translation_acc = o[i].kind == OUT_ACC && !(i >= 3 && i < 6);
+      val[i] = translation_acc ? peak / g_len : peak;
+    }
+    return ISO_OK;
+  }
+  case ISO_ENV_SINE: {
+    double A = env->amplitude_g;
+    if (env->sweep) {
+      if (!ws->grid && !(ws->grid = malloc(SINE_GRID_CAP * sizeof *ws->grid)))
+        return ISO_ENOMEM;
+      size_t ng = sine_grid(md, zeta, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
+      for (size_t i = 0; i < n_out; i++)
+        val[i] = A * sweep_peak(md, zeta, d, &o[i], ws->grid, ng) * output_scale(i, &o[i], g_len);
+    } else {
+      for (size_t i = 0; i < n_out; i++) {
+        double top = 0;
+        for (size_t k = 0; k < env->n; k++) {
+          double v = amplitude_at(md, zeta, d, &o[i], env->f_hz[k]);
+          top = v > top ? v : top;
+        }
+        val[i] = A * top * output_scale(i, &o[i], g_len);
+      }
+    }
+    return ISO_OK;
+  }
+  case ISO_ENV_STATIC: {
+    double u[6];
+    if ((st = static_deflection(m, md, env, g_len, u)))
+      return st;
+    /* Every output is the static value of its displacement P . u: CG DOFs
+     * and points as deflections, isolators along their local axes. */
+    for (size_t i = 0; i < n_out; i++) {
+      double y = 0;
+      for (int a = 0; a < 6; a++)
+        y += o[i].P[a] * u[a];
+      val[i] = y;
+    }
+    return ISO_OK;
+  }
+  case ISO_ENV_KIND_COUNT:
+    break;
+  }
+  return ISO_EINVAL;
+}
+
+/* Makes room for n outputs in ws. */
+static iso_status reserve_outputs(iso_env_ws *ws, size_t n)
+{
+  if (n <= ws->ocap)
+    return ISO_OK;
+  free(ws->out);
+  free(ws->val);
+  ws->out = malloc(n * sizeof *ws->out);
+  ws->val = malloc(n * sizeof *ws->val);
+  ws->ocap = ws->out && ws->val ? n : 0;
+  return ws->ocap ? ISO_OK : ISO_ENOMEM;
+}
+
+iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
+                          const double zeta[6], const iso_environment *env,
+                          const iso_env_query *qr, double *value)
+{
+  /* The outputs the query needs.  CG and point queries put the six CG
+   * outputs first: output_scale() tells rotations (indices 3..5) apart by
+   * their place in the list. */
+  size_t n = qr->what == ISO_EQ_CG ? 6 : qr->what == ISO_EQ_POINT ? 9 : 3 * m->n_iso;
+  iso_status st = reserve_outputs(ws, n ? n : 1);
+  if (st)
+    return st;
+  output *o = ws->out;
+  if (qr->what == ISO_EQ_CG || qr->what == ISO_EQ_POINT)
+    for (int k = 0; k < 6; k++)
+      cg_output(md, k, &o[k]);
+  if (qr->what == ISO_EQ_POINT) {
+    double r[3] = {qr->at[0] - m->cg[0], qr->at[1] - m->cg[1], qr->at[2] - m->cg[2]};
+    for (int l = 0; l < 3; l++) {
+      double u[3] = {l == 0, l == 1, l == 2};
+      along(md, u, r, OUT_ACC, &o[6 + l]);
+    }
+  } else if (qr->what != ISO_EQ_CG) {
+    isolator_outputs(m, md, o);
+  }
+  if ((st = env_values(ws, m, md, zeta, env, o, n, ws->val)))
+    return st;
+  const double *v = ws->val;
+  double best = 0;
+  switch (qr->what) {
+  case ISO_EQ_CG:
+    best = fabs(v[qr->dof]);
+    break;
+  case ISO_EQ_POINT:
+    for (int l = 0; l < 3; l++)
+      if ((qr->dof < 0 || qr->dof == l) && fabs(v[6 + l]) > best)
+        best = fabs(v[6 + l]);
+    break;
+  case ISO_EQ_SWAY:
+  case ISO_EQ_LOAD:
+  case ISO_EQ_DEFLECTION: {
+    double sigma = env->kind == ISO_ENV_PSD ? 3.0 : 1.0;
+    for (size_t i = 0; i < m->n_iso; i++) {
+      const iso_mount *mt = &m->iso[i];
+      double dmax = 0, fsq = 0;
+      for (int l = 0; l < 3; l++) {
+        double dl = v[3 * i + (size_t)l];
+        dmax = fabs(dl) > dmax ? fabs(dl) : dmax;
+        fsq += (mt->k[l] * dl) * (mt->k[l] * dl);
+      }
+      double q = qr->what == ISO_EQ_DEFLECTION ? dmax
+                 : qr->what == ISO_EQ_SWAY     ? (mt->sway_space > 0 ? sigma * dmax / mt->sway_space : 0)
+                                               : (mt->rated_load > 0 ? sigma * sqrt(fsq) / mt->rated_load : 0);
+      best = q > best ? q : best;
+    }
+    break;
+  }
+  }
+  *value = best;
+  return ISO_OK;
+}
+
+/* ---- the analysis -------------------------------------------------------- */
+
+void iso_env_result_free(iso_env_result *res)
+{
+  if (!res)
+    return;
+  free(res->point);
+  free(res->iso);
+  free(res->curve_x);
+  for (int k = 0; k < 6; k++)
+    free(res->curve[k]);
+  free(res->curve_input);
+  memset(res, 0, sizeof *res);
+}
+
+/* Per-output values (physical units) into the result. */
+static void fill_result(const iso_model *m, const iso_environment *env, const double *val,
+                        size_t n_pts, iso_env_result *res)
+{
+  for (int k = 0; k < 6; k++)
+    res->cg[k] = val[k];
+  for (size_t p = 0; p < n_pts; p++)
+    for (int l = 0; l < 3; l++)
+      res->point[p][l] = val[6 + 3 * p + (size_t)l];
+  res->max_sway_fraction = res->max_load_fraction = NAN;
+  double sigma = env->kind == ISO_ENV_PSD ? 3.0 : 1.0; /* psd values are RMS */
+  for (size_t i = 0; i < m->n_iso; i++) {
+    const iso_mount *mt = &m->iso[i];
+    iso_env_isolator *r = &res->iso[i];
+    double fsq = 0, dmax = 0;
+    for (int l = 0; l < 3; l++) {
+      r->deflection[l] = val[6 + 3 * n_pts + 3 * i + (size_t)l];
+      r->force[l] = mt->k[l] * r->deflection[l];
+      fsq += r->force[l] * r->force[l];
+      if (fabs(r->deflection[l]) > dmax)
+        dmax = fabs(r->deflection[l]);
+    }
+    r->sway_fraction = mt->sway_space > 0 ? sigma * dmax / mt->sway_space : NAN;
+    r->load_fraction = mt->rated_load > 0 ? sigma * sqrt(fsq) / mt->rated_load : NAN;
+    if (!isnan(r->sway_fraction) &&
+        (isnan(res->max_sway_fraction) || r->sway_fraction > res->max_sway_fraction))
+      res->max_sway_fraction = r->sway_fraction;
+    if (!isnan(r->load_fraction) &&
+        (isnan(res->max_load_fraction) || r->load_fraction > res->max_load_fraction))
+      res->max_load_fraction = r->load_fraction;
+  }
+}
+
+static iso_status alloc_curves(iso_env_result *res, size_t n)
+{
+  res->n_curve = n;
+  res->curve_x = malloc(n * sizeof *res->curve_x);
+  res->curve_input = malloc(n * sizeof *res->curve_input);
+  if (!res->curve_x || !res->curve_input)
+    return ISO_ENOMEM;
+  for (int k = 0; k < 6; k++)
+    if (!(res->curve[k] = malloc(n * sizeof *res->curve[k])))
+      return ISO_ENOMEM;
+  return ISO_OK;
+}
+
+/* The curves of the CG outputs o[0..5] (see environment.h). */
+static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
+                             const double zeta[6], const iso_environment *env, const output *o,
+                             iso_env_result *res)
+{
+  const double g_len = iso_model_g(m);
+  const int d = env->axis;
+  iso_status st;
+  if (env->kind == ISO_ENV_PSD) {
+    size_t nc = 400;
+    if ((st = alloc_curves(res, nc)))
+      return st;
+    double la = log(env->f_hz[0]), lb = log(env->f_hz[env->n - 1]);
+    size_t s = 0;
+    for (size_t k = 0; k < nc; k++) {
+      double f = k == nc - 1 ? env->f_hz[env->n - 1]
+                             : exp(la + (lb - la) * (double)k / (double)(nc - 1));
+      while (s + 2 < env->n && f > env->f_hz[s + 1])
+        s++;
+      double alpha =
+          log(env->value[s + 1] / env->value[s]) / log(env->f_hz[s + 1] / env->f_hz[s]);
+      double S = env->value[s] * pow(f / env->f_hz[s], alpha);
+      modal_factors mf;
+      factors_at(md, zeta, d, 2 * PI * f, &mf);
+      res->curve_x[k] = f;
+      res->curve_input[k] = S;
+      for (int c = 0; c < 6; c++) {
+        double re, im, sc = output_scale((size_t)c, &o[c], g_len);
+        output_at(&o[c], &mf, d, &re, &im);
+        res->curve[c][k] = (re * re + im * im) * S * sc * sc;
+      }
+    }
+  } else if (env->kind == ISO_ENV_SINE) {
+    size_t nc = env->sweep ? 400 : env->n;
+    if ((st = alloc_curves(res, nc)))
+      return st;
+    for (size_t k = 0; k < nc; k++) {
+      double f = env->sweep ? env->f_hz[0] * pow(env->f_hz[1] / env->f_hz[0],
+                                                 (double)k / (double)(nc - 1))
+                            : env->f_hz[k];
+      res->curve_x[k] = f;
+      res->curve_input[k] = env->amplitude_g;
+      for (int c = 0; c < 6; c++)
+        res->curve[c][k] = env->amplitude_g * amplitude_at(md, zeta, d, &o[c], f) *
+                           output_scale((size_t)c, &o[c], g_len);
+    }
+  } else if (env->kind == ISO_ENV_HALF_SINE || env->kind == ISO_ENV_TIME_HISTORY) {
+    /* env_values ran the transient just before: ws holds q, q' and the
+     * input.  At most 4000 samples are kept. */
+    size_t n = ws->in.n;
+    size_t stride = n > 4000 ? (n + 3999) / 4000 : 1, nc = (n + stride - 1) / stride;
+    if ((st = alloc_curves(res, nc)))
+      return st;
+    for (size_t k = 0, c = 0; k < n; k += stride, c++) {
+      res->curve_x[c] = ws->in.t[k];
+      res->curve_input[c] = ws->in.a[k] / g_len;
+      for (int dof = 0; dof < 6; dof++) {
+        double y = transient_value(md, zeta, &o[dof], ws->q, ws->qd, n, k);
+        res->curve[dof][c] = dof < 3 ? y / g_len : y;
+      }
+    }
+  }
+  return ISO_OK;
+}
+
+iso_status iso_env_analyze(const iso_model *m, const iso_modes *md, const double zeta[6],
+                           const iso_environment *env, const double (*points)[3],
+                           size_t n_points, iso_env_result *res)
+{
+  memset(res, 0, sizeof *res);
+  if (!env || env->kind < 0 || env->kind >= ISO_ENV_KIND_COUNT)
+    return ISO_EINVAL;
+  if (env->kind != ISO_ENV_STATIC && (env->axis < 0 || env->axis > 2))
+    return ISO_EINVAL;
+  res->kind = env->kind;
+  res->n_points = n_points;
+  res->n_iso = m->n_iso;
+  size_t n_out = 0;
+  iso_env_ws *ws = iso__env_ws_new();
+  output *o = make_outputs(m, md, points, n_points, &n_out);
+  double *val = calloc(n_out ? n_out : 1, sizeof *val);
+  res->point = calloc(n_points ? n_points : 1, sizeof *res->point);
+  res->iso = calloc(m->n_iso ? m->n_iso : 1, sizeof *res->iso);
+  iso_status st = ISO_ENOMEM;
+  if (ws && o && val && res->point && res->iso &&
+      (st = env_values(ws, m, md, zeta, env, o, n_out, val)) == ISO_OK &&
+      (st = env_curves(ws, m, md, zeta, env, o, res)) == ISO_OK)
+    fill_result(m, env, val, n_points, res);
+  free(o);
+  free(val);
+  iso__env_ws_free(ws);
+  if (st)
+    iso_env_result_free(res);
+  return st;
+}

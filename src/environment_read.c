@@ -1,0 +1,792 @@
+/*
+ * environment_read.c - the `environments:` section of a problem file
+ * (format in docs/environments.md): the reader with its time-history CSV
+ * loader, and the writer that reads back to the same values.
+ *
+ *   environments:
+ *     - {name: random_y, kind: psd, axis: y, psd: [[20, 0.01], [2000, 0.007]]}
+ *     - {name: shock_y, kind: half_sine, axis: y, peak_g: 20, duration_ms: 11}
+ *     - {name: recorded_z, kind: time_history, axis: z, file: shock_z.csv}
+ *     - {name: sine_x, kind: sine, axis: x, amplitude_g: 2, frequency_hz: [10, 2000]}
+ *     - {name: landing, kind: static, g: [0, -3, 1.5]}
+ *
+ * Like the rest of the loader, the first error stops the read with a
+ * positioned diagnostic and everything built so far is freed.
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "env_int.h"
+#include "isolayout/report.h"
+
+#define MAX_SAMPLES ((size_t)10000000) /* per time history */
+
+static const char *const kind_names[ISO_ENV_KIND_COUNT] = {"psd", "half_sine", "time_history",
+                                                           "sine", "static"};
+
+const char *iso_env_kind_name(iso_env_kind k)
+{
+  return k >= 0 && k < ISO_ENV_KIND_COUNT ? kind_names[k] : "?";
+}
+
+/* ---- freeing ------------------------------------------------------------- */
+
+static void env_clear(iso_environment *e)
+{
+  free((void *)e->name);
+  free((void *)e->f_hz);
+  free((void *)e->value);
+  free((void *)e->t_s);
+}
+
+void iso__env_free(iso_env_set *s)
+{
+  if (!s)
+    return;
+  for (size_t i = 0; i < s->n; i++)
+    env_clear(&s->env[i]);
+  free(s->env);
+  free(s);
+}
+
+/* ---- keys ---------------------------------------------------------------- */
+
+/* Every key any kind takes (for the "did you mean" check), and which kinds
+ * take each one. */
+static const char *const all_keys[] = {"name",   "kind",        "axis",       "psd",
+                                       "peak_g", "duration_ms", "duration_s", "file",
+                                       "samples", "amplitude_g", "frequency_hz", "sweep",
+                                       "g",      NULL};
+#define K(kind) (1u << (kind))
+#define K_ALL (K(ISO_ENV_PSD) | K(ISO_ENV_HALF_SINE) | K(ISO_ENV_TIME_HISTORY) | K(ISO_ENV_SINE) | K(ISO_ENV_STATIC))
+#define K_MOVING (K_ALL & ~K(ISO_ENV_STATIC))
+static const unsigned key_kinds[] = {K_ALL,
+                                     K_ALL,
+                                     K_MOVING,
+                                     K(ISO_ENV_PSD),
+                                     K(ISO_ENV_HALF_SINE),
+                                     K(ISO_ENV_HALF_SINE),
+                                     K(ISO_ENV_HALF_SINE),
+                                     K(ISO_ENV_TIME_HISTORY),
+                                     K(ISO_ENV_TIME_HISTORY),
+                                     K(ISO_ENV_SINE),
+                                     K(ISO_ENV_SINE),
+                                     K(ISO_ENV_SINE),
+                                     K(ISO_ENV_STATIC)};
+static const char *const kind_keys[ISO_ENV_KIND_COUNT] = {
+    "name, kind, axis, psd", "name, kind, axis, peak_g, duration_ms (or duration_s)",
+    "name, kind, axis, file (or samples)", "name, kind, axis, amplitude_g, frequency_hz, sweep",
+    "name, kind, g"};
+
+/* Keys valid for some kind but not for this one. */
+static int check_kind_keys(iso_pctx *c, const ynode *map, const char *what, iso_env_kind kind)
+{
+  for (size_t i = 0; i < map->n; i++) {
+    const ynode *k = map->item[2 * i];
+    for (size_t j = 0; all_keys[j]; j++) {
+      if (strcmp(k->text, all_keys[j]) != 0 || (key_kinds[j] & K(kind)))
+        continue;
+      if (kind == ISO_ENV_STATIC && j == 2)
+        return iso__pfail(c, k,
+                          "%s is static and takes no axis: its load factors g: [x, y, z] "
+                          "give the direction",
+                          what);
+      return iso__pfail(c, k, "key '%s' does not apply to %s, a %s environment (its keys: %s)",
+                        k->text, what, kind_names[kind], kind_keys[kind]);
+    }
+  }
+  return 0;
+}
+
+/* ---- numbers ------------------------------------------------------------- */
+
+static int dup_array(iso_pctx *c, const ynode *at, size_t n, double **out)
+{
+  *out = malloc((n ? n : 1) * sizeof **out);
+  if (!*out)
+    return iso__pfail(c, at, "out of memory");
+  return 0;
+}
+
+/* How a list of [x, y] pairs is named in messages. */
+typedef struct pair_names {
+  const char *key;    /* "psd" */
+  const char *owner;  /* "a psd" (needs at least 2 ...) */
+  const char *pair;   /* "point" */
+  const char *label;  /* "a psd point" (must be a list of 2 numbers) */
+  const char *x, *y;  /* "frequency", "value" */
+  const char *after;  /* "above" */
+  int positive_x, positive_y;
+} pair_names;
+
+/* A list of [x, y] pairs, at least 2; x strictly ascending; x > 0 and
+ * y > 0 when asked.  Arrays are stored in *xs, *ys as soon as they exist
+ * (the caller's environment owns them). */
+static int read_pairs(iso_pctx *c, const ynode *v, const pair_names *pn, size_t *n,
+                      const double **xs, const double **ys)
+{
+  if (v->kind != YN_SEQ)
+    return iso__pfail(c, v, "%s must be a list of [%s, %s] %ss", pn->key, pn->x, pn->y,
+                      pn->pair);
+  if (v->n < 2)
+    return iso__pfail(c, v, "%s: %s needs at least 2 %ss, got %zu", pn->key, pn->owner,
+                      pn->pair, v->n);
+  if (v->n > MAX_SAMPLES)
+    return iso__pfail(c, v, "%s: more than %zu %ss", pn->key, MAX_SAMPLES, pn->pair);
+  double *x, *y;
+  if (dup_array(c, v, v->n, &x))
+    return -1;
+  *xs = x;
+  if (dup_array(c, v, v->n, &y))
+    return -1;
+  *ys = y;
+  for (size_t i = 0; i < v->n; i++) {
+    const ynode *it = v->item[i];
+    double p[2];
+    if (iso__pvector(c, it, pn->label, 2, p))
+      return -1;
+    if (pn->positive_x && !(p[0] > 0))
+      return iso__pfail(c, it->item[0], "%s: %s must be > 0, got %s", pn->key, pn->x,
+                        it->item[0]->text);
+    if (i > 0 && !(p[0] > x[i - 1]))
+      return iso__pfail(c, it->item[0], "%s: %s %s is not %s the previous %s", pn->key, pn->x,
+                        it->item[0]->text, pn->after, v->item[i - 1]->item[0]->text);
+    if (pn->positive_y && !(p[1] > 0))
+      return iso__pfail(c, it->item[1], "%s: %s must be > 0, got %s", pn->key, pn->y,
+                        it->item[1]->text);
+    x[i] = p[0];
+    y[i] = p[1];
+  }
+  *n = v->n;
+  return 0;
+}
+
+/* ---- time-history CSV ---------------------------------------------------- */
+
+static int is_blank(char ch) { return ch == ' ' || ch == '\t'; }
+
+static void trim(const char **s, const char **e)
+{
+  while (*s < *e && is_blank(**s))
+    ++*s;
+  while (*e > *s && is_blank((*e)[-1]))
+    --*e;
+}
+
+/* 0: a finite number; 1: not a number; 2: NaN or infinite; 3: overflows.
+ * The text is followed by a character that cannot continue a number (a
+ * comma, blank, line end or the buffer's NUL), so strtod stops inside it. */
+static int parse_field(const char *s, const char *e, double *out)
+{
+  if (s == e)
+    return 1;
+  char *end = NULL;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (end != e)
+    return 1;
+  if (isnan(v))
+    return 2;
+  if (isinf(v))
+    return errno == ERANGE ? 3 : 2;
+  if (errno == ERANGE && fabs(v) > 1)
+    return 3;
+  *out = v;
+  return 0;
+}
+
+static int grow(iso_pctx *c, const ynode *at, const char *shown, size_t *cap, double **t,
+                double **a)
+{
+  size_t nc = *cap ? 2 * *cap : 1024;
+  if (nc > MAX_SAMPLES)
+    nc = MAX_SAMPLES;
+  double *p = realloc(*t, nc * sizeof *p);
+  if (!p)
+    return iso__pfail(c, at, "out of memory reading the time history '%s'", shown);
+  *t = p;
+  p = realloc(*a, nc * sizeof *p);
+  if (!p)
+    return iso__pfail(c, at, "out of memory reading the time history '%s'", shown);
+  *a = p;
+  *cap = nc;
+  return 0;
+}
+
+/* Parses buf[0..size) (buf[size] == '\0') into env's samples. */
+static int parse_csv(iso_pctx *c, const ynode *at, const char *shown, const char *buf,
+                     size_t size, iso_environment *env)
+{
+  const char *p = buf, *end = buf + size;
+  if (size >= 3 && memcmp(p, "\xef\xbb\xbf", 3) == 0) /* a UTF-8 byte-order mark */
+    p += 3;
+  size_t n = 0, cap = 0;
+  double *t = NULL, *a = NULL;
+  const char *prev = NULL; /* the previous time's text */
+  int prev_len = 0;
+  int line = 0, content = 0, rc = -1;
+  while (p < end) {
+    line++;
+    const char *eol = memchr(p, '\n', (size_t)(end - p));
+    const char *s = p, *e = eol ? eol : end;
+    p = eol ? eol + 1 : end;
+    if (e > s && e[-1] == '\r')
+      e--;
+    trim(&s, &e);
+    if (s == e || *s == '#')
+      continue;
+    if (memchr(s, '\0', (size_t)(e - s))) {
+      iso__pfail(c, at, "%s line %d: binary data (a NUL byte); expected CSV text", shown, line);
+      goto done;
+    }
+    /* Fields: [s, comma) and (comma, e]. */
+    const char *comma = memchr(s, ',', (size_t)(e - s));
+    const char *f[2][2] = {{s, comma ? comma : e}, {comma ? comma + 1 : e, e}};
+    size_t nfields = 1;
+    for (const char *q = s; q < e; q++)
+      nfields += *q == ',';
+    double v[2] = {0, 0};
+    int st[2];
+    for (int k = 0; k < 2; k++) {
+      trim(&f[k][0], &f[k][1]);
+      st[k] = parse_field(f[k][0], f[k][1], &v[k]);
+    }
+    if (!content++ && st[0] == 1 && (nfields < 2 || st[1] == 1)) {
+      /* A first line with no number in it: the header. */
+      int numeric = 0;
+      const char *q = s;
+      while (!numeric && q <= e) {
+        const char *r = memchr(q, ',', (size_t)(e - q));
+        const char *fs = q, *fe = r ? r : e;
+        double dummy;
+        trim(&fs, &fe);
+        numeric = parse_field(fs, fe, &dummy) != 1;
+        q = fe + 1;
+        if (!r)
+          break;
+      }
+      if (!numeric)
+        continue;
+    }
+    if (nfields != 2) {
+      iso__pfail(c, at, "%s line %d: expected 2 comma-separated fields (time, acceleration), "
+                        "got %zu",
+                 shown, line, nfields);
+      goto done;
+    }
+    static const char *const names[2] = {"time", "acceleration"};
+    for (int k = 0; k < 2; k++) {
+      int len = (int)(f[k][1] - f[k][0]);
+      if (len > 40)
+        len = 40;
+      if (st[k] == 1 && f[k][0] == f[k][1])
+        iso__pfail(c, at, "%s line %d: the %s field is empty", shown, line, names[k]);
+      else if (st[k] == 1)
+        iso__pfail(c, at, "%s line %d: %s '%.*s' is not a number", shown, line, names[k], len,
+                   f[k][0]);
+      else if (st[k] == 2)
+        iso__pfail(c, at, "%s line %d: %s %.*s is not finite (NaN and infinity are not "
+                          "allowed)",
+                   shown, line, names[k], len, f[k][0]);
+      else if (st[k] == 3)
+        iso__pfail(c, at, "%s line %d: %s %.*s is out of range", shown, line, names[k], len,
+                   f[k][0]);
+      if (st[k])
+        goto done;
+    }
+    int tlen = (int)(f[0][1] - f[0][0]);
+    if (tlen > 40)
+      tlen = 40;
+    if (n > 0 && !(v[0] > t[n - 1])) {
+      iso__pfail(c, at, "%s line %d: time %.*s is not after the previous %.*s", shown, line,
+                 tlen, f[0][0], prev_len, prev);
+      goto done;
+    }
+    if (n == MAX_SAMPLES) {
+      iso__pfail(c, at, "%s line %d: more than %zu samples (the limit of a time history)", shown,
+                 line, MAX_SAMPLES);
+      goto done;
+    }
+    if (n == cap && grow(c, at, shown, &cap, &t, &a))
+      goto done;
+    t[n] = v[0];
+    a[n] = v[1];
+    n++;
+    prev = f[0][0];
+    prev_len = tlen;
+  }
+  if (n < 2) {
+    iso__pfail(c, at, "%s: a time history needs at least 2 samples (time, acceleration), got %zu",
+               shown, n);
+    goto done;
+  }
+  env->n = n;
+  env->t_s = t;
+  env->value = a;
+  t = a = NULL;
+  rc = 0;
+done:
+  free(t);
+  free(a);
+  return rc;
+}
+
+/* Reads the CSV at path (shown as written in the problem file). */
+static int read_csv(iso_pctx *c, const ynode *at, const char *shown, const char *path,
+                    iso_environment *env)
+{
+  char where[1200] = "";
+  if (strcmp(shown, path) != 0)
+    snprintf(where, sizeof where, " (%s)", path);
+  /* O_NONBLOCK: a FIFO or device must not hang the open; only regular files
+   * are read. */
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
+    return iso__pfail(c, at, "cannot open the time history '%s'%s: %s", shown, where,
+                      strerror(errno));
+  struct stat st;
+  if (fstat(fd, &st) != 0) {
+    int err = errno;
+    close(fd);
+    return iso__pfail(c, at, "cannot read the time history '%s'%s: %s", shown, where,
+                      strerror(err));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    close(fd);
+    return iso__pfail(c, at, "the time history '%s'%s is %s", shown, where,
+                      S_ISDIR(st.st_mode) ? "a directory, not a CSV file"
+                                          : "not a regular file");
+  }
+  if ((unsigned long long)st.st_size > ISO_PROBLEM_MAX_BYTES) {
+    close(fd);
+    return iso__pfail(c, at, "the time history '%s'%s is larger than the 64 MiB limit", shown,
+                      where);
+  }
+  size_t size = (size_t)st.st_size;
+  char *buf = malloc(size + 1);
+  if (!buf) {
+    close(fd);
+    return iso__pfail(c, at, "out of memory reading the time history '%s'", shown);
+  }
+  size_t got = 0;
+  int err = 0;
+  while (got < size) {
+    ssize_t k = read(fd, buf + got, size - got);
+    if (k < 0 && errno == EINTR)
+      continue;
+    if (k < 0)
+      err = errno;
+    if (k <= 0)
+      break;
+    got += (size_t)k;
+  }
+  close(fd);
+  if (got != size) {
+    free(buf);
+    if (err)
+      return iso__pfail(c, at, "cannot read the time history '%s'%s: %s", shown, where,
+                        strerror(err));
+    return iso__pfail(c, at, "cannot read the time history '%s'%s (it changed while read?)",
+                      shown, where);
+  }
+  buf[size] = '\0';
+  int rc = parse_csv(c, at, shown, buf, size, env);
+  free(buf);
+  return rc;
+}
+
+/* ---- one environment ----------------------------------------------------- */
+
+static int read_axis(iso_pctx *c, const ynode *v, int *axis)
+{
+  const char *s;
+  if (iso__pstring(c, v, "axis", &s))
+    return -1;
+  if (strlen(s) == 1 && s[0] >= 'x' && s[0] <= 'z') {
+    *axis = s[0] - 'x';
+    return 0;
+  }
+  return iso__pfail(c, v, "axis must be x, y or z, got '%.40s'", s);
+}
+
+static int read_psd(iso_pctx *c, const ynode *map, const char *what, iso_environment *e)
+{
+  const ynode *v = iso__prequire(c, map, what, "psd");
+  if (!v)
+    return -1;
+  static const pair_names pn = {"psd",       "a psd", "point", "a psd point",
+                                "frequency", "value", "above", 1, 1};
+  return read_pairs(c, v, &pn, &e->n, &e->f_hz, &e->value);
+}
+
+static int read_half_sine(iso_pctx *c, const ynode *map, const char *what, iso_environment *e)
+{
+  const ynode *v = iso__prequire(c, map, what, "peak_g");
+  if (!v || iso__pnumber(c, v, "peak_g", &e->peak_g))
+    return -1;
+  if (e->peak_g == 0)
+    return iso__pfail(c, v, "peak_g must not be 0 (it may be negative)");
+  const ynode *ms = iso__pget(map, "duration_ms"), *s = iso__pget(map, "duration_s");
+  if (ms && s)
+    return iso__pfail(c, map, "%s takes exactly one of duration_ms or duration_s", what);
+  if (!s && !(ms = iso__prequire(c, map, what, "duration_ms")))
+    return -1;
+  v = ms ? ms : s;
+  double d;
+  if (iso__pnumber(c, v, ms ? "duration_ms" : "duration_s", &d))
+    return -1;
+  if (!(d > 0))
+    return iso__pfail(c, v, "%s must be > 0, got %s", ms ? "duration_ms" : "duration_s",
+                      v->text);
+  e->duration_s = ms ? d / 1000.0 : d;
+  if (!(e->duration_s > 0))
+    return iso__pfail(c, v, "duration_ms %s is too small", v->text);
+  return 0;
+}
+
+/* base_dir joined with a relative path; an absolute path as it is. */
+static char *join_path(const char *base_dir, const char *file)
+{
+  size_t lb = file[0] == '/' ? 0 : strlen(base_dir), lf = strlen(file);
+  int slash = lb > 0 && base_dir[lb - 1] != '/';
+  char *p = malloc(lb + (size_t)slash + lf + 1);
+  if (!p)
+    return NULL;
+  memcpy(p, base_dir, lb);
+  if (slash)
+    p[lb] = '/';
+  memcpy(p + lb + (size_t)slash, file, lf + 1);
+  return p;
+}
+
+static int read_time_history(iso_pctx *c, const ynode *map, const char *what,
+                             const char *base_dir, iso_environment *e)
+{
+  const ynode *file = iso__pget(map, "file"), *samples = iso__pget(map, "samples");
+  if (file && samples)
+    return iso__pfail(c, map, "%s takes exactly one of file (a CSV) or samples", what);
+  if (!file && !samples)
+    return iso__pfail(c, map,
+                      "%s needs file: (a CSV of time, acceleration) or samples: [[t, a], ...]",
+                      what);
+  static const pair_names pn = {"samples", "a time history", "sample", "a sample",
+                                "time",    "acceleration",   "after",  0, 0};
+  if (samples)
+    return read_pairs(c, samples, &pn, &e->n, &e->t_s, &e->value);
+  const char *s;
+  if (iso__pstring(c, file, "file", &s))
+    return -1;
+  if (!s[0])
+    return iso__pfail(c, file, "file must not be empty");
+  char *path = join_path(base_dir ? base_dir : "", s);
+  if (!path)
+    return iso__pfail(c, file, "out of memory");
+  int rc = read_csv(c, file, s, path, e);
+  free(path);
+  return rc;
+}
+
+static int read_sine(iso_pctx *c, const ynode *map, const char *what, iso_environment *e)
+{
+  const ynode *v = iso__prequire(c, map, what, "amplitude_g");
+  if (!v || iso__pnumber(c, v, "amplitude_g", &e->amplitude_g))
+    return -1;
+  if (!(e->amplitude_g > 0))
+    return iso__pfail(c, v, "amplitude_g must be > 0, got %s", v->text);
+  if (!(v = iso__prequire(c, map, what, "frequency_hz")))
+    return -1;
+  size_t n = v->kind == YN_SEQ ? v->n : 1;
+  if (v->kind == YN_MAP || n == 0)
+    return iso__pfail(c, v,
+                      "frequency_hz must be a frequency or a list: [from, to] for a sweep, "
+                      "or the frequencies");
+  double *f;
+  if (dup_array(c, v, n, &f))
+    return -1;
+  e->f_hz = f;
+  for (size_t i = 0; i < n; i++) {
+    const ynode *it = v->kind == YN_SEQ ? v->item[i] : v;
+    if (iso__pnumber(c, it, "a sine frequency", &f[i]))
+      return -1;
+    if (!(f[i] > 0))
+      return iso__pfail(c, it, "sine frequencies must be > 0, got %s", it->text);
+    if (i > 0 && !(f[i] > f[i - 1]))
+      return iso__pfail(c, it,
+                        "sine frequencies must be strictly ascending: %s is not above the "
+                        "previous %s",
+                        it->text, v->item[i - 1]->text);
+  }
+  e->n = n;
+  e->sweep = n == 2;
+  const ynode *sw = iso__pget(map, "sweep");
+  if (sw) {
+    if (iso__pbool(c, sw, "sweep", &e->sweep))
+      return -1;
+    if (e->sweep && n != 2)
+      return iso__pfail(c, sw, "sweep: true needs exactly 2 frequencies [from, to], got %zu", n);
+  }
+  return 0;
+}
+
+static int read_static(iso_pctx *c, const ynode *map, const char *what, iso_environment *e)
+{
+  const ynode *v = iso__prequire(c, map, what, "g");
+  if (!v || iso__pvector(c, v, "g", 3, e->load_g))
+    return -1;
+  if (e->load_g[0] == 0 && e->load_g[1] == 0 && e->load_g[2] == 0)
+    return iso__pfail(c, v, "g must not be all zero: a static load needs a direction");
+  return 0;
+}
+
+static int read_env(iso_pctx *c, const ynode *n, size_t i, const char *base_dir,
+                    iso_environment *e, const ynode **name_node)
+{
+  char what[96];
+  snprintf(what, sizeof what, "environment %zu", i + 1);
+  if (iso__pexpect_map(c, n, what) || iso__pcheck_keys(c, n, what, all_keys))
+    return -1;
+  e->line = n->line;
+  e->axis = -1;
+  const ynode *v;
+  const char *s;
+  if (!(v = iso__prequire(c, n, what, "name")) || iso__pstring(c, v, "environment name", &s))
+    return -1;
+  if (!s[0])
+    return iso__pfail(c, v, "environment name must not be empty");
+  *name_node = v;
+  char *name = malloc(strlen(s) + 1);
+  if (!name)
+    return iso__pfail(c, v, "out of memory");
+  strcpy(name, s);
+  e->name = name;
+  snprintf(what, sizeof what, "environment '%.60s'", s);
+  if (!(v = iso__prequire(c, n, what, "kind")) || iso__pstring(c, v, "kind", &s))
+    return -1;
+  int k;
+  for (k = 0; k < ISO_ENV_KIND_COUNT; k++)
+    if (strcmp(s, kind_names[k]) == 0)
+      break;
+  if (k == ISO_ENV_KIND_COUNT)
+    return iso__pfail(c, v,
+                      "unknown environment kind '%.40s'; kinds are psd, half_sine, "
+                      "time_history, sine, static",
+                      s);
+  e->kind = (iso_env_kind)k;
+  if (check_kind_keys(c, n, what, e->kind))
+    return -1;
+  if (e->kind != ISO_ENV_STATIC) {
+    if (!(v = iso__prequire(c, n, what, "axis")) || read_axis(c, v, &e->axis))
+      return -1;
+  }
+  switch (e->kind) {
+  case ISO_ENV_PSD:
+    return read_psd(c, n, what, e);
+  case ISO_ENV_HALF_SINE:
+    return read_half_sine(c, n, what, e);
+  case ISO_ENV_TIME_HISTORY:
+    return read_time_history(c, n, what, base_dir, e);
+  case ISO_ENV_SINE:
+    return read_sine(c, n, what, e);
+  case ISO_ENV_STATIC:
+  case ISO_ENV_KIND_COUNT:
+    break;
+  }
+  return read_static(c, n, what, e);
+}
+
+/* ---- the section --------------------------------------------------------- */
+
+typedef struct name_ref {
+  const char *name;
+  const ynode *node;
+  size_t index;
+} name_ref;
+
+static int cmp_name_ref(const void *a, const void *b)
+{
+  const name_ref *x = a, *y = b;
+  int s = strcmp(x->name, y->name);
+  if (s)
+    return s;
+  return x->index < y->index ? -1 : x->index > y->index;
+}
+
+int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_model *m,
+                  iso_env_set **out)
+{
+  (void)m;
+  *out = NULL;
+  if (iso__pexpect_seq(c, n, "environments"))
+    return -1;
+  iso_env_set *s = calloc(1, sizeof *s);
+  name_ref *refs = NULL;
+  if (!s)
+    return iso__pfail(c, n, "out of memory");
+  if (n->n) {
+    s->env = calloc(n->n, sizeof *s->env);
+    refs = malloc(n->n * sizeof *refs);
+    if (!s->env || !refs) {
+      iso__pfail(c, n, "out of memory reading %zu environments", n->n);
+      goto fail;
+    }
+  }
+  for (size_t i = 0; i < n->n; i++) {
+    s->n = i + 1;
+    const ynode *name_node = NULL;
+    if (read_env(c, n->item[i], i, base_dir, &s->env[i], &name_node))
+      goto fail;
+    refs[i] = (name_ref){s->env[i].name, name_node, i};
+  }
+  /* Names are unique: sort, then compare neighbours (n log n).  The error
+   * goes to the second use of a name that comes first in the file. */
+  if (n->n > 1) {
+    qsort(refs, n->n, sizeof *refs, cmp_name_ref);
+    const name_ref *dup = NULL, *first = NULL;
+    size_t run = 0; /* where the current run of one name starts */
+    for (size_t i = 1; i < n->n; i++) {
+      if (strcmp(refs[i].name, refs[run].name) != 0) {
+        run = i;
+      } else if (i == run + 1 && (!dup || refs[i].index < dup->index)) {
+        dup = &refs[i]; /* the second use of this name */
+        first = &refs[run];
+      }
+    }
+    if (dup) {
+      iso__pfail(c, dup->node, "duplicate environment name '%s' (first at line %d)", dup->name,
+                 first->node->line);
+      goto fail;
+    }
+  }
+  free(refs);
+  *out = s;
+  return 0;
+fail:
+  free(refs);
+  iso__env_free(s);
+  return -1;
+}
+
+/* ---- writing ------------------------------------------------------------- */
+
+/* A YAML double-quoted string.  Escaped: the quote and backslash, C0
+ * controls and DEL (\xNN), and the code points YAML would not keep as they
+ * are inside quotes (C1 controls, U+2028, U+2029, U+FEFF: \uNNNN).  Other
+ * bytes, UTF-8 or not, are copied. */
+static void quote(FILE *f, const char *s)
+{
+  fputc('"', f);
+  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+    if (*p == '"' || *p == '\\') {
+      fprintf(f, "\\%c", *p);
+    } else if (*p < 0x20 || *p == 0x7f) {
+      fprintf(f, "\\x%02x", *p);
+    } else if (p[0] == 0xc2 && p[1] >= 0x80 && p[1] <= 0x9f) {
+      fprintf(f, "\\u%04x", p[1]);
+      p++;
+    } else if (p[0] == 0xe2 && p[1] == 0x80 && (p[2] == 0xa8 || p[2] == 0xa9)) {
+      fprintf(f, "\\u%04x", 0x2000 | (p[2] - 0x80));
+      p += 2;
+    } else if (p[0] == 0xef && p[1] == 0xbb && p[2] == 0xbf) {
+      fputs("\\ufeff", f);
+      p += 2;
+    } else {
+      fputc(*p, f);
+    }
+  }
+  fputc('"', f);
+}
+
+/* duration_s as a duration_ms that reads back (ms / 1000) to the same
+ * double, when one exists among the neighbours of s * 1000. */
+static int duration_ms_of(double s, double *ms)
+{
+  double m0 = s * 1000.0, up = m0, down = m0;
+  if (m0 / 1000.0 == s) {
+    *ms = m0;
+    return 1;
+  }
+  for (int i = 0; i < 4; i++) {
+    up = nextafter(up, INFINITY);
+    down = nextafter(down, 0.0);
+    if (up / 1000.0 == s) {
+      *ms = up;
+      return 1;
+    }
+    if (down > 0 && down / 1000.0 == s) {
+      *ms = down;
+      return 1;
+    }
+  }
+  return 0;
+}
+
+static void write_pairs(FILE *f, const char *key, const double *x, const double *y, size_t n)
+{
+  fprintf(f, "    %s:\n", key);
+  for (size_t i = 0; i < n; i++)
+    fprintf(f, "      - [%.17g, %.17g]\n", x[i], y[i]);
+}
+
+static void write_env(FILE *f, const iso_environment *e)
+{
+  fputs("  - name: ", f);
+  quote(f, e->name);
+  fprintf(f, "\n    kind: %s\n", iso_env_kind_name(e->kind));
+  if (e->kind != ISO_ENV_STATIC && e->axis >= 0 && e->axis < 3)
+    fprintf(f, "    axis: %c\n", "xyz"[e->axis]);
+  double ms;
+  switch (e->kind) {
+  case ISO_ENV_PSD:
+    write_pairs(f, "psd", e->f_hz, e->value, e->n);
+    break;
+  case ISO_ENV_HALF_SINE:
+    fprintf(f, "    peak_g: %.17g\n", e->peak_g);
+    if (duration_ms_of(e->duration_s, &ms))
+      fprintf(f, "    duration_ms: %.17g\n", ms);
+    else
+      fprintf(f, "    duration_s: %.17g\n", e->duration_s);
+    break;
+  case ISO_ENV_TIME_HISTORY:
+    write_pairs(f, "samples", e->t_s, e->value, e->n);
+    break;
+  case ISO_ENV_SINE:
+    fprintf(f, "    amplitude_g: %.17g\n    frequency_hz: [", e->amplitude_g);
+    for (size_t i = 0; i < e->n; i++)
+      fprintf(f, "%s%.17g", i ? ", " : "", e->f_hz[i]);
+    fputs("]\n", f);
+    if (e->n == 2 && !e->sweep)
+      fputs("    sweep: false\n", f);
+    break;
+  case ISO_ENV_STATIC:
+    fprintf(f, "    g: [%.17g, %.17g, %.17g]\n", e->load_g[0], e->load_g[1], e->load_g[2]);
+    break;
+  case ISO_ENV_KIND_COUNT:
+    break;
+  }
+}
+
+void iso__env_write(FILE *f, const iso_env_set *s)
+{
+  if (!s || s->n == 0)
+    return;
+  fputs("environments:\n", f);
+  for (size_t i = 0; i < s->n; i++)
+    write_env(f, &s->env[i]);
+}
+
+iso_status iso_problem_write_environments(FILE *f, const struct iso_problem *p)
+{
+  size_t n = iso_problem_environment_count(p);
+  if (n) {
+    fputs("environments:\n", f);
+    for (size_t i = 0; i < n; i++)
+      write_env(f, iso_problem_environment(p, i));
+  }
+  return ferror(f) ? ISO_EIO : ISO_OK;
+}

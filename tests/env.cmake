@@ -1,0 +1,3 @@
+iso_add_test_program(test_env SOURCES test_env.c CASES
+  psd_miles_and_exact psd_cross_terms_direct_solve half_sine_sdof_closed_form
+  sine_peak_closed_form static_symmetric static_unrestrained)
