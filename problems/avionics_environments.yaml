@@ -8,13 +8,16 @@
 #   sine_x     1 G sine sweep along x, 5-500 Hz
 #   crash      quasi-static crash load factors (9 G forward, 3 G down, 1.5 G side)
 # The design section moves the mounts and chooses the grommet stiffness so
-# that the modes stay in band, the box sees at most 3.5 GRMS at its CG in the
-# random environment, no grommet uses more than 80 % of its sway space in the
-# shock, and none is loaded past its rating in the crash case.
+# that the modes stay in band, the box sees at most 3.0 GRMS at its CG in the
+# random environment and at most 28 G in the shock, no grommet uses more than
+# 70 % of its sway space in the shock, and none is loaded past its rating in
+# the crash case.
 #
-# Feasible: the band (25-90 Hz) brackets the modes of the nominal layout,
-# and the CG response, sway and load all fall as the mounts spread and the
-# grommets soften within the bounds; see results/avionics_environments/.
+# The goals pull against each other: softer grommets lower the random
+# response and the shock peak but use more sway space.  With 60 % of the
+# sway space the search ends on the boundary of all four goals (infeasible by
+# a hair); with 70 % auto finds a layout meeting all of them, reported in
+# results/avionics_environments/.
 name: avionics-environments
 units: SI
 body:
@@ -48,7 +51,8 @@ design:
     - {name: kz, set: ["*.kz"], bounds: [20000, 400000]}
   goals:
     - band: {modes: all, min_hz: 25, max_hz: 90}
-    - grms: {environment: random_z, dof: z, max: 3.5}
-    - sway: {environment: shock_z, max_fraction: 0.8}
+    - grms: {environment: random_z, dof: z, max: 3.0}
+    - peak_acceleration: {environment: shock_z, dof: z, max_g: 28}
+    - sway: {environment: shock_z, max_fraction: 0.7}
     - isolator_load: {environment: crash, max_fraction: 1.0, hard: true}
   optimizer: {algorithm: auto, max_evaluations: 20000, max_seconds: 60, seed: 1}

@@ -55,6 +55,8 @@ typedef struct iso_env_query {
 typedef struct iso_env_ws iso_env_ws;
 iso_env_ws *iso__env_ws_new(void);
 void iso__env_ws_free(iso_env_ws *ws);
+/* Tells the workspace the modes changed: cached transients are stale. */
+void iso__env_ws_new_modes(iso_env_ws *ws);
 iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
                           const double zeta[6], const iso_environment *env,
                           const iso_env_query *q, double *value);

@@ -399,6 +399,31 @@ static double transient_value(const iso_modes *md, const double zeta[6], const o
   return y;
 }
 
+/* The whole series y[k] of an output: mode by mode over contiguous q, q'
+ * (the same sums as transient_value, in an order the compiler vectorizes). */
+static void transient_series(const iso_modes *md, const double zeta[6], const output *o,
+                             const double *q, const double *qd, size_t n, double *y)
+{
+  memset(y, 0, n * sizeof *y);
+  for (int j = 0; j < 6; j++) {
+    double wq, wqd;
+    if (o->kind == OUT_DISP) {
+      wq = o->c[j];
+      wqd = 0;
+    } else {
+      wq = -o->c[j] * md->lambda[j];
+      wqd = -o->c[j] * 2.0 * zeta[j] * sqrt(md->lambda[j]);
+    }
+    const double *qj = q + (size_t)j * n, *qdj = qd + (size_t)j * n;
+    if (wqd != 0)
+      for (size_t k = 0; k < n; k++)
+        y[k] += wq * qj[k] + wqd * qdj[k];
+    else
+      for (size_t k = 0; k < n; k++)
+        y[k] += wq * qj[k];
+  }
+}
+
 /* ---- static -------------------------------------------------------------- */
 
 static iso_status static_deflection(const iso_model *m, const iso_modes *md,
@@ -497,17 +522,31 @@ static double sweep_peak(const iso_modes *md, const double zeta[6], int d, const
 /* ---- values of outputs, with a reusable workspace ------------------------ */
 
 struct iso_env_ws {
+  /* The transient below belongs to (q_env, q_stamp): goals on the same
+   * environment in one evaluation share one integration. */
+  const iso_environment *q_env;
+  unsigned long stamp, q_stamp;
   psd_plan plan;
   samples in;
   double *q, *qd; /* [6 n] modal transient */
   size_t qcap;
   double *grid;   /* sine sweep grid */
+  double *y;      /* [n] one output's transient series */
+  size_t ycap;
   output *out;    /* query outputs */
   double *val;
   size_t ocap;
 };
 
-iso_env_ws *iso__env_ws_new(void) { return calloc(1, sizeof(iso_env_ws)); }
+iso_env_ws *iso__env_ws_new(void)
+{
+  iso_env_ws *ws = calloc(1, sizeof(iso_env_ws));
+  if (ws)
+    ws->stamp = 1;
+  return ws;
+}
+
+void iso__env_ws_new_modes(iso_env_ws *ws) { ws->stamp++; }
 
 void iso__env_ws_free(iso_env_ws *ws)
 {
@@ -520,6 +559,7 @@ void iso__env_ws_free(iso_env_ws *ws)
   free(ws->q);
   free(ws->qd);
   free(ws->grid);
+  free(ws->y);
   free(ws->out);
   free(ws->val);
   free(ws);
@@ -545,9 +585,12 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
     return ISO_OK;
   case ISO_ENV_HALF_SINE:
   case ISO_ENV_TIME_HISTORY: {
-    ws->in.n = 0;
-    if ((st = transient_input(md, env, g_len, &ws->in)))
-      return st;
+    if (ws->q_env != env || ws->q_stamp != ws->stamp) {
+      ws->q_env = NULL;
+      ws->in.n = 0;
+      if ((st = transient_input(md, env, g_len, &ws->in)))
+        return st;
+    }
     size_t n = ws->in.n;
     if (6 * n > ws->qcap) {
       free(ws->q);
@@ -558,28 +601,37 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
       if (!ws->qcap)
         return ISO_ENOMEM;
     }
-    iso__modal_transient(md, zeta, d, ws->in.t, ws->in.a, n, ws->q, ws->qd);
+    if (ws->q_env != env || ws->q_stamp != ws->stamp) {
+      iso__modal_transient(md, zeta, d, ws->in.t, ws->in.a, n, ws->q, ws->qd);
+      ws->q_env = env;
+      ws->q_stamp = ws->stamp;
+    }
+    if (n > ws->ycap) {
+      free(ws->y);
+      ws->y = malloc(n * sizeof *ws->y);
+      ws->ycap = ws->y ? n : 0;
+      if (!ws->y)
+        return ISO_ENOMEM;
+    }
     for (size_t i = 0; i < n_out; i++) {
+      transient_series(md, zeta, &o[i], ws->q, ws->qd, n, ws->y);
+      const double *y = ws->y;
       double peak = 0;
       size_t at = 0;
-      for (size_t k = 0; k < n; k++) {
-        double y = fabs(transient_value(md, zeta, &o[i], ws->q, ws->qd, n, k));
-        if (y > peak) {
-          peak = y;
+      for (size_t k = 0; k < n; k++)
+        if (fabs(y[k]) > peak) {
+          peak = fabs(y[k]);
           at = k;
         }
-      }
       /* Between samples: the vertex of the parabola through the largest
        * sample and its neighbours (uniform steps around it), so the peak
        * is not cut by the sampling. */
       if (at > 0 && at + 1 < n) {
-        double y0 = transient_value(md, zeta, &o[i], ws->q, ws->qd, n, at - 1);
-        double y1 = transient_value(md, zeta, &o[i], ws->q, ws->qd, n, at);
-        double y2 = transient_value(md, zeta, &o[i], ws->q, ws->qd, n, at + 1);
         double h0 = ws->in.t[at] - ws->in.t[at - 1], h1 = ws->in.t[at + 1] - ws->in.t[at];
-        double curv = y0 - 2 * y1 + y2;
+        double curv = y[at - 1] - 2 * y[at] + y[at + 1];
         if (fabs(h0 - h1) <= 1e-9 * h1 && curv != 0) {
-          double v = y1 - (y2 - y0) * (y2 - y0) / (8 * curv);
+          double dy = y[at + 1] - y[at - 1];
+          double v = y[at] - dy * dy / (8 * curv);
           if (fabs(v) > peak && fabs(v) < 2 * peak)
             peak = fabs(v);
         }

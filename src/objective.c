@@ -507,6 +507,7 @@ static void env_goal_gradient(iso_objective *o, const iso_goal *g, double *dg)
       if (st == ISO_OK) {
         iso_model_stiffness_matrix(o->m2, K);
         st = iso_modal_solve_matrices(o->w, o->M, K, o->m2->gravity, &o->md2);
+        iso__env_ws_new_modes(o->ws);
       }
       if (st == ISO_OK)
         st = env_goal_value(o, g, o->m2, &o->md2, &v);
@@ -515,6 +516,7 @@ static void env_goal_gradient(iso_objective *o, const iso_goal *g, double *dg)
     o->x2[i] = o->cur_x[i];
     dg[i] = (gs[1] - gs[0]) / (2 * h);
   }
+  iso__env_ws_new_modes(o->ws); /* the cache now holds a perturbed layout */
 }
 
 static void score_env(scorer *s, const iso_goal *g, const iso_evaluation *ev, iso_goal_result *r)
@@ -561,6 +563,8 @@ static void solve_at(iso_objective *o, const double *x, int grad)
     if (grad)
       mode_derivatives(o, &ev->modes);
   }
+  if (o->ws)
+    iso__env_ws_new_modes(o->ws);
   memcpy(o->last_x, x, o->n * sizeof *x);
   o->have_last = 1;
   o->last_grad = grad;

@@ -47,6 +47,19 @@ deterministic)
   "$bin" optimize problems/decoupling_study.yaml --out "$tmp/b" --algorithm GN_ISRES --max-evaluations 3000 >/dev/null
   cmp -s "$tmp/a/best.yaml" "$tmp/b/best.yaml" || fail "best.yaml differs between two runs"
   cmp -s "$tmp/a/history.csv" "$tmp/b/history.csv" || fail "history.csv differs between two runs" ;;
+grms_goal_met_when_reanalyzed)
+  "$bin" optimize problems/avionics_environments.yaml --out "$tmp/o" >/dev/null || fail "optimize exit $?"
+  "$bin" response "$tmp/o/best.yaml" --environment random_z --json >"$tmp/r.json"
+  st=$?
+  [ $st -le 1 ] || fail "response exit $st"
+  z=$(sed 's/.*"cg": {[^}]*"z": \([0-9.e+-]*\).*/\1/' "$tmp/r.json")
+  awk -v z="$z" 'BEGIN { exit !(z > 0 && z <= 3.0) }' || fail "re-analyzed GRMS z = $z, the goal is <= 3.0"
+  # the shock goals too
+  "$bin" response "$tmp/o/best.yaml" --environment shock_z --json >"$tmp/s.json"
+  z=$(sed 's/.*"cg": {[^}]*"z": \([0-9.e+-]*\).*/\1/' "$tmp/s.json")
+  awk -v z="$z" 'BEGIN { exit !(z > 0 && z <= 28) }' || fail "re-analyzed shock peak z = $z, the goal is <= 28 G"
+  sw=$(sed 's/.*"max_sway_fraction": \([0-9.e+-]*\).*/\1/' "$tmp/s.json")
+  awk -v s="$sw" 'BEGIN { exit !(s > 0 && s <= 0.7) }' || fail "re-analyzed sway fraction $sw, the goal is <= 0.7" ;;
 *) fail "unknown case $case" ;;
 esac
 echo "PASS $case"

@@ -337,9 +337,65 @@ static int make_dirs(const char *dir)
   return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
 }
 
-static int write_outputs(const opt_args *a, const char *dir, const iso_model *base,
+/* The best layout's response to each environment: a table in report.md
+ * and a picture env_<name>.svg per environment. */
+static void write_environments(FILE *f, const outdir *o, const iso_problem *p,
+                               const iso_model *best, const iso_optimize_result *r)
+{
+  size_t n = iso_problem_environment_count(p);
+  if (n == 0 || r->best.status != ISO_OK)
+    return;
+  double zeta[6] = {0, 0, 0, 0, 0, 0};
+  int damped = iso_model_get_damping(best, zeta) == ISO_OK;
+  iso_units u = iso_model_units(best);
+  fprintf(f, "## Environments\n\n");
+  fprintf(f, "Responses of the best layout (`isolayout response best.yaml` prints the full "
+             "tables).  CG values: GRMS (psd), peak G (shock), amplitude G (sine) or "
+             "deflection in %s (static); sway and load are the largest isolator's, as "
+             "fractions of its sway space and rated load (3 sigma for psd).\n\n",
+             iso_units_length(u));
+  fprintf(f, "| environment | kind | x | y | z | largest sway | largest load | limits |\n");
+  fprintf(f, "|---|---|---:|---:|---:|---:|---:|:---:|\n");
+  for (size_t e = 0; e < n; e++) {
+    const iso_environment *env = iso_problem_environment(p, e);
+    iso_env_result res;
+    if (env->kind != ISO_ENV_STATIC && !damped) {
+      fprintf(f, "| %s | %s | (no damping section) | | | | | |\n", env->name,
+              iso_env_kind_name(env->kind));
+      continue;
+    }
+    if (iso_env_analyze(best, &r->best.modes, zeta, env, NULL, 0, &res) != ISO_OK) {
+      fprintf(f, "| %s | %s | (no response: unrestrained or undamped) | | | | | |\n",
+              env->name, iso_env_kind_name(env->kind));
+      continue;
+    }
+    fprintf(f, "| %s | %s | %.4g | %.4g | %.4g |", env->name, iso_env_kind_name(env->kind),
+            res.cg[0], res.cg[1], res.cg[2]);
+    double fr[2] = {res.max_sway_fraction, res.max_load_fraction};
+    for (int k = 0; k < 2; k++) {
+      if (isnan(fr[k]))
+        fprintf(f, " - |");
+      else
+        fprintf(f, " %.1f %% |", 100 * fr[k]);
+    }
+    fprintf(f, " %s |\n", fr[0] > 1 || fr[1] > 1 ? "**exceeded**" : "ok");
+    char name[200], pic[1300];
+    snprintf(name, sizeof name, "env_%s.svg", env->name);
+    path_in(o, name, pic, sizeof pic);
+    if (iso_plot_environment(pic, best, env, &res) != ISO_OK)
+      fprintf(stderr, "isolayout optimize: warning: could not draw %s\n", pic);
+    iso_env_result_free(&res);
+  }
+  fprintf(f, "\n");
+  for (size_t e = 0; e < n; e++)
+    fprintf(f, "![%s](env_%s.svg)\n\n", iso_problem_environment(p, e)->name,
+            iso_problem_environment(p, e)->name);
+}
+
+static int write_outputs(const opt_args *a, const char *dir, const iso_problem *p,
                          const iso_design *d, const iso_optimize_result *r)
 {
+  const iso_model *base = iso_problem_model(p);
   outdir o;
   snprintf(o.dir, sizeof o.dir, "%s", dir);
   if (make_dirs(dir) != 0) {
@@ -357,6 +413,7 @@ static int write_outputs(const opt_args *a, const char *dir, const iso_model *ba
   if (!(f = open_out(&o, "best.yaml")))
     goto done;
   iso_problem_write(f, best, d, r->x);
+  iso_problem_write_environments(f, p);
   if (close_out(&o, f))
     goto done;
   char best_path[1100];
@@ -402,6 +459,7 @@ static int write_outputs(const opt_args *a, const char *dir, const iso_model *ba
   if (!(f = open_out(&o, "report.md")))
     goto done;
   write_report(f, a->path, best, d, r, have_damping);
+  write_environments(f, &o, p, best, r);
   if (close_out(&o, f))
     goto done;
   rc = 0;
@@ -465,7 +523,7 @@ int cmd_optimize(int argc, char **argv)
     snprintf(dir, sizeof dir, "%s", a.out);
   else
     default_out(a.path, dir, sizeof dir);
-  if (write_outputs(&a, dir, iso_problem_model(p), d, &r)) {
+  if (write_outputs(&a, dir, p, d, &r)) {
     rc = CLI_FAILED;
     goto done;
   }
