@@ -40,6 +40,7 @@ enum { OUT_ACC = 0, OUT_DISP = 1 };
 typedef struct output {
   double P[6]; /* the output is P . (t, theta): P = (u, r x u) */
   double c[6]; /* c_j = P . phi_j */
+  int rotation; /* a CG rotation: per length/s^2 of input, not per G */
   int kind;
   double ud[3]; /* u . e_d for d = x, y, z */
 } output;
@@ -52,6 +53,7 @@ static void cg_output(const iso_modes *md, int k, output *o)
     o->c[j] = md->shape[j][k];
   }
   o->kind = OUT_ACC;
+  o->rotation = k >= 3;
   for (int d = 0; d < 3; d++)
     o->ud[d] = k == d;
 }
@@ -63,6 +65,7 @@ static void along(const iso_modes *md, const double u[3], const double r[3], int
   double P[6] = {u[0], u[1], u[2], r[1] * u[2] - r[2] * u[1], r[2] * u[0] - r[0] * u[2],
                  r[0] * u[1] - r[1] * u[0]};
   memcpy(o->P, P, sizeof P);
+  o->rotation = 0;
   for (int j = 0; j < 6; j++) {
     const double *p = md->shape[j];
     o->c[j] = P[0] * p[0] + P[1] * p[1] + P[2] * p[2] + P[3] * p[3] + P[4] * p[4] + P[5] * p[5];
@@ -116,26 +119,47 @@ typedef struct modal_factors {
   double ar[6], ai[6], dr[6], di[6];
 } modal_factors;
 
-static void factors_at(const iso_modes *md, const double zeta[6], int d, double w,
-                       modal_factors *mf)
+/* What the factors need of the modes, computed once per solution. */
+typedef struct modal_consts {
+  double lam[6], c2[6], g[6]; /* w_j^2, 2 zeta_j w_j, Gamma_jd */
+} modal_consts;
+
+static void modal_consts_of(const iso_modes *md, const double zeta[6], int d, modal_consts *mc)
 {
   for (int j = 0; j < 6; j++) {
-    double g = md->participation[j][d];
-    double wj = sqrt(md->lambda[j]);
-    double re = md->lambda[j] - w * w, im = 2.0 * zeta[j] * wj * w;
+    mc->lam[j] = md->lambda[j];
+    mc->c2[j] = 2.0 * zeta[j] * sqrt(md->lambda[j]);
+    mc->g[j] = md->participation[j][d];
+  }
+}
+
+static void factors_fast(const modal_consts *mc, double w, modal_factors *mf)
+{
+  double w2 = w * w;
+  for (int j = 0; j < 6; j++) {
+    double re = mc->lam[j] - w2, im = mc->c2[j] * w;
     double den = re * re + im * im;
     if (den > 0) {
       /* -1/D = -(re - i im)/den */
-      mf->dr[j] = -g * re / den;
-      mf->di[j] = g * im / den;
-      mf->ar[j] = -w * w * mf->dr[j];
-      mf->ai[j] = -w * w * mf->di[j];
+      double gi = mc->g[j] / den;
+      mf->dr[j] = -gi * re;
+      mf->di[j] = gi * im;
+      mf->ar[j] = -w2 * mf->dr[j];
+      mf->ai[j] = -w2 * mf->di[j];
     } else { /* a rigid mode at w = 0 */
       mf->dr[j] = mf->di[j] = 0;
-      mf->ar[j] = -g;
+      mf->ar[j] = -mc->g[j];
       mf->ai[j] = 0;
     }
   }
+}
+
+static void factors_at(const iso_modes *md, const double zeta[6], int d, double w,
+                       modal_factors *mf)
+{
+  modal_consts mc;
+  modal_consts_of(md, zeta, d, &mc);
+  factors_fast(&mc, w, mf);
 }
 
 /* Y of an output per unit base acceleration (length/s^2). */
@@ -228,15 +252,17 @@ static iso_status psd_nodes(const iso_modes *md, const double zeta[6],
       }
     }
     qsort(cuts, nc, sizeof *cuts, cmp_double);
+    /* In u = ln f: integral of Y^2 S df = integral of Y^2 (S f) du, and
+     * S f = S_a exp((alpha + 1)(u - la)) fa is one exponential per node. */
+    double lsa = log(env->value[s]) + la;
     for (size_t k = 0; k + 1 < nc; k++) {
-      double a = cuts[k], b = cuts[k + 1];
-      if (!(b > a))
+      if (!(cuts[k + 1] > cuts[k]))
         continue;
-      double mid = 0.5 * (a + b), half = 0.5 * (b - a);
+      double ua = log(cuts[k]), ub = log(cuts[k + 1]);
+      double mid = 0.5 * (ua + ub), half = 0.5 * (ub - ua);
       for (int g = 0; g < 5; g++) {
-        double f = mid + half * gl_x[g];
-        double S = env->value[s] * exp(alpha * (log(f) - la));
-        if (plan_push(p, f, half * gl_w[g] * S))
+        double u = mid + half * gl_x[g];
+        if (plan_push(p, exp(u), half * gl_w[g] * exp(lsa + (alpha + 1) * (u - la))))
           return ISO_ENOMEM;
       }
     }
@@ -254,9 +280,11 @@ static iso_status psd_mean_squares(const iso_modes *md, const double zeta[6],
   if (st)
     return st;
   memset(ms, 0, n_out * sizeof *ms);
+  modal_consts mc;
+  modal_consts_of(md, zeta, env->axis, &mc);
   for (size_t k = 0; k < plan->n_nodes; k++) {
     modal_factors mf;
-    factors_at(md, zeta, env->axis, 2 * PI * plan->f[k], &mf);
+    factors_fast(&mc, 2 * PI * plan->f[k], &mf);
     for (size_t i = 0; i < n_out; i++) {
       double re, im;
       output_at(&o[i], &mf, env->axis, &re, &im);
@@ -269,11 +297,9 @@ static iso_status psd_mean_squares(const iso_modes *md, const double zeta[6],
 /* Physical scale of an output per G of input: translational
  * accelerations are G per G; rotational accelerations and displacements
  * are per length/s^2 and take G in length/s^2. */
-static double output_scale(size_t index, const output *o, double g_len)
+static double output_scale(const output *o, double g_len)
 {
-  if (o->kind == OUT_DISP)
-    return g_len;
-  return index >= 3 && index < 6 ? g_len : 1.0;
+  return o->kind == OUT_DISP || o->rotation ? g_len : 1.0;
 }
 
 /* ---- transient ----------------------------------------------------------- */
@@ -331,23 +357,24 @@ static iso_status transient_input(const iso_modes *md, const iso_environment *en
   double h = tmin / 100;
   if (env->kind == ISO_ENV_HALF_SINE) {
     double tau = env->duration_s;
-    if (tau / 200 < h)
-      h = tau / 200;
-    size_t np = (size_t)ceil(tau / h);
-    h = tau / (double)np;
-    size_t nt = np + (size_t)ceil(tail / h);
-    if (nt > 50000000)
+    double h1 = tau / 200 < h ? tau / 200 : h; /* during the pulse */
+    size_t np = (size_t)ceil(tau / h1);
+    h1 = tau / (double)np;
+    size_t nt = (size_t)ceil(tail / h); /* after it: h, the period's 100th */
+    if (np + nt > 50000000)
       return ISO_ERANGE;
     /* t accumulated, not k h: equal steps stay bitwise equal, and the
      * integrator reuses its step coefficients (transient.c). */
     double t = 0;
-    for (size_t k = 0; k <= nt; k++, t += h) {
-      double a = k <= np ? env->peak_g * g_len * sin(PI * (double)k / (double)np) : 0.0;
-      if (k == np)
-        a = 0.0;
-      if (push_sample(s, t, a))
+    for (size_t k = 0; k <= np; k++, t += h1) {
+      double a = k < np ? env->peak_g * g_len * sin(PI * (double)k / (double)np) : 0.0;
+      if (push_sample(s, k == np ? tau : t, a))
         return ISO_ENOMEM;
     }
+    t = tau;
+    for (size_t k = 1; k <= nt; k++)
+      if (push_sample(s, t += h, 0.0))
+        return ISO_ENOMEM;
     return ISO_OK;
   }
   /* time_history: the record, each step subdivided to at most h (exact:
@@ -581,7 +608,7 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
     if ((st = psd_mean_squares(md, zeta, env, o, n_out, val, &ws->plan)))
       return st;
     for (size_t i = 0; i < n_out; i++)
-      val[i] = sqrt(val[i]) * output_scale(i, &o[i], g_len);
+      val[i] = sqrt(val[i]) * output_scale(&o[i], g_len);
     return ISO_OK;
   case ISO_ENV_HALF_SINE:
   case ISO_ENV_TIME_HISTORY: {
@@ -637,8 +664,7 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
         }
       }
       /* translational accelerations in G; rotations rad/s^2; displacements */
-      int translation_acc = o[i].kind == OUT_ACC && !(i >= 3 && i < 6);
-      val[i] = translation_acc ? peak / g_len : peak;
+      val[i] = o[i].kind == OUT_ACC && !o[i].rotation ? peak / g_len : peak;
     }
     return ISO_OK;
   }
@@ -649,7 +675,7 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
         return ISO_ENOMEM;
       size_t ng = sine_grid(md, zeta, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
       for (size_t i = 0; i < n_out; i++)
-        val[i] = A * sweep_peak(md, zeta, d, &o[i], ws->grid, ng) * output_scale(i, &o[i], g_len);
+        val[i] = A * sweep_peak(md, zeta, d, &o[i], ws->grid, ng) * output_scale(&o[i], g_len);
     } else {
       for (size_t i = 0; i < n_out; i++) {
         double top = 0;
@@ -657,7 +683,7 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
           double v = amplitude_at(md, zeta, d, &o[i], env->f_hz[k]);
           top = v > top ? v : top;
         }
-        val[i] = A * top * output_scale(i, &o[i], g_len);
+        val[i] = A * top * output_scale(&o[i], g_len);
       }
     }
     return ISO_OK;
@@ -699,22 +725,19 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
                           const double zeta[6], const iso_environment *env,
                           const iso_env_query *qr, double *value)
 {
-  /* The outputs the query needs.  CG and point queries put the six CG
-   * outputs first: output_scale() tells rotations (indices 3..5) apart by
-   * their place in the list. */
-  size_t n = qr->what == ISO_EQ_CG ? 6 : qr->what == ISO_EQ_POINT ? 9 : 3 * m->n_iso;
+  /* Only the outputs the query needs. */
+  size_t n = qr->what == ISO_EQ_CG ? 1 : qr->what == ISO_EQ_POINT ? 3 : 3 * m->n_iso;
   iso_status st = reserve_outputs(ws, n ? n : 1);
   if (st)
     return st;
   output *o = ws->out;
-  if (qr->what == ISO_EQ_CG || qr->what == ISO_EQ_POINT)
-    for (int k = 0; k < 6; k++)
-      cg_output(md, k, &o[k]);
-  if (qr->what == ISO_EQ_POINT) {
+  if (qr->what == ISO_EQ_CG) {
+    cg_output(md, qr->dof, &o[0]);
+  } else if (qr->what == ISO_EQ_POINT) {
     double r[3] = {qr->at[0] - m->cg[0], qr->at[1] - m->cg[1], qr->at[2] - m->cg[2]};
     for (int l = 0; l < 3; l++) {
       double u[3] = {l == 0, l == 1, l == 2};
-      along(md, u, r, OUT_ACC, &o[6 + l]);
+      along(md, u, r, OUT_ACC, &o[l]);
     }
   } else if (qr->what != ISO_EQ_CG) {
     isolator_outputs(m, md, o);
@@ -725,12 +748,12 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
   double best = 0;
   switch (qr->what) {
   case ISO_EQ_CG:
-    best = fabs(v[qr->dof]);
+    best = fabs(v[0]);
     break;
   case ISO_EQ_POINT:
     for (int l = 0; l < 3; l++)
-      if ((qr->dof < 0 || qr->dof == l) && fabs(v[6 + l]) > best)
-        best = fabs(v[6 + l]);
+      if ((qr->dof < 0 || qr->dof == l) && fabs(v[l]) > best)
+        best = fabs(v[l]);
     break;
   case ISO_EQ_SWAY:
   case ISO_EQ_LOAD:
@@ -844,7 +867,7 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
       res->curve_x[k] = f;
       res->curve_input[k] = S;
       for (int c = 0; c < 6; c++) {
-        double re, im, sc = output_scale((size_t)c, &o[c], g_len);
+        double re, im, sc = output_scale(&o[c], g_len);
         output_at(&o[c], &mf, d, &re, &im);
         res->curve[c][k] = (re * re + im * im) * S * sc * sc;
       }
@@ -861,7 +884,7 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
       res->curve_input[k] = env->amplitude_g;
       for (int c = 0; c < 6; c++)
         res->curve[c][k] = env->amplitude_g * amplitude_at(md, zeta, d, &o[c], f) *
-                           output_scale((size_t)c, &o[c], g_len);
+                           output_scale(&o[c], g_len);
     }
   } else if (env->kind == ISO_ENV_HALF_SINE || env->kind == ISO_ENV_TIME_HISTORY) {
     /* env_values ran the transient just before: ws holds q, q' and the

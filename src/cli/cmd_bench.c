@@ -5,6 +5,7 @@
  * offset, then assembles, solves and derives everything iso_modes holds,
  * so no evaluation repeats the previous one.  A benchmark, not a test.
  */
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -102,6 +103,51 @@ static int bench_design(const iso_problem *p, size_t n, double solve_seconds, in
   return CLI_OK;
 }
 
+/* One complete analysis per environment (every output, every isolator,
+ * the curves), timed against the modal solve: an upper bound on what an
+ * environment goal costs, as goals compute only the outputs they need. */
+static int bench_environments(const iso_problem *p, const iso_model *m, double solve_seconds,
+                              int json)
+{
+  iso_modal_work *w = iso_modal_work_new();
+  iso_modes md;
+  double zeta[6] = {0, 0, 0, 0, 0, 0};
+  iso_model_get_damping(m, zeta);
+  if (!w || iso_modal_solve(w, m, &md) != ISO_OK) {
+    iso_modal_work_free(w);
+    return CLI_FAILED;
+  }
+  iso_modal_work_free(w);
+  if (json)
+    printf(", \"environments\": [");
+  for (size_t e = 0; e < iso_problem_environment_count(p); e++) {
+    const iso_environment *env = iso_problem_environment(p, e);
+    size_t reps = 0;
+    double t0 = now_seconds(), t = 0;
+    iso_env_result r;
+    while (reps < 20 || (t < 0.3 && reps < 100000)) {
+      if (iso_env_analyze(m, &md, zeta, env, NULL, 0, &r) != ISO_OK)
+        break;
+      iso_env_result_free(&r);
+      reps++;
+      t = now_seconds() - t0;
+    }
+    double per = reps ? t / (double)reps : NAN;
+    if (json) {
+      printf("%s{\"name\": ", e ? ", " : "");
+      cli_json_string(stdout, env->name);
+      printf(", \"kind\": \"%s\", \"seconds\": %.9f, \"modal_solves\": %.2f}",
+             iso_env_kind_name(env->kind), per, per / solve_seconds);
+    } else {
+      printf("environment %s (%s): %.1f us per full analysis (%.1f modal solves)\n", env->name,
+             iso_env_kind_name(env->kind), 1e6 * per, per / solve_seconds);
+    }
+  }
+  if (json)
+    printf("]");
+  return CLI_OK;
+}
+
 int cmd_bench(int argc, char **argv)
 {
   const char *path = NULL;
@@ -159,6 +205,8 @@ int cmd_bench(int argc, char **argv)
            n, path, n_iso, dt, (double)n / dt, 1e6 * dt / (double)n, checksum);
   if (iso_problem_design(p))
     rc = bench_design(p, n, dt / (double)n, json);
+  if (rc == CLI_OK && iso_problem_environment_count(p))
+    rc = bench_environments(p, iso_problem_model(p), dt / (double)n, json);
   if (json)
     printf("}\n");
 done:
