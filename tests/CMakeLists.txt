@@ -12,6 +12,35 @@ function(iso_add_test_program prog)
   endforeach()
 endfunction()
 
+# Malformed-input cases: one CTest, <area>.<case>, per line of
+# tests/<area>/expected.txt ("FILE LINE COL MESSAGE-SUBSTRING"; <case> is FILE
+# without its extension).  tests/run_input_case.sh runs `isolayout check` and
+# `isolayout modes` on the file and checks the exit status 2, the empty stdout
+# and the one FILE:LINE:COL diagnostic on stderr.
+function(iso_add_input_cases area timeout)
+  set(dir ${CMAKE_CURRENT_SOURCE_DIR}/${area})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${dir}/expected.txt)
+  file(READ ${dir}/expected.txt manifest)
+  # Only the names are needed here (the script reads the rest); brackets and
+  # semicolons in the messages would upset CMake's list splitting.
+  string(REPLACE ";" "_" manifest "${manifest}")
+  string(REPLACE "[" "_" manifest "${manifest}")
+  string(REPLACE "]" "_" manifest "${manifest}")
+  string(REPLACE "\n" ";" manifest "${manifest}")
+  foreach(line IN LISTS manifest)
+    if(line MATCHES "^([^# ][^ ]*) [0-9]+ [0-9]+ ")
+      set(file ${CMAKE_MATCH_1})
+      string(REGEX REPLACE "\\.[^.]*$" "" case "${file}")
+      add_test(NAME ${area}.${case}
+               COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_input_case.sh
+                       $<TARGET_FILE:isolayout_cli> ${dir} ${file})
+      set_tests_properties(${area}.${case} PROPERTIES TIMEOUT ${timeout} LABELS ${area})
+    elseif(NOT line MATCHES "^(#.*)?$")
+      message(FATAL_ERROR "tests/${area}/expected.txt: cannot read the line '${line}'")
+    endif()
+  endforeach()
+endfunction()
+
 # Test programs are listed in tests/*.cmake fragments so that separate
 # areas (modal, frf, inputs, ...) can be added independently.
 file(GLOB ISO_TEST_FRAGMENTS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
