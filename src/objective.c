@@ -580,8 +580,8 @@ static double evaluate(iso_objective *o, const double *x, double *grad, long onl
   solve_at(o, x, grad != NULL);
   o->cur_x = x;
   ev->n_goals = d->n_goal;
-  ev->n_satisfied = 0;
   if (ev->status != ISO_OK) {
+    ev->n_satisfied = 0;
     for (size_t g = 0; g < d->n_goal; g++)
       ev->goal[g] = (iso_goal_result){NAN, -INFINITY, INFINITY, ISO_DEGENERATE_PENALTY, 0};
     ev->objective = ISO_DEGENERATE_PENALTY;
@@ -591,6 +591,10 @@ static double evaluate(iso_objective *o, const double *x, double *grad, long onl
   double *dpen = o->scratch, *dworst = o->scratch + n, *dg = o->scratch + 2 * n;
   double f = 0, c = 0;
   for (size_t gi = 0; gi < d->n_goal; gi++) {
+    /* A constraint scores its own goal only: the others were scored by the
+     * objective call at the same x, and environment goals are not cheap. */
+    if (only_goal >= 0 && (long)gi != only_goal)
+      continue;
     const iso_goal *g = &d->goal[gi];
     int want = grad && (only_goal < 0 ? !(g->hard && o->hard_as_constraints)
                                       : (long)gi == only_goal);
@@ -602,7 +606,6 @@ static double evaluate(iso_objective *o, const double *x, double *grad, long onl
     r->violation = s.worst;
     r->penalty = g->weight * s.pen;
     r->satisfied = s.worst <= 0;
-    ev->n_satisfied += (size_t)r->satisfied;
     if ((long)gi == only_goal) {
       c = s.worst;
       if (want)
@@ -619,8 +622,13 @@ static double evaluate(iso_objective *o, const double *x, double *grad, long onl
       for (size_t i = 0; i < n; i++)
         grad[i] += w * dpen[i];
   }
+  if (only_goal >= 0)
+    return c;
+  ev->n_satisfied = 0;
+  for (size_t gi = 0; gi < d->n_goal; gi++)
+    ev->n_satisfied += (size_t)ev->goal[gi].satisfied;
   ev->objective = f;
-  return only_goal >= 0 ? c : f;
+  return f;
 }
 
 double iso_objective_eval(iso_objective *o, const double *x, double *grad, iso_evaluation *ev)
