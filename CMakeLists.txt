@@ -4,6 +4,7 @@ project(isolayout VERSION 0.1.0 LANGUAGES C)
 option(ISOLAYOUT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ISOLAYOUT_WERROR "Treat compiler warnings as errors" OFF)
 option(ISOLAYOUT_TESTS "Build the test suite" ON)
+option(ISOLAYOUT_MPI "Build the MPI sweep runner (isolayout sweep under mpirun/srun; docs/mpi.md)" OFF)
 
 set(CMAKE_C_STANDARD 11)
 set(CMAKE_C_STANDARD_REQUIRED ON)
@@ -14,6 +15,7 @@ pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 find_package(NLopt REQUIRED CONFIG)
+find_package(Threads REQUIRED)
 
 set(ISO_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion
     -Wstrict-prototypes -Wmissing-prototypes -Wpointer-arith -Wformat=2)
@@ -47,11 +49,15 @@ add_library(isolayout
   src/plot.c
   src/plot_env.c
   src/environment.c
+  src/sweep.c
+  src/sweep_run.c
+  src/sweep_report.c
+  src/plot_sweep.c
 )
 target_include_directories(isolayout
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(isolayout PUBLIC PkgConfig::LAPACKE PRIVATE PkgConfig::FYAML PkgConfig::PLPLOT NLopt::nlopt m ${CMAKE_DL_LIBS})
+target_link_libraries(isolayout PUBLIC PkgConfig::LAPACKE PRIVATE PkgConfig::FYAML PkgConfig::PLPLOT NLopt::nlopt Threads::Threads m ${CMAKE_DL_LIBS})
 target_compile_options(isolayout PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
 set_target_properties(isolayout PROPERTIES C_VISIBILITY_PRESET hidden VERSION ${PROJECT_VERSION})
 
@@ -63,18 +69,34 @@ add_executable(isolayout_cli
   src/cli/cmd_bench.c
   src/cli/cmd_optimize.c
   src/cli/cmd_response.c
+  src/cli/cmd_sweep.c
 )
 target_include_directories(isolayout_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/cli)
 target_link_libraries(isolayout_cli PRIVATE isolayout m)
 target_compile_options(isolayout_cli PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
 set_target_properties(isolayout_cli PROPERTIES OUTPUT_NAME isolayout)
 
+# MPI sweeps: the library gets iso_sweep_run_mpi() (sweep_mpi.h), the CLI
+# runs `isolayout sweep` on every rank when started by mpirun or srun.
+if(ISOLAYOUT_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  target_sources(isolayout PRIVATE src/sweep_mpi.c)
+  target_link_libraries(isolayout PRIVATE MPI::MPI_C)
+  target_sources(isolayout_cli PRIVATE src/cli/cmd_sweep_mpi.c)
+  target_link_libraries(isolayout_cli PRIVATE MPI::MPI_C)
+  target_compile_definitions(isolayout_cli PRIVATE ISOLAYOUT_HAVE_MPI=1)
+endif()
+
 include(GNUInstallDirs)
 install(TARGETS isolayout isolayout_cli EXPORT isolayoutTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+set(ISO_HEADER_EXCLUDE)
+if(NOT ISOLAYOUT_MPI)
+  set(ISO_HEADER_EXCLUDE PATTERN sweep_mpi.h EXCLUDE) # declares what only an MPI build has
+endif()
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} ${ISO_HEADER_EXCLUDE})
 install(EXPORT isolayoutTargets NAMESPACE isolayout:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/isolayout)
 
 if(ISOLAYOUT_TESTS)

@@ -13,6 +13,7 @@
 
 #include "design_int.h"
 #include "env_int.h"
+#include "isolayout/sweep.h"
 #include "model_int.h"
 
 static const char *const goal_names[ISO_GOAL_KIND_COUNT] = {
@@ -73,6 +74,102 @@ void iso__design_free(iso_design *d)
   free(d->pub);
   free(d->refresh);
   free(d);
+}
+
+/* ---- copies (sweeps change bounds) ---------------------------------------- */
+
+static char *dup_text(const char *s)
+{
+  size_t n = strlen(s) + 1;
+  char *t = malloc(n);
+  if (t)
+    memcpy(t, s, n);
+  return t;
+}
+
+/* A deep copy: variables with their links, set entries as written and
+ * public views; goals (whose environment pointers still point into the
+ * problem the original was read with: a clone must not outlive it); the
+ * optimizer settings; the refresh list. */
+iso_design *iso_design_clone(const iso_design *d)
+{
+  if (!d)
+    return NULL;
+  iso_design *c = calloc(1, sizeof *c);
+  if (!c)
+    return NULL;
+  memcpy(c->goal, d->goal, sizeof c->goal);
+  c->n_goal = d->n_goal;
+  c->opt = d->opt;
+  if (d->n_var) {
+    c->var = calloc(d->n_var, sizeof *c->var);
+    c->pub = calloc(d->n_var, sizeof *c->pub);
+    if (!c->var || !c->pub)
+      goto fail;
+  }
+  for (size_t i = 0; i < d->n_var; i++) {
+    const iso_var_int *v = &d->var[i];
+    iso_var_int *w = &c->var[i];
+    c->n_var = i + 1; /* iso__design_free releases what is built */
+    w->lo = v->lo;
+    w->hi = v->hi;
+    w->start = v->start;
+    if (!(w->name = dup_text(v->name)))
+      goto fail;
+    if (v->n_links) {
+      w->links = malloc(v->n_links * sizeof *w->links);
+      w->set_text = calloc(v->n_links, sizeof *w->set_text);
+      if (!w->links || !w->set_text)
+        goto fail;
+      memcpy(w->links, v->links, v->n_links * sizeof *w->links);
+      w->n_links = w->cap_links = v->n_links;
+      for (size_t l = 0; l < v->n_links; l++)
+        if (v->set_text[l] && !(w->set_text[l] = dup_text(v->set_text[l])))
+          goto fail;
+    }
+    c->pub[i] = (iso_variable){w->name, w->n_links, w->links, w->lo, w->hi, w->start};
+  }
+  if (d->n_refresh) {
+    c->refresh = malloc(d->n_refresh * sizeof *c->refresh);
+    if (!c->refresh)
+      goto fail;
+    memcpy(c->refresh, d->refresh, d->n_refresh * sizeof *c->refresh);
+    c->n_refresh = d->n_refresh;
+  }
+  return c;
+fail:
+  iso__design_free(c);
+  return NULL;
+}
+
+void iso_design_free(iso_design *d) { iso__design_free(d); }
+
+/* New bounds for one variable: finite, lo < hi, and no negative stiffness
+ * for the fields it drives (as the design reader requires); the start is
+ * clamped into [lo, hi]. */
+iso_status iso_design_set_bounds(iso_design *d, size_t variable, double lo, double hi)
+{
+  if (!d || variable >= d->n_var)
+    return ISO_EINVAL;
+  if (!isfinite(lo) || !isfinite(hi) || !(lo < hi))
+    return ISO_ERANGE;
+  iso_var_int *v = &d->var[variable];
+  for (size_t l = 0; l < v->n_links; l++) {
+    const iso_link *k = &v->links[l];
+    double lowest = k->sign > 0 ? lo : -hi;
+    if (k->field >= ISO_FIELD_KX && k->field <= ISO_FIELD_KZ && lowest < 0)
+      return ISO_ERANGE;
+  }
+  v->lo = lo;
+  v->hi = hi;
+  if (v->start < lo)
+    v->start = lo;
+  if (v->start > hi)
+    v->start = hi;
+  d->pub[variable].lo = lo;
+  d->pub[variable].hi = hi;
+  d->pub[variable].start = v->start;
+  return ISO_OK;
 }
 
 /* ---- variables ----------------------------------------------------------- */

@@ -6,14 +6,10 @@
  * failure stops at the first error, fills the diagnostic with the node's
  * line and column, and frees everything built so far.
  */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "design_int.h"
 #include "env_int.h"
@@ -402,56 +398,17 @@ static iso_status fail_at(iso_diag *diag, int line, int col, iso_status st,
   return st;
 }
 
-/* Binary data: a NUL byte anywhere.  Reports its line and column. */
-static int find_nul(const char *text, size_t len, int *line, int *col)
-{
-  const char *z = memchr(text, '\0', len);
-  if (!z)
-    return 0;
-  *line = 1;
-  *col = 1;
-  for (const char *p = text; p < z; p++) {
-    if (*p == '\n') {
-      ++*line;
-      *col = 1;
-    } else {
-      ++*col;
-    }
-  }
-  return 1;
-}
-
-/* Control characters from the file would break the one-line diagnostic:
- * they are written as \xNN. */
-static void sanitize_message(iso_diag *diag)
-{
-  char out[sizeof diag->message];
-  size_t o = 0;
-  for (const unsigned char *p = (const unsigned char *)diag->message; *p && o + 5 < sizeof out;
-       p++) {
-    if (*p < 0x20 || *p == 0x7f)
-      o += (size_t)snprintf(out + o, sizeof out - o, "\\x%02x", *p);
-    else
-      out[o++] = (char)*p;
-  }
-  out[o] = '\0';
-  memcpy(diag->message, out, o + 1);
-}
-
 iso_status iso_problem_load_string(const char *name, const char *text, size_t len,
                                    iso_problem **out, iso_diag *diag)
 {
   *out = NULL;
   set_file(diag, name);
-  int line, col;
-  if (len > ISO_PROBLEM_MAX_BYTES)
-    return fail_at(diag, 1, 1, ISO_EPARSE, "the file is larger than the 64 MiB limit", NULL);
-  if (find_nul(text, len, &line, &col))
-    return fail_at(diag, line, col, ISO_EPARSE,
-                   "the file holds binary data (a NUL byte); expected YAML text", NULL);
+  iso_status cs = iso__check_text(text, len, diag);
+  if (cs)
+    return cs;
   ytree *t = iso__ytree_parse(text, len, diag);
   if (!t) {
-    sanitize_message(diag);
+    iso__diag_sanitize(diag);
     return ISO_EPARSE;
   }
   /* Relative time-history files are found beside the problem file: the
@@ -473,7 +430,7 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   free(base_dir);
   iso__ytree_free(t);
   if (rc) {
-    sanitize_message(diag);
+    iso__diag_sanitize(diag);
     return ISO_EPARSE;
   }
   iso_problem *p = calloc(1, sizeof *p);
@@ -494,49 +451,12 @@ iso_status iso_problem_load(const char *path, iso_problem **out, iso_diag *diag)
 {
   *out = NULL;
   set_file(diag, path);
-  /* O_NONBLOCK: a FIFO or device must not hang the open; only regular files
-   * are read. */
-  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0)
-    return fail_at(diag, 1, 1, ISO_EIO, "cannot open the file", strerror(errno));
-  struct stat st;
-  if (fstat(fd, &st) != 0) {
-    close(fd);
-    return fail_at(diag, 1, 1, ISO_EIO, "cannot read the file", strerror(errno));
-  }
-  if (!S_ISREG(st.st_mode)) {
-    close(fd);
-    return fail_at(diag, 1, 1, ISO_EIO,
-                   S_ISDIR(st.st_mode) ? "is a directory, not a problem file"
-                                       : "not a regular file",
-                   NULL);
-  }
-  if ((unsigned long long)st.st_size > ISO_PROBLEM_MAX_BYTES) {
-    close(fd);
-    return fail_at(diag, 1, 1, ISO_EPARSE, "the file is larger than the 64 MiB limit", NULL);
-  }
-  size_t size = (size_t)st.st_size;
-  char *text = malloc(size + 1);
-  if (!text) {
-    close(fd);
-    return fail_at(diag, 1, 1, ISO_ENOMEM, "out of memory reading the file", NULL);
-  }
-  size_t got = 0;
-  while (got < size) {
-    ssize_t k = read(fd, text + got, size - got);
-    if (k < 0 && errno == EINTR)
-      continue;
-    if (k <= 0)
-      break;
-    got += (size_t)k;
-  }
-  close(fd);
-  if (got != size) {
-    free(text);
-    return fail_at(diag, 1, 1, ISO_EIO, "cannot read the file (it changed while read?)", NULL);
-  }
-  text[size] = '\0';
-  iso_status s = iso_problem_load_string(path, text, size, out, diag);
+  char *text;
+  size_t size;
+  iso_status s = iso__read_file(path, "problem file", &text, &size, diag);
+  if (s)
+    return s;
+  s = iso_problem_load_string(path, text, size, out, diag);
   free(text);
   return s;
 }

@@ -32,4 +32,24 @@ int iso__pvector(iso_pctx *c, const ynode *n, const char *what, size_t len,
 int iso__pstring(iso_pctx *c, const ynode *n, const char *what, const char **out);
 int iso__pbool(iso_pctx *c, const ynode *n, const char *what, int *out);
 
+/* Levenshtein distance (64 for words over 63 characters) and whether a
+ * candidate at that distance is close enough to suggest ("did you mean"). */
+size_t iso__edit_distance(const char *a, const char *b);
+int iso__pnear(const char *word, size_t distance);
+
+/* ---- reading files (problem and sweep files) ------------------------------ */
+/* Reads a whole regular file of at most ISO_PROBLEM_MAX_BYTES.  OUT: *text
+ * (malloc'd, NUL-terminated; the caller frees it), *len.  what names the
+ * file in messages ("problem file").  On failure fills diag's line, column
+ * (1, 1) and message, not its file, and returns ISO_EIO, ISO_EPARSE (too
+ * large) or ISO_ENOMEM. */
+iso_status iso__read_file(const char *path, const char *what, char **text, size_t *len,
+                          iso_diag *diag);
+/* The size limit and the binary-data (NUL byte) check: ISO_OK or ISO_EPARSE
+ * with diag's line, column and message (the NUL's position). */
+iso_status iso__check_text(const char *text, size_t len, iso_diag *diag);
+/* Control characters in the message are written as \xNN (one-line
+ * diagnostics). */
+void iso__diag_sanitize(iso_diag *diag);
+
 #endif

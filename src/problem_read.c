@@ -3,11 +3,14 @@
  * diagnostics (see problem_int.h).
  */
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "problem_int.h"
 
@@ -62,7 +65,7 @@ int iso__pexpect_seq(iso_pctx *c, const ynode *n, const char *what)
 }
 
 /* Levenshtein distance, capped: keys are short. */
-static size_t edit_distance(const char *a, const char *b)
+size_t iso__edit_distance(const char *a, const char *b)
 {
   size_t la = strlen(a), lb = strlen(b);
   if (la > 63 || lb > 63)
@@ -87,6 +90,11 @@ static size_t edit_distance(const char *a, const char *b)
   return row[lb];
 }
 
+int iso__pnear(const char *word, size_t distance)
+{
+  return distance <= 2 || distance * 3 <= strlen(word);
+}
+
 int iso__pcheck_keys(iso_pctx *c, const ynode *map, const char *what,
                      const char *const *allowed)
 {
@@ -107,14 +115,13 @@ int iso__pcheck_keys(iso_pctx *c, const ynode *map, const char *what,
     const char *best = NULL;
     size_t bd = 0;
     for (const char *const *a = allowed; *a; a++) {
-      size_t d = edit_distance(k->text, *a);
+      size_t d = iso__edit_distance(k->text, *a);
       if (!best || d < bd) {
         best = *a;
         bd = d;
       }
     }
-    size_t len = strlen(k->text);
-    if (best && (bd <= 2 || bd * 3 <= len))
+    if (best && iso__pnear(k->text, bd))
       return iso__pfail(c, k, "unknown key '%s' in %s; did you mean '%s'?", k->text, what,
                         best);
     return iso__pfail(c, k, "unknown key '%s' in %s", k->text, what);
@@ -207,4 +214,108 @@ int iso__pbool(iso_pctx *c, const ynode *n, const char *what, int *out)
   if (n->kind == YN_SCALAR)
     return iso__pfail(c, n, "%s must be true or false, got '%.40s'", what, n->text);
   return iso__pfail(c, n, "%s must be true or false", what);
+}
+
+/* ---- reading files ------------------------------------------------------- */
+
+static iso_status read_fail(iso_diag *diag, iso_status st, const char *msg, const char *detail)
+{
+  diag->line = 1;
+  diag->column = 1;
+  snprintf(diag->message, sizeof diag->message, "%s%s%s", msg, detail ? ": " : "",
+           detail ? detail : "");
+  return st;
+}
+
+iso_status iso__read_file(const char *path, const char *what, char **text, size_t *len,
+                          iso_diag *diag)
+{
+  *text = NULL;
+  *len = 0;
+  /* O_NONBLOCK: a FIFO or device must not hang the open; only regular files
+   * are read. */
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0)
+    return read_fail(diag, ISO_EIO, "cannot open the file", strerror(errno));
+  struct stat st;
+  if (fstat(fd, &st) != 0) {
+    int e = errno;
+    close(fd);
+    return read_fail(diag, ISO_EIO, "cannot read the file", strerror(e));
+  }
+  if (!S_ISREG(st.st_mode)) {
+    close(fd);
+    if (S_ISDIR(st.st_mode)) {
+      char msg[96];
+      snprintf(msg, sizeof msg, "is a directory, not a %s", what);
+      return read_fail(diag, ISO_EIO, msg, NULL);
+    }
+    return read_fail(diag, ISO_EIO, "not a regular file", NULL);
+  }
+  if ((unsigned long long)st.st_size > ISO_PROBLEM_MAX_BYTES) {
+    close(fd);
+    return read_fail(diag, ISO_EPARSE, "the file is larger than the 64 MiB limit", NULL);
+  }
+  size_t size = (size_t)st.st_size;
+  char *buf = malloc(size + 1);
+  if (!buf) {
+    close(fd);
+    return read_fail(diag, ISO_ENOMEM, "out of memory reading the file", NULL);
+  }
+  size_t got = 0;
+  while (got < size) {
+    ssize_t k = read(fd, buf + got, size - got);
+    if (k < 0 && errno == EINTR)
+      continue;
+    if (k <= 0)
+      break;
+    got += (size_t)k;
+  }
+  close(fd);
+  if (got != size) {
+    free(buf);
+    return read_fail(diag, ISO_EIO, "cannot read the file (it changed while read?)", NULL);
+  }
+  buf[size] = '\0';
+  *text = buf;
+  *len = size;
+  return ISO_OK;
+}
+
+iso_status iso__check_text(const char *text, size_t len, iso_diag *diag)
+{
+  if (len > ISO_PROBLEM_MAX_BYTES)
+    return read_fail(diag, ISO_EPARSE, "the file is larger than the 64 MiB limit", NULL);
+  /* Binary data: a NUL byte anywhere.  Reports its line and column. */
+  const char *z = memchr(text, '\0', len);
+  if (!z)
+    return ISO_OK;
+  int line = 1, col = 1;
+  for (const char *p = text; p < z; p++) {
+    if (*p == '\n') {
+      line++;
+      col = 1;
+    } else {
+      col++;
+    }
+  }
+  read_fail(diag, ISO_EPARSE, "the file holds binary data (a NUL byte); expected YAML text", NULL);
+  diag->line = line;
+  diag->column = col;
+  return ISO_EPARSE;
+}
+
+void iso__diag_sanitize(iso_diag *diag)
+{
+  char out[sizeof diag->message];
+  size_t o = 0;
+  for (const unsigned char *p = (const unsigned char *)diag->message; *p && o + 5 < sizeof out;
+       p++) {
+    if (*p < 0x20 || *p == 0x7f)
+      o += (size_t)snprintf(out + o, sizeof out - o, "\\x%02x", *p);
+    else
+      out[o++] = (char)*p;
+  }
+  out[o] = '\0';
+  memcpy(diag->message, out, o + 1);
 }

@@ -24,6 +24,12 @@ static const command commands[] = {
     {"response", cmd_response,
      "response FILE [--environment NAME] [--at X,Y,Z]... [--json] [--out DIR]\n"
      "                              responses to the environments, with isolator limits"},
+    {"sweep", cmd_sweep,
+     "sweep FILE [--out DIR] [--jobs N] [--restart] [--baseline DIR2] [--check]\n"
+     "                              run every case of a sweep file (resumable)"},
+    {"tolerance", cmd_tolerance,
+     "tolerance FILE --relative R [--samples N] [--seed S] [--uniform] [--out DIR] [--jobs N]\n"
+     "                              yield of a problem under isolator stiffness tolerances"},
     {"bench", cmd_bench, "bench FILE [--evaluations N] [--json]   modal solutions per second"},
 };
 

@@ -1,0 +1,138 @@
+/*
+ * isolayout/sweep_run.h - running a sweep (sweep.h) on threads, its
+ * summary report, and the corners of a tolerance study.
+ *
+ * iso_sweep_run() runs every case of a sweep into an output directory:
+ *   DIR/sweep.id       the sweep's fingerprint (a changed sweep is refused)
+ *   DIR/journal        one checked line per finished case, appended as cases
+ *                      finish, so an interrupted run (Ctrl-C, kill -9, power
+ *                      loss) continues where it stopped when run again
+ *   DIR/results.csv    one row per case in case order, written at the end
+ *   DIR/results.jsonl  one JSON object per case in case order
+ * Rows are a pure function of the sweep and the case index, so the files
+ * are byte-identical whatever the number of threads and however often the
+ * run was interrupted.  iso_sweep_report() then reads results.csv back and
+ * writes DIR/summary.md and its pictures.
+ *
+ * Ownership: every struct here is a plain caller-owned value; nothing is
+ * allocated for the caller.  The sweep is only read (it may be shared).
+ * The report draws pictures with PLplot: one thread at a time.
+ */
+#ifndef ISOLAYOUT_SWEEP_RUN_H
+#define ISOLAYOUT_SWEEP_RUN_H
+
+#include <signal.h>
+#include <stddef.h>
+
+#include "isolayout/export.h"
+#include "isolayout/status.h"
+#include "isolayout/sweep.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Where a run stands, for a progress display. */
+typedef struct iso_sweep_progress {
+  size_t done;            /* finished cases, including earlier runs' */
+  size_t total;           /* cases in the sweep */
+  size_t failures;        /* outcome "failed" among done */
+  size_t unmet;           /* outcome "unmet" among done */
+  size_t done_this_run;   /* finished by this run (the rate's numerator) */
+  double elapsed_seconds; /* since this run started */
+} iso_sweep_progress;
+
+typedef struct iso_sweep_run_options {
+  size_t jobs;                       /* threads; 0 = every online core */
+  int restart;                       /* clear a DIR that holds a different sweep */
+  const volatile sig_atomic_t *stop; /* non-zero: hand out no more cases (SIGINT,
+                                        SIGTERM); may be NULL */
+  void (*progress)(const iso_sweep_progress *p, void *user); /* may be NULL; called
+                                        from the calling thread */
+  void *user;
+  double progress_interval;          /* seconds between progress calls; 0 = 0.25 */
+} iso_sweep_run_options;
+
+typedef struct iso_sweep_run_stats {
+  size_t total;          /* cases in the sweep */
+  size_t done;           /* finished, including earlier runs' */
+  size_t resumed;        /* finished by earlier runs (found in the journal) */
+  size_t ran;            /* finished by this run */
+  size_t ok, unmet, failed; /* outcomes among done */
+  size_t jobs;           /* threads used */
+  double wall_seconds;   /* this run */
+  double cases_per_second; /* ran / wall_seconds */
+  int interrupted;       /* stopped by *stop before the last case */
+  char message[512];     /* why the run failed or was refused, one line */
+} iso_sweep_run_stats;
+
+/* Runs the sweep into dir (created if missing).  OUT: *st (may be NULL).
+ * Returns ISO_OK when every case is finished and results.csv/.jsonl are
+ * written; ISO_EINTERRUPTED when *stop ended the run first (the finished
+ * cases are kept: run again to continue); ISO_EINVAL when dir holds a
+ * different sweep and restart is 0, or for bad options (st->message says
+ * which); ISO_EIO, ISO_ENOMEM.  Failed and unmet cases do not stop a run:
+ * they are outcomes (st->failed, st->unmet). */
+ISO_API iso_status iso_sweep_run(const iso_sweep *s, const char *dir,
+                                 const iso_sweep_run_options *o, iso_sweep_run_stats *st);
+
+/* ---- report -------------------------------------------------------------- */
+
+typedef struct iso_sweep_summary {
+  size_t cases, ok, unmet, failed;
+  int tolerance;           /* the sweep is a tolerance study */
+  double yield;            /* ok / cases: every goal met */
+  double yield_lo, yield_hi; /* Wilson score 95 % interval of the yield */
+  long worst_case;         /* case with the largest objective, -1 if none */
+  double worst_objective;
+  int have_baseline;
+  size_t baseline_changed; /* cases whose outcome differs from the baseline's */
+  size_t baseline_missing; /* cases in only one of the two runs */
+} iso_sweep_summary;
+
+/* Reads dir/results.csv (and baseline_dir/results.csv when baseline_dir is
+ * not NULL) and writes dir/summary.md with min / p5 / p50 / p95 / max of
+ * every input and output column, the outcomes, the yield (tolerance
+ * studies), the worst case and the baseline comparison, plus the pictures
+ * frequencies.svg (a histogram per mode) and scatter_<column>.svg (the
+ * first parameters against the six frequencies); the changed cases also go
+ * to dir/baseline_changes.csv.  OUT: *sum (may be NULL); message (may be
+ * NULL) says what went wrong.  Returns ISO_OK, ISO_EIO (a file cannot be
+ * read or written, or results.csv is not a sweep's), ISO_ENOMEM.  A picture
+ * that cannot be drawn is left out and noted in summary.md. */
+ISO_API iso_status iso_sweep_report(const iso_sweep *s, const char *dir,
+                                    const char *baseline_dir, iso_sweep_summary *sum,
+                                    char *message, size_t message_size);
+
+/* Wilson score interval of a binomial proportion k / n at normal quantile z
+ * (1.959964 for 95 %).  OUT: *lo, *hi; [0, 1] when n is 0. */
+ISO_API void iso_wilson_interval(size_t k, size_t n, double z, double *lo, double *hi);
+
+/* ---- tolerance corners ----------------------------------------------------- */
+
+#define ISO_SWEEP_CORNERS 8
+
+/* The base layout with its stiffnesses scaled: all of them by (1 - r) and
+ * by (1 + r), then each axis family (every isolator's kx, ky or kz) by
+ * (1 - r) and (1 + r) with the others nominal. */
+typedef struct iso_sweep_corner {
+  char name[16];       /* "all -r", "all +r", "kx -r", ... */
+  double scale[3];     /* factors on kx, ky, kz */
+  int outcome;         /* 0 ok, 1 goals unmet, 2 failed */
+  double freq_hz[6];   /* valid unless failed */
+  double objective;    /* NaN without goals or when failed */
+  size_t goals_met, goals;
+  char reason[256];    /* unmet goals or why it failed; "" when ok */
+} iso_sweep_corner;
+
+/* Solves and scores the ISO_SWEEP_CORNERS corners of the sweep's base
+ * problem at relative tolerance r (0 <= r < 1), the same way a modes case
+ * is scored.  OUT: c[ISO_SWEEP_CORNERS].  Returns ISO_OK, ISO_EINVAL (r out
+ * of range), ISO_ENOMEM. */
+ISO_API iso_status iso_sweep_corners(const iso_sweep *s, double r,
+                                     iso_sweep_corner c[ISO_SWEEP_CORNERS]);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

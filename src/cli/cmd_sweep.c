@@ -1,0 +1,410 @@
+/*
+ * cmd_sweep.c - `isolayout sweep` and `isolayout tolerance`: run every case
+ * of a sweep file (or of a problem's tolerance study) on threads into an
+ * output directory, then write its summary:
+ *   DIR/results.csv, results.jsonl   one row / object per case, case order
+ *   DIR/summary.md, frequencies.svg, scatter_*.svg
+ *   DIR/journal, sweep.id            what makes a run resumable
+ * Ctrl-C (or SIGTERM) stops handing out cases; the finished ones are kept
+ * and the same command continues the run.  So does a kill -9: the journal
+ * keeps every line that reached the disk.
+ *
+ * Exit status: 0 every case ok, 1 some case unmet or failed (failed cases
+ * never stop a sweep), 2 bad input or usage (also a DIR holding another
+ * sweep without --restart), 3 an I/O or memory failure, 130 interrupted.
+ */
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#ifdef ISOLAYOUT_HAVE_MPI
+#include "cmd_sweep_mpi.h"
+#endif
+#include "isolayout/sweep.h"
+#include "isolayout/sweep_run.h"
+
+enum { CLI_INTERRUPTED = 130 };
+
+static volatile sig_atomic_t stop_flag;
+
+static void on_stop(int sig)
+{
+  (void)sig;
+  stop_flag = 1;
+}
+
+typedef struct sweep_args {
+  const char *cmd;
+  const char *path, *out, *baseline;
+  size_t jobs;
+  int restart, check;
+  /* tolerance */
+  double relative;
+  int has_relative, uniform;
+  size_t samples;
+  unsigned long seed;
+} sweep_args;
+
+/* The options both commands take; 1 when s was one (i advanced past its
+ * value), 0 when not, or an exit status through *rc. */
+static int common_option(sweep_args *a, int argc, char **argv, int *i, int *rc)
+{
+  const char *s = argv[*i], *v = *i + 1 < argc ? argv[*i + 1] : NULL;
+  *rc = CLI_OK;
+  if (!strcmp(s, "--restart")) {
+    a->restart = 1;
+    return 1;
+  }
+  if (strcmp(s, "--out") && strcmp(s, "--jobs") && strcmp(s, "--baseline"))
+    return 0;
+  if (!v) {
+    *rc = cli_usage_error(a->cmd, "%s needs a value", s);
+    return 1;
+  }
+  (*i)++;
+  if (!strcmp(s, "--out"))
+    a->out = v;
+  else if (!strcmp(s, "--baseline"))
+    a->baseline = v;
+  else if (cli_parse_size(v, &a->jobs) || a->jobs == 0 || a->jobs > 1024)
+    *rc = cli_usage_error(a->cmd, "--jobs needs an integer in [1, 1024]");
+  return 1;
+}
+
+static int parse_sweep_args(int argc, char **argv, sweep_args *a)
+{
+  for (int i = 1; i < argc; i++) {
+    int rc;
+    if (common_option(a, argc, argv, &i, &rc)) {
+      if (rc)
+        return rc;
+      continue;
+    }
+    const char *s = argv[i];
+    if (!strcmp(s, "--check")) {
+      a->check = 1;
+      continue;
+    }
+    if (s[0] == '-' && s[1])
+      return cli_usage_error(a->cmd, "unknown option '%s'", s);
+    if (a->path)
+      return cli_usage_error(a->cmd, "more than one FILE");
+    a->path = s;
+  }
+  if (!a->path)
+    return cli_usage_error(a->cmd, "missing FILE");
+  return CLI_OK;
+}
+
+static int parse_tolerance_args(int argc, char **argv, sweep_args *a)
+{
+  a->samples = 1000;
+  a->seed = 1;
+  for (int i = 1; i < argc; i++) {
+    int rc;
+    if (common_option(a, argc, argv, &i, &rc)) {
+      if (rc)
+        return rc;
+      continue;
+    }
+    const char *s = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!strcmp(s, "--uniform")) {
+      a->uniform = 1;
+      continue;
+    }
+    if (!strcmp(s, "--relative") || !strcmp(s, "--samples") || !strcmp(s, "--seed")) {
+      size_t sz;
+      if (!v)
+        return cli_usage_error(a->cmd, "%s needs a value", s);
+      i++;
+      if (!strcmp(s, "--relative")) {
+        if (cli_parse_double(v, &a->relative) || !(a->relative > 0 && a->relative < 1))
+          return cli_usage_error(a->cmd, "--relative needs a number in (0, 1), e.g. 0.1");
+        a->has_relative = 1;
+      } else if (!strcmp(s, "--samples")) {
+        if (cli_parse_size(v, &a->samples) || a->samples == 0)
+          return cli_usage_error(a->cmd, "--samples needs a positive integer");
+      } else {
+        if (cli_parse_size(v, &sz) || sz > 4294967295u)
+          return cli_usage_error(a->cmd, "--seed needs an integer in [0, 2^32)");
+        a->seed = (unsigned long)sz;
+      }
+      continue;
+    }
+    if (s[0] == '-' && s[1])
+      return cli_usage_error(a->cmd, "unknown option '%s'", s);
+    if (a->path)
+      return cli_usage_error(a->cmd, "more than one FILE");
+    a->path = s;
+  }
+  if (!a->path)
+    return cli_usage_error(a->cmd, "missing FILE");
+  if (!a->has_relative)
+    return cli_usage_error(a->cmd, "missing --relative R (the stiffness tolerance, e.g. 0.1)");
+  return CLI_OK;
+}
+
+/* DIR defaults to the file's stem + suffix in the working directory. */
+static void default_out(const char *path, const char *suffix, char *buf, size_t n)
+{
+  const char *base = strrchr(path, '/');
+  base = base ? base + 1 : path;
+  const char *dot = strrchr(base, '.');
+  size_t len = dot && dot != base ? (size_t)(dot - base) : strlen(base);
+  snprintf(buf, n, "%.*s%s", (int)len, base, suffix);
+}
+
+/* ---- progress ------------------------------------------------------------ */
+
+static void clock_text(char *buf, size_t n, double s)
+{
+  if (!isfinite(s) || s < 0) {
+    snprintf(buf, n, "--:--");
+    return;
+  }
+  unsigned long t = (unsigned long)(s + 0.5);
+  if (t >= 3600)
+    snprintf(buf, n, "%lu:%02lu:%02lu", t / 3600, t / 60 % 60, t % 60);
+  else
+    snprintf(buf, n, "%lu:%02lu", t / 60, t % 60);
+}
+
+static void show_progress(const iso_sweep_progress *p, void *user)
+{
+  (void)user;
+  enum { W = 28 };
+  double frac = p->total ? (double)p->done / (double)p->total : 1;
+  int fill = (int)(frac * W);
+  char bar[W + 1];
+  for (int k = 0; k < W; k++)
+    bar[k] = k < fill ? '#' : '.';
+  bar[W] = '\0';
+  double rate = p->elapsed_seconds > 0 ? (double)p->done_this_run / p->elapsed_seconds : 0;
+  char eta[32];
+  clock_text(eta, sizeof eta, rate > 0 ? (double)(p->total - p->done) / rate : NAN);
+  fprintf(stderr, "\r  [%s] %zu/%zu %5.1f %%  %.0f cases/s  ETA %s  failed %zu  unmet %zu ",
+          bar, p->done, p->total, 100 * frac, rate, eta, p->failures, p->unmet);
+  fflush(stderr);
+}
+
+/* ---- running -------------------------------------------------------------- */
+
+/* Runs the sweep with signals caught and the progress on a terminal.
+ * Returns an exit status when the run did not complete, else CLI_OK and
+ * *st filled. */
+static int run(const sweep_args *a, const iso_sweep *s, const char *dir,
+               iso_sweep_run_stats *st)
+{
+  iso_sweep_run_options o = {a->jobs, a->restart, &stop_flag, NULL, NULL, 0.2};
+  int tty = isatty(STDERR_FILENO);
+  if (tty)
+    o.progress = show_progress;
+  struct sigaction sa, old_int, old_term;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_stop;
+  sigemptyset(&sa.sa_mask);
+  stop_flag = 0;
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  iso_status rc = iso_sweep_run(s, dir, &o, st);
+  sigaction(SIGINT, &old_int, NULL);
+  sigaction(SIGTERM, &old_term, NULL);
+  if (tty && rc != ISO_EINVAL)
+    fprintf(stderr, "\n");
+  switch (rc) {
+  case ISO_OK:
+    return CLI_OK;
+  case ISO_EINTERRUPTED:
+    fprintf(stderr,
+            "isolayout %s: interrupted: %zu of %zu cases done; run the same command again to "
+            "continue\n",
+            a->cmd, st->done, st->total);
+    return CLI_INTERRUPTED;
+  case ISO_EINVAL:
+    fprintf(stderr, "isolayout %s: error: %s; run with --restart to discard them, or choose "
+                    "another --out\n",
+            a->cmd, st->message);
+    return CLI_BAD_INPUT;
+  default:
+    fprintf(stderr, "isolayout %s: error: %s\n", a->cmd, st->message);
+    return CLI_FAILED;
+  }
+}
+
+static void print_stats(const iso_sweep_run_stats *st)
+{
+  if (st->ran == 0) {
+    printf("0 cases run: all %zu finished by an earlier run\n", st->total);
+    return;
+  }
+  printf("%zu cases run in %.3f s: %.0f cases/s on %zu thread%s", st->ran, st->wall_seconds,
+         st->cases_per_second, st->jobs, st->jobs == 1 ? "" : "s");
+  if (st->resumed)
+    printf(" (%zu finished by an earlier run)", st->resumed);
+  printf("\n");
+}
+
+static int report(const sweep_args *a, const iso_sweep *s, const char *dir,
+                  iso_sweep_summary *sum)
+{
+  char msg[1024];
+  if (iso_sweep_report(s, dir, a->baseline, sum, msg, sizeof msg) != ISO_OK) {
+    fprintf(stderr, "isolayout %s: error: %s\n", a->cmd, msg);
+    return CLI_FAILED;
+  }
+  return CLI_OK;
+}
+
+static void print_baseline(const sweep_args *a, const iso_sweep_summary *sum, const char *dir)
+{
+  if (!sum->have_baseline)
+    return;
+  printf("baseline %s: %zu case%s changed outcome", a->baseline, sum->baseline_changed,
+         sum->baseline_changed == 1 ? "" : "s");
+  if (sum->baseline_missing)
+    printf(", %zu in only one run", sum->baseline_missing);
+  printf(" (listed in %s/baseline_changes.csv)\n", dir);
+}
+
+static int check_baseline(const sweep_args *a)
+{
+  if (!a->baseline)
+    return CLI_OK;
+  char path[1200];
+  snprintf(path, sizeof path, "%s/results.csv", a->baseline);
+  if (access(path, R_OK) != 0)
+    return cli_usage_error(a->cmd, "--baseline %s: no results.csv there (%s)", a->baseline,
+                           strerror(errno));
+  return CLI_OK;
+}
+
+int cmd_sweep(int argc, char **argv)
+{
+  sweep_args a;
+  memset(&a, 0, sizeof a);
+  a.cmd = "sweep";
+  int rc = parse_sweep_args(argc, argv, &a);
+  if (rc)
+    return rc;
+  char dir[1024];
+  if (a.out)
+    snprintf(dir, sizeof dir, "%s", a.out);
+  else
+    default_out(a.path, ".sweep", dir, sizeof dir);
+#ifdef ISOLAYOUT_HAVE_MPI
+  /* Under mpirun / srun with more than one rank the MPI runner is the
+   * whole command (no --baseline there). */
+  if (!a.check) {
+    int mrc = iso_cli_sweep_mpi(a.path, dir, a.restart, a.jobs);
+    if (mrc >= 0)
+      return mrc;
+  }
+#endif
+  iso_sweep *s = NULL;
+  iso_diag d;
+  if (iso_sweep_load(a.path, &s, &d) != ISO_OK) {
+    cli_print_diag(&d);
+    return CLI_BAD_INPUT;
+  }
+  if (a.check) {
+    printf("%s: ok (%zu cases)\n", a.path, iso_sweep_case_count(s));
+    iso_sweep_free(s);
+    return CLI_OK;
+  }
+  if ((rc = check_baseline(&a))) {
+    iso_sweep_free(s);
+    return rc;
+  }
+  iso_sweep_run_stats st;
+  iso_sweep_summary sum;
+  if ((rc = run(&a, s, dir, &st)) || (rc = report(&a, s, dir, &sum)))
+    goto done;
+  printf("%s: %zu cases: %zu ok, %zu unmet, %zu failed\n", a.path, sum.cases, sum.ok, sum.unmet,
+         sum.failed);
+  if (sum.tolerance)
+    printf("yield %.2f %% (95 %% interval %.2f %% - %.2f %%)\n", 100 * sum.yield,
+           100 * sum.yield_lo, 100 * sum.yield_hi);
+  print_baseline(&a, &sum, dir);
+  printf("wrote %s/results.csv, results.jsonl, summary.md and pictures\n", dir);
+  print_stats(&st);
+  rc = sum.unmet || sum.failed ? CLI_UNMET : CLI_OK;
+done:
+  iso_sweep_free(s);
+  return rc;
+}
+
+/* ---- tolerance -------------------------------------------------------------- */
+
+static void print_corners(const iso_sweep_corner *c)
+{
+  printf("corners (every isolator's stiffness scaled):\n");
+  printf("  %-8s %-7s %9s %9s %9s %9s %9s %9s  %-6s %s\n", "corner", "outcome", "f1 Hz", "f2",
+         "f3", "f4", "f5", "f6", "goals", "reason");
+  static const char *const names[3] = {"ok", "unmet", "failed"};
+  for (int k = 0; k < ISO_SWEEP_CORNERS; k++) {
+    printf("  %-8s %-7s", c[k].name, names[c[k].outcome]);
+    for (int j = 0; j < 6; j++)
+      printf(" %9.4g", c[k].freq_hz[j]);
+    char goals[32];
+    snprintf(goals, sizeof goals, "%zu/%zu", c[k].goals_met, c[k].goals);
+    printf("  %-6s %s\n", goals, c[k].reason);
+  }
+}
+
+int cmd_tolerance(int argc, char **argv)
+{
+  sweep_args a;
+  memset(&a, 0, sizeof a);
+  a.cmd = "tolerance";
+  int rc = parse_tolerance_args(argc, argv, &a);
+  if (rc)
+    return rc;
+  if ((rc = check_baseline(&a)))
+    return rc;
+  iso_sweep *s = NULL;
+  iso_diag d;
+  if (iso_sweep_tolerance(a.path, a.relative, a.uniform, a.samples, a.seed, &s, &d) != ISO_OK) {
+    cli_print_diag(&d);
+    return CLI_BAD_INPUT;
+  }
+  char dir[1024];
+  if (a.out)
+    snprintf(dir, sizeof dir, "%s", a.out);
+  else
+    default_out(a.path, ".tolerance", dir, sizeof dir);
+  iso_sweep_run_stats st;
+  iso_sweep_summary sum;
+  iso_sweep_corner corners[ISO_SWEEP_CORNERS];
+  if ((rc = run(&a, s, dir, &st)) || (rc = report(&a, s, dir, &sum)))
+    goto done;
+  if (iso_sweep_corners(s, a.relative, corners) != ISO_OK) {
+    fprintf(stderr, "isolayout tolerance: error: out of memory\n");
+    rc = CLI_FAILED;
+    goto done;
+  }
+  printf("%s: stiffness tolerance +/- %g %% (%s), %zu samples, seed %lu\n", a.path,
+         100 * a.relative, a.uniform ? "uniform" : "normal, sigma = tolerance / 3", a.samples,
+         a.seed);
+  printf("yield %.2f %%: %zu of %zu cases meet every goal (95 %% interval %.2f %% - %.2f %%); "
+         "%zu unmet, %zu failed\n",
+         100 * sum.yield, sum.ok, sum.cases, 100 * sum.yield_lo, 100 * sum.yield_hi, sum.unmet,
+         sum.failed);
+  if (sum.worst_case >= 0 && sum.worst_objective > 0)
+    printf("worst case: %ld, objective %.6g (see %s/summary.md)\n", sum.worst_case,
+           sum.worst_objective, dir);
+  else if (sum.worst_case >= 0)
+    printf("worst case: every case meets every goal (objective 0)\n");
+  print_corners(corners);
+  print_baseline(&a, &sum, dir);
+  printf("wrote %s/results.csv, results.jsonl, summary.md and pictures\n", dir);
+  print_stats(&st);
+  rc = sum.unmet || sum.failed ? CLI_UNMET : CLI_OK;
+done:
+  iso_sweep_free(s);
+  return rc;
+}

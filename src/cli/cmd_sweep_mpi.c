@@ -1,0 +1,307 @@
+/*
+ * cmd_sweep_mpi.c - `isolayout sweep FILE [--out DIR] [--restart]
+ * [--baseline DIR2]` started by mpirun, mpiexec or srun with more than one
+ * rank (docs/mpi.md): every rank loads the sweep, rank 0 coordinates and
+ * writes DIR (isolayout/sweep_mpi.h), the other ranks run cases; then rank
+ * 0 writes the summary and prints what the threaded command prints.  Only
+ * rank 0 prints.  SIGINT or SIGTERM (mpirun and Slurm send it to every
+ * rank) stops the run; the finished cases stay in DIR/journal and the same
+ * command - with any number of ranks, or none - continues.
+ *
+ * Exit status, the same on every rank and as in cmd_sweep.c: 0 every case
+ * ok, 1 some case unmet or failed, 2 bad input (also a DIR holding another
+ * sweep without --restart, or ranks that read different files), 3 an I/O
+ * or memory failure, 130 interrupted.
+ */
+#include <errno.h>
+#include <math.h>
+#include <mpi.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "cmd_sweep_mpi.h"
+#include "isolayout/sweep.h"
+#include "isolayout/sweep_mpi.h"
+#include "isolayout/sweep_run.h"
+
+enum { CLI_INTERRUPTED = 130 };
+
+static volatile sig_atomic_t stop_flag;
+
+static void on_stop(int sig)
+{
+  (void)sig;
+  stop_flag = 1;
+}
+
+static long env_long(const char *name)
+{
+  const char *v = getenv(name);
+  if (!v || !*v)
+    return -1;
+  char *end;
+  long n = strtol(v, &end, 10);
+  return *end || n < 0 ? -1 : n;
+}
+
+/* Ranks announced by the launcher, before MPI_Init: -1 when no MPI
+ * launcher started this process, 0 when one did but does not say how many
+ * (PMIx under srun --mpi=pmix, MPICH's hydra). */
+static long launcher_size(void)
+{
+  long n = env_long("OMPI_COMM_WORLD_SIZE"); /* Open MPI's mpirun */
+  if (n < 0)
+    n = env_long("PMI_SIZE"); /* PMI-1/2: MPICH, Intel MPI, srun --mpi=pmi2 */
+  if (n >= 0)
+    return n;
+  if (getenv("PMIX_RANK") || getenv("PMI_RANK") || getenv("MPI_LOCALNRANKS"))
+    return 0;
+  return -1;
+}
+
+/* Waits for a non-blocking collective without spinning a core: the other
+ * ranks wait here while rank 0 writes the summary. */
+static void wait_politely(MPI_Request *r)
+{
+  int done = 0;
+  for (unsigned idle = 1; MPI_Test(r, &done, MPI_STATUS_IGNORE) == MPI_SUCCESS && !done; idle++)
+    if (idle > 10) { /* then sleep 1, 2, 4 ... 1024 microseconds */
+      struct timespec ts = {0, 1000L << (idle - 10 > 10 ? 10 : idle - 10)};
+      nanosleep(&ts, NULL);
+    }
+}
+
+/* ---- progress (as cmd_sweep.c shows it) ------------------------------------ */
+
+static void clock_text(char *buf, size_t n, double s)
+{
+  if (!isfinite(s) || s < 0) {
+    snprintf(buf, n, "--:--");
+    return;
+  }
+  unsigned long t = (unsigned long)(s + 0.5);
+  if (t >= 3600)
+    snprintf(buf, n, "%lu:%02lu:%02lu", t / 3600, t / 60 % 60, t % 60);
+  else
+    snprintf(buf, n, "%lu:%02lu", t / 60, t % 60);
+}
+
+/* On a terminal: the threaded command's progress bar.  Otherwise (a batch
+ * job's log) one line a minute. */
+typedef struct progress_state {
+  int tty;
+  double shown; /* elapsed_seconds of the last line, log mode */
+} progress_state;
+
+static void show_progress(const iso_sweep_progress *p, void *user)
+{
+  progress_state *ps = user;
+  if (!ps->tty) {
+    if (p->elapsed_seconds - ps->shown < 60)
+      return;
+    ps->shown = p->elapsed_seconds;
+  }
+  enum { W = 28 };
+  double frac = p->total ? (double)p->done / (double)p->total : 1;
+  int fill = (int)(frac * W);
+  char bar[W + 1];
+  for (int k = 0; k < W; k++)
+    bar[k] = k < fill ? '#' : '.';
+  bar[W] = '\0';
+  double rate = p->elapsed_seconds > 0 ? (double)p->done_this_run / p->elapsed_seconds : 0;
+  char eta[32];
+  clock_text(eta, sizeof eta, rate > 0 ? (double)(p->total - p->done) / rate : NAN);
+  fprintf(stderr, "%s  [%s] %zu/%zu %5.1f %%  %.0f cases/s  ETA %s  failed %zu  unmet %zu %s",
+          ps->tty ? "\r" : "", bar, p->done, p->total, 100 * frac, rate, eta, p->failures,
+          p->unmet, ps->tty ? "" : "\n");
+  fflush(stderr);
+}
+
+/* ---- the command ------------------------------------------------------------ */
+
+/* Rank 0: the run's outcome as an exit status, with its message. */
+static int run_status(iso_status rs, const iso_sweep_mpi_stats *st)
+{
+  switch (rs) {
+  case ISO_OK:
+    return CLI_OK;
+  case ISO_EINTERRUPTED:
+    fprintf(stderr,
+            "isolayout sweep: interrupted: %zu of %zu cases done; run the same command again to "
+            "continue\n",
+            st->done, st->total);
+    return CLI_INTERRUPTED;
+  case ISO_EINVAL:
+    if (st->bad_rank >= 0)
+      fprintf(stderr, "isolayout sweep: error: %s\n", st->message);
+    else
+      fprintf(stderr, "isolayout sweep: error: %s; run with --restart to discard them, or "
+                      "choose another --out\n",
+              st->message);
+    return CLI_BAD_INPUT;
+  default:
+    fprintf(stderr, "isolayout sweep: error: %s\n",
+            st->message[0] ? st->message : iso_strerror(rs));
+    return CLI_FAILED;
+  }
+}
+
+/* Rank 0, after a complete run: summary.md, then the threaded command's
+ * lines. */
+static int report(const char *path, const iso_sweep *s, const char *dir, const char *baseline,
+                  const iso_sweep_mpi_stats *st)
+{
+  iso_sweep_summary sum;
+  char msg[1024];
+  if (iso_sweep_report(s, dir, baseline, &sum, msg, sizeof msg) != ISO_OK) {
+    fprintf(stderr, "isolayout sweep: error: %s\n", msg);
+    return CLI_FAILED;
+  }
+  printf("%s: %zu cases: %zu ok, %zu unmet, %zu failed\n", path, sum.cases, sum.ok, sum.unmet,
+         sum.failed);
+  if (sum.tolerance)
+    printf("yield %.2f %% (95 %% interval %.2f %% - %.2f %%)\n", 100 * sum.yield,
+           100 * sum.yield_lo, 100 * sum.yield_hi);
+  if (sum.have_baseline) {
+    printf("baseline %s: %zu case%s changed outcome", baseline, sum.baseline_changed,
+           sum.baseline_changed == 1 ? "" : "s");
+    if (sum.baseline_missing)
+      printf(", %zu in only one run", sum.baseline_missing);
+    printf(" (listed in %s/baseline_changes.csv)\n", dir);
+  }
+  printf("wrote %s/results.csv, results.jsonl, summary.md and pictures\n", dir);
+  printf("%zu cases run in %.3f s: %.0f cases/s on %d MPI ranks (rank 0 coordinates)", st->ran,
+         st->wall_seconds, st->cases_per_second, st->ranks);
+  if (st->resumed)
+    printf(" (%zu finished by an earlier run)", st->resumed);
+  printf("\n");
+  return sum.unmet || sum.failed ? CLI_UNMET : CLI_OK;
+}
+
+int iso_cli_mpi_refuse(const char *cmd)
+{
+  long announced = launcher_size();
+  if (announced < 0 || announced == 1)
+    return -1;
+  /* MPI_Init even to refuse: MPI_Finalize keeps the other ranks from
+   * exiting (and mpirun from killing rank 0) before rank 0 has printed. */
+  if (MPI_Init(NULL, NULL) != MPI_SUCCESS)
+    return -1;
+  int size = 1, rank = 0;
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (size > 1 && rank == 0) {
+    fprintf(stderr,
+            "isolayout %s: error: started on %d MPI ranks, which would all write the same "
+            "files; only `isolayout sweep` runs on MPI ranks (docs/mpi.md)\n",
+            cmd, size);
+    fflush(stderr);
+  }
+  MPI_Finalize();
+  return size > 1 ? CLI_BAD_INPUT : -1;
+}
+
+int iso_cli_sweep_mpi(const char *path, const char *out, int restart, size_t jobs,
+                      const char *baseline)
+{
+  long announced = launcher_size();
+  if (announced < 0 || announced == 1)
+    return -1;
+  if (MPI_Init(NULL, NULL) != MPI_SUCCESS) {
+    fprintf(stderr, "isolayout sweep: error: MPI_Init failed\n");
+    return CLI_FAILED;
+  }
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  if (size == 1) {
+    /* srun without an MPI plugin starts N singletons: N copies of the
+     * whole sweep writing one directory.  Refuse rather than race. */
+    long tasks = env_long("SLURM_STEP_NUM_TASKS");
+    MPI_Finalize();
+    if (tasks > 1) {
+      fprintf(stderr,
+              "isolayout sweep: error: srun started %ld tasks but each sees only itself as an "
+              "MPI rank; use srun --mpi=pmix (or pmi2), or mpirun\n",
+              tasks);
+      return CLI_BAD_INPUT;
+    }
+    return -1; /* one rank: the threaded runner, with --jobs */
+  }
+
+  /* Every rank loads the sweep; if one cannot, every rank stops. */
+  iso_sweep *s = NULL;
+  iso_diag d;
+  memset(&d, 0, sizeof d);
+  iso_status ls = iso_sweep_load(path, &s, &d);
+  int mine = ls == ISO_OK ? size : rank, first = size;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  int rc = CLI_OK;
+  if (first < size) {
+    if (rank == 0 && ls != ISO_OK)
+      cli_print_diag(&d);
+    else if (rank == 0)
+      fprintf(stderr, "isolayout sweep: error: MPI rank %d cannot load %s (is it on a "
+                      "filesystem every node sees?)\n",
+              first, path);
+    rc = CLI_BAD_INPUT;
+    goto done;
+  }
+  if (rank == 0 && baseline) {
+    char bpath[1200];
+    snprintf(bpath, sizeof bpath, "%s/results.csv", baseline);
+    if (access(bpath, R_OK) != 0)
+      rc = cli_usage_error("sweep", "--baseline %s: no results.csv there (%s)", baseline,
+                           strerror(errno));
+  }
+  MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (rc)
+    goto done;
+  if (rank == 0 && jobs > 1)
+    fprintf(stderr, "isolayout sweep: note: --jobs is ignored under MPI (%d ranks: rank 0 "
+                    "coordinates, each other rank runs one case at a time)\n",
+            size);
+
+  struct sigaction sa, old_int, old_term;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_stop;
+  sigemptyset(&sa.sa_mask);
+  stop_flag = 0;
+  sigaction(SIGINT, &sa, &old_int);
+  sigaction(SIGTERM, &sa, &old_term);
+  progress_state ps = {isatty(STDERR_FILENO), 0};
+  iso_sweep_run_options o;
+  memset(&o, 0, sizeof o);
+  o.restart = restart;
+  o.stop = &stop_flag;
+  o.progress = rank == 0 ? show_progress : NULL;
+  o.user = &ps;
+  o.progress_interval = 0.2;
+  int tty = rank == 0 && ps.tty;
+  iso_sweep_mpi_stats st;
+  iso_status rs = iso_sweep_run_mpi(s, out, &o, &st);
+  sigaction(SIGINT, &old_int, NULL);
+  sigaction(SIGTERM, &old_term, NULL);
+  if (tty && rs != ISO_EINVAL)
+    fputc('\n', stderr);
+
+  if (rank == 0) {
+    rc = run_status(rs, &st);
+    if (rc == CLI_OK)
+      rc = report(path, s, out, baseline, &st);
+    fflush(stdout);
+  }
+  /* The other ranks wait (without spinning) for rank 0's exit status. */
+  MPI_Request req;
+  MPI_Ibcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD, &req);
+  wait_politely(&req);
+done:
+  iso_sweep_free(s);
+  MPI_Finalize();
+  return rc;
+}

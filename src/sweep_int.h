@@ -1,0 +1,50 @@
+/*
+ * sweep_int.h - running sweeps: the per-thread worker that turns a case
+ * index into its journal line, and the journal that makes runs resumable.
+ * The threaded runner (sweep_run.c) and the MPI runner (sweep_mpi.c) are
+ * both built from these two pieces, so they write identical files.
+ *
+ * Journal line of case i (one line, written with one write(2)):
+ *   "<i>\t<outcome>\t<csv row>\t<json object>\t<check>\n"
+ * outcome: 0 ok (every goal met, or no goals), 1 goals unmet, 2 failed;
+ * check: 16 hex digits of FNV-1a 64 over everything before the last tab.
+ * A line that is cut short or fails its check (power loss) is ignored and
+ * its case run again; a case is never recorded twice.
+ */
+#ifndef ISOLAYOUT_SWEEP_INT_H
+#define ISOLAYOUT_SWEEP_INT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "isolayout/sweep.h"
+
+typedef struct iso_sweep_worker iso_sweep_worker;
+
+/* NULL when out of memory.  One per thread (or MPI rank). */
+iso_sweep_worker *iso__sweep_worker_new(const iso_sweep *s);
+void iso__sweep_worker_free(iso_sweep_worker *w);
+/* Runs case i.  OUT: *line, *len: its journal line (owned by w, valid until
+ * the next call).  Returns the outcome (0, 1, 2). */
+int iso__sweep_run_case(iso_sweep_worker *w, size_t i, const char **line, size_t *len);
+/* The CSV header row (no newline) of the sweep's results.csv. */
+const char *iso__sweep_csv_header(const iso_sweep *s);
+
+typedef struct iso_journal iso_journal;
+
+/* Opens DIR/journal (creating DIR and DIR/sweep.id).  A DIR made by a
+ * different sweep (fingerprint) is refused with ISO_EINVAL and a message,
+ * unless restart, which clears it.  Reads the finished cases. */
+iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart,
+                             iso_journal **out, char *message, size_t message_size);
+int iso__journal_done(const iso_journal *j, size_t i);
+size_t iso__journal_count(const iso_journal *j);    /* finished cases */
+size_t iso__journal_failures(const iso_journal *j); /* outcome 2 among them */
+/* Appends one line (thread-safe); fsync at most every half second. */
+iso_status iso__journal_append(iso_journal *j, const char *line, size_t len);
+/* Writes DIR/results.csv and DIR/results.jsonl in case order (temp + rename)
+ * once every case is finished. */
+iso_status iso__journal_finish(iso_journal *j, const iso_sweep *s);
+void iso__journal_close(iso_journal *j);
+
+#endif

@@ -1,0 +1,4 @@
+# base names a directory
+base: bases
+parameters:
+  - {field: body.mass, values: [30, 35]}

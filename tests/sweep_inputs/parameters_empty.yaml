@@ -1,0 +1,3 @@
+# no parameters
+base: ../../problems/seed_example1.yaml
+parameters: []

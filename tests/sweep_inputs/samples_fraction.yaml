@@ -1,0 +1,6 @@
+# samples must be an integer
+base: ../../problems/seed_example1.yaml
+plan: monte_carlo
+samples: 10.5
+parameters:
+  - {field: body.mass, range: {from: 30, to: 40}}

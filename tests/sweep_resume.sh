@@ -1,0 +1,251 @@
+#!/bin/sh
+# sweep_resume.sh BIN ROOT CASE - `isolayout sweep` and `isolayout tolerance`
+# from the command line (tests/sweep_run.cmake).  The resume cases run a
+# sweep of 4000 modes cases on a 1500-isolator ring (long enough to be
+# stopped part-way), stop it (kill -9 at random moments, a power loss that
+# cuts the journal's last line, Ctrl-C), run the same command again, and
+# compare results.csv and results.jsonl byte for byte with an uninterrupted
+# run's.  POSIX sh, awk and coreutils only.
+set -u
+bin=$1 root=$2 case=$3
+tmp=$(mktemp -d) || exit 1
+pid=
+cleanup() {
+  [ -n "$pid" ] && kill -KILL "$pid" 2>/dev/null
+  rm -rf "$tmp"
+}
+trap cleanup EXIT
+cd "$tmp" || exit 1
+fail() { echo "FAIL: $*"; exit 1; }
+
+# ring.yaml: 1500 mounts on an ellipse under the CG; kill.yaml: mass and
+# kz drawn on a latin hypercube, every case scored on the band and
+# separation goals (mixed outcomes).
+awk -v n=1500 'BEGIN {
+  print "units: SI"
+  print "body: {mass: 40, inertia: {Jx: 2.1, Jy: 2.5, Jz: 3.2}, cg: [0.01, -0.02, 0.05]}"
+  print "isolators:"
+  for (i = 0; i < n; i++) {
+    a = 6.283185307179586 * i / n
+    printf "  - {name: M%d, position: [%.6f, %.6f, %.4f], stiffness: [%d, %d, %d]}\n",
+      i, 0.5 * cos(a), 0.35 * sin(a), -0.05 + 0.01 * sin(3 * a), 800 + i % 7, 900 + i % 5, 1500 + i % 11
+  }
+  print "design:"
+  print "  variables: [{name: h, set: [\"*.z\"], bounds: [-0.2, 0.1]}]"
+  print "  goals:"
+  print "    - {band: {modes: all, min_hz: 20, max_hz: 58}}"
+  print "    - {separation: {min_ratio: 1.015}}"
+}' >ring.yaml
+write_sweep() { # FILE SEED CASES
+  printf 'base: ring.yaml\naction: modes\nplan: latin_hypercube\nsamples: %s\nseed: %s\nparameters:\n  - {field: body.mass, range: {from: 30, to: 50}}\n  - {field: "*.kz", range: {from: 1000, to: 2500}}\n' "$3" "$2" >"$1"
+}
+write_sweep kill.yaml 5 4000
+n=4000
+
+# The uninterrupted run every resumed one must equal; exit 1: some case
+# is unmet (the sweep has both outcomes).
+reference() {
+  "$bin" sweep kill.yaml --out ref >ref.out 2>ref.err
+  st=$?
+  [ $st -eq 1 ] || fail "reference run: exit $st, expected 1 (some cases unmet): $(cat ref.err)"
+  grep -q ": $n cases: [1-9][0-9]* ok, [1-9][0-9]* unmet, 0 failed" ref.out || fail "reference outcomes: $(cat ref.out)"
+}
+same_as_ref() { # DIR
+  for f in results.csv results.jsonl; do
+    cmp -s "ref/$f" "$1/$f" || fail "$1/$f differs from the uninterrupted run's"
+  done
+}
+lines() { # the journal's whole lines
+  if [ -f "$1/journal" ]; then wc -l <"$1/journal" | tr -d ' '; else echo 0; fi
+}
+# A random delay in [lo, hi) seconds, different for every K (seeded by the
+# clock, the pid and K; printed, so a failure can be replayed by hand).
+delay() { # LO HI K
+  awk -v lo="$1" -v hi="$2" -v k="$3" -v s="$$" 'BEGIN { srand(); t = srand(); srand(t + 7919 * s + 104729 * k); printf "%.3f\n", lo + (hi - lo) * rand() }'
+}
+
+# Waits (up to 60 s) until DIR's journal holds more than MIN lines or the
+# run PID has ended, so a stop lands mid-run however fast the machine is
+# (sanitizer builds are slow).
+wait_lines() { # DIR MIN PID
+  t=0
+  while [ "$(lines "$1")" -le "$2" ] && kill -0 "$3" 2>/dev/null && [ $t -lt 1200 ]; do
+    sleep 0.05
+    t=$((t + 1))
+  done
+}
+
+case $case in
+kill9_resume)
+  reference
+  mid=0
+  for k in 1 2 3 4 5; do
+    before=$(lines run)
+    "$bin" sweep kill.yaml --out run >/dev/null 2>&1 &
+    pid=$!
+    wait_lines run "$before" "$pid"
+    d=$(delay 0 0.1 "$k")
+    sleep "$d"
+    kill -KILL "$pid" 2>/dev/null
+    wait "$pid" 2>/dev/null
+    pid=
+    l=$(lines run)
+    echo "kill $k: $d s after the journal grew past $before lines: $l of $n cases in it"
+    [ "$l" -lt "$n" ] && mid=$((mid + 1))
+    [ "$l" -lt "$n" ] || break
+  done
+  echo "$mid kills landed mid-run"
+  [ $mid -ge 1 ] || fail "no kill landed before the sweep finished (machine too fast?)"
+  "$bin" sweep kill.yaml --out run >run.out 2>run.err
+  st=$?
+  [ $st -eq 1 ] || fail "final run: exit $st: $(cat run.err)"
+  same_as_ref run ;;
+power_loss_resume)
+  reference
+  "$bin" sweep kill.yaml --out run >/dev/null 2>&1 &
+  pid=$!
+  wait_lines run 100 "$pid"
+  kill -KILL "$pid" 2>/dev/null
+  wait "$pid" 2>/dev/null
+  pid=
+  l=$(lines run)
+  [ "$l" -gt 1 ] && [ "$l" -lt "$n" ] || fail "the kill left $l of $n lines: cannot simulate a cut line"
+  # The power loss: the last line loses its last 5 bytes (its check and
+  # newline), as if the disk kept only part of the last write.
+  size=$(wc -c <run/journal | tr -d ' ')
+  head -c $((size - 5)) run/journal >cut && mv cut run/journal
+  [ "$(lines run)" -eq $((l - 1)) ] || fail "the journal was not cut"
+  "$bin" sweep kill.yaml --out run >run.out 2>run.err
+  st=$?
+  [ $st -eq 1 ] || fail "rerun: exit $st: $(cat run.err)"
+  grep -q "($((l - 1)) finished by an earlier run)" run.out || fail "the cut line was not dropped: $(cat run.out)"
+  same_as_ref run ;;
+sigint_resume)
+  reference
+  "$bin" sweep kill.yaml --out run >run.out 2>run.err &
+  pid=$!
+  wait_lines run 0 "$pid"
+  kill -INT "$pid"
+  wait "$pid"
+  st=$?
+  pid=
+  [ $st -eq 130 ] || fail "exit $st after SIGINT, expected 130 (or the sweep finished first)"
+  grep -q "^isolayout sweep: interrupted: [0-9]* of $n cases done; run the same command again to continue$" run.err ||
+    fail "stderr: $(cat run.err)"
+  [ ! -e run/results.csv ] || fail "results.csv written by an interrupted run"
+  [ "$(lines run)" -gt 0 ] || fail "nothing journaled before SIGINT"
+  "$bin" sweep kill.yaml --out run >run.out 2>run.err
+  st=$?
+  [ $st -eq 1 ] || fail "rerun: exit $st: $(cat run.err)"
+  same_as_ref run
+  # SIGTERM stops it the same way.
+  rm -rf run
+  "$bin" sweep kill.yaml --out run >/dev/null 2>run.err &
+  pid=$!
+  wait_lines run 0 "$pid"
+  kill -TERM "$pid"
+  wait "$pid"
+  st=$?
+  pid=
+  [ $st -eq 130 ] || fail "exit $st after SIGTERM, expected 130"
+  "$bin" sweep kill.yaml --out run >/dev/null 2>&1
+  same_as_ref run ;;
+restart)
+  reference
+  cp -r ref run
+  "$bin" sweep kill.yaml --out run >run.out 2>&1
+  grep -q "^0 cases run" run.out || fail "a finished run ran cases again: $(cat run.out)"
+  "$bin" sweep kill.yaml --out run --restart >run.out 2>&1
+  grep -q "^$n cases run" run.out || fail "--restart did not run every case: $(cat run.out)"
+  [ "$(lines run)" -eq $n ] || fail "the journal holds $(lines run) lines after --restart"
+  same_as_ref run ;;
+changed_sweep_refused)
+  reference
+  cp ref/results.csv ref.saved
+  write_sweep kill.yaml 6 4000
+  "$bin" sweep kill.yaml --out ref >out 2>err
+  st=$?
+  [ $st -eq 2 ] || fail "exit $st for a changed sweep, expected 2"
+  [ ! -s out ] || fail "stdout not empty: $(cat out)"
+  grep -q "^isolayout sweep: error: ref holds the cases of a different sweep (fingerprint [0-9a-f]*, this sweep [0-9a-f]*); run with --restart" err ||
+    fail "stderr: $(cat err)"
+  write_sweep kill.yaml 5 4000
+  "$bin" sweep kill.yaml --out ref >/dev/null 2>&1
+  same_as_ref ref
+  write_sweep kill.yaml 6 4000
+  "$bin" sweep kill.yaml --out ref --restart >/dev/null 2>err
+  st=$?
+  [ $st -le 1 ] || fail "--restart of a changed sweep: exit $st: $(cat err)"
+  cmp -s ref/results.csv ref.saved && fail "--restart kept the old sweep's rows"
+  [ "$(lines ref)" -eq $n ] || fail "the restarted journal holds $(lines ref) lines" ;;
+check_only)
+  "$bin" sweep kill.yaml --check --out chk >out 2>err
+  st=$?
+  [ $st -eq 0 ] || fail "--check: exit $st: $(cat err)"
+  [ "$(cat out)" = "kill.yaml: ok ($n cases)" ] || fail "--check stdout: $(cat out)"
+  [ ! -e chk ] || fail "--check created the output directory"
+  printf 'base: ring.yaml\naction: modes\nplan: grid\nparameters:\n  - {field: body.mass, values: [1, 2]}\n  - {field: nosuch.kz, values: [1]}\n' >bad.yaml
+  "$bin" sweep bad.yaml --check >out 2>err
+  st=$?
+  [ $st -eq 2 ] || fail "--check of a bad file: exit $st"
+  [ ! -s out ] || fail "--check of a bad file printed on stdout"
+  [ "$(wc -l <err)" -eq 1 ] && grep -q '^bad.yaml:6:[0-9]*: error: ' err || fail "stderr: $(cat err)"
+  "$bin" sweep bad.yaml --out never >out 2>err
+  [ $? -eq 2 ] && [ ! -e never ] || fail "a bad sweep file made an output directory"
+  "$bin" sweep kill.yaml --jobs 0 >out 2>err
+  [ $? -eq 2 ] && grep -q -- '--jobs needs an integer' err || fail "--jobs 0: $(cat err)" ;;
+jobs_identical)
+  write_sweep small.yaml 3 1200
+  for j in 1 2 4; do
+    "$bin" sweep small.yaml --out "j$j" --jobs $j >"j$j.out" 2>&1
+    grep -q "on $j thread" "j$j.out" || fail "--jobs $j: $(cat "j$j.out")"
+  done
+  for f in results.csv results.jsonl summary.md frequencies.svg; do
+    cmp -s "j1/$f" "j2/$f" && cmp -s "j1/$f" "j4/$f" || fail "$f differs between --jobs 1, 2 and 4"
+  done ;;
+baseline)
+  write_sweep small.yaml 3 1200
+  "$bin" sweep small.yaml --out base >/dev/null 2>&1
+  sed 's/min_hz: 20, max_hz: 58/min_hz: 20, max_hz: 45/' ring.yaml >ring2.yaml
+  sed 's/ring.yaml/ring2.yaml/' small.yaml >small2.yaml
+  "$bin" sweep small2.yaml --out new --baseline base >out 2>err
+  st=$?
+  [ $st -le 1 ] || fail "exit $st: $(cat err)"
+  changed=$(sed -n 's/^baseline base: \([0-9]*\) cases\{0,1\} changed outcome.*/\1/p' out)
+  [ -n "$changed" ] && [ "$changed" -gt 0 ] || fail "no changed cases reported: $(cat out)"
+  # counted directly: the outcome is the second field of both rows
+  direct=$(awk -F, 'NR == FNR { if (FNR > 1) o[$1] = $2; next } FNR > 1 && o[$1] != $2 { c++ } END { print c + 0 }' base/results.csv new/results.csv)
+  [ "$changed" -eq "$direct" ] || fail "reported $changed changed cases, the files differ in $direct"
+  [ "$(wc -l <new/baseline_changes.csv)" -eq $((changed + 1)) ] || fail "baseline_changes.csv lines"
+  grep -q "## Against the baseline" new/summary.md || fail "no baseline section in summary.md"
+  "$bin" sweep small2.yaml --out new2 --baseline nowhere >out 2>err
+  [ $? -eq 2 ] && [ ! -e new2 ] || fail "a missing baseline was not refused: $(cat err)" ;;
+tolerance)
+  "$bin" tolerance "$root/results/avionics_box_si/best.yaml" --relative 0.1 --samples 600 --out tol >out 2>err
+  st=$?
+  [ $st -eq 1 ] || fail "exit $st (the optimum sits on its limits: some samples fail): $(cat err)"
+  grep -q "^yield [0-9.]* %: [0-9]* of 600 cases meet every goal (95 % interval [0-9.]* % - [0-9.]* %)" out || fail "no yield line: $(cat out)"
+  grep -q "^worst case: [0-9]*, objective" out || fail "no worst case: $(cat out)"
+  for c in "all -r" "all +r" "kx -r" "kx +r" "ky -r" "ky +r" "kz -r" "kz +r"; do
+    grep -q "^  $c " out || fail "no corner '$c': $(cat out)"
+  done
+  grep -q "^## Yield" tol/summary.md || fail "summary.md has no yield"
+  "$bin" tolerance "$root/results/avionics_box_si/best.yaml" --relative 0.2 --samples 600 --out tol >out 2>err
+  [ $? -eq 2 ] && grep -q "different sweep" err || fail "a changed tolerance was not refused: $(cat err)"
+  "$bin" tolerance "$root/results/avionics_box_si/best.yaml" --samples 600 >out 2>err
+  [ $? -eq 2 ] && grep -q -- "missing --relative" err || fail "no --relative: $(cat err)" ;;
+committed_results)
+  # results/tolerance_sweep/ is what scripts/regen-sweep-results.sh wrote:
+  # the code must still produce it (the nightly optimize sweep takes too
+  # long for a test; the regen script remakes both).
+  "$bin" sweep "$root/problems/tolerance_sweep.yaml" --out tol >out 2>err
+  st=$?
+  [ $st -eq 1 ] || fail "exit $st: $(cat err)"
+  for f in "$root"/results/tolerance_sweep/*; do
+    cmp -s "$f" "tol/$(basename "$f")" || fail "$(basename "$f") differs from results/tolerance_sweep/ (scripts/regen-sweep-results.sh)"
+  done ;;
+*)
+  fail "unknown case $case" ;;
+esac
+echo "PASS $case"
+exit 0

@@ -1,0 +1,41 @@
+# The threaded sweep runner, its journal and report (src/sweep_run.c,
+# src/sweep_report.c), and `isolayout sweep` / `isolayout tolerance` from
+# the command line (tests/sweep_resume.sh: kill -9, power loss, Ctrl-C,
+# --restart, a changed sweep, --check, --baseline, --jobs).
+set(ISO_SWEEP_RUN_CASES
+  number_format_matches_printf
+  rows_identical_for_any_thread_count
+  optimize_rows_identical
+  stop_then_resume
+  torn_journal_lines_rerun
+  changed_sweep_refused_unless_restart
+  failed_cases_recorded
+  response_columns
+  yield_of_one_spring
+  wilson_interval_known_values
+  corners_scale_frequencies
+  baseline_lists_changed_cases
+)
+iso_add_test_program(test_sweep_run SOURCES test_sweep_run.c CASES ${ISO_SWEEP_RUN_CASES})
+foreach(c ${ISO_SWEEP_RUN_CASES})
+  set_tests_properties(test_sweep_run.${c} PROPERTIES TIMEOUT 60 LABELS sweep)
+endforeach()
+
+set(ISO_SWEEP_CLI_CASES
+  kill9_resume
+  power_loss_resume
+  sigint_resume
+  restart
+  changed_sweep_refused
+  check_only
+  jobs_identical
+  baseline
+  tolerance
+  committed_results
+)
+foreach(c ${ISO_SWEEP_CLI_CASES})
+  add_test(NAME sweep_cli.${c}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.sh $<TARGET_FILE:isolayout_cli>
+            ${PROJECT_SOURCE_DIR} ${c})
+  set_tests_properties(sweep_cli.${c} PROPERTIES TIMEOUT 60 LABELS sweep)
+endforeach()
