@@ -22,13 +22,23 @@
  * value is an empty CSV cell and a JSON null), so a row read back gives the
  * same doubles and rows are identical whatever the thread count.
  *
- * Journal (sweep_int.h): lines are collected under a mutex and written
- * with one write(2) per batch of whole lines (at most JOURNAL_BATCH bytes
- * or JOURNAL_BATCH_SECONDS old), fdatasync()ed at most every
- * JOURNAL_SYNC_SECONDS.  A kill loses at most the batch not yet written; a
- * power loss may also cut the last line, which its FNV-1a check catches:
- * opening the journal truncates it at the first line that is cut or fails
- * its check, and those cases run again.
+ * Goals are scored by an objective whose variables are every isolator
+ * field, set to the case's values, so the scored layout is exactly the
+ * case's; a worker keeps that objective (its mass matrix, its Cholesky
+ * factor) while consecutive cases share the body, damping and isolator
+ * limits, which a stiffness or position sweep always does.  Reused or new,
+ * the arithmetic is the same, so is every bit of the row.
+ *
+ * Journal (sweep_int.h): a runner thread hands its finished lines over
+ * THREAD_BATCH at a time (one mutex acquisition); the journal collects
+ * them and writes a batch of whole lines (JOURNAL_BATCH bytes or
+ * JOURNAL_BATCH_SECONDS old) with one write(2) outside the mutex, and
+ * fdatasync()s at most every JOURNAL_SYNC_SECONDS.  A kill loses at most
+ * the lines not yet written; a power loss may also cut the last line, which
+ * its FNV-1a check catches: opening the journal truncates it at the first
+ * line that is cut or fails its check, and those cases run again.  The
+ * results are written in case order from the journal when the last case
+ * is in, each file through a temporary name.
  */
 #include <errno.h>
 #include <fcntl.h>
@@ -1059,7 +1069,6 @@ struct iso_journal {
   size_t pending_len, pending_cap;
   char *spare;         /* a written batch's buffer, to reuse (NULL: none) */
   size_t spare_cap;
-  int writing;         /* batches being written outside the mutex */
   double pending_since; /* when the oldest pending line came */
   double last_sync;
   int dirty;           /* written since the last fdatasync */
@@ -1107,41 +1116,26 @@ static void sync_dir(const char *dir)
   }
 }
 
-/* Reads a whole file into a NUL-terminated buffer.  NULL (errno set) on
- * failure; *len its size. */
-static char *read_all(int fd, size_t *len)
+/* The whole file, mapped read-only (its pages are the page cache's: a
+ * journal just written is not copied).  NULL (errno set) on failure; *len
+ * its size.  An empty file gives a pointer to a static empty string. */
+static char *map_all(int fd, size_t *len)
 {
+  static const char empty[1];
   struct stat sb;
   if (fstat(fd, &sb) != 0)
     return NULL;
-  size_t cap = (size_t)sb.st_size + 1, n = 0;
-  char *buf = malloc(cap);
-  if (!buf)
-    return NULL;
-  for (;;) {
-    if (n + 1 >= cap) {
-      char *q = realloc(buf, cap * 2);
-      if (!q) {
-        free(buf);
-        return NULL;
-      }
-      buf = q;
-      cap *= 2;
-    }
-    ssize_t r = pread(fd, buf + n, cap - 1 - n, (off_t)n);
-    if (r < 0 && errno == EINTR)
-      continue;
-    if (r < 0) {
-      free(buf);
-      return NULL;
-    }
-    if (r == 0)
-      break;
-    n += (size_t)r;
-  }
-  buf[n] = '\0';
-  *len = n;
-  return buf;
+  *len = (size_t)sb.st_size;
+  if (*len == 0)
+    return (char *)empty; /* never written: the mapping is read-only */
+  void *p = mmap(NULL, *len, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+  return p == MAP_FAILED ? NULL : p;
+}
+
+static void unmap_all(char *p, size_t len)
+{
+  if (len)
+    munmap(p, len);
 }
 
 static int write_all(int fd, const char *p, size_t n)
@@ -1318,7 +1312,7 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart, i
   /* The finished cases: every whole, checked line up to the first that is
    * not (cut short by a power loss), where the file is truncated. */
   size_t len = 0;
-  char *buf = read_all(j->fd, &len);
+  char *buf = map_all(j->fd, &len);
   if (!buf) {
     iso_status st = set_msg(message, message_size, errno == ENOMEM ? ISO_ENOMEM : ISO_EIO,
                             "cannot read %s: %s", path, strerror(errno));
@@ -1339,7 +1333,7 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart, i
     unmet += L.outcome == 1;
     pos = (size_t)(nl - buf) + 1;
   }
-  free(buf);
+  unmap_all(buf, len);
   if (pos < len && (ftruncate(j->fd, (off_t)pos) != 0 || fsync(j->fd) != 0)) {
     iso_status st = set_msg(message, message_size, ISO_EIO, "cannot truncate %s: %s", path,
                             strerror(errno));
@@ -1448,7 +1442,6 @@ static iso_status journal_add(iso_journal *j, const char *text, size_t len, cons
       j->pending_len = 0;
       j->spare = NULL;
       j->spare_cap = 0;
-      j->writing++;
     }
   }
   pthread_mutex_unlock(&j->mu);
@@ -1465,7 +1458,6 @@ static iso_status journal_add(iso_journal *j, const char *text, size_t len, cons
     j->spare_cap = batch_cap;
   } else
     free(batch);
-  j->writing--;
   j->dirty = 1;
   if (st == ISO_OK && now - j->last_sync >= JOURNAL_SYNC_SECONDS) {
     sync = 1;
@@ -1570,13 +1562,13 @@ iso_status iso__journal_finish(iso_journal *j, const iso_sweep *s)
     return ISO_ENOMEM;
   size_t *csv_off = off, *csv_len = off + j->n, *json_off = off + 2 * j->n,
          *json_len = off + 3 * j->n;
-  char *map = NULL;
-  if (size > 0) {
-    map = mmap(NULL, size, PROT_READ, MAP_PRIVATE, j->fd, 0);
-    if (map == MAP_FAILED) {
-      free(off);
-      return ISO_EIO;
-    }
+  size_t mapped = 0;
+  char *map = map_all(j->fd, &mapped);
+  if (!map || mapped != size) {
+    if (map)
+      unmap_all(map, mapped);
+    free(off);
+    return ISO_EIO;
   }
   /* Each case's line, in case order (the journal holds them in the order
    * they finished). */
@@ -1616,8 +1608,7 @@ iso_status iso__journal_finish(iso_journal *j, const iso_sweep *s)
   }
   if (st == ISO_OK)
     sync_dir(j->dir);
-  if (map)
-    munmap(map, size);
+  unmap_all(map, size);
   free(seen);
   free(off);
   return st;
@@ -1641,10 +1632,47 @@ void iso__journal_close(iso_journal *j)
 
 /* ---- the threaded runner --------------------------------------------------------------- */
 
+/* A thread's finished lines: cases first .. first + n - 1, consecutive,
+ * handed to the journal (and to the ordered writer) at most THREAD_BATCH
+ * at a time or when the oldest is THREAD_BATCH_SECONDS old: one mutex
+ * acquisition per batch. */
+#define THREAD_BATCH 32
+#define THREAD_BATCH_SECONDS 0.1
+/* The ordered writer gives up (the results are then written from the
+ * journal at the end) when this much waits behind one slow case. */
+#define ORDERED_MAX_BYTES ((size_t)256 << 20)
+
+typedef struct out_batch {
+  struct out_batch *next;
+  size_t first, n;
+  size_t idx[THREAD_BATCH];
+  int out[THREAD_BATCH];
+  sbuf text;
+  double since;
+} out_batch;
+
+/* results.csv and results.jsonl written in case order while a fresh run
+ * goes: batches wait in a list until the one starting at the frontier
+ * arrives, so rows are copied once, while still in cache, and the end of
+ * the run has only the files to close. */
+typedef struct ordered_out {
+  atomic_int on;       /* streaming; 0 when never started or abandoned */
+  int started;         /* mu is initialized */
+  pthread_mutex_t mu;
+  size_t frontier;     /* the next case to write */
+  out_batch *waiting;  /* batches past the frontier */
+  size_t waiting_bytes;
+  out_batch *spare;    /* empty batches to reuse */
+  FILE *f[2];          /* csv, jsonl (temporary names) */
+  char *iobuf[2];
+  char tmp[2][1200], dst[2][1200];
+} ordered_out;
+
 typedef struct run_ctx {
   const iso_sweep *s;
   iso_journal *j;
   size_t n;
+  size_t chunk;         /* consecutive cases handed out at once */
   atomic_size_t next;   /* the next case to hand out */
   atomic_size_t ran;    /* finished by this run */
   atomic_int error;     /* first failure of a thread (iso_status) */
@@ -1652,21 +1680,8 @@ typedef struct run_ctx {
   pthread_mutex_t mu;   /* guards running, with cv */
   pthread_cond_t cv;
   size_t running;
+  ordered_out ord;
 } run_ctx;
-
-/* A thread's finished lines, handed to the journal THREAD_BATCH at a time
- * (or when the oldest is THREAD_BATCH_SECONDS old): one mutex acquisition
- * per batch. */
-#define THREAD_BATCH 32
-#define THREAD_BATCH_SECONDS 0.1
-
-typedef struct thread_batch {
-  sbuf text;
-  size_t idx[THREAD_BATCH];
-  int out[THREAD_BATCH];
-  size_t n;
-  double since;
-} thread_batch;
 
 static void fail_run(run_ctx *c, iso_status st)
 {
@@ -1674,52 +1689,219 @@ static void fail_run(run_ctx *c, iso_status st)
   atomic_compare_exchange_strong(&c->error, &zero, (int)st);
 }
 
-static int batch_flush(run_ctx *c, thread_batch *b)
+static void batch_free(out_batch *b)
 {
-  if (b->n == 0)
-    return 0;
-  iso_status st = journal_add(c->j, b->text.p, b->text.len, b->idx, b->out, b->n);
-  atomic_fetch_add(&c->ran, b->n);
-  b->n = 0;
-  b->text.len = 0;
-  if (st != ISO_OK) {
-    fail_run(c, st);
-    return -1;
+  while (b) {
+    out_batch *next = b->next;
+    sb_free(&b->text);
+    free(b);
+    b = next;
+  }
+}
+
+/* Opens the temporary results files and writes the header. */
+static void ordered_start(run_ctx *c, const char *dir)
+{
+  ordered_out *o = &c->ord;
+  const char *head = iso__sweep_csv_header(c->s);
+  static const char *const names[2] = {"results.csv", "results.jsonl"};
+  if (!head || pthread_mutex_init(&o->mu, NULL) != 0)
+    return;
+  o->started = 1;
+  atomic_store(&o->on, 1);
+  for (int k = 0; k < 2; k++) {
+    snprintf(o->tmp[k], sizeof o->tmp[k], "%s/.%s.tmp", dir, names[k]);
+    snprintf(o->dst[k], sizeof o->dst[k], "%s/%s", dir, names[k]);
+    o->f[k] = fopen(o->tmp[k], "w");
+    o->iobuf[k] = malloc((size_t)1 << 20);
+    if (!o->f[k])
+      atomic_store(&o->on, 0);
+    else if (o->iobuf[k])
+      setvbuf(o->f[k], o->iobuf[k], _IOFBF, (size_t)1 << 20);
+  }
+  if (atomic_load(&o->on) && (fputs(head, o->f[0]) < 0 || fputc('\n', o->f[0]) < 0))
+    atomic_store(&o->on, 0);
+}
+
+/* Closes the temporary files: renamed into place when keep, else removed.
+ * Returns 0 when the results are in place. */
+static int ordered_end(run_ctx *c, int keep)
+{
+  ordered_out *o = &c->ord;
+  int ok = keep && atomic_load(&o->on) && o->frontier == c->n;
+  for (int k = 0; k < 2; k++) {
+    if (!o->f[k])
+      continue;
+    if (ok && (fflush(o->f[k]) != 0 || ferror(o->f[k]) || fsync(fileno(o->f[k])) != 0))
+      ok = 0;
+    if (fclose(o->f[k]) != 0)
+      ok = 0;
+    o->f[k] = NULL;
+  }
+  for (int k = 0; k < 2; k++) {
+    if (ok && rename(o->tmp[k], o->dst[k]) != 0)
+      ok = 0;
+    if (!ok)
+      unlink(o->tmp[k]);
+    free(o->iobuf[k]);
+    o->iobuf[k] = NULL;
+  }
+  batch_free(o->waiting);
+  batch_free(o->spare);
+  o->waiting = o->spare = NULL;
+  if (o->started)
+    pthread_mutex_destroy(&o->mu);
+  o->started = 0;
+  atomic_store(&o->on, 0);
+  return ok ? 0 : -1;
+}
+
+/* Writes the batch's rows: the CSV and the JSON field of each line. */
+static int ordered_write(ordered_out *o, const out_batch *b)
+{
+  const char *p = b->text.p, *end = p + b->text.len;
+  for (size_t k = 0; k < b->n; k++) {
+    const char *nl = memchr(p, '\n', (size_t)(end - p));
+    const char *t1 = nl ? memchr(p, '\t', (size_t)(nl - p)) : NULL;
+    const char *t2 = t1 ? memchr(t1 + 1, '\t', (size_t)(nl - t1 - 1)) : NULL;
+    const char *t3 = t2 ? memchr(t2 + 1, '\t', (size_t)(nl - t2 - 1)) : NULL;
+    if (!t3 || nl - t3 < 18)
+      return -1;
+    const char *json_end = nl - 17; /* the tab before the check */
+    if (fwrite(t2 + 1, 1, (size_t)(t3 - t2 - 1), o->f[0]) != (size_t)(t3 - t2 - 1) ||
+        fputc('\n', o->f[0]) < 0 ||
+        fwrite(t3 + 1, 1, (size_t)(json_end - t3 - 1), o->f[1]) != (size_t)(json_end - t3 - 1) ||
+        fputc('\n', o->f[1]) < 0)
+      return -1;
+    p = nl + 1;
   }
   return 0;
+}
+
+/* Gives the batch to the ordered writer (which keeps it until its turn)
+ * and returns an empty one for the thread to fill next, or NULL when out
+ * of memory. */
+static out_batch *ordered_put(run_ctx *c, out_batch *b)
+{
+  ordered_out *o = &c->ord;
+  pthread_mutex_lock(&o->mu);
+  if (atomic_load(&o->on)) {
+    b->next = o->waiting;
+    o->waiting = b;
+    o->waiting_bytes += b->text.len;
+    /* Every batch now at the frontier, in order. */
+    for (;;) {
+      out_batch **q = &o->waiting;
+      while (*q && (*q)->first != o->frontier)
+        q = &(*q)->next;
+      if (!*q)
+        break;
+      out_batch *r = *q;
+      *q = r->next;
+      if (ordered_write(o, r) != 0)
+        atomic_store(&o->on, 0);
+      o->frontier += r->n;
+      o->waiting_bytes -= r->text.len;
+      r->next = o->spare;
+      o->spare = r;
+    }
+    if (o->waiting_bytes > ORDERED_MAX_BYTES)
+      atomic_store(&o->on, 0); /* one case holds up too much: the journal writes them */
+    b = NULL;
+  }
+  if (!atomic_load(&o->on)) {
+    /* Not streaming: the thread keeps its own batch; drop what waits. */
+    batch_free(o->waiting);
+    o->waiting = NULL;
+    o->waiting_bytes = 0;
+  }
+  if (!b && o->spare) {
+    b = o->spare;
+    o->spare = b->next;
+  }
+  pthread_mutex_unlock(&o->mu);
+  if (!b) {
+    b = calloc(1, sizeof *b);
+    if (b && sb_grow(&b->text, THREAD_BATCH * 2048)) {
+      free(b);
+      b = NULL;
+    }
+  }
+  if (b) {
+    b->n = 0;
+    b->text.len = 0;
+    b->next = NULL;
+  }
+  return b;
+}
+
+/* Hands the batch over; returns the batch to fill next (the same one when
+ * not streaming), or NULL after a failure (recorded in c->error). */
+static out_batch *batch_flush(run_ctx *c, out_batch *b)
+{
+  if (b->n == 0)
+    return b;
+  iso_status st = journal_add(c->j, b->text.p, b->text.len, b->idx, b->out, b->n);
+  atomic_fetch_add(&c->ran, b->n);
+  if (st != ISO_OK) {
+    fail_run(c, st);
+    b->n = 0;
+    return NULL;
+  }
+  if (!atomic_load(&c->ord.on)) {
+    b->n = 0;
+    b->text.len = 0;
+    return b;
+  }
+  out_batch *next = ordered_put(c, b);
+  if (!next)
+    fail_run(c, ISO_ENOMEM);
+  return next;
 }
 
 static void *run_thread(void *arg)
 {
   run_ctx *c = arg;
-  thread_batch b = {0};
+  out_batch *b = calloc(1, sizeof *b);
   iso_sweep_worker *w = iso__sweep_worker_new(c->s);
-  if (!w || sb_grow(&b.text, THREAD_BATCH * 2048))
+  if (!w || !b || sb_grow(&b->text, THREAD_BATCH * 2048))
     fail_run(c, ISO_ENOMEM);
-  while (w && !(c->stop && *c->stop) && atomic_load(&c->error) == 0) {
-    size_t i = atomic_fetch_add(&c->next, 1);
-    if (i >= c->n)
+  while (w && b && !(c->stop && *c->stop) && atomic_load(&c->error) == 0) {
+    size_t first = atomic_fetch_add(&c->next, c->chunk);
+    if (first >= c->n)
       break;
-    if (iso__journal_done(c->j, i))
-      continue;
-    const char *line;
-    size_t len;
-    int out = iso__sweep_run_case(w, i, &line, &len);
-    if (b.n == 0)
-      b.since = now_seconds();
-    sb_put(&b.text, line, len);
-    if (b.text.oom) {
-      fail_run(c, ISO_ENOMEM);
-      break;
+    size_t last = first + c->chunk < c->n ? first + c->chunk : c->n;
+    for (size_t i = first; i < last && b; i++) {
+      if (c->stop && *c->stop)
+        break;
+      if (iso__journal_done(c->j, i))
+        continue;
+      /* a batch holds consecutive cases only */
+      if (b->n && b->first + b->n != i && !(b = batch_flush(c, b)))
+        break;
+      const char *line;
+      size_t len;
+      int out = iso__sweep_run_case(w, i, &line, &len);
+      if (b->n == 0) {
+        b->first = i;
+        b->since = now_seconds();
+      }
+      sb_put(&b->text, line, len);
+      if (b->text.oom) {
+        fail_run(c, ISO_ENOMEM);
+        break;
+      }
+      b->idx[b->n] = i;
+      b->out[b->n++] = out;
+      if (b->n == THREAD_BATCH || now_seconds() - b->since >= THREAD_BATCH_SECONDS)
+        b = batch_flush(c, b);
     }
-    b.idx[b.n] = i;
-    b.out[b.n++] = out;
-    if ((b.n == THREAD_BATCH || now_seconds() - b.since >= THREAD_BATCH_SECONDS) &&
-        batch_flush(c, &b))
-      break;
+    if (b)
+      b = batch_flush(c, b); /* the chunk's last lines: the next chunk is not adjacent */
   }
-  batch_flush(c, &b);
-  sb_free(&b.text);
+  if (b)
+    b = batch_flush(c, b);
+  batch_free(b);
   iso__sweep_worker_free(w);
   pthread_mutex_lock(&c->mu);
   c->running--;
@@ -1769,18 +1951,27 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
     jobs = left ? left : 1;
 
   run_ctx c = {.s = s, .j = j, .n = n, .stop = o ? o->stop : NULL};
+  /* Chunks of consecutive cases (whole batches) when there are many per
+   * thread; one at a time when few, so slow cases still spread out. */
+  c.chunk = n / (jobs * 64);
+  c.chunk = c.chunk < 1 ? 1 : c.chunk > THREAD_BATCH ? THREAD_BATCH : c.chunk;
+  atomic_init(&c.ord.on, 0);
+  if (st->resumed == 0 && left > 0)
+    ordered_start(&c, dir);
   atomic_init(&c.next, 0);
   atomic_init(&c.ran, 0);
   atomic_init(&c.error, 0);
   pthread_t *tid = calloc(jobs, sizeof *tid);
   if (!tid || pthread_mutex_init(&c.mu, NULL) != 0) {
     free(tid);
+    ordered_end(&c, 0);
     iso__journal_close(j);
     return ISO_ENOMEM;
   }
   if (pthread_cond_init(&c.cv, NULL) != 0) {
     pthread_mutex_destroy(&c.mu);
     free(tid);
+    ordered_end(&c, 0);
     iso__journal_close(j);
     return ISO_ENOMEM;
   }
@@ -1835,7 +2026,12 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
     status = set_msg(st->message, sizeof st->message, ISO_EINTERRUPTED,
                      "interrupted: %zu of %zu cases done", st->done, n);
   }
-  if (status == ISO_OK) {
+  /* The results: already written in order while the cases ran (a fresh
+   * run), else from the journal. */
+  int streamed = ordered_end(&c, status == ISO_OK) == 0;
+  if (status == ISO_OK && streamed) {
+    sync_dir(dir);
+  } else if (status == ISO_OK) {
     status = iso__journal_finish(j, s);
     if (status != ISO_OK)
       set_msg(st->message, sizeof st->message, status, "cannot write the results in %s: %s",

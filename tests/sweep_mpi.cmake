@@ -23,7 +23,8 @@ if(ISOLAYOUT_MPI)
     add_test(NAME sweep_mpi.${c}
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi.sh $<TARGET_FILE:isolayout_cli>
               ${PROJECT_SOURCE_DIR} ${MPIEXEC_EXECUTABLE} ${ISO_SWEEP_MPI_REF} ${c})
-    set_tests_properties(sweep_mpi.${c} PROPERTIES TIMEOUT 180 RESOURCE_LOCK sweep_mpi_cores)
+    set_tests_properties(sweep_mpi.${c} PROPERTIES TIMEOUT 180 LABELS sweep_mpi
+                         RESOURCE_LOCK sweep_mpi_cores)
     if(c STREQUAL "reference")
       set_tests_properties(sweep_mpi.${c} PROPERTIES FIXTURES_SETUP sweep_mpi_ref)
     else()
@@ -44,7 +45,7 @@ if(ISOLAYOUT_MPI)
     add_test(NAME test_sweep_mpi.${c}@${n}
       COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${n} ${ISO_MPIEXEC_FLAGS}
               ${MPIEXEC_PREFLAGS} $<TARGET_FILE:test_sweep_mpi> ${MPIEXEC_POSTFLAGS} ${c})
-    set_tests_properties(test_sweep_mpi.${c}@${n} PROPERTIES TIMEOUT 120
+    set_tests_properties(test_sweep_mpi.${c}@${n} PROPERTIES TIMEOUT 120 LABELS sweep_mpi
       ENVIRONMENT "${ISO_MPI_ENV}" RESOURCE_LOCK sweep_mpi_cores)
   endforeach()
 endif()

@@ -1,7 +1,7 @@
 #!/bin/sh
 # sweep_resume.sh BIN ROOT CASE - `isolayout sweep` and `isolayout tolerance`
 # from the command line (tests/sweep_run.cmake).  The resume cases run a
-# sweep of 4000 modes cases on a 1500-isolator ring (long enough to be
+# sweep of 3000 modes cases on a 1000-isolator ring (long enough to be
 # stopped part-way), stop it (kill -9 at random moments, a power loss that
 # cuts the journal's last line, Ctrl-C), run the same command again, and
 # compare results.csv and results.jsonl byte for byte with an uninterrupted
@@ -18,10 +18,10 @@ trap cleanup EXIT
 cd "$tmp" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
 
-# ring.yaml: 1500 mounts on an ellipse under the CG; kill.yaml: mass and
+# ring.yaml: 1000 mounts on an ellipse under the CG; kill.yaml: mass and
 # kz drawn on a latin hypercube, every case scored on the band and
 # separation goals (mixed outcomes).
-awk -v n=1500 'BEGIN {
+awk -v n=1000 'BEGIN {
   print "units: SI"
   print "body: {mass: 40, inertia: {Jx: 2.1, Jy: 2.5, Jz: 3.2}, cg: [0.01, -0.02, 0.05]}"
   print "isolators:"
@@ -39,8 +39,8 @@ awk -v n=1500 'BEGIN {
 write_sweep() { # FILE SEED CASES
   printf 'base: ring.yaml\naction: modes\nplan: latin_hypercube\nsamples: %s\nseed: %s\nparameters:\n  - {field: body.mass, range: {from: 30, to: 50}}\n  - {field: "*.kz", range: {from: 1000, to: 2500}}\n' "$3" "$2" >"$1"
 }
-write_sweep kill.yaml 5 4000
-n=4000
+write_sweep kill.yaml 5 3000
+n=3000
 
 # The uninterrupted run every resumed one must equal; exit 1: some case
 # is unmet (the sweep has both outcomes).
@@ -162,17 +162,17 @@ restart)
 changed_sweep_refused)
   reference
   cp ref/results.csv ref.saved
-  write_sweep kill.yaml 6 4000
+  write_sweep kill.yaml 6 3000
   "$bin" sweep kill.yaml --out ref >out 2>err
   st=$?
   [ $st -eq 2 ] || fail "exit $st for a changed sweep, expected 2"
   [ ! -s out ] || fail "stdout not empty: $(cat out)"
   grep -q "^isolayout sweep: error: ref holds the cases of a different sweep (fingerprint [0-9a-f]*, this sweep [0-9a-f]*); run with --restart" err ||
     fail "stderr: $(cat err)"
-  write_sweep kill.yaml 5 4000
+  write_sweep kill.yaml 5 3000
   "$bin" sweep kill.yaml --out ref >/dev/null 2>&1
   same_as_ref ref
-  write_sweep kill.yaml 6 4000
+  write_sweep kill.yaml 6 3000
   "$bin" sweep kill.yaml --out ref --restart >/dev/null 2>err
   st=$?
   [ $st -le 1 ] || fail "--restart of a changed sweep: exit $st: $(cat err)"

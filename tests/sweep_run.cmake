@@ -1,7 +1,9 @@
 # The threaded sweep runner, its journal and report (src/sweep_run.c,
 # src/sweep_report.c), and `isolayout sweep` / `isolayout tolerance` from
 # the command line (tests/sweep_resume.sh: kill -9, power loss, Ctrl-C,
-# --restart, a changed sweep, --check, --baseline, --jobs).
+# --restart, a changed sweep, --check, --baseline, --jobs).  The resume
+# cases take a few seconds in a release build; the timeouts leave room for
+# sanitizer builds, several times slower.
 set(ISO_SWEEP_RUN_CASES
   number_format_matches_printf
   rows_identical_for_any_thread_count
@@ -37,5 +39,5 @@ foreach(c ${ISO_SWEEP_CLI_CASES})
   add_test(NAME sweep_cli.${c}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume.sh $<TARGET_FILE:isolayout_cli>
             ${PROJECT_SOURCE_DIR} ${c})
-  set_tests_properties(sweep_cli.${c} PROPERTIES TIMEOUT 60 LABELS sweep)
+  set_tests_properties(sweep_cli.${c} PROPERTIES TIMEOUT 120 LABELS sweep)
 endforeach()

@@ -298,9 +298,9 @@ int cmd_sweep(int argc, char **argv)
     default_out(a.path, ".sweep", dir, sizeof dir);
 #ifdef ISOLAYOUT_HAVE_MPI
   /* Under mpirun / srun with more than one rank the MPI runner is the
-   * whole command (no --baseline there). */
+   * whole command. */
   if (!a.check) {
-    int mrc = iso_cli_sweep_mpi(a.path, dir, a.restart, a.jobs);
+    int mrc = iso_cli_sweep_mpi(a.path, dir, a.restart, a.jobs, a.baseline);
     if (mrc >= 0)
       return mrc;
   }
@@ -364,6 +364,11 @@ int cmd_tolerance(int argc, char **argv)
   int rc = parse_tolerance_args(argc, argv, &a);
   if (rc)
     return rc;
+#ifdef ISOLAYOUT_HAVE_MPI
+  /* Threads only: N ranks would each run the study into one directory. */
+  if ((rc = iso_cli_mpi_refuse("tolerance")) >= 0)
+    return rc;
+#endif
   if ((rc = check_baseline(&a)))
     return rc;
   iso_sweep *s = NULL;

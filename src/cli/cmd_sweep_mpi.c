@@ -49,11 +49,19 @@ static long env_long(const char *name)
   return *end || n < 0 ? -1 : n;
 }
 
-/* Ranks announced by the launcher, before MPI_Init: -1 when no MPI
- * launcher started this process, 0 when one did but does not say how many
- * (PMIx under srun --mpi=pmix, MPICH's hydra). */
+enum { NOT_MPI = -1, SRUN_WITHOUT_MPI = -2 };
+
+/* Ranks announced by the launcher, before MPI_Init: NOT_MPI when no MPI
+ * launcher started this process (or ISOLAYOUT_NO_MPI is set), 0 when one
+ * did but does not say how many (PMIx under srun --mpi=pmix, MPICH's
+ * hydra), SRUN_WITHOUT_MPI for a task of a several-task srun step without
+ * an MPI plugin: N lone copies that would all run the whole sweep into one
+ * directory. */
 static long launcher_size(void)
 {
+  const char *no = getenv("ISOLAYOUT_NO_MPI");
+  if (no && *no && strcmp(no, "0"))
+    return NOT_MPI;
   long n = env_long("OMPI_COMM_WORLD_SIZE"); /* Open MPI's mpirun */
   if (n < 0)
     n = env_long("PMI_SIZE"); /* PMI-1/2: MPICH, Intel MPI, srun --mpi=pmi2 */
@@ -61,7 +69,21 @@ static long launcher_size(void)
     return n;
   if (getenv("PMIX_RANK") || getenv("PMI_RANK") || getenv("MPI_LOCALNRANKS"))
     return 0;
-  return -1;
+  if (env_long("SLURM_STEP_NUM_TASKS") > 1)
+    return SRUN_WITHOUT_MPI;
+  return NOT_MPI;
+}
+
+/* Rank 0 of an srun step without MPI says why every task stops. */
+static int refuse_srun(const char *cmd)
+{
+  if (env_long("SLURM_PROCID") <= 0)
+    fprintf(stderr,
+            "isolayout %s: error: srun started %ld tasks but no MPI: each would run everything "
+            "into the same files; use srun --mpi=pmix (or pmi2), or mpirun, or set "
+            "ISOLAYOUT_NO_MPI=1 if the tasks really are independent\n",
+            cmd, env_long("SLURM_STEP_NUM_TASKS"));
+  return CLI_BAD_INPUT;
 }
 
 /* Waits for a non-blocking collective without spinning a core: the other
@@ -186,6 +208,8 @@ static int report(const char *path, const iso_sweep *s, const char *dir, const c
 int iso_cli_mpi_refuse(const char *cmd)
 {
   long announced = launcher_size();
+  if (announced == SRUN_WITHOUT_MPI)
+    return refuse_srun(cmd);
   if (announced < 0 || announced == 1)
     return -1;
   /* MPI_Init even to refuse: MPI_Finalize keeps the other ranks from
@@ -210,6 +234,8 @@ int iso_cli_sweep_mpi(const char *path, const char *out, int restart, size_t job
                       const char *baseline)
 {
   long announced = launcher_size();
+  if (announced == SRUN_WITHOUT_MPI)
+    return refuse_srun("sweep");
   if (announced < 0 || announced == 1)
     return -1;
   if (MPI_Init(NULL, NULL) != MPI_SUCCESS) {
@@ -220,17 +246,7 @@ int iso_cli_sweep_mpi(const char *path, const char *out, int restart, size_t job
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (size == 1) {
-    /* srun without an MPI plugin starts N singletons: N copies of the
-     * whole sweep writing one directory.  Refuse rather than race. */
-    long tasks = env_long("SLURM_STEP_NUM_TASKS");
     MPI_Finalize();
-    if (tasks > 1) {
-      fprintf(stderr,
-              "isolayout sweep: error: srun started %ld tasks but each sees only itself as an "
-              "MPI rank; use srun --mpi=pmix (or pmi2), or mpirun\n",
-              tasks);
-      return CLI_BAD_INPUT;
-    }
     return -1; /* one rank: the threaded runner, with --jobs */
   }
 

@@ -9,8 +9,10 @@
 
 /* Called by cmd_sweep() once its arguments are parsed (not for --check).
  * When no MPI launcher (mpirun, mpiexec, srun) started the process, or it
- * is the only rank, returns -1 and the threaded runner goes on (with one
- * rank, after MPI_Init and MPI_Finalize).  Otherwise this is the whole
+ * is the only rank, or ISOLAYOUT_NO_MPI is set, returns -1 and the
+ * threaded runner goes on (with one rank, after MPI_Init and MPI_Finalize).
+ * A task of an srun step of several tasks without an MPI plugin is refused
+ * (CLI_BAD_INPUT): they would all write the same files.  Otherwise this is the whole
  * command on this rank: every rank loads path, rank 0 coordinates and
  * writes out (iso_sweep_run_mpi), rank 0 alone prints and writes the
  * summary; returns the exit status, the same on every rank.  jobs: the
