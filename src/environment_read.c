@@ -602,21 +602,6 @@ static int read_env(iso_pctx *c, const ynode *n, size_t i, const char *base_dir,
 
 /* ---- the section --------------------------------------------------------- */
 
-typedef struct name_ref {
-  const char *name;
-  const ynode *node;
-  size_t index;
-} name_ref;
-
-static int cmp_name_ref(const void *a, const void *b)
-{
-  const name_ref *x = a, *y = b;
-  int s = strcmp(x->name, y->name);
-  if (s)
-    return s;
-  return x->index < y->index ? -1 : x->index > y->index;
-}
-
 int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_model *m,
                   iso_env_set **out)
 {
@@ -625,7 +610,7 @@ int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_m
   if (iso__pexpect_seq(c, n, "environments"))
     return -1;
   iso_env_set *s = calloc(1, sizeof *s);
-  name_ref *refs = NULL;
+  iso_name_ref *refs = NULL;
   if (!s)
     return iso__pfail(c, n, "out of memory");
   if (n->n) {
@@ -641,22 +626,12 @@ int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_m
     const ynode *name_node = NULL;
     if (read_env(c, n->item[i], i, base_dir, &s->env[i], &name_node))
       goto fail;
-    refs[i] = (name_ref){s->env[i].name, name_node, i};
+    refs[i] = (iso_name_ref){s->env[i].name, name_node, i};
   }
   /* Names are unique: sort, then compare neighbours (n log n).  The error
    * goes to the second use of a name that comes first in the file. */
-  if (n->n > 1) {
-    qsort(refs, n->n, sizeof *refs, cmp_name_ref);
-    const name_ref *dup = NULL, *first = NULL;
-    size_t run = 0; /* where the current run of one name starts */
-    for (size_t i = 1; i < n->n; i++) {
-      if (strcmp(refs[i].name, refs[run].name) != 0) {
-        run = i;
-      } else if (i == run + 1 && (!dup || refs[i].index < dup->index)) {
-        dup = &refs[i]; /* the second use of this name */
-        first = &refs[run];
-      }
-    }
+  {
+    const iso_name_ref *first = NULL, *dup = iso__find_duplicate(refs, n->n, &first);
     if (dup) {
       iso__pfail(c, dup->node, "duplicate environment name '%s' (first at line %d)", dup->name,
                  first->node->line);

@@ -152,22 +152,6 @@ static int read_defaults(iso_pctx *c, const ynode *n, defaults *d)
   return 0;
 }
 
-/* Where each isolator's name came from, for the duplicate check. */
-typedef struct name_ref {
-  const char *name;
-  const ynode *node;
-  size_t index;
-} name_ref;
-
-static int cmp_name_ref(const void *a, const void *b)
-{
-  const name_ref *x = a, *y = b;
-  int s = strcmp(x->name, y->name);
-  if (s)
-    return s;
-  return x->index < y->index ? -1 : x->index > y->index;
-}
-
 static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso_model *m)
 {
   static const char *const keys[] = {"name",       "position",   "stiffness", "rotation",
@@ -176,7 +160,7 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
     return -1;
   if (list->n == 0)
     return iso__pfail(c, list, "isolators must list at least one isolator");
-  name_ref *refs = malloc(list->n * sizeof *refs);
+  iso_name_ref *refs = malloc(list->n * sizeof *refs);
   if (!refs)
     return iso__pfail(c, list, "out of memory reading %zu isolators", list->n);
   int rc = -1;
@@ -237,13 +221,8 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
     refs[i].name = m->iso[i].name;
     refs[i].index = i;
   }
-  /* Names must be unique: sort, then compare neighbours (n log n). */
-  qsort(refs, list->n, sizeof *refs, cmp_name_ref);
-  const name_ref *dup = NULL;
-  for (size_t i = 1; i < list->n; i++)
-    if (strcmp(refs[i].name, refs[i - 1].name) == 0 &&
-        (!dup || refs[i].index < dup->index))
-      dup = &refs[i];
+  /* Names must be unique. */
+  const iso_name_ref *first = NULL, *dup = iso__find_duplicate(refs, list->n, &first);
   if (dup) {
     iso__pfail(c, dup->node, "duplicate isolator name '%s'", dup->name);
     goto done;

@@ -52,4 +52,18 @@ iso_status iso__check_text(const char *text, size_t len, iso_diag *diag);
  * diagnostics). */
 void iso__diag_sanitize(iso_diag *diag);
 
+/* Where a name was given, for the uniqueness checks of isolators and
+ * environments. */
+typedef struct iso_name_ref {
+  const char *name;
+  const ynode *node;
+  size_t index; /* order in the file */
+} iso_name_ref;
+
+/* Sorts refs by name (n log n) and returns the second use of the name whose
+ * second use comes first in the file, with *first its first use; NULL when
+ * every name is unique. */
+const iso_name_ref *iso__find_duplicate(iso_name_ref *refs, size_t n,
+                                        const iso_name_ref **first);
+
 #endif

@@ -319,3 +319,31 @@ void iso__diag_sanitize(iso_diag *diag)
   out[o] = '\0';
   memcpy(diag->message, out, o + 1);
 }
+
+static int cmp_name_ref(const void *a, const void *b)
+{
+  const iso_name_ref *x = a, *y = b;
+  int s = strcmp(x->name, y->name);
+  if (s)
+    return s;
+  return x->index < y->index ? -1 : x->index > y->index;
+}
+
+const iso_name_ref *iso__find_duplicate(iso_name_ref *refs, size_t n,
+                                        const iso_name_ref **first)
+{
+  if (n < 2)
+    return NULL;
+  qsort(refs, n, sizeof *refs, cmp_name_ref);
+  const iso_name_ref *dup = NULL;
+  size_t run = 0; /* where the current run of one name starts */
+  for (size_t i = 1; i < n; i++) {
+    if (strcmp(refs[i].name, refs[run].name) != 0) {
+      run = i;
+    } else if (i == run + 1 && (!dup || refs[i].index < dup->index)) {
+      dup = &refs[i]; /* the second use of this name */
+      *first = &refs[run];
+    }
+  }
+  return dup;
+}
