@@ -63,10 +63,16 @@ static void histogram_panel(const double *sorted, size_t k, size_t n, int j, PLF
 {
   char t[128];
   plvpor(x0, x1, y0, y1);
-  if (k == 0) {
+  /* Fewer than five values make no histogram (and two of them made
+   * PLplot's svg device loop forever on the bars): say so instead. */
+  if (k < 5) {
     plwind(0.0, 1.0, 0.0, 1.0);
     iso__axes("bc", "bc");
-    snprintf(t, sizeof t, "mode %d: no values", j + 1);
+    if (k == 0)
+      snprintf(t, sizeof t, "mode %d: no values", j + 1);
+    else
+      snprintf(t, sizeof t, "f%d: %zu value%s, too few for a histogram", j + 1, k,
+               k == 1 ? "" : "s");
     iso__mtext("t", 0.8, 0.5, 0.5, t);
     return;
   }

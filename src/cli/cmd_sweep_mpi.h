@@ -12,12 +12,12 @@
  * is the only rank, or ISOLAYOUT_NO_MPI is set, returns -1 and the
  * threaded runner goes on (with one rank, after MPI_Init and MPI_Finalize).
  * A task of an srun step of several tasks without an MPI plugin is refused
- * (CLI_BAD_INPUT): they would all write the same files.  Otherwise this is the whole
- * command on this rank: every rank loads path, rank 0 coordinates and
- * writes out (iso_sweep_run_mpi), rank 0 alone prints and writes the
- * summary; returns the exit status, the same on every rank.  jobs: the
- * --jobs value, 0 when not given (ignored under MPI, with a note);
- * baseline: --baseline DIR2 or NULL. */
+ * (CLI_BAD_INPUT): they would all write the same files.  Otherwise this is
+ * the whole command on this rank: every rank loads path, rank 0
+ * coordinates and writes out (iso_sweep_run_mpi), rank 0 alone prints and
+ * writes the summary; returns the exit status, the same on every rank.
+ * jobs: the --jobs value, 0 when not given (ignored under MPI, with a
+ * note); baseline: --baseline DIR2 or NULL. */
 int iso_cli_sweep_mpi(const char *path, const char *out, int restart, size_t jobs,
                       const char *baseline);
 
