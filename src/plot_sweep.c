@@ -46,14 +46,19 @@ static size_t finite_sorted(const double *v, size_t n, double *out)
   return k;
 }
 
-/* [lo, hi] widened when it is a single value, so an axis can be drawn. */
+/* [lo, hi] for an axis.  A range within rounding of one value (a mode the
+ * parameters do not move: 55.039061062631546 and ...554 Hz) cannot be
+ * labelled, and PLplot's svg device loops forever trying: anything
+ * narrower than 1e-6 of its magnitude (where %g labels would all read the
+ * same) is drawn as +/- 1 % around its middle. */
 static void widen(double *lo, double *hi)
 {
-  if (*hi > *lo)
+  double mag = fabs(*lo) > fabs(*hi) ? fabs(*lo) : fabs(*hi);
+  if (*hi - *lo > 1e-6 * mag)
     return;
-  double d = fabs(*lo) > 0 ? 0.01 * fabs(*lo) : 0.5;
-  *lo -= d;
-  *hi += d;
+  double mid = 0.5 * (*lo + *hi), d = mag > 0 ? 0.01 * mag : 0.5;
+  *lo = mid - d;
+  *hi = mid + d;
 }
 
 /* ---- histograms ------------------------------------------------------------ */
@@ -63,8 +68,7 @@ static void histogram_panel(const double *sorted, size_t k, size_t n, int j, PLF
 {
   char t[128];
   plvpor(x0, x1, y0, y1);
-  /* Fewer than five values make no histogram (and two of them made
-   * PLplot's svg device loop forever on the bars): say so instead. */
+  /* Fewer than five values make no histogram: say so instead. */
   if (k < 5) {
     plwind(0.0, 1.0, 0.0, 1.0);
     iso__axes("bc", "bc");

@@ -40,6 +40,7 @@
  * results are written in case order from the journal when the last case
  * is in, each file through a temporary name.
  */
+#define _GNU_SOURCE /* sync_file_range(), MAP_POPULATE (Linux; guarded below) */
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
@@ -468,6 +469,10 @@ struct iso_sweep_worker {
   case_result r;
   sbuf line, json;
   char msg[512];
+  /* Set by the threaded runner: a long optimize case stops with the run,
+   * and is then not recorded (it runs again when the run continues). */
+  const volatile sig_atomic_t *stop;
+  int interrupted;     /* the last case was cut short by *stop */
 };
 
 /* ", \"name\": " (the first of a list is used from its third byte). */
@@ -579,7 +584,7 @@ static iso_objective *case_objective(iso_sweep_worker *w)
     iso_objective_free(w->obj);
     w->obj = iso_objective_new(w->m, &w->goals, 0);
     if (w->reusable)
-      w->key = k;
+      memcpy(&w->key, &k, sizeof k); /* padding too: body_key() compares bytes */
   }
   if (w->reusable)
     for (size_t v = 0; v < w->goals.n_var; v++)
@@ -794,12 +799,18 @@ static void act_optimize(iso_sweep_worker *w)
     fail_case(r, "optimize needs a design section in the base problem");
     return;
   }
-  iso_optimize_options o = {*iso_design_settings(w->d), NULL, NULL, NULL, 0, 0};
+  iso_optimize_options o = {*iso_design_settings(w->d), w->stop, NULL, NULL, 0, 0};
   o.settings.max_seconds = 0; /* reproducible: only the evaluation budget ends a case */
   iso_optimize_result res;
   iso_status st = iso_optimize(w->m, w->d, &o, &res);
   if (st != ISO_OK) {
     fail_case(r, "optimize: %s", iso_strerror(st));
+    return;
+  }
+  if (res.interrupted) {
+    w->interrupted = 1;
+    fail_case(r, "interrupted");
+    iso_optimize_result_free(&res);
     return;
   }
   if (res.outcome == ISO_OPT_FAILED || res.best.status != ISO_OK) {
@@ -984,6 +995,7 @@ int iso__sweep_run_case(iso_sweep_worker *w, size_t i, const char **line, size_t
   for (size_t c = 0; c < w->n_col; c++)
     w->values[c] = NAN;
   w->msg[0] = '\0';
+  w->interrupted = 0;
   iso_status st = iso_sweep_case(w->s, i, w->values, w->m, w->d, w->msg, sizeof w->msg);
   if (st != ISO_OK)
     fail_case(r, "%s", w->msg[0] ? w->msg : iso_strerror(st));
@@ -1072,6 +1084,7 @@ struct iso_journal {
   double pending_since; /* when the oldest pending line came */
   double last_sync;
   int dirty;           /* written since the last fdatasync */
+  int sync_elsewhere;  /* the threaded runner's idle thread syncs, not append */
   iso_status error;    /* first write error; the journal takes no more lines */
 };
 
@@ -1128,6 +1141,9 @@ static char *map_all(int fd, size_t *len)
   *len = (size_t)sb.st_size;
   if (*len == 0)
     return (char *)empty; /* never written: the mapping is read-only */
+#ifndef MAP_POPULATE
+#define MAP_POPULATE 0
+#endif
   void *p = mmap(NULL, *len, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
   return p == MAP_FAILED ? NULL : p;
 }
@@ -1459,7 +1475,7 @@ static iso_status journal_add(iso_journal *j, const char *text, size_t len, cons
   } else
     free(batch);
   j->dirty = 1;
-  if (st == ISO_OK && now - j->last_sync >= JOURNAL_SYNC_SECONDS) {
+  if (st == ISO_OK && !j->sync_elsewhere && now - j->last_sync >= JOURNAL_SYNC_SECONDS) {
     sync = 1;
     j->dirty = 0;
     j->last_sync = now;
@@ -1478,6 +1494,24 @@ iso_status iso__journal_append(iso_journal *j, const char *line, size_t len)
   if (!j || !line || line_head(j, line, len, &idx, &out) != 0)
     return ISO_EINVAL;
   return journal_add(j, line, len, &idx, &out, 1);
+}
+
+/* fdatasync() of what was written, when something was and the last one is
+ * JOURNAL_SYNC_SECONDS old: called by the threaded runner from its idle
+ * thread, so the threads running cases never wait for the disk. */
+static void journal_sync_due(iso_journal *j)
+{
+  double now = now_seconds();
+  int sync = 0;
+  pthread_mutex_lock(&j->mu);
+  if (j->dirty && now - j->last_sync >= JOURNAL_SYNC_SECONDS) {
+    sync = 1;
+    j->dirty = 0;
+    j->last_sync = now;
+  }
+  pthread_mutex_unlock(&j->mu);
+  if (sync)
+    fdatasync(j->fd);
 }
 
 /* Flushes and syncs; the status of every write so far. */
@@ -1662,6 +1696,7 @@ typedef struct ordered_out {
   size_t frontier;     /* the next case to write */
   out_batch *waiting;  /* batches past the frontier */
   size_t waiting_bytes;
+  int writing;         /* a thread is writing ready batches (mutex released) */
   out_batch *spare;    /* empty batches to reuse */
   FILE *f[2];          /* csv, jsonl (temporary names) */
   char *iobuf[2];
@@ -1723,6 +1758,22 @@ static void ordered_start(run_ctx *c, const char *dir)
     atomic_store(&o->on, 0);
 }
 
+/* Starts the writeback of what the results files hold so far (Linux;
+ * elsewhere the fsync at the end does it all). */
+static void ordered_writeback(run_ctx *c)
+{
+#ifdef SYNC_FILE_RANGE_WRITE
+  ordered_out *o = &c->ord;
+  if (!atomic_load(&o->on))
+    return;
+  for (int k = 0; k < 2; k++)
+    if (o->f[k])
+      sync_file_range(fileno(o->f[k]), 0, 0, SYNC_FILE_RANGE_WRITE);
+#else
+  (void)c;
+#endif
+}
+
 /* Closes the temporary files: renamed into place when keep, else removed.
  * Returns 0 when the results are in place. */
 static int ordered_end(run_ctx *c, int keep)
@@ -1778,9 +1829,32 @@ static int ordered_write(ordered_out *o, const out_batch *b)
   return 0;
 }
 
+/* Takes the batches now at the frontier off the waiting list, in order
+ * (caller holds the mutex).  Returns their chain. */
+static out_batch *ordered_ready(ordered_out *o)
+{
+  out_batch *head = NULL, **tail = &head;
+  for (;;) {
+    out_batch **q = &o->waiting;
+    while (*q && (*q)->first != o->frontier)
+      q = &(*q)->next;
+    if (!*q)
+      break;
+    out_batch *r = *q;
+    *q = r->next;
+    o->frontier += r->n;
+    o->waiting_bytes -= r->text.len;
+    r->next = NULL;
+    *tail = r;
+    tail = &r->next;
+  }
+  return head;
+}
+
 /* Gives the batch to the ordered writer (which keeps it until its turn)
  * and returns an empty one for the thread to fill next, or NULL when out
- * of memory. */
+ * of memory.  One thread at a time writes the batches that are ready, with
+ * the mutex released, so the others only wait for the list. */
 static out_batch *ordered_put(run_ctx *c, out_batch *b)
 {
   ordered_out *o = &c->ord;
@@ -1789,27 +1863,30 @@ static out_batch *ordered_put(run_ctx *c, out_batch *b)
     b->next = o->waiting;
     o->waiting = b;
     o->waiting_bytes += b->text.len;
-    /* Every batch now at the frontier, in order. */
-    for (;;) {
-      out_batch **q = &o->waiting;
-      while (*q && (*q)->first != o->frontier)
-        q = &(*q)->next;
-      if (!*q)
+    b = NULL;
+    while (!o->writing && atomic_load(&o->on)) {
+      out_batch *ready = ordered_ready(o);
+      if (!ready)
         break;
-      out_batch *r = *q;
-      *q = r->next;
-      if (ordered_write(o, r) != 0)
+      o->writing = 1;
+      pthread_mutex_unlock(&o->mu);
+      int bad = 0;
+      out_batch *last = ready;
+      for (out_batch *r = ready; r; r = r->next) {
+        bad = bad || ordered_write(o, r) != 0;
+        last = r;
+      }
+      pthread_mutex_lock(&o->mu);
+      o->writing = 0;
+      if (bad)
         atomic_store(&o->on, 0);
-      o->frontier += r->n;
-      o->waiting_bytes -= r->text.len;
-      r->next = o->spare;
-      o->spare = r;
+      last->next = o->spare;
+      o->spare = ready;
     }
     if (o->waiting_bytes > ORDERED_MAX_BYTES)
       atomic_store(&o->on, 0); /* one case holds up too much: the journal writes them */
-    b = NULL;
   }
-  if (!atomic_load(&o->on)) {
+  if (!atomic_load(&o->on) && !o->writing) {
     /* Not streaming: the thread keeps its own batch; drop what waits. */
     batch_free(o->waiting);
     o->waiting = NULL;
@@ -1866,6 +1943,8 @@ static void *run_thread(void *arg)
   iso_sweep_worker *w = iso__sweep_worker_new(c->s);
   if (!w || !b || sb_grow(&b->text, THREAD_BATCH * 2048))
     fail_run(c, ISO_ENOMEM);
+  if (w)
+    w->stop = c->stop;
   while (w && b && !(c->stop && *c->stop) && atomic_load(&c->error) == 0) {
     size_t first = atomic_fetch_add(&c->next, c->chunk);
     if (first >= c->n)
@@ -1882,6 +1961,8 @@ static void *run_thread(void *arg)
       const char *line;
       size_t len;
       int out = iso__sweep_run_case(w, i, &line, &len);
+      if (w->interrupted)
+        break; /* not recorded: the case runs again next time */
       if (b->n == 0) {
         b->first = i;
         b->since = now_seconds();
@@ -1958,6 +2039,7 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
   atomic_init(&c.ord.on, 0);
   if (st->resumed == 0 && left > 0)
     ordered_start(&c, dir);
+  j->sync_elsewhere = left > 0;
   atomic_init(&c.next, 0);
   atomic_init(&c.ran, 0);
   atomic_init(&c.error, 0);
@@ -1985,8 +2067,14 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
         break;
       }
     }
-    /* Progress from this thread while the workers run. */
+    /* This thread, otherwise idle while the workers run: progress, the
+     * journal's fdatasync, and an early start of the results' writeback so
+     * that their fsync at the end has little left to do. */
     double every = o && o->progress_interval > 0 ? o->progress_interval : 0.25;
+    if (every > JOURNAL_SYNC_SECONDS / 2)
+      every = JOURNAL_SYNC_SECONDS / 2;
+    double next_report = now_seconds() + (o && o->progress_interval > 0 ? o->progress_interval
+                                                                          : 0.25);
     while (c.running > 0) {
       struct timespec ts;
       clock_gettime(CLOCK_REALTIME, &ts);
@@ -1997,7 +2085,12 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
       if (c.running == 0)
         break;
       pthread_mutex_unlock(&c.mu);
-      report_progress(o, &c, t0);
+      journal_sync_due(j);
+      ordered_writeback(&c);
+      if (now_seconds() >= next_report) {
+        report_progress(o, &c, t0);
+        next_report += o && o->progress_interval > 0 ? o->progress_interval : 0.25;
+      }
       pthread_mutex_lock(&c.mu);
     }
     pthread_mutex_unlock(&c.mu);

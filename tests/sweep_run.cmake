@@ -9,6 +9,7 @@ set(ISO_SWEEP_RUN_CASES
   rows_identical_for_any_thread_count
   optimize_rows_identical
   stop_then_resume
+  optimize_stop_then_resume
   torn_journal_lines_rerun
   changed_sweep_refused_unless_restart
   failed_cases_recorded
@@ -17,6 +18,7 @@ set(ISO_SWEEP_RUN_CASES
   wilson_interval_known_values
   corners_scale_frequencies
   baseline_lists_changed_cases
+  pictures_of_a_constant_mode
 )
 iso_add_test_program(test_sweep_run SOURCES test_sweep_run.c CASES ${ISO_SWEEP_RUN_CASES})
 foreach(c ${ISO_SWEEP_RUN_CASES})

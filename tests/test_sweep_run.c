@@ -398,6 +398,45 @@ done:
   tmp_clean();
 }
 
+/* Ctrl-C during optimize cases that use their whole budget: the cases cut
+ * short are not recorded, and the resumed run's files equal an
+ * uninterrupted run's. */
+static void optimize_stop_then_resume(void)
+{
+  const char *dir = tmp_dir();
+  char path[1024], a[1024], b[1024];
+  path_of(path, sizeof path, dir, "o.yaml");
+  path_of(a, sizeof a, dir, "full");
+  path_of(b, sizeof b, dir, "stopped");
+  /* a grommet family too soft for the z band: every case spends its budget */
+  write_text(path,
+             "base: %s/problems/avionics_box_si.yaml\naction: optimize\nplan: monte_carlo\n"
+             "samples: 6\nseed: 5\nparameters:\n"
+             "  - {field: design.kz.hi, range: {from: 40000, to: 60000}}\n",
+             ISO_SOURCE_DIR);
+  iso_sweep *s = load_sweep(path);
+  if (s) {
+    iso_sweep_run_stats st;
+    ASSERT_EQ_INT(run_sweep(s, a, 2, 0, &st), ISO_OK);
+    ASSERT_EQ_INT(st.unmet, 6);
+    stop_now = 0;
+    stop_after = 1;
+    iso_sweep_run_options o = {2, 0, &stop_now, stop_when, NULL, 0.001};
+    ASSERT_EQ_INT(iso_sweep_run(s, b, &o, &st), ISO_EINTERRUPTED);
+    ASSERT_TRUE(st.done >= 1 && st.done < 6);
+    char jp[1100];
+    path_of(jp, sizeof jp, b, "journal");
+    size_t len;
+    char *j = read_all(jp, &len);
+    ASSERT_TRUE(j && !strstr(j, "interrupted"));
+    free(j);
+    ASSERT_EQ_INT(run_sweep(s, b, 2, 0, &st), ISO_OK);
+    same_results(a, b);
+  }
+  iso_sweep_free(s);
+  tmp_clean();
+}
+
 /* A journal cut in the middle of its last line and with one flipped byte
  * in an earlier line (a power loss): both lines fail their check, the
  * journal is cut before the first of them, those cases run again, and the
@@ -760,11 +799,37 @@ static void baseline_lists_changed_cases(void)
   tmp_clean();
 }
 
+/* A mode the parameters do not move has values within rounding of each
+ * other (55.039061062631546 and ...554 Hz): its histogram and scatter axes
+ * must still be drawn (PLplot's svg device used to loop forever on them). */
+static void pictures_of_a_constant_mode(void)
+{
+  const char *dir = tmp_dir();
+  enum { N = 12 };
+  double v[6][N], x[N];
+  const double *f[6];
+  for (int j = 0; j < 6; j++) {
+    for (int i = 0; i < N; i++)
+      v[j][i] = j == 2 ? 55.039061062631546 + 8e-15 * (i % 3) : 10.0 * (j + 1) + 0.37 * i;
+    f[j] = v[j];
+  }
+  for (int i = 0; i < N; i++)
+    x[i] = i < N / 2 ? 4.5 : nextafter(4.5, 5.0);
+  char h[1024], sc[1024];
+  path_of(h, sizeof h, dir, "h.svg");
+  path_of(sc, sizeof sc, dir, "s.svg");
+  ASSERT_EQ_INT(iso__plot_sweep_histograms(h, f, N, "constant f3"), ISO_OK);
+  ASSERT_EQ_INT(iso__plot_sweep_scatter(sc, x, f, N, "x", 100), ISO_OK);
+  ASSERT_TRUE(access(h, F_OK) == 0 && access(sc, F_OK) == 0);
+  tmp_clean();
+}
+
 static const test_case cases[] = {
     {"number_format_matches_printf", number_format_matches_printf},
     {"rows_identical_for_any_thread_count", rows_identical_for_any_thread_count},
     {"optimize_rows_identical", optimize_rows_identical},
     {"stop_then_resume", stop_then_resume},
+    {"optimize_stop_then_resume", optimize_stop_then_resume},
     {"torn_journal_lines_rerun", torn_journal_lines_rerun},
     {"changed_sweep_refused_unless_restart", changed_sweep_refused_unless_restart},
     {"failed_cases_recorded", failed_cases_recorded},
@@ -773,6 +838,7 @@ static const test_case cases[] = {
     {"wilson_interval_known_values", wilson_interval_known_values},
     {"corners_scale_frequencies", corners_scale_frequencies},
     {"baseline_lists_changed_cases", baseline_lists_changed_cases},
+    {"pictures_of_a_constant_mode", pictures_of_a_constant_mode},
 };
 
 TEST_MAIN(cases)

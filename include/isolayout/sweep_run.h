@@ -91,12 +91,14 @@ typedef struct iso_sweep_summary {
 } iso_sweep_summary;
 
 /* Reads dir/results.csv (and baseline_dir/results.csv when baseline_dir is
- * not NULL) and writes dir/summary.md with min / p5 / p50 / p95 / max of
- * every input and output column, the outcomes, the yield (tolerance
- * studies), the worst case and the baseline comparison, plus the pictures
- * frequencies.svg (a histogram per mode) and scatter_<column>.svg (the
- * first parameters against the six frequencies); the changed cases also go
- * to dir/baseline_changes.csv.  OUT: *sum (may be NULL); message (may be
+ * not NULL) and writes dir/summary.md: the outcomes, the yield (tolerance
+ * studies), the goals, the worst case (largest objective), min / p5 / p50 /
+ * p95 / max of every parameter and output column, the share of ok cases in
+ * each quarter of every parameter, the most common reasons and the
+ * baseline comparison; plus the pictures frequencies.svg (a histogram per
+ * mode) and scatter_<column>.svg (the first three parameters against the
+ * six frequencies).  The changed cases also go to
+ * dir/baseline_changes.csv.  The same results give the same bytes.  OUT: *sum (may be NULL); message (may be
  * NULL) says what went wrong.  Returns ISO_OK, ISO_EIO (a file cannot be
  * read or written, or results.csv is not a sweep's), ISO_ENOMEM.  A picture
  * that cannot be drawn is left out and noted in summary.md. */
