@@ -17,6 +17,27 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 find_package(NLopt REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
+# The LAPACK and BLAS behind LAPACKE: the reference implementation (Debian's
+# liblapack3 and libblas3, kept in their own directories for the
+# alternatives system), found at run time through a DT_RPATH that also
+# serves liblapacke's own dependencies.  For 6x6 problems it is as fast as
+# OpenBLAS, takes no global lock (OpenBLAS serializes its buffer allocation,
+# which held two sweep threads to 1.4x), and its bits do not depend on the
+# CPU's BLAS kernels, so the committed results reproduce.  OFF: whatever
+# libblas.so.3 / liblapack.so.3 the system's alternatives select.
+option(ISOLAYOUT_REFERENCE_LAPACK "Run on the reference LAPACK/BLAS whatever the system's alternatives select" ON)
+set(ISO_LAPACK_RPATH "")
+if(ISOLAYOUT_REFERENCE_LAPACK)
+  set(ISO_MULTIARCH_LIBDIR /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
+  if(EXISTS ${ISO_MULTIARCH_LIBDIR}/lapack/liblapack.so.3 AND EXISTS ${ISO_MULTIARCH_LIBDIR}/blas/libblas.so.3)
+    set(ISO_LAPACK_RPATH "${ISO_MULTIARCH_LIBDIR}/lapack:${ISO_MULTIARCH_LIBDIR}/blas")
+    message(STATUS "isolayout: reference LAPACK/BLAS through RPATH ${ISO_LAPACK_RPATH}")
+  else()
+    message(WARNING "isolayout: no reference LAPACK/BLAS under ${ISO_MULTIARCH_LIBDIR}/{lapack,blas} "
+                    "(Debian liblapack3, libblas3); using the system's default")
+  endif()
+endif()
+
 set(ISO_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wno-sign-conversion
     -Wstrict-prototypes -Wmissing-prototypes -Wpointer-arith -Wformat=2)
 if(ISOLAYOUT_WERROR)
@@ -60,6 +81,12 @@ target_include_directories(isolayout
 target_link_libraries(isolayout PUBLIC PkgConfig::LAPACKE PRIVATE PkgConfig::FYAML PkgConfig::PLPLOT NLopt::nlopt Threads::Threads m ${CMAKE_DL_LIBS})
 target_compile_options(isolayout PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
 set_target_properties(isolayout PROPERTIES C_VISIBILITY_PRESET hidden VERSION ${PROJECT_VERSION})
+if(ISO_LAPACK_RPATH)
+  # Every program linked with the library (the CLI, tests, benchmarks, and
+  # users' programs through the exported target).  DT_RPATH, not RUNPATH:
+  # only DT_RPATH applies to the libraries liblapacke itself loads.
+  target_link_options(isolayout INTERFACE "LINKER:--disable-new-dtags" "LINKER:-rpath,${ISO_LAPACK_RPATH}")
+endif()
 
 add_executable(isolayout_cli
   src/cli/main.c

@@ -299,13 +299,6 @@ ENV_ARGS=(-i
 for v in http_proxy https_proxy no_proxy HTTP_PROXY HTTPS_PROXY NO_PROXY; do
   [[ -n "${!v:-}" ]] && ENV_ARGS+=("$v=${!v}")
 done
-# The machine's OpenBLAS settings are part of the machine, not of the
-# session: they choose OpenBLAS's kernels, and with them the last bits of a
-# solve, which the committed results (results.* tests) reproduce exactly.
-for v in OPENBLAS_CORETYPE OPENBLAS_L2_SIZE; do
-  [[ -n "${!v:-}" ]] && ENV_ARGS+=("$v=${!v}")
-done
-
 log "running in the fresh root: $FRESH_CMD"
 t1=$(date +%s)
 run_waited timeout --kill-after=30 "$CMD_TIMEOUT" \

@@ -16,9 +16,10 @@ set -euo pipefail
 #   build-essential        gcc, make, libc6-dev
 #   cmake, pkg-config      build system; pkg-config modules used:
 #                          lapacke, libfyaml, nlopt, plplot (+ ompi-c / MPI via CMake)
-#   liblapacke-dev, liblapack-dev, libblas-dev   LAPACKE / LAPACK / BLAS
-#   libopenblas-dev        the BLAS/LAPACK in use everywhere (CI, fresh root, dev
-#                          machines), so committed results reproduce bit for bit
+#   liblapacke-dev, liblapack-dev, libblas-dev   LAPACKE and the reference
+#                          LAPACK / BLAS it runs on (CMakeLists.txt points the
+#                          programs at them, whatever else is installed), so
+#                          committed results reproduce bit for bit
 #   libnlopt-dev           optimiser
 #   libfyaml-dev           YAML problem files
 #   libplplot-dev          plotting; plplot-driver-cairo gives the pngcairo /
@@ -32,7 +33,6 @@ PKGS=(
   liblapacke-dev
   liblapack-dev
   libblas-dev
-  libopenblas-dev
   libnlopt-dev
   libfyaml-dev
   libplplot-dev

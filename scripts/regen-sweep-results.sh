@@ -11,7 +11,7 @@ cd "$ROOT_DIR"
 BIN="${ISOLAYOUT_BIN:-build/isolayout}"
 scratch="$(mktemp -d)"
 trap 'rm -rf "$scratch"' EXIT
-for sweep in nightly_sweep tolerance_sweep; do
+for sweep in $(cat results/SWEEPS); do
   echo "==> $sweep"
   status=0
   "$BIN" sweep "problems/$sweep.yaml" --out "$scratch/$sweep" || status=$?

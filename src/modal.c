@@ -10,8 +10,7 @@
  *   C y = lambda y             (dsyev, QL/QR on the tridiagonal form)
  *   phi = L^-T y               (the back-transformation dsygv performs)
  * so phi^T M phi = y^T y = 1.  dsyev's scratch is sized by one lwork query;
- * a solve allocates nothing and makes no locking BLAS-3 call (OpenBLAS's
- * dpotrf/dtrsm take a mutex per call, which costs more than a 6x6 solve).
+ * a solve allocates nothing and, when M is unchanged, calls dsyev alone.
  *
  * Storage: LAPACK is called column-major on symmetric or triangular data
  * whose row-major view is documented at each call.  dsyev returns the
@@ -43,8 +42,10 @@ struct iso_modal_work {
   double *work;
 };
 
-/* OpenBLAS's threads make a 6x6 solve slower; pin it to one thread when it
- * is the BLAS in use (looked up at run time, so any LAPACK works). */
+/* The build runs on the reference BLAS (CMakeLists.txt); a build made with
+ * ISOLAYOUT_REFERENCE_LAPACK=OFF may get OpenBLAS, whose threads make a 6x6
+ * solve slower: pin it to one thread when it is the BLAS in use (looked up
+ * at run time, so any LAPACK works). */
 static void single_thread_blas(void)
 {
   void (*set_threads)(int);

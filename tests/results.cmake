@@ -1,8 +1,17 @@
-# The committed results/<study>/ must match what the code produces.
+# The committed results/<study>/ must match what the code produces: the
+# design studies listed in results/STUDIES (optimize) and the worked sweeps
+# in results/SWEEPS (their summary.md and pictures).
 file(STRINGS ${PROJECT_SOURCE_DIR}/results/STUDIES ISO_STUDIES)
 foreach(study ${ISO_STUDIES})
   add_test(NAME results.${study}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/results_match.sh $<TARGET_FILE:isolayout_cli>
             ${PROJECT_SOURCE_DIR} ${study})
   set_tests_properties(results.${study} PROPERTIES TIMEOUT 300)
+endforeach()
+file(STRINGS ${PROJECT_SOURCE_DIR}/results/SWEEPS ISO_SWEEPS)
+foreach(sweep ${ISO_SWEEPS})
+  add_test(NAME results.${sweep}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/results_match.sh $<TARGET_FILE:isolayout_cli>
+            ${PROJECT_SOURCE_DIR} ${sweep} sweep)
+  set_tests_properties(results.${sweep} PROPERTIES TIMEOUT 600 LABELS sweep)
 endforeach()

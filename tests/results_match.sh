@@ -1,18 +1,31 @@
 #!/bin/sh
-# results_match.sh BIN ROOT STUDY - re-runs a shipped design study and
-# compares every file with the committed results/STUDY/.  Only the wall
-# time (summary.json wall_seconds, report.md "wall time") and the path of
-# best.yaml may differ.  Regenerate with scripts/regen-results.sh.
+# results_match.sh BIN ROOT STUDY [sweep] - re-runs a shipped study and
+# compares every file with the committed results/STUDY/.
+#   design study (optimize): every file; only the wall time (summary.json
+#     wall_seconds, report.md "wall time") and the path of best.yaml may
+#     differ.  Regenerate with scripts/regen-results.sh.
+#   sweep: summary.md and the pictures (the row files are not committed).
+#     Regenerate with scripts/regen-sweep-results.sh.
 set -u
-bin=$1 root=$2 study=$3
+bin=$1 root=$2 study=$3 kind=${4:-optimize}
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 committed="$root/results/$study"
-[ -d "$committed" ] || { echo "missing $committed (run scripts/regen-results.sh)"; exit 1; }
-(cd "$root" && "$bin" optimize "problems/$study.yaml" --out "$tmp/out") >"$tmp/stdout" 2>"$tmp/stderr"
-st=$?
-if [ $st -ne 0 ]; then
-  echo "optimize $study exited $st (the shipped studies must be satisfied)"; cat "$tmp/stderr"; exit 1
+[ -d "$committed" ] || { echo "missing $committed (run the regen script)"; exit 1; }
+if [ "$kind" = sweep ]; then
+  # A sweep exits 1 when some case is unmet, which the shipped sweeps expect.
+  (cd "$root" && "$bin" sweep "problems/$study.yaml" --out "$tmp/out") >"$tmp/stdout" 2>"$tmp/stderr"
+  st=$?
+  if [ $st -gt 1 ]; then
+    echo "sweep $study exited $st"; cat "$tmp/stderr"; exit 1
+  fi
+  rm -f "$tmp/out/results.csv" "$tmp/out/results.jsonl" "$tmp/out/journal" "$tmp/out/sweep.id"
+else
+  (cd "$root" && "$bin" optimize "problems/$study.yaml" --out "$tmp/out") >"$tmp/stdout" 2>"$tmp/stderr"
+  st=$?
+  if [ $st -ne 0 ]; then
+    echo "optimize $study exited $st (the shipped studies must be satisfied)"; cat "$tmp/stderr"; exit 1
+  fi
 fi
 normalize() {
   sed -e 's/"wall_seconds": [0-9.e+-]*/"wall_seconds": T/' \
