@@ -91,6 +91,7 @@ endif()
 add_executable(isolayout_cli
   src/cli/main.c
   src/cli/cli_util.c
+  src/cli/cli_sweep.c
   src/cli/cmd_modes.c
   src/cli/cmd_frf.c
   src/cli/cmd_bench.c

@@ -13,6 +13,11 @@
 #include "isolayout/design.h"
 #include "isolayout/objective.h"
 #include "isolayout/optimize.h"
+#include "isolayout/environment.h"
+#include "isolayout/report.h"
+#include "isolayout/sweep.h"
+#include "isolayout/sweep_run.h"
+/* isolayout/sweep_mpi.h: only in a build with ISOLAYOUT_MPI=ON. */
 
 #define ISOLAYOUT_VERSION "0.1.0"
 

@@ -32,19 +32,13 @@
 #include "isolayout/sweep.h"
 #include "model_int.h"
 #include "problem_int.h"
+#include "sweep_int.h"
 
 #define MAX_SAMPLES 100000000.0      /* 10^8 cases for the random plans */
 #define MAX_LHS_ENTRIES 100000000.0  /* samples x range parameters (permutations) */
 #define MAX_GRID_CASES 1000000000.0  /* 10^9 grid cases */
 #define MAX_SEED 9007199254740992.0  /* 2^53: every integer up to it is exact */
 #define TWO_PI 6.283185307179586476925286766559
-
-/* The outputs a sweep reports (bits); the runner reads them with
- * iso__sweep_outputs(). */
-#define ISO__SWEEP_OUT_FREQUENCIES 1u
-#define ISO__SWEEP_OUT_GOALS 2u
-#define ISO__SWEEP_OUT_OBJECTIVE 4u
-#define ISO__SWEEP_OUT_VARIABLES 8u
 
 /* ---- the sweep ----------------------------------------------------------- */
 
@@ -105,8 +99,6 @@ struct iso_sweep {
   size_t n_refresh;
   size_t *refresh;   /* isolators whose stiffness or rotation a parameter sets */
 };
-
-unsigned iso__sweep_outputs(const iso_sweep *s);
 
 static char *dup_str(const char *s)
 {

@@ -27,8 +27,17 @@ void iso__sweep_worker_free(iso_sweep_worker *w);
 /* Runs case i.  OUT: *line, *len: its journal line (owned by w, valid until
  * the next call).  Returns the outcome (0, 1, 2). */
 int iso__sweep_run_case(iso_sweep_worker *w, size_t i, const char **line, size_t *len);
-/* The CSV header row (no newline) of the sweep's results.csv. */
-const char *iso__sweep_csv_header(const iso_sweep *s);
+/* The CSV header row of results.csv (no newline), malloc'ed: the caller
+ * frees it.  NULL when out of memory. */
+char *iso__sweep_csv_header(const iso_sweep *s);
+/* The outputs a sweep file asks for (its `outputs:` key; sweep.c reads it):
+ * frequencies alone by default, and with a design the rest too.
+ * Environment summaries are always written for action response. */
+#define ISO__SWEEP_OUT_FREQUENCIES 1u
+#define ISO__SWEEP_OUT_GOALS 2u
+#define ISO__SWEEP_OUT_OBJECTIVE 4u
+#define ISO__SWEEP_OUT_VARIABLES 8u
+unsigned iso__sweep_outputs(const iso_sweep *s);
 
 typedef struct iso_journal iso_journal;
 
@@ -40,6 +49,7 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart,
 int iso__journal_done(const iso_journal *j, size_t i);
 size_t iso__journal_count(const iso_journal *j);    /* finished cases */
 size_t iso__journal_failures(const iso_journal *j); /* outcome 2 among them */
+size_t iso__journal_unmet(const iso_journal *j);    /* outcome 1 among them */
 /* Appends one line (thread-safe); fsync at most every half second. */
 iso_status iso__journal_append(iso_journal *j, const char *line, size_t len);
 /* Writes DIR/results.csv and DIR/results.jsonl in case order (temp + rename)

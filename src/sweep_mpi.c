@@ -438,33 +438,6 @@ static void run_here(coordinator *c, iso_sweep_worker *w, const volatile sig_ato
   }
 }
 
-/* Unmet cases in DIR/journal.  The journal API counts the failures only;
- * after iso__journal_open() the file holds exactly the finished cases'
- * lines, "<i>\t<outcome>\t..." (sweep_int.h). */
-static size_t journal_unmet(const char *dir)
-{
-  char path[1100];
-  snprintf(path, sizeof path, "%s/journal", dir);
-  FILE *f = fopen(path, "rb");
-  if (!f)
-    return 0;
-  char buf[16384];
-  size_t unmet = 0, n;
-  int tabs = 0; /* tabs seen in the current line, up to 2 */
-  while ((n = fread(buf, 1, sizeof buf, f)) > 0)
-    for (size_t k = 0; k < n; k++) {
-      if (buf[k] == '\n')
-        tabs = 0;
-      else if (tabs == 1) {
-        unmet += buf[k] == '1';
-        tabs = 2;
-      } else if (tabs == 0 && buf[k] == '\t')
-        tabs = 1;
-    }
-  fclose(f);
-  return unmet;
-}
-
 /* ---- entry ---------------------------------------------------------------- */
 
 iso_status iso_sweep_run_mpi(const iso_sweep *s, const char *dir,
@@ -548,7 +521,7 @@ iso_status iso_sweep_run_mpi(const iso_sweep *s, const char *dir,
       if (st == ISO_OK) {
         stats->resumed = stats->done = iso__journal_count(c.j);
         stats->failed = iso__journal_failures(c.j);
-        stats->unmet = journal_unmet(dir);
+        stats->unmet = iso__journal_unmet(c.j);
         stats->ok = stats->done - stats->failed - stats->unmet;
         c.left = c.count - stats->resumed;
       }

@@ -50,6 +50,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
 #include <time.h>
@@ -62,15 +63,6 @@
 #include "isolayout/sweep_run.h"
 #include "sweep_int.h"
 #include "sweep_run_int.h"
-
-/* The outputs a sweep file asks for (its `outputs:` key), as sweep.c
- * numbers them; frequencies and, with a design, the rest by default.
- * Environment summaries are always written for action response. */
-unsigned iso__sweep_outputs(const iso_sweep *s);
-#define OUT_FREQUENCIES 1u
-#define OUT_GOALS 2u
-#define OUT_OBJECTIVE 4u
-#define OUT_VARIABLES 8u
 
 #define JOURNAL_BATCH ((size_t)64 << 10) /* bytes of lines written at once */
 #define JOURNAL_BATCH_SECONDS 0.25       /* oldest pending line */
@@ -348,13 +340,13 @@ static void build_header(const iso_sweep *s, sbuf *b)
     sb_csv_text(b, name);
   }
   unsigned out = iso__sweep_outputs(s);
-  if (out & OUT_FREQUENCIES)
+  if (out & ISO__SWEEP_OUT_FREQUENCIES)
     sb_puts(b, ",f1,f2,f3,f4,f5,f6");
-  if (out & OUT_OBJECTIVE)
+  if (out & ISO__SWEEP_OUT_OBJECTIVE)
     sb_puts(b, ",objective");
-  if (out & OUT_GOALS)
+  if (out & ISO__SWEEP_OUT_GOALS)
     sb_puts(b, ",goals_met,goals");
-  if (act == ISO_SWEEP_OPTIMIZE && d && (out & OUT_VARIABLES)) {
+  if (act == ISO_SWEEP_OPTIMIZE && d && (out & ISO__SWEEP_OUT_VARIABLES)) {
     sb_puts(b, ",evaluations");
     for (size_t v = 0; v < iso_design_variable_count(d); v++) {
       snprintf(name, sizeof name, "best.%s", iso_design_variable(d, v)->name);
@@ -376,45 +368,15 @@ static void build_header(const iso_sweep *s, sbuf *b)
     }
 }
 
-/* The header is a pure function of the sweep, returned as a pointer that
- * stays valid: each distinct text is kept once for the life of the process
- * (a few hundred bytes per distinct sweep), found again by comparing the
- * freshly built text.  The one piece of static state here, behind a mutex. */
-typedef struct header_text {
-  struct header_text *next;
-  char text[];
-} header_text;
-
-static pthread_mutex_t header_mu = PTHREAD_MUTEX_INITIALIZER;
-static header_text *headers;
-
-const char *iso__sweep_csv_header(const iso_sweep *s)
+char *iso__sweep_csv_header(const iso_sweep *s)
 {
-  if (!s)
-    return NULL;
   sbuf b = {0};
   build_header(s, &b);
   if (b.oom) {
     sb_free(&b);
     return NULL;
   }
-  const char *out = NULL;
-  pthread_mutex_lock(&header_mu);
-  for (header_text *h = headers; h && !out; h = h->next)
-    if (strcmp(h->text, b.p) == 0)
-      out = h->text;
-  if (!out) {
-    header_text *h = malloc(sizeof *h + b.len + 1);
-    if (h) {
-      memcpy(h->text, b.p, b.len + 1);
-      h->next = headers;
-      headers = h;
-      out = h->text;
-    }
-  }
-  pthread_mutex_unlock(&header_mu);
-  sb_free(&b);
-  return out;
+  return b.p;
 }
 
 /* ---- worker ------------------------------------------------------------------ */
@@ -442,7 +404,7 @@ struct iso_sweep_worker {
   const iso_sweep *s;
   const iso_problem *p;
   iso_sweep_action action;
-  unsigned outputs;    /* OUT_* */
+  unsigned outputs;    /* ISO__SWEEP_OUT_* */
   size_t n_col, n_var, n_env;
   double *values;      /* [n_col] the case's parameters */
   iso_model *m;        /* the case's layout */
@@ -958,17 +920,17 @@ static void format_line(iso_sweep_worker *w, size_t i)
     put_number(w, w->values[c], w->json_col[c] + (c ? 0 : 2));
   sb_putc(J, '}');
   /* frequencies, objective, goals */
-  if (w->outputs & OUT_FREQUENCIES) {
+  if (w->outputs & ISO__SWEEP_OUT_FREQUENCIES) {
     sb_puts(J, ", \"frequencies_hz\": [");
     for (int j = 0; j < 6; j++)
       put_number(w, r->have_modes ? r->freq[j] : NAN, j ? ", " : NULL);
     sb_puts(J, "]");
   }
-  if (w->outputs & OUT_OBJECTIVE)
+  if (w->outputs & ISO__SWEEP_OUT_OBJECTIVE)
     put_number(w, r->objective, ", \"objective\": ");
-  if (w->outputs & OUT_GOALS)
+  if (w->outputs & ISO__SWEEP_OUT_GOALS)
     format_goals(w);
-  if (w->action == ISO_SWEEP_OPTIMIZE && w->d && (w->outputs & OUT_VARIABLES))
+  if (w->action == ISO_SWEEP_OPTIMIZE && w->d && (w->outputs & ISO__SWEEP_OUT_VARIABLES))
     format_variables(w);
   if (w->action == ISO_SWEEP_RESPONSE)
     format_environments(w);
@@ -1072,6 +1034,7 @@ struct iso_journal {
   char dir[1024];
   char path[1100];     /* DIR/journal */
   int fd;
+  int lock_fd;         /* DIR/.lock, flock()ed while the journal is open */
   size_t n;            /* cases */
   unsigned char *state; /* [n]: 0 not finished, else 1 + outcome */
   atomic_size_t count, failures, unmet;
@@ -1280,32 +1243,60 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart, i
   uint64_t fp = iso_sweep_fingerprint(s);
   unsigned long long found = 0;
   char path[1100];
+  /* One run per directory: two at once would each run the cases the other
+   * has not recorded yet.  The lock file is never removed, so every run
+   * locks the same file; the kernel releases the lock when a run ends,
+   * however it ends. */
+  snprintf(path, sizeof path, "%s/.lock", dir);
+  int lock_fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (lock_fd < 0)
+    return set_msg(message, message_size, ISO_EIO, "cannot open %s: %s", path, strerror(errno));
+  if (flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
+    iso_status st =
+        errno == EWOULDBLOCK
+            ? set_msg(message, message_size, ISO_EBUSY,
+                      "%s is in use by another isolayout sweep (wait for it, or give another "
+                      "--out)",
+                      dir)
+            : set_msg(message, message_size, ISO_EIO, "cannot lock %s: %s", path,
+                      strerror(errno));
+    close(lock_fd);
+    return st;
+  }
   snprintf(path, sizeof path, "%s/journal", dir);
   int id = check_id(dir, fp, n, &found);
+  iso_status refused = ISO_OK;
   if (!restart && id == 0)
-    return set_msg(message, message_size, ISO_EINVAL,
-                   "%s holds the cases of a different sweep (fingerprint %016llx, this sweep "
-                   "%016llx)",
-                   dir, found, (unsigned long long)fp);
-  if (!restart && id < 0 && access(path, F_OK) == 0)
-    return set_msg(message, message_size, ISO_EINVAL,
-                   "%s holds a journal but no sweep.id: not this sweep's", dir);
-  if (restart || id != 1) {
-    for (size_t k = 0; k < sizeof cleared_files / sizeof cleared_files[0]; k++) {
+    refused = set_msg(message, message_size, ISO_EINVAL,
+                      "%s holds the cases of a different sweep (fingerprint %016llx, this "
+                      "sweep %016llx)",
+                      dir, found, (unsigned long long)fp);
+  else if (!restart && id < 0 && access(path, F_OK) == 0)
+    refused = set_msg(message, message_size, ISO_EINVAL,
+                      "%s holds a journal but no sweep.id: not this sweep's", dir);
+  else if (restart || id != 1) {
+    for (size_t k = 0; k < sizeof cleared_files / sizeof cleared_files[0] && !refused; k++) {
       char f[1100];
       snprintf(f, sizeof f, "%s/%s", dir, cleared_files[k]);
       if (unlink(f) != 0 && errno != ENOENT)
-        return set_msg(message, message_size, ISO_EIO, "cannot remove %s: %s", f,
-                       strerror(errno));
+        refused = set_msg(message, message_size, ISO_EIO, "cannot remove %s: %s", f,
+                          strerror(errno));
     }
-    if (write_id(dir, fp, n) != 0)
-      return set_msg(message, message_size, ISO_EIO, "cannot write %s/sweep.id: %s", dir,
-                     strerror(errno));
+    if (!refused && write_id(dir, fp, n) != 0)
+      refused = set_msg(message, message_size, ISO_EIO, "cannot write %s/sweep.id: %s", dir,
+                        strerror(errno));
+  }
+  if (refused) {
+    close(lock_fd);
+    return refused;
   }
 
   iso_journal *j = calloc(1, sizeof *j);
-  if (!j)
+  if (!j) {
+    close(lock_fd);
     return ISO_ENOMEM;
+  }
+  j->lock_fd = lock_fd;
   j->fd = -1;
   snprintf(j->dir, sizeof j->dir, "%s", dir);
   snprintf(j->path, sizeof j->path, "%s", path);
@@ -1373,7 +1364,7 @@ size_t iso__journal_failures(const iso_journal *j)
 {
   return atomic_load(&((iso_journal *)j)->failures);
 }
-static size_t journal_unmet(const iso_journal *j)
+size_t iso__journal_unmet(const iso_journal *j)
 {
   return atomic_load(&((iso_journal *)j)->unmet);
 }
@@ -1584,9 +1575,6 @@ iso_status iso__journal_finish(iso_journal *j, const iso_sweep *s)
     return st;
   if (iso__journal_count(j) != j->n)
     return ISO_EINVAL;
-  const char *head = iso__sweep_csv_header(s);
-  if (!head)
-    return ISO_ENOMEM;
   struct stat sb;
   if (fstat(j->fd, &sb) != 0)
     return ISO_EIO;
@@ -1628,6 +1616,9 @@ iso_status iso__journal_finish(iso_journal *j, const iso_sweep *s)
   if (st == ISO_OK && found != j->n)
     st = ISO_EIO;
   /* The two files at once: each is mostly copying and its fsync. */
+  char *head = st == ISO_OK ? iso__sweep_csv_header(s) : NULL;
+  if (st == ISO_OK && !head)
+    st = ISO_ENOMEM;
   if (st == ISO_OK) {
     results_file jr = {j, "results.jsonl", NULL, map, json_off, json_len, ISO_OK};
     pthread_t t;
@@ -1643,6 +1634,7 @@ iso_status iso__journal_finish(iso_journal *j, const iso_sweep *s)
   if (st == ISO_OK)
     sync_dir(j->dir);
   unmap_all(map, size);
+  free(head);
   free(seen);
   free(off);
   return st;
@@ -1656,6 +1648,8 @@ void iso__journal_close(iso_journal *j)
     journal_flush(j);
   if (j->fd >= 0)
     close(j->fd);
+  if (j->lock_fd >= 0)
+    close(j->lock_fd); /* releases the directory */
   if (j->have_mu)
     pthread_mutex_destroy(&j->mu);
   free(j->pending);
@@ -1738,10 +1732,12 @@ static void batch_free(out_batch *b)
 static void ordered_start(run_ctx *c, const char *dir)
 {
   ordered_out *o = &c->ord;
-  const char *head = iso__sweep_csv_header(c->s);
   static const char *const names[2] = {"results.csv", "results.jsonl"};
-  if (!head || pthread_mutex_init(&o->mu, NULL) != 0)
+  char *head = iso__sweep_csv_header(c->s);
+  if (!head || pthread_mutex_init(&o->mu, NULL) != 0) {
+    free(head);
     return;
+  }
   o->started = 1;
   atomic_store(&o->on, 1);
   for (int k = 0; k < 2; k++) {
@@ -1756,6 +1752,7 @@ static void ordered_start(run_ctx *c, const char *dir)
   }
   if (atomic_load(&o->on) && (fputs(head, o->f[0]) < 0 || fputc('\n', o->f[0]) < 0))
     atomic_store(&o->on, 0);
+  free(head);
 }
 
 /* Starts the writeback of what the results files hold so far (Linux;
@@ -1996,7 +1993,7 @@ static void report_progress(const iso_sweep_run_options *o, const run_ctx *c, do
   if (!o || !o->progress)
     return;
   iso_sweep_progress p = {iso__journal_count(c->j), c->n, iso__journal_failures(c->j),
-                          journal_unmet(c->j), atomic_load(&((run_ctx *)c)->ran),
+                          iso__journal_unmet(c->j), atomic_load(&((run_ctx *)c)->ran),
                           now_seconds() - t0};
   o->progress(&p, o->user);
 }
@@ -2111,7 +2108,7 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
   st->ran = atomic_load(&c.ran);
   st->done = iso__journal_count(j);
   st->failed = iso__journal_failures(j);
-  st->unmet = journal_unmet(j);
+  st->unmet = iso__journal_unmet(j);
   st->ok = st->done - st->failed - st->unmet;
   report_progress(o, &c, t0);
   if (status == ISO_OK && st->done < n) {

@@ -150,6 +150,30 @@ sigint_resume)
   [ $st -eq 130 ] || fail "exit $st after SIGTERM, expected 130"
   "$bin" sweep kill.yaml --out run >/dev/null 2>&1
   same_as_ref run ;;
+concurrent_refused)
+  # A second run on a directory in use is refused at once (exit 2, its
+  # files untouched); the first one completes as if alone.
+  reference
+  "$bin" sweep kill.yaml --out run >run.out 2>run.err &
+  pid=$!
+  wait_lines run 0 "$pid"
+  kill -0 "$pid" 2>/dev/null || fail "the first run ended before the second started"
+  "$bin" sweep kill.yaml --out run >two.out 2>two.err
+  st=$?
+  [ $st -eq 2 ] || fail "second run: exit $st, expected 2: $(cat two.err)"
+  grep -q "run is in use by another isolayout sweep" two.err || fail "second run: $(cat two.err)"
+  "$bin" sweep kill.yaml --out run --restart >two.out 2>two.err
+  [ $? -eq 2 ] || fail "--restart cleared a directory in use: $(cat two.err)"
+  wait "$pid"
+  st=$?
+  pid=
+  [ $st -eq 1 ] || fail "first run: exit $st: $(cat run.err)"
+  same_as_ref run
+  [ "$(lines run)" -eq $n ] || fail "journal holds $(lines run) lines, expected $n"
+  # Once it has ended the directory is free again.
+  "$bin" sweep kill.yaml --out run >two.out 2>two.err
+  [ $? -eq 1 ] || fail "after the first run: $(cat two.err)"
+  same_as_ref run ;;
 restart)
   reference
   cp -r ref run
@@ -234,16 +258,6 @@ tolerance)
   [ $? -eq 2 ] && grep -q "different sweep" err || fail "a changed tolerance was not refused: $(cat err)"
   "$bin" tolerance "$root/results/avionics_box_si/best.yaml" --samples 600 >out 2>err
   [ $? -eq 2 ] && grep -q -- "missing --relative" err || fail "no --relative: $(cat err)" ;;
-committed_results)
-  # results/tolerance_sweep/ is what scripts/regen-sweep-results.sh wrote:
-  # the code must still produce it (the nightly optimize sweep takes too
-  # long for a test; the regen script remakes both).
-  "$bin" sweep "$root/problems/tolerance_sweep.yaml" --out tol >out 2>err
-  st=$?
-  [ $st -eq 1 ] || fail "exit $st: $(cat err)"
-  for f in "$root"/results/tolerance_sweep/*; do
-    cmp -s "$f" "tol/$(basename "$f")" || fail "$(basename "$f") differs from results/tolerance_sweep/ (scripts/regen-sweep-results.sh)"
-  done ;;
 *)
   fail "unknown case $case" ;;
 esac

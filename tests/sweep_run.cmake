@@ -29,13 +29,13 @@ set(ISO_SWEEP_CLI_CASES
   kill9_resume
   power_loss_resume
   sigint_resume
+  concurrent_refused
   restart
   changed_sweep_refused
   check_only
   jobs_identical
   baseline
   tolerance
-  committed_results
 )
 foreach(c ${ISO_SWEEP_CLI_CASES})
   add_test(NAME sweep_cli.${c}

@@ -289,7 +289,7 @@ static void rows_identical_for_any_thread_count(void)
   iso_sweep_worker *w = iso__sweep_worker_new(s);
   ASSERT_TRUE(csv && w);
   if (csv && w) {
-    const char *head = iso__sweep_csv_header(s);
+    char *head = iso__sweep_csv_header(s);
     ASSERT_TRUE(head && strncmp(csv, head, strlen(head)) == 0 && csv[strlen(head)] == '\n');
     const char *row = strchr(csv, '\n') + 1;
     size_t commas_head = csv_fields(head, head + strlen(head));
@@ -312,6 +312,7 @@ static void rows_identical_for_any_thread_count(void)
       }
       row = eol + 1;
     }
+    free(head);
   }
   free(csv);
   iso__sweep_worker_free(w);
@@ -341,8 +342,9 @@ static void optimize_rows_identical(void)
     ASSERT_EQ_INT(run_sweep(s, d1, 1, 0, &st), ISO_OK);
     ASSERT_EQ_INT(run_sweep(s, d2, 2, 0, &st), ISO_OK);
     same_results(d1, d2);
-    const char *head = iso__sweep_csv_header(s);
+    char *head = iso__sweep_csv_header(s);
     ASSERT_TRUE(head && strstr(head, ",evaluations,best.xa,best.yb,best.zp,best.kxy,best.kz"));
+    free(head);
   }
   iso_sweep_free(s);
   tmp_clean();
@@ -580,7 +582,7 @@ static void response_columns(void)
   iso_sweep *s = load_sweep(path);
   if (s) {
     const iso_problem *p = iso_sweep_base(s);
-    const char *head = iso__sweep_csv_header(s);
+    char *head = iso__sweep_csv_header(s);
     ASSERT_TRUE(head != NULL);
     for (size_t e = 0; head && e < iso_problem_environment_count(p); e++) {
       char col[200];
@@ -590,6 +592,7 @@ static void response_columns(void)
       if (!strstr(head, col))
         FAILF("the header has no %s: %s", col, head);
     }
+    free(head);
     iso_sweep_run_stats st;
     ASSERT_EQ_INT(run_sweep(s, out, 2, 0, &st), ISO_OK);
     ASSERT_EQ_INT(st.failed, 0);

@@ -32,7 +32,8 @@ extern "C" {
   XX(ERANGE, -8, "value out of range")                                         \
   XX(ENOTFOUND, -9, "no such item")                                            \
   XX(ENONFINITE, -10, "result is not finite")                                  \
-  XX(EINTERRUPTED, -11, "interrupted")
+  XX(EINTERRUPTED, -11, "interrupted")                                         \
+  XX(EBUSY, -12, "in use by another run")
 
 typedef enum iso_status {
 #define XX(name, value, text) ISO_##name = (value),

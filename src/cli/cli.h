@@ -3,16 +3,18 @@
  * isolayout that prints, parses argv or decides exit statuses.
  *
  * Exit statuses: 0 success, 1 a result that is not what was asked for
- * (unmet goals), 2 bad input or usage, 3 a numerical failure.
+ * (unmet goals), 2 bad input or usage, 3 a numerical failure, 130 a sweep
+ * stopped by SIGINT or SIGTERM (run it again to continue).
  */
 #ifndef ISOLAYOUT_CLI_H
 #define ISOLAYOUT_CLI_H
 
+#include <signal.h>
 #include <stdio.h>
 
 #include "isolayout.h"
 
-enum { CLI_OK = 0, CLI_UNMET = 1, CLI_BAD_INPUT = 2, CLI_FAILED = 3 };
+enum { CLI_OK = 0, CLI_UNMET = 1, CLI_BAD_INPUT = 2, CLI_FAILED = 3, CLI_INTERRUPTED = 130 };
 
 /* Loads FILE or prints FILE:LINE:COL: error: ... and returns NULL. */
 iso_problem *cli_load(const char *path);
@@ -31,6 +33,22 @@ void cli_json_number(FILE *f, double v);
 void cli_json_array(FILE *f, const double *v, size_t n);
 /* Warns on stderr about rigid-body (0 Hz) modes. */
 void cli_warn_rigid(const char *path, const iso_modes *r);
+
+/* Sweeps (cli_sweep.c), threaded or under MPI.  SIGINT and SIGTERM set
+ * cli_stop_flag between cli_catch_stop() and cli_release_stop(). */
+extern volatile sig_atomic_t cli_stop_flag;
+typedef struct cli_stop_saved {
+  struct sigaction old_int, old_term;
+} cli_stop_saved;
+void cli_catch_stop(cli_stop_saved *saved);
+void cli_release_stop(const cli_stop_saved *saved);
+/* The progress bar on stderr: redrawn in place on a terminal (tty), else
+ * a line of its own. */
+void cli_sweep_progress(const iso_sweep_progress *p, int tty);
+/* A run's status as the exit status, with its message on stderr.
+ * own_message: an ISO_EINVAL message that needs no --restart hint. */
+int cli_sweep_status(const char *cmd, iso_status rs, size_t done, size_t total,
+                     const char *message, int own_message);
 
 int cmd_modes(int argc, char **argv);
 int cmd_check(int argc, char **argv);

@@ -28,16 +28,6 @@
 #include "isolayout/sweep.h"
 #include "isolayout/sweep_run.h"
 
-enum { CLI_INTERRUPTED = 130 };
-
-static volatile sig_atomic_t stop_flag;
-
-static void on_stop(int sig)
-{
-  (void)sig;
-  stop_flag = 1;
-}
-
 typedef struct sweep_args {
   const char *cmd;
   const char *path, *out, *baseline;
@@ -161,35 +151,10 @@ static void default_out(const char *path, const char *suffix, char *buf, size_t 
 
 /* ---- progress ------------------------------------------------------------ */
 
-static void clock_text(char *buf, size_t n, double s)
-{
-  if (!isfinite(s) || s < 0) {
-    snprintf(buf, n, "--:--");
-    return;
-  }
-  unsigned long t = (unsigned long)(s + 0.5);
-  if (t >= 3600)
-    snprintf(buf, n, "%lu:%02lu:%02lu", t / 3600, t / 60 % 60, t % 60);
-  else
-    snprintf(buf, n, "%lu:%02lu", t / 60, t % 60);
-}
-
 static void show_progress(const iso_sweep_progress *p, void *user)
 {
   (void)user;
-  enum { W = 28 };
-  double frac = p->total ? (double)p->done / (double)p->total : 1;
-  int fill = (int)(frac * W);
-  char bar[W + 1];
-  for (int k = 0; k < W; k++)
-    bar[k] = k < fill ? '#' : '.';
-  bar[W] = '\0';
-  double rate = p->elapsed_seconds > 0 ? (double)p->done_this_run / p->elapsed_seconds : 0;
-  char eta[32];
-  clock_text(eta, sizeof eta, rate > 0 ? (double)(p->total - p->done) / rate : NAN);
-  fprintf(stderr, "\r  [%s] %zu/%zu %5.1f %%  %.0f cases/s  ETA %s  failed %zu  unmet %zu ",
-          bar, p->done, p->total, 100 * frac, rate, eta, p->failures, p->unmet);
-  fflush(stderr);
+  cli_sweep_progress(p, 1);
 }
 
 /* ---- running -------------------------------------------------------------- */
@@ -200,40 +165,17 @@ static void show_progress(const iso_sweep_progress *p, void *user)
 static int run(const sweep_args *a, const iso_sweep *s, const char *dir,
                iso_sweep_run_stats *st)
 {
-  iso_sweep_run_options o = {a->jobs, a->restart, &stop_flag, NULL, NULL, 0.2};
+  iso_sweep_run_options o = {a->jobs, a->restart, &cli_stop_flag, NULL, NULL, 0.2};
   int tty = isatty(STDERR_FILENO);
   if (tty)
     o.progress = show_progress;
-  struct sigaction sa, old_int, old_term;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_stop;
-  sigemptyset(&sa.sa_mask);
-  stop_flag = 0;
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
+  cli_stop_saved saved;
+  cli_catch_stop(&saved);
   iso_status rc = iso_sweep_run(s, dir, &o, st);
-  sigaction(SIGINT, &old_int, NULL);
-  sigaction(SIGTERM, &old_term, NULL);
-  if (tty && rc != ISO_EINVAL)
+  cli_release_stop(&saved);
+  if (tty && rc != ISO_EINVAL && rc != ISO_EBUSY)
     fprintf(stderr, "\n");
-  switch (rc) {
-  case ISO_OK:
-    return CLI_OK;
-  case ISO_EINTERRUPTED:
-    fprintf(stderr,
-            "isolayout %s: interrupted: %zu of %zu cases done; run the same command again to "
-            "continue\n",
-            a->cmd, st->done, st->total);
-    return CLI_INTERRUPTED;
-  case ISO_EINVAL:
-    fprintf(stderr, "isolayout %s: error: %s; run with --restart to discard them, or choose "
-                    "another --out\n",
-            a->cmd, st->message);
-    return CLI_BAD_INPUT;
-  default:
-    fprintf(stderr, "isolayout %s: error: %s\n", a->cmd, st->message);
-    return CLI_FAILED;
-  }
+  return cli_sweep_status(a->cmd, rc, st->done, st->total, st->message, 0);
 }
 
 static void print_stats(const iso_sweep_run_stats *st)

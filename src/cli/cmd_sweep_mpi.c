@@ -29,16 +29,6 @@
 #include "isolayout/sweep_mpi.h"
 #include "isolayout/sweep_run.h"
 
-enum { CLI_INTERRUPTED = 130 };
-
-static volatile sig_atomic_t stop_flag;
-
-static void on_stop(int sig)
-{
-  (void)sig;
-  stop_flag = 1;
-}
-
 static long env_long(const char *name)
 {
   const char *v = getenv(name);
@@ -98,20 +88,7 @@ static void wait_politely(MPI_Request *r)
     }
 }
 
-/* ---- progress (as cmd_sweep.c shows it) ------------------------------------ */
-
-static void clock_text(char *buf, size_t n, double s)
-{
-  if (!isfinite(s) || s < 0) {
-    snprintf(buf, n, "--:--");
-    return;
-  }
-  unsigned long t = (unsigned long)(s + 0.5);
-  if (t >= 3600)
-    snprintf(buf, n, "%lu:%02lu:%02lu", t / 3600, t / 60 % 60, t % 60);
-  else
-    snprintf(buf, n, "%lu:%02lu", t / 60, t % 60);
-}
+/* ---- progress ------------------------------------------------------------ */
 
 /* On a terminal: the threaded command's progress bar.  Otherwise (a batch
  * job's log) one line a minute. */
@@ -128,50 +105,10 @@ static void show_progress(const iso_sweep_progress *p, void *user)
       return;
     ps->shown = p->elapsed_seconds;
   }
-  enum { W = 28 };
-  double frac = p->total ? (double)p->done / (double)p->total : 1;
-  int fill = (int)(frac * W);
-  char bar[W + 1];
-  for (int k = 0; k < W; k++)
-    bar[k] = k < fill ? '#' : '.';
-  bar[W] = '\0';
-  double rate = p->elapsed_seconds > 0 ? (double)p->done_this_run / p->elapsed_seconds : 0;
-  char eta[32];
-  clock_text(eta, sizeof eta, rate > 0 ? (double)(p->total - p->done) / rate : NAN);
-  fprintf(stderr, "%s  [%s] %zu/%zu %5.1f %%  %.0f cases/s  ETA %s  failed %zu  unmet %zu %s",
-          ps->tty ? "\r" : "", bar, p->done, p->total, 100 * frac, rate, eta, p->failures,
-          p->unmet, ps->tty ? "" : "\n");
-  fflush(stderr);
+  cli_sweep_progress(p, ps->tty);
 }
 
 /* ---- the command ------------------------------------------------------------ */
-
-/* Rank 0: the run's outcome as an exit status, with its message. */
-static int run_status(iso_status rs, const iso_sweep_mpi_stats *st)
-{
-  switch (rs) {
-  case ISO_OK:
-    return CLI_OK;
-  case ISO_EINTERRUPTED:
-    fprintf(stderr,
-            "isolayout sweep: interrupted: %zu of %zu cases done; run the same command again to "
-            "continue\n",
-            st->done, st->total);
-    return CLI_INTERRUPTED;
-  case ISO_EINVAL:
-    if (st->bad_rank >= 0)
-      fprintf(stderr, "isolayout sweep: error: %s\n", st->message);
-    else
-      fprintf(stderr, "isolayout sweep: error: %s; run with --restart to discard them, or "
-                      "choose another --out\n",
-              st->message);
-    return CLI_BAD_INPUT;
-  default:
-    fprintf(stderr, "isolayout sweep: error: %s\n",
-            st->message[0] ? st->message : iso_strerror(rs));
-    return CLI_FAILED;
-  }
-}
 
 /* Rank 0, after a complete run: summary.md, then the threaded command's
  * lines. */
@@ -283,31 +220,25 @@ int iso_cli_sweep_mpi(const char *path, const char *out, int restart, size_t job
                     "coordinates, each other rank runs one case at a time)\n",
             size);
 
-  struct sigaction sa, old_int, old_term;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_stop;
-  sigemptyset(&sa.sa_mask);
-  stop_flag = 0;
-  sigaction(SIGINT, &sa, &old_int);
-  sigaction(SIGTERM, &sa, &old_term);
+  cli_stop_saved saved;
+  cli_catch_stop(&saved);
   progress_state ps = {isatty(STDERR_FILENO), 0};
   iso_sweep_run_options o;
   memset(&o, 0, sizeof o);
   o.restart = restart;
-  o.stop = &stop_flag;
+  o.stop = &cli_stop_flag;
   o.progress = rank == 0 ? show_progress : NULL;
   o.user = &ps;
   o.progress_interval = 0.2;
   int tty = rank == 0 && ps.tty;
   iso_sweep_mpi_stats st;
   iso_status rs = iso_sweep_run_mpi(s, out, &o, &st);
-  sigaction(SIGINT, &old_int, NULL);
-  sigaction(SIGTERM, &old_term, NULL);
-  if (tty && rs != ISO_EINVAL)
+  cli_release_stop(&saved);
+  if (tty && rs != ISO_EINVAL && rs != ISO_EBUSY)
     fputc('\n', stderr);
 
   if (rank == 0) {
-    rc = run_status(rs, &st);
+    rc = cli_sweep_status("sweep", rs, st.done, st.total, st.message, st.bad_rank >= 0);
     if (rc == CLI_OK)
       rc = report(path, s, out, baseline, &st);
     fflush(stdout);
