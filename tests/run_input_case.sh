@@ -11,7 +11,8 @@
 #   - print nothing on stdout,
 #   - print exactly one line on stderr, "FILE:LINE:COL: error: MESSAGE", with
 #     MESSAGE containing MESSAGE-SUBSTRING,
-#   - leave the directory as it found it (create no file).
+#   - leave the directory as it found it (create no file)
+# (tests/input_case_check.sh checks a run).
 # POSIX sh and coreutils only.  Exit status 0 when every check passes.
 set -u
 
@@ -25,6 +26,7 @@ file=$3
 limit=${ISO_CASE_TIMEOUT:-14}
 
 case $cli in /*) ;; *) cli=$(pwd)/$cli ;; esac
+. "$(dirname "$0")/input_case_check.sh"
 case $dir in /*) ;; *) dir=$(pwd)/$dir ;; esac
 
 manifest=$dir/expected.txt
@@ -65,39 +67,7 @@ fail() {
 
 for cmd in check modes; do
   timeout -k 5 "$limit" "$cli" "$cmd" "$file" >"$tmp/stdout" 2>"$tmp/stderr" </dev/null
-  rc=$?
-  echo "== isolayout $cmd $file: exit status $rc; stderr:"
-  head -c 2000 "$tmp/stderr"
-  if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then
-    fail "no answer within $limit s (hang; killed by timeout)"
-    break
-  fi
-  if [ "$rc" -gt 128 ]; then
-    fail "crashed: exit status $rc (signal $((rc - 128)))"
-  elif [ "$rc" -ne 2 ]; then
-    fail "exit status $rc, expected 2"
-  fi
-  if [ -s "$tmp/stdout" ]; then
-    fail "stdout is not empty:"
-    head -c 2000 "$tmp/stdout" >&2
-  fi
-  nlines=$(awk 'END { print NR }' "$tmp/stderr")
-  first=$(head -n 1 "$tmp/stderr")
-  if [ "$nlines" -ne 1 ]; then
-    fail "stderr has $nlines lines, expected exactly one diagnostic line"
-  fi
-  case $first in
-    "$want_prefix"*) ;;
-    *) fail "stderr's first line does not start with '$want_prefix': '$first'" ;;
-  esac
-  case ${first#*: error: } in
-    *"$want_msg"*) ;;
-    *) fail "the message does not contain '$want_msg': '$first'" ;;
-  esac
-  after=$(ls -A)
-  if [ "$after" != "$before" ]; then
-    fail "the working directory changed: before '$before', after '$after'"
-  fi
+  check_bad_input_run $? "isolayout $cmd $file" || break
 done
 
 if [ "$failures" -ne 0 ]; then

@@ -14,9 +14,8 @@
 #        - print nothing on stdout,
 #        - print exactly one line on stderr, "REPORTED:LINE:COL: error:
 #          MESSAGE", with MESSAGE containing MESSAGE-SUBSTRING,
-#        - create no file in INPUTS_DIR.
-#      A CLI without the sweep command (it answers "unknown command
-#      'sweep'") skips this step with a note.
+#        - create no file in INPUTS_DIR
+#      (tests/input_case_check.sh checks a run).
 # POSIX sh and coreutils only.  Exit status 0 when every check passes.
 set -u
 
@@ -31,6 +30,7 @@ file=$4
 limit=${ISO_CASE_TIMEOUT:-14}
 
 case $checker in /*) ;; *) checker=$(pwd)/$checker ;; esac
+. "$(dirname "$0")/input_case_check.sh"
 case $cli in /*) ;; *) cli=$(pwd)/$cli ;; esac
 case $dir in /*) ;; *) dir=$(pwd)/$dir ;; esac
 
@@ -69,41 +69,7 @@ fi
 step=cli
 before=$(ls -A)
 timeout -k 5 "$limit" "$cli" sweep "$file" --check >"$tmp/stdout" 2>"$tmp/stderr" </dev/null
-rc=$?
-if grep -q "unknown command 'sweep'" "$tmp/stderr"; then
-  echo "note: $cli has no sweep command yet; only the library was checked"
-else
-  echo "== isolayout sweep $file --check: exit status $rc; stderr:"
-  head -c 2000 "$tmp/stderr"
-  if [ "$rc" -eq 124 ] || [ "$rc" -eq 137 ]; then
-    fail "no answer within $limit s (hang; killed by timeout)"
-  elif [ "$rc" -gt 128 ]; then
-    fail "crashed: exit status $rc (signal $((rc - 128)))"
-  elif [ "$rc" -ne 2 ]; then
-    fail "exit status $rc, expected 2"
-  fi
-  if [ -s "$tmp/stdout" ]; then
-    fail "stdout is not empty:"
-    head -c 2000 "$tmp/stdout" >&2
-  fi
-  nlines=$(awk 'END { print NR }' "$tmp/stderr")
-  first=$(head -n 1 "$tmp/stderr")
-  if [ "$nlines" -ne 1 ]; then
-    fail "stderr has $nlines lines, expected exactly one diagnostic line"
-  fi
-  case $first in
-    "$want_prefix"*) ;;
-    *) fail "stderr's first line does not start with '$want_prefix': '$first'" ;;
-  esac
-  case ${first#*: error: } in
-    *"$want_msg"*) ;;
-    *) fail "the message does not contain '$want_msg': '$first'" ;;
-  esac
-  after=$(ls -A)
-  if [ "$after" != "$before" ]; then
-    fail "the inputs directory changed: before '$before', after '$after'"
-  fi
-fi
+check_bad_input_run $? "isolayout sweep $file --check"
 
 if [ "$failures" -ne 0 ]; then
   echo "$file: $failures failed check(s)" >&2
