@@ -410,24 +410,8 @@ static iso_status transient_input(const iso_modes *md, const iso_environment *en
   return ISO_OK;
 }
 
-/* y(t_k) of an output from the modal q and q'. */
-static double transient_value(const iso_modes *md, const double zeta[6], const output *o,
-                              const double *q, const double *qd, size_t n, size_t k)
-{
-  double y = 0;
-  for (int j = 0; j < 6; j++) {
-    if (o->kind == OUT_DISP) {
-      y += o->c[j] * q[(size_t)j * n + k];
-    } else {
-      double wj = sqrt(md->lambda[j]);
-      y -= o->c[j] * (2.0 * zeta[j] * wj * qd[(size_t)j * n + k] + md->lambda[j] * q[(size_t)j * n + k]);
-    }
-  }
-  return y;
-}
-
 /* The whole series y[k] of an output: mode by mode over contiguous q, q'
- * (the same sums as transient_value, in an order the compiler vectorizes). */
+ * (in an order the compiler vectorizes). */
 static void transient_series(const iso_modes *md, const double zeta[6], const output *o,
                              const double *q, const double *qd, size_t n, double *y)
 {
@@ -592,6 +576,17 @@ void iso__env_ws_free(iso_env_ws *ws)
   free(ws);
 }
 
+/* ws->y holds at least n samples; -1 when out of memory. */
+static int series_buffer(iso_env_ws *ws, size_t n)
+{
+  if (n <= ws->ycap)
+    return 0;
+  free(ws->y);
+  ws->y = malloc((n ? n : 1) * sizeof *ws->y);
+  ws->ycap = ws->y ? n : 0;
+  return ws->y ? 0 : -1;
+}
+
 #define SINE_GRID_CAP 8192
 
 /* Physical values of n_out outputs under env (see the header comment for
@@ -633,13 +628,8 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
       ws->q_env = env;
       ws->q_stamp = ws->stamp;
     }
-    if (n > ws->ycap) {
-      free(ws->y);
-      ws->y = malloc(n * sizeof *ws->y);
-      ws->ycap = ws->y ? n : 0;
-      if (!ws->y)
-        return ISO_ENOMEM;
-    }
+    if (series_buffer(ws, n))
+      return ISO_ENOMEM;
     for (size_t i = 0; i < n_out; i++) {
       transient_series(md, zeta, &o[i], ws->q, ws->qd, n, ws->y);
       const double *y = ws->y;
@@ -893,13 +883,16 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
     size_t stride = n > 4000 ? (n + 3999) / 4000 : 1, nc = (n + stride - 1) / stride;
     if ((st = alloc_curves(res, nc)))
       return st;
+    if (series_buffer(ws, n))
+      return ISO_ENOMEM;
     for (size_t k = 0, c = 0; k < n; k += stride, c++) {
       res->curve_x[c] = ws->in.t[k];
       res->curve_input[c] = ws->in.a[k] / g_len;
-      for (int dof = 0; dof < 6; dof++) {
-        double y = transient_value(md, zeta, &o[dof], ws->q, ws->qd, n, k);
-        res->curve[dof][c] = dof < 3 ? y / g_len : y;
-      }
+    }
+    for (int dof = 0; dof < 6; dof++) {
+      transient_series(md, zeta, &o[dof], ws->q, ws->qd, n, ws->y);
+      for (size_t k = 0, c = 0; k < n; k += stride, c++)
+        res->curve[dof][c] = dof < 3 ? ws->y[k] / g_len : ws->y[k];
     }
   }
   return ISO_OK;
