@@ -31,189 +31,18 @@
 #include "isolayout/model.h"
 #include "isolayout/response.h"
 #include "test.h"
+#include "layouts.h"
 
 #define N6 6
 #define EPS DBL_EPSILON
-#define PI 3.14159265358979323846
-#define MAXISO 12
 #define NLAYOUT 200
 
-/* NEAR() is ASSERT_NEAR() recording the largest |a - b| / tol; printed on
- * exit when ISO_TEST_MARGINS is set. */
-static double margin_worst = 0;
-static int margin_line = 0;
-static void margin_report(void)
-{
-  if (getenv("ISO_TEST_MARGINS"))
-    printf("  worst |a-b|/tol = %.3g at line %d\n", margin_worst, margin_line);
-}
-static double track(double a, double b, double tol, int line)
-{
-  static int registered = 0;
-  if (!registered) {
-    registered = 1;
-    atexit(margin_report);
-  }
-  double q = tol > 0 ? fabs(a - b) / tol : (a == b ? 0 : INFINITY);
-  if (q > margin_worst) {
-    margin_worst = q;
-    margin_line = line;
-  }
-  return tol;
-}
-#define NEAR(a, b, tol) ASSERT_NEAR(a, b, track((a), (b), (tol), __LINE__))
-
 /* ======================================================================== */
-/* layouts (as in test_modal.c)                                              */
+/* layouts                                                                   */
 /* ======================================================================== */
 
-typedef struct layout {
-  iso_units units;
-  double g, mass, J[3][3], cg[3];
-  int n;
-  double pos[MAXISO][3], k[MAXISO][3], rot[MAXISO][3];
-} layout;
-
-static void mat3_mul(const double A[3][3], const double B[3][3], double C[3][3])
-{
-  double T[3][3];
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++)
-      T[i][j] = A[i][0] * B[0][j] + A[i][1] * B[1][j] + A[i][2] * B[2][j];
-  memcpy(C, T, sizeof T);
-}
-
-static void rot_axis(int axis, double deg, double R[3][3])
-{
-  double t = deg * PI / 180.0, c = cos(t), s = sin(t);
-  memset(R, 0, 9 * sizeof(double));
-  int i = (axis + 1) % 3, j = (axis + 2) % 3;
-  R[axis][axis] = 1;
-  R[i][i] = c;
-  R[j][j] = c;
-  R[i][j] = -s;
-  R[j][i] = s;
-}
-
-/* R = Rz Ry Rx (model.h), as a matrix product. */
-static void rot_zyx(const double ang[3], double R[3][3])
-{
-  double Rx[3][3], Ry[3][3], Rz[3][3];
-  rot_axis(0, ang[0], Rx);
-  rot_axis(1, ang[1], Ry);
-  rot_axis(2, ang[2], Rz);
-  mat3_mul(Ry, Rx, R);
-  mat3_mul(Rz, R, R);
-}
-
-static void random_layout(uint64_t *s, iso_units u, layout *L)
-{
-  memset(L, 0, sizeof *L);
-  L->units = u;
-  int si = u == ISO_UNITS_SI;
-  L->g = si ? 1.0 : test_uniform(s, 380.0, 392.0);
-  L->mass = si ? test_uniform(s, 0.73, 47.9) : test_uniform(s, 2.385, 83.7);
-  double jlo = si ? 0.0043 : 15.7, jhi = si ? 2.71 : 3130.0, d[3], R[3][3];
-  for (int i = 0; i < 3; i++)
-    d[i] = test_uniform(s, jlo, jhi);
-  double ang[3] = {test_uniform(s, -180, 180), test_uniform(s, -89, 89),
-                   test_uniform(s, -180, 180)};
-  rot_zyx(ang, R);
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++)
-      L->J[i][j] = R[i][0] * d[0] * R[j][0] + R[i][1] * d[1] * R[j][1] + R[i][2] * d[2] * R[j][2];
-  for (int i = 0; i < 3; i++)
-    for (int j = i + 1; j < 3; j++)
-      L->J[i][j] = L->J[j][i] = 0.5 * (L->J[i][j] + L->J[j][i]);
-  double cgr = si ? 0.071 : 2.83, pr = si ? 0.317 : 12.41;
-  double klo = si ? 2.17e4 : 143.0, khi = si ? 9.13e5 : 5270.0;
-  for (int i = 0; i < 3; i++)
-    L->cg[i] = test_uniform(s, -cgr, cgr);
-  L->n = 3 + (int)(test_rng_next(s) % 10);
-  for (int n = 0; n < L->n; n++) {
-    for (int i = 0; i < 3; i++) {
-      L->pos[n][i] = L->cg[i] + test_uniform(s, -pr, pr);
-      L->k[n][i] = test_uniform(s, klo, khi);
-    }
-    if (test_rng_next(s) & 1) {
-      L->rot[n][0] = test_uniform(s, -179.3, 179.3);
-      L->rot[n][1] = test_uniform(s, -83.1, 83.1);
-      L->rot[n][2] = test_uniform(s, -179.3, 179.3);
-    }
-  }
-}
-
-static iso_model *build_model(const layout *L)
-{
-  iso_model *m = iso_model_new(L->units);
-  if (L->units != ISO_UNITS_SI)
-    ASSERT_EQ_INT(iso_model_set_gravity(m, L->g), ISO_OK);
-  ASSERT_EQ_INT(iso_model_set_mass(m, L->mass), ISO_OK);
-  ASSERT_EQ_INT(iso_model_set_inertia(m, L->J), ISO_OK);
-  ASSERT_EQ_INT(iso_model_set_cg(m, L->cg), ISO_OK);
-  for (int n = 0; n < L->n; n++) {
-    iso_isolator iso = {NULL, {0}, {0}, {0}};
-    memcpy(iso.position, L->pos[n], sizeof iso.position);
-    memcpy(iso.stiffness, L->k[n], sizeof iso.stiffness);
-    memcpy(iso.rotation_deg, L->rot[n], sizeof iso.rotation_deg);
-    ASSERT_EQ_INT(iso_model_add_isolator(m, &iso), ISO_OK);
-  }
-  return m;
-}
-
-static iso_status solve_layout(iso_modal_work *w, const layout *L, iso_modes *out)
-{
-  iso_model *m = build_model(L);
-  iso_status st = iso_modal_solve(w, m, out);
-  iso_model_free(m);
-  return st;
-}
-
-/* M, M^-1 and K in consistent units from model.h's conventions. */
-static void own_mass(const layout *L, double M[6][6], double Minv[6][6])
-{
-  memset(M, 0, 36 * sizeof(double));
-  memset(Minv, 0, 36 * sizeof(double));
-  const double (*J)[3] = L->J;
-  double det = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
-               J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
-               J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
-  for (int i = 0; i < 3; i++) {
-    M[i][i] = L->mass / L->g;
-    Minv[i][i] = L->g / L->mass;
-    for (int j = 0; j < 3; j++) {
-      M[3 + i][3 + j] = J[i][j] / L->g;
-      /* adjugate: (J^-1)_ij = cofactor_ji / det */
-      int a = (j + 1) % 3, b = (j + 2) % 3, c = (i + 1) % 3, d = (i + 2) % 3;
-      Minv[3 + i][3 + j] = (J[a][c] * J[b][d] - J[a][d] * J[b][c]) / det * L->g;
-    }
-  }
-}
-
-static void own_stiffness(const layout *L, double K[6][6])
-{
-  memset(K, 0, 36 * sizeof(double));
-  for (int n = 0; n < L->n; n++) {
-    double a = L->pos[n][0] - L->cg[0], b = L->pos[n][1] - L->cg[1],
-           c = L->pos[n][2] - L->cg[2];
-    /* u = x + c ry - b rz, v = y + a rz - c rx, w = z + b rx - a ry */
-    double T[3][6] = {{1, 0, 0, 0, c, -b}, {0, 1, 0, -c, 0, a}, {0, 0, 1, b, -a, 0}};
-    double R[3][3], kb[3][3];
-    rot_zyx(L->rot[n], R);
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++)
-        kb[i][j] = R[i][0] * L->k[n][0] * R[j][0] + R[i][1] * L->k[n][1] * R[j][1] +
-                   R[i][2] * L->k[n][2] * R[j][2];
-    for (int p = 0; p < 6; p++)
-      for (int q = 0; q < 6; q++) {
-        double sum = 0;
-        for (int i = 0; i < 3; i++)
-          for (int j = 0; j < 3; j++)
-            sum += T[i][p] * kb[i][j] * T[j][q];
-        K[p][q] += sum;
-      }
-  }
-}
+/* The layout struct, random_layout(), build_model(), solve_layout(),
+ * own_mass() and own_stiffness() are in layouts.h (shared with test_modal.c). */
 
 /* sum_j |phi_jk Gamma_jd| <= sqrt((M^-1)_kk M_dd) */
 static double modal_bound(const double M[6][6], const double Minv[6][6], int k, int d)
@@ -428,7 +257,7 @@ static void frf_zero_frequency_exact(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < 2 * NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_EULER, &L);
     double zeta[6];
     random_zeta(&s, zeta, 0, 0.4);
     iso_modes md;
@@ -477,7 +306,7 @@ static void frf_low_frequency_limit(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < 2 * NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_EULER, &L);
     double zeta[6], zero[6] = {0};
     random_zeta(&s, zeta, 0.01, 0.4);
     iso_modes md;
@@ -558,7 +387,7 @@ static void frf_high_frequency_undamped(void)
   }
   for (int t = 0; t < 2 * NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_EULER, &L);
     iso_modes md;
     ASSERT_EQ_INT(solve_layout(w, &L, &md), ISO_OK);
     double M[6][6], Minv[6][6], K[6][6], MK[6][6];
@@ -625,7 +454,7 @@ static void frf_high_frequency_damped(void)
   }
   for (int t = 0; t < 2 * NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_EULER, &L);
     double zeta[6];
     random_zeta(&s, zeta, 0.021, 0.43);
     iso_modes md;
@@ -687,7 +516,7 @@ static void frf_matches_direct_solve(void)
   double worst = 0;
   for (int t = 0; t < 2 * NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_EULER, &L);
     double zeta[6];
     random_zeta(&s, zeta, 0.02, 0.3);
     iso_modes md;
@@ -773,7 +602,7 @@ static void frf_rigid_body_modes(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < 2 * NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_EULER, &L);
     int all_zero = t % 4 == 3;
     for (int n = 0; n < L.n; n++) {
       L.k[n][1] = 0;
@@ -831,7 +660,7 @@ static void frf_rigid_zero_frequency_is_limit(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_EULER, &L);
     for (int n = 0; n < L.n; n++) {
       L.k[n][1] = 0;
       memset(L.rot[n], 0, sizeof L.rot[n]);
@@ -905,7 +734,7 @@ static void frf_bad_arguments(void)
 {
   uint64_t s = 0xf0f000bULL;
   layout L;
-  random_layout(&s, ISO_UNITS_IN_LBF, &L);
+  random_layout(&s, ISO_UNITS_IN_LBF, LAYOUT_J_EULER, &L);
   iso_modal_work *w = iso_modal_work_new();
   iso_modes md;
   ASSERT_EQ_INT(solve_layout(w, &L, &md), ISO_OK);

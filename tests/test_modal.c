@@ -26,52 +26,15 @@
 #include "isolayout/model.h"
 #include "isolayout/problem.h"
 #include "test.h"
+#include "layouts.h"
 
 #define N6 6
 #define EPS DBL_EPSILON
-#define PI 3.14159265358979323846
-#define MAXISO 12
 #define NLAYOUT 200 /* random layouts per unit system */
-
-/* Tolerance bookkeeping: NEAR() is ASSERT_NEAR() that also records the
- * largest |a - b| / tol seen; with ISO_TEST_MARGINS set in the
- * environment the program prints it on exit (to show how much of each
- * derived tolerance is used). */
-static double margin_worst = 0;
-static int margin_line = 0;
-static void margin_report(void)
-{
-  if (getenv("ISO_TEST_MARGINS"))
-    printf("  worst |a-b|/tol = %.3g at line %d\n", margin_worst, margin_line);
-}
-static double track(double a, double b, double tol, int line)
-{
-  static int registered = 0;
-  if (!registered) {
-    registered = 1;
-    atexit(margin_report);
-  }
-  double q = tol > 0 ? fabs(a - b) / tol : (a == b ? 0 : INFINITY);
-  if (q > margin_worst) {
-    margin_worst = q;
-    margin_line = line;
-  }
-  return tol;
-}
-#define NEAR(a, b, tol) ASSERT_NEAR(a, b, track((a), (b), (tol), __LINE__))
 
 /* ======================================================================== */
 /* small linear algebra                                                      */
 /* ======================================================================== */
-
-static void mat3_mul(const double A[3][3], const double B[3][3], double C[3][3])
-{
-  double T[3][3];
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++)
-      T[i][j] = A[i][0] * B[0][j] + A[i][1] * B[1][j] + A[i][2] * B[2][j];
-  memcpy(C, T, sizeof T);
-}
 
 static void mat3_transpose(const double A[3][3], double B[3][3])
 {
@@ -90,61 +53,12 @@ static void mat3_vec(const double A[3][3], const double x[3], double y[3])
   memcpy(y, t, sizeof t);
 }
 
-/* Elementary rotations (right hand), angle in degrees. */
-static void rot_axis(int axis, double deg, double R[3][3])
-{
-  double t = deg * PI / 180.0, c = cos(t), s = sin(t);
-  memset(R, 0, 9 * sizeof(double));
-  int i = (axis + 1) % 3, j = (axis + 2) % 3;
-  R[axis][axis] = 1;
-  R[i][i] = c;
-  R[j][j] = c;
-  R[i][j] = -s;
-  R[j][i] = s;
-}
-
-/* R = Rz(ang[2]) Ry(ang[1]) Rx(ang[0]) as a product of matrices (model.h's
- * convention), built independently of the library's expansion. */
-static void rot_zyx(const double ang[3], double R[3][3])
-{
-  double Rx[3][3], Ry[3][3], Rz[3][3];
-  rot_axis(0, ang[0], Rx);
-  rot_axis(1, ang[1], Ry);
-  rot_axis(2, ang[2], Rz);
-  mat3_mul(Ry, Rx, R);
-  mat3_mul(Rz, R, R);
-}
-
 /* Angles (degrees) with R = Rz(c) Ry(b) Rx(a); valid away from |b| = 90. */
 static void euler_zyx(const double R[3][3], double ang[3])
 {
   ang[0] = atan2(R[2][1], R[2][2]) * 180.0 / PI;
   ang[1] = atan2(-R[2][0], hypot(R[0][0], R[1][0])) * 180.0 / PI;
   ang[2] = atan2(R[1][0], R[0][0]) * 180.0 / PI;
-}
-
-/* A uniformly random rotation from a random unit quaternion. */
-static void random_rotation(uint64_t *s, double Q[3][3])
-{
-  double q[4], n2;
-  do {
-    n2 = 0;
-    for (int i = 0; i < 4; i++) {
-      q[i] = test_uniform(s, -1, 1);
-      n2 += q[i] * q[i];
-    }
-  } while (n2 > 1 || n2 < 0.01);
-  double n = sqrt(n2);
-  double w = q[0] / n, x = q[1] / n, y = q[2] / n, z = q[3] / n;
-  Q[0][0] = 1 - 2 * (y * y + z * z);
-  Q[0][1] = 2 * (x * y - z * w);
-  Q[0][2] = 2 * (x * z + y * w);
-  Q[1][0] = 2 * (x * y + z * w);
-  Q[1][1] = 1 - 2 * (x * x + z * z);
-  Q[1][2] = 2 * (y * z - x * w);
-  Q[2][0] = 2 * (x * z - y * w);
-  Q[2][1] = 2 * (y * z + x * w);
-  Q[2][2] = 1 - 2 * (x * x + y * y);
 }
 
 static double maxabs6(const double A[6][6])
@@ -179,90 +93,8 @@ static double maxabsv(const double *v, int n)
 /* layouts                                                                   */
 /* ======================================================================== */
 
-typedef struct layout {
-  iso_units units;
-  double g;          /* gravity divisor (1 in SI) */
-  double mass;       /* input units */
-  double J[3][3];    /* input units */
-  double Jeig[3];    /* eigenvalues of J (as constructed) */
-  double cg[3];
-  int n;
-  double pos[MAXISO][3];
-  double k[MAXISO][3];
-  double rot[MAXISO][3];
-} layout;
-
-/* J = R diag(d) R^T, symmetrized so the model's symmetry check sees an
- * exactly symmetric tensor. */
-static void spd_tensor(const double R[3][3], const double d[3], double J[3][3])
-{
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++)
-      J[i][j] = R[i][0] * d[0] * R[j][0] + R[i][1] * d[1] * R[j][1] + R[i][2] * d[2] * R[j][2];
-  for (int i = 0; i < 3; i++)
-    for (int j = i + 1; j < 3; j++)
-      J[i][j] = J[j][i] = 0.5 * (J[i][j] + J[j][i]);
-}
-
-/* A random layout: 3..12 isolators, random positions, stiffnesses and
- * (for about half of them) rotations; general_inertia selects a full
- * inertia tensor with products of inertia, otherwise diagonal. */
-static void random_layout(uint64_t *s, iso_units u, int general_inertia, layout *L)
-{
-  memset(L, 0, sizeof *L);
-  L->units = u;
-  int si = u == ISO_UNITS_SI;
-  L->g = si ? 1.0 : test_uniform(s, 380.0, 392.0);
-  L->mass = si ? test_uniform(s, 0.73, 47.9) : test_uniform(s, 2.385, 83.7);
-  double jlo = si ? 0.0043 : 15.7, jhi = si ? 2.71 : 3130.0;
-  double d[3], R[3][3];
-  for (int i = 0; i < 3; i++)
-    d[i] = test_uniform(s, jlo, jhi);
-  if (general_inertia)
-    random_rotation(s, R);
-  else
-    memcpy(R, (double[3][3]){{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, sizeof R);
-  spd_tensor(R, d, L->J);
-  memcpy(L->Jeig, d, sizeof d);
-  double cgr = si ? 0.071 : 2.83, pr = si ? 0.317 : 12.41;
-  double klo = si ? 2.17e4 : 143.0, khi = si ? 9.13e5 : 5270.0;
-  for (int i = 0; i < 3; i++)
-    L->cg[i] = test_uniform(s, -cgr, cgr);
-  L->n = 3 + (int)(test_rng_next(s) % 10);
-  for (int n = 0; n < L->n; n++) {
-    for (int i = 0; i < 3; i++) {
-      L->pos[n][i] = L->cg[i] + test_uniform(s, -pr, pr);
-      L->k[n][i] = test_uniform(s, klo, khi);
-    }
-    if (test_rng_next(s) & 1) {
-      L->rot[n][0] = test_uniform(s, -179.3, 179.3);
-      L->rot[n][1] = test_uniform(s, -83.1, 83.1);
-      L->rot[n][2] = test_uniform(s, -179.3, 179.3);
-    }
-  }
-}
-
-static iso_model *build_model(const layout *L)
-{
-  iso_model *m = iso_model_new(L->units);
-  ASSERT_TRUE(m != NULL);
-  if (!m)
-    return NULL;
-  if (L->units != ISO_UNITS_SI)
-    ASSERT_EQ_INT(iso_model_set_gravity(m, L->g), ISO_OK);
-  ASSERT_EQ_INT(iso_model_set_mass(m, L->mass), ISO_OK);
-  ASSERT_EQ_INT(iso_model_set_inertia(m, L->J), ISO_OK);
-  ASSERT_EQ_INT(iso_model_set_cg(m, L->cg), ISO_OK);
-  for (int n = 0; n < L->n; n++) {
-    iso_isolator iso;
-    iso.name = NULL;
-    memcpy(iso.position, L->pos[n], sizeof iso.position);
-    memcpy(iso.stiffness, L->k[n], sizeof iso.stiffness);
-    memcpy(iso.rotation_deg, L->rot[n], sizeof iso.rotation_deg);
-    ASSERT_EQ_INT(iso_model_add_isolator(m, &iso), ISO_OK);
-  }
-  return m;
-}
+/* The layout struct, random_layout(), build_model(), solve_layout(),
+ * own_mass() and own_stiffness() are in layouts.h (shared with test_frf.c). */
 
 /* cond(M) = largest / smallest of m and the eigenvalues of J. */
 static double cond_mass(const layout *L)
@@ -285,44 +117,6 @@ static double mu_min_mass(const layout *L)
     if (L->Jeig[i] < lo)
       lo = L->Jeig[i];
   return lo / L->g;
-}
-
-/* M and K assembled here from model.h's stated conventions: M =
- * diag(m,m,m,J)/g; each isolator adds T^T kb T with kb = R diag(k) R^T
- * and T the kinematics u = x + c ry - b rz, v = y + a rz - c rx,
- * w = z + b rx - a ry at offset (a, b, c) = position - cg. */
-static void own_mass(const layout *L, double M[6][6])
-{
-  memset(M, 0, 36 * sizeof(double));
-  for (int i = 0; i < 3; i++) {
-    M[i][i] = L->mass / L->g;
-    for (int j = 0; j < 3; j++)
-      M[3 + i][3 + j] = L->J[i][j] / L->g;
-  }
-}
-
-static void own_stiffness(const layout *L, double K[6][6])
-{
-  memset(K, 0, 36 * sizeof(double));
-  for (int n = 0; n < L->n; n++) {
-    double a = L->pos[n][0] - L->cg[0], b = L->pos[n][1] - L->cg[1],
-           c = L->pos[n][2] - L->cg[2];
-    double T[3][6] = {{1, 0, 0, 0, c, -b}, {0, 1, 0, -c, 0, a}, {0, 0, 1, b, -a, 0}};
-    double R[3][3], kb[3][3];
-    rot_zyx(L->rot[n], R);
-    for (int i = 0; i < 3; i++)
-      for (int j = 0; j < 3; j++)
-        kb[i][j] = R[i][0] * L->k[n][0] * R[j][0] + R[i][1] * L->k[n][1] * R[j][1] +
-                   R[i][2] * L->k[n][2] * R[j][2];
-    for (int p = 0; p < 6; p++)
-      for (int q = 0; q < 6; q++) {
-        double sum = 0;
-        for (int i = 0; i < 3; i++)
-          for (int j = 0; j < 3; j++)
-            sum += T[i][p] * kb[i][j] * T[j][q];
-        K[p][q] += sum;
-      }
-  }
 }
 
 /* Entry-wise rounding scale of K: for the translational (p = 0), coupling
@@ -374,16 +168,6 @@ static int modes_identical(const iso_modes *a, const iso_modes *b)
          memcmp(a->ked, b->ked, sizeof a->ked) == 0 &&
          memcmp(a->dominant_dof, b->dominant_dof, sizeof a->dominant_dof) == 0 &&
          a->n_rigid == b->n_rigid && memcmp(&a->gravity, &b->gravity, sizeof a->gravity) == 0;
-}
-
-static iso_status solve_layout(iso_modal_work *w, const layout *L, iso_modes *out)
-{
-  iso_model *m = build_model(L);
-  if (!m)
-    return ISO_ENOMEM;
-  iso_status st = iso_modal_solve(w, m, out);
-  iso_model_free(m);
-  return st;
 }
 
 /* ======================================================================== */
@@ -605,7 +389,7 @@ static int check_identities(const layout *L, const iso_modes *r, int diag_inerti
 {
   const double n = N6;
   double M[6][6], K[6][6], S[6][6];
-  own_mass(L, M);
+  own_mass(L, M, NULL);
   own_stiffness(L, K);
   k_scale(L, S);
   double sc = sqrt(cond_mass(L));
@@ -722,7 +506,7 @@ static void identities_units(iso_units u, uint64_t seed)
   for (int t = 0; t < NLAYOUT; t++) {
     layout L;
     int diag = t % 4 == 0; /* a quarter with a diagonal inertia tensor */
-    random_layout(&s, u, !diag, &L);
+    random_layout(&s, u, diag ? LAYOUT_J_DIAGONAL : LAYOUT_J_ROTATED, &L);
     iso_modes r;
     iso_status st = solve_layout(w, &L, &r);
     ASSERT_EQ_INT(st, ISO_OK);
@@ -758,7 +542,7 @@ static void identities_repeated_eigenvalues(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, 0, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_DIAGONAL, &L);
     double j = L.Jeig[0], a = t & 1 ? test_uniform(&s, 0.031, 0.29) : test_uniform(&s, 1.3, 11.7);
     double k = L.k[0][0];
     memset(L.J, 0, sizeof L.J);
@@ -796,7 +580,7 @@ static void set_field_matches_rebuild(void)
   uint64_t s = 0x5eed0014ULL;
   for (int t = 0; t < NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, 1, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_ROTATED, &L);
     iso_model *m = build_model(&L);
     for (int e = 0; e < 6; e++) {
       size_t n = (size_t)(test_rng_next(&s) % (uint64_t)L.n);
@@ -838,7 +622,7 @@ static void modes_residual_detects_perturbation(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, 1, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_ROTATED, &L);
     iso_modes r;
     ASSERT_EQ_INT(solve_layout(w, &L, &r), ISO_OK);
     int j = (int)(test_rng_next(&s) % 6), k = (int)(test_rng_next(&s) % 6);
@@ -907,7 +691,8 @@ static void rotation_invariance(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < 2 * NLAYOUT; t++) {
     layout L, L2;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, t % 3 != 0, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF,
+                  t % 3 != 0 ? LAYOUT_J_ROTATED : LAYOUT_J_DIAGONAL, &L);
     double Q[3][3];
     random_rotation(&s, Q);
     rotate_layout(&L, Q, &L2);
@@ -955,7 +740,7 @@ static void rotation_about_z_invariance(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < NLAYOUT; t++) {
     layout L, L2;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, 1, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_ROTATED, &L);
     for (int n = 0; n < L.n; n++)
       L.rot[n][0] = L.rot[n][1] = 0;
     double q = test_uniform(&s, -179.7, 179.7), Q[3][3];
@@ -1002,7 +787,7 @@ static void translation_invariance(void)
   for (int t = 0; t < 2 * NLAYOUT; t++) {
     layout L, L2;
     int si = t & 1;
-    random_layout(&s, si ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, 1, &L);
+    random_layout(&s, si ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_ROTATED, &L);
     int dyadic = t % 4 >= 2;
     double v[3], span = si ? 3.7 : 143.0;
     if (dyadic) { /* coordinates on a 2^-20 grid, shift on the same grid */
@@ -1076,7 +861,7 @@ static void rotation_90_swaps_stiffness(void)
   uint64_t s = 0x5eed0007ULL;
   for (int t = 0; t < NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, 1, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_ROTATED, &L);
     for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
       layout A = L, B = L;
       for (int n = 0; n < L.n; n++) {
@@ -1110,13 +895,13 @@ static void stiffness_matches_kinematics(void)
   uint64_t s = 0x5eed0008ULL;
   for (int t = 0; t < 2 * NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, 1, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_ROTATED, &L);
     iso_model *m = build_model(&L);
     double K[6][6], K2[6][6], M[6][6], M2[6][6], S[6][6];
     iso_model_stiffness_matrix(m, K);
     iso_model_mass_matrix(m, M);
     own_stiffness(&L, K2);
-    own_mass(&L, M2);
+    own_mass(&L, M2, NULL);
     k_scale(&L, S);
     for (int i = 0; i < 6; i++)
       for (int j = 0; j < 6; j++) {
@@ -1341,7 +1126,7 @@ static void check_rigid(const layout *L, const iso_modes *r, int want_rigid)
   }
   /* still M-orthonormal, effective masses still sum to M_kk g */
   double M[6][6];
-  own_mass(L, M);
+  own_mass(L, M, NULL);
   double sc = sqrt(cond_mass(L));
   for (int i = 0; i < 6; i++)
     for (int j = 0; j < 6; j++) {
@@ -1368,7 +1153,8 @@ static void rigid_single_isolator(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, t & 2, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF,
+                  t & 2 ? LAYOUT_J_ROTATED : LAYOUT_J_DIAGONAL, &L);
     L.n = 1;
     iso_modes r;
     ASSERT_EQ_INT(solve_layout(w, &L, &r), ISO_OK);
@@ -1393,7 +1179,8 @@ static void rigid_isolators_on_a_line(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, t & 2, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF,
+                  t & 2 ? LAYOUT_J_ROTATED : LAYOUT_J_DIAGONAL, &L);
     double d[3];
     if (t % 4 == 0) { /* along x */
       d[0] = 1;
@@ -1448,7 +1235,8 @@ static void rigid_zero_stiffness_direction(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, t & 2, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF,
+                  t & 2 ? LAYOUT_J_ROTATED : LAYOUT_J_DIAGONAL, &L);
     for (int n = 0; n < L.n; n++) {
       L.k[n][1] = 0;
       memset(L.rot[n], 0, sizeof L.rot[n]);
@@ -1476,7 +1264,8 @@ static void rigid_vertical_springs_only(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, t & 2, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF,
+                  t & 2 ? LAYOUT_J_ROTATED : LAYOUT_J_DIAGONAL, &L);
     for (int n = 0; n < L.n; n++) {
       L.k[n][0] = L.k[n][2] = 0;
       memset(L.rot[n], 0, sizeof L.rot[n]);
@@ -1500,7 +1289,8 @@ static void rigid_all_zero_stiffness(void)
   iso_modal_work *w = iso_modal_work_new();
   for (int t = 0; t < NLAYOUT; t++) {
     layout L;
-    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, t & 2, &L);
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF,
+                  t & 2 ? LAYOUT_J_ROTATED : LAYOUT_J_DIAGONAL, &L);
     for (int n = 0; n < L.n; n++)
       memset(L.k[n], 0, sizeof L.k[n]);
     if (t % 5 == 0)
@@ -1521,8 +1311,8 @@ static void base_matrices(double M[6][6], double K[6][6])
 {
   layout L;
   uint64_t s = 0x5eed0011ULL;
-  random_layout(&s, ISO_UNITS_IN_LBF, 1, &L);
-  own_mass(&L, M);
+  random_layout(&s, ISO_UNITS_IN_LBF, LAYOUT_J_ROTATED, &L);
+  own_mass(&L, M, NULL);
   own_stiffness(&L, K);
 }
 
@@ -1624,8 +1414,8 @@ static void workspace_reuse_bit_identical(void)
   for (int t = 0; t < NLAYOUT; t++) {
     layout A, B;
     iso_units u = t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF;
-    random_layout(&s, u, 1, &A);
-    random_layout(&s, u, 1, &B);
+    random_layout(&s, u, LAYOUT_J_ROTATED, &A);
+    random_layout(&s, u, LAYOUT_J_ROTATED, &B);
     iso_modes fa, fb, r;
     solve_fresh(&A, &fa);
     solve_fresh(&B, &fb);

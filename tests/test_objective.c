@@ -18,8 +18,7 @@
 
 #include "isolayout.h"
 #include "test.h"
-
-#define PI 3.14159265358979323846
+#include "layouts.h"
 
 /* ---- small helpers -------------------------------------------------------- */
 
@@ -58,18 +57,6 @@ static void sb_free(sbuf *b)
 {
   free(b->s);
   memset(b, 0, sizeof *b);
-}
-
-static iso_problem *load_text(const char *text)
-{
-  iso_problem *p = NULL;
-  iso_diag d;
-  if (iso_problem_load_string("test.yaml", text, strlen(text), &p, &d) != ISO_OK) {
-    FAILF("the test problem does not load: %s:%d:%d: %s\n--- text:\n%s---", d.file, d.line,
-          d.column, d.message, text);
-    return NULL;
-  }
-  return p;
 }
 
 static double floor_hz(double f) { return f > ISO_FREQ_FLOOR_HZ ? f : ISO_FREQ_FLOOR_HZ; }
@@ -835,7 +822,7 @@ typedef struct sample {
   double lo[16], hi[16], x0[16];
 } sample;
 
-static void random_layout(uint64_t *rng, sample *s)
+static void random_sample(uint64_t *rng, sample *s)
 {
   sbuf *b = &s->lay;
   b->n = 0;
@@ -975,7 +962,7 @@ static void test_gradient_fd(void)
   double worst = 0, worst_c = 0;
   while (accepted < 60 && tries < 400) {
     tries++;
-    random_layout(&rng, &s);
+    random_sample(&rng, &s);
     /* Stage 1: the layout's frequencies at the start. */
     iso_problem *p0 = sample_with_goals(&s, "    - separation: {min_ratio: 1}\n");
     if (!p0)
@@ -1099,7 +1086,7 @@ static void test_gradient_lnf(void)
   double worst = 0;
   while (accepted < 50 && tries < 300) {
     tries++;
-    random_layout(&rng, &s);
+    random_sample(&rng, &s);
     iso_problem *p0 = sample_with_goals(&s, "    - separation: {min_ratio: 1}\n");
     if (!p0)
       return;
@@ -1172,7 +1159,7 @@ static void test_assign_on_layouts(void)
   sample s = {{0}, 0, {0}, {0}, {0}};
   int shared = 0, n = 0;
   for (int t = 0; t < 300; t++) {
-    random_layout(&rng, &s);
+    random_sample(&rng, &s);
     iso_problem *p = sample_with_goals(&s, "    - decoupling: {min_fraction: 0.9}\n");
     if (!p)
       return;
@@ -1209,7 +1196,7 @@ static void test_repeated_points(void)
 {
   uint64_t rng = 31337;
   sample s = {{0}, 0, {0}, {0}, {0}};
-  random_layout(&rng, &s);
+  random_sample(&rng, &s);
   iso_problem *p = sample_with_goals(&s, "    - band: {modes: all, min_hz: 30, max_hz: 35}\n"
                                          "    - decoupling: {min_fraction: 0.99, hard: true}\n"
                                          "    - separation: {min_ratio: 1.5, hard: true}\n");
@@ -1275,14 +1262,7 @@ static void test_repeated_points(void)
 /* ---- degenerate layouts ---------------------------------------------------- */
 
 #define ZERO_K_TEXT \
-    "units: in-lbf\n" \
-    "body: {mass: 35, inertia: [804, 1213, 1035]}\n" \
-    "defaults: {stiffness: [0, 0, 0]}\n" \
-    "isolators:\n" \
-    "  - {name: I1, position: [5, -3.9, -5.3]}\n" \
-    "  - {name: I2, position: [5, -3.9, 5.3]}\n" \
-    "  - {name: I3, position: [-5, -3.9, 5.3]}\n" \
-    "  - {name: I4, position: [-5, -3.9, -5.3]}\n" \
+    ZERO_K_LAYOUT_TEXT \
     "design:\n" \
     "  variables:\n" \
     "    - {name: kx, set: [\"*.kx\"], bounds: [0, 2000], start: %s}\n" \
@@ -1351,13 +1331,7 @@ static void test_degenerate_zero_stiffness(void)
 static void test_degenerate_rejected_layout(void)
 {
   iso_problem *p = load_text(
-      "units: SI\n"
-      "body: {mass: 20, inertia: [2, 3, 2.5]}\n"
-      "defaults: {stiffness: [30000, 200000, 300000]}\n"
-      "isolators:\n"
-      "  - {name: I1, position: [0.3, 0, 0.25]}\n"
-      "  - {name: I2, position: [-0.3, 0, -0.25]}\n"
-      "  - {name: I3, position: [0.3, 0, -0.25]}\n"
+      FAR_OUT_LAYOUT_TEXT
       "design:\n"
       "  variables:\n"
       "    - {name: px, set: [I1.x], bounds: [-1e200, 1e200], start: 0.3}\n"

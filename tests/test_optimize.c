@@ -11,22 +11,9 @@
 #include "isolayout.h"
 #include "isolayout/report.h"
 #include "test.h"
-
-#define PI 3.14159265358979323846
+#include "layouts.h"
 
 /* ---- helpers ------------------------------------------------------------------ */
-
-static iso_problem *load_text(const char *text)
-{
-  iso_problem *p = NULL;
-  iso_diag d;
-  if (iso_problem_load_string("test.yaml", text, strlen(text), &p, &d) != ISO_OK) {
-    FAILF("the test problem does not load: %s:%d:%d: %s\n--- text:\n%s---", d.file, d.line,
-          d.column, d.message, text);
-    return NULL;
-  }
-  return p;
-}
 
 static iso_problem *load_fmt(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 static iso_problem *load_fmt(const char *fmt, ...)
@@ -622,14 +609,7 @@ static void test_stop_flag_mlsl(void) { stop_run("G_MLSL_LDS", "LN_BOBYQA"); }
 /* ---- degenerate layouts ------------------------------------------------------- */
 
 #define ZERO_K_TEXT \
-    "units: in-lbf\n" \
-    "body: {mass: 35, inertia: [804, 1213, 1035]}\n" \
-    "defaults: {stiffness: [0, 0, 0]}\n" \
-    "isolators:\n" \
-    "  - {name: I1, position: [5, -3.9, -5.3]}\n" \
-    "  - {name: I2, position: [5, -3.9, 5.3]}\n" \
-    "  - {name: I3, position: [-5, -3.9, 5.3]}\n" \
-    "  - {name: I4, position: [-5, -3.9, -5.3]}\n" \
+    ZERO_K_LAYOUT_TEXT \
     "design:\n" \
     "  variables:\n" \
     "    - {name: kx, set: [\"*.kx\"], bounds: [0, 2000], start: 0}\n" \
@@ -685,13 +665,7 @@ static void test_degenerate_auto(void) { degenerate_run("auto", 0); }
 static void test_degenerate_all_rejected(void)
 {
   iso_problem *p = load_text(
-      "units: SI\n"
-      "body: {mass: 20, inertia: [2, 3, 2.5]}\n"
-      "defaults: {stiffness: [30000, 200000, 300000]}\n"
-      "isolators:\n"
-      "  - {name: I1, position: [0.3, 0, 0.25]}\n"
-      "  - {name: I2, position: [-0.3, 0, -0.25]}\n"
-      "  - {name: I3, position: [0.3, 0, -0.25]}\n"
+      FAR_OUT_LAYOUT_TEXT
       "design:\n"
       "  variables:\n"
       "    - {name: px, set: [I1.x], bounds: [1e190, 1e200], start: 1e195}\n"
