@@ -14,6 +14,7 @@
 #ifndef ISOLAYOUT_SWEEP_INT_H
 #define ISOLAYOUT_SWEEP_INT_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -24,8 +25,12 @@ typedef struct iso_sweep_worker iso_sweep_worker;
 /* NULL when out of memory.  One per thread (or MPI rank). */
 iso_sweep_worker *iso__sweep_worker_new(const iso_sweep *s);
 void iso__sweep_worker_free(iso_sweep_worker *w);
+/* A long case (optimize) stops as soon as *stop is non-zero (NULL: never). */
+void iso__sweep_worker_stop_on(iso_sweep_worker *w, const volatile sig_atomic_t *stop);
 /* Runs case i.  OUT: *line, *len: its journal line (owned by w, valid until
- * the next call).  Returns the outcome (0, 1, 2). */
+ * the next call).  Returns the outcome (0, 1, 2), or -1 when the case was
+ * cut short by the stop flag: it is not to be recorded, and runs again
+ * when the run continues. */
 int iso__sweep_run_case(iso_sweep_worker *w, size_t i, const char **line, size_t *len);
 /* The CSV header row of results.csv (no newline), malloc'ed: the caller
  * frees it.  NULL when out of memory. */
@@ -50,8 +55,17 @@ int iso__journal_done(const iso_journal *j, size_t i);
 size_t iso__journal_count(const iso_journal *j);    /* finished cases */
 size_t iso__journal_failures(const iso_journal *j); /* outcome 2 among them */
 size_t iso__journal_unmet(const iso_journal *j);    /* outcome 1 among them */
-/* Appends one line (thread-safe); fsync at most every half second. */
+/* Appends one line (thread-safe).  Lines are written in batches (64 KiB,
+ * or the oldest a quarter second old when the next line comes) and
+ * fdatasync()ed at most every half second. */
 iso_status iso__journal_append(iso_journal *j, const char *line, size_t len);
+/* Writes the lines waiting longer than the batch age and syncs when due:
+ * called by an otherwise idle loop at least a few times a second, so a
+ * finished case reaches the disk even when no other case follows soon. */
+void iso__journal_tick(iso_journal *j);
+/* "cannot write DIR/journal: REASON" for the journal's first failed write
+ * or sync (after a call returned ISO_EIO). */
+void iso__journal_error_message(iso_journal *j, char *msg, size_t n);
 /* Writes DIR/results.csv and DIR/results.jsonl in case order (temp + rename)
  * once every case is finished. */
 iso_status iso__journal_finish(iso_journal *j, const iso_sweep *s);

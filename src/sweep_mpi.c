@@ -158,6 +158,7 @@ static void worker_loop(MPI_Comm comm, worker *k, const volatile sig_atomic_t *s
   report_head h = {0};
   k->out.len = sizeof h;
   memcpy(k->out.p, &h, sizeof h);
+  iso__sweep_worker_stop_on(k->w, stop);
   for (;;) {
     MPI_Send(k->out.p, (int)k->out.len, MPI_BYTE, 0, TAG_REPORT, comm);
     MPI_Status ms;
@@ -177,6 +178,10 @@ static void worker_loop(MPI_Comm comm, worker *k, const volatile sig_atomic_t *s
       const char *line = NULL;
       size_t len = 0;
       int outcome = iso__sweep_run_case(k->w, (size_t)k->in[m], &line, &len);
+      if (outcome < 0) {
+        h.stopped = STOP_SIGNAL; /* cut short: not reported, it runs again */
+        break;
+      }
       result_head r = {k->in[m], len, outcome, 0};
       size_t before = k->out.len;
       if (bytes_put(&k->out, &r, sizeof r) || bytes_put(&k->out, line, len) ||
@@ -231,6 +236,17 @@ static void fail(coordinator *c, iso_status st, const char *fmt, ...)
     vsnprintf(c->message, c->message_size, fmt, ap);
     va_end(ap);
   }
+}
+
+/* The journal refused a line: its own reason for a failed write. */
+static void journal_fail(coordinator *c, iso_status st)
+{
+  char why[1400];
+  if (st == ISO_EIO)
+    iso__journal_error_message(c->j, why, sizeof why);
+  else
+    snprintf(why, sizeof why, "cannot append to the journal: %s", iso_strerror(st));
+  fail(c, st, "%s", why);
 }
 
 static void count_outcome(coordinator *c, int outcome)
@@ -326,8 +342,12 @@ static unsigned take_report(coordinator *c, int src, chunk *ch, const unsigned c
     }
     memcpy(&r, p + at, sizeof r);
     at += sizeof r;
+    uint64_t line_index = 0; /* the case the line itself names */
+    size_t q = 0;
+    while (q < 19 && q < r.len && r.len <= n - at && p[at + q] >= '0' && p[at + q] <= '9')
+      line_index = line_index * 10 + (uint64_t)(p[at + q++] - '0');
     if (r.index != ch->idx[k] || r.len == 0 || r.len > n - at || p[at + r.len - 1] != '\n' ||
-        r.outcome < 0 || r.outcome > 2) {
+        r.outcome < 0 || r.outcome > 2 || q == 0 || line_index != r.index) {
       fail(c, ISO_EBUG, "MPI rank %d returned a malformed result for case %llu", src,
            (unsigned long long)ch->idx[k]);
       goto out;
@@ -337,7 +357,7 @@ static unsigned take_report(coordinator *c, int src, chunk *ch, const unsigned c
       if (st == ISO_OK)
         count_outcome(c, r.outcome);
       else
-        fail(c, st, "cannot append to the journal: %s", iso_strerror(st));
+        journal_fail(c, st);
     }
     c->line_bytes += (size_t)r.len;
     at += (size_t)r.len;
@@ -372,8 +392,10 @@ static void coordinate(coordinator *c, const volatile sig_atomic_t *stop)
     MPI_Iprobe(MPI_ANY_SOURCE, TAG_REPORT, c->comm, &flag, &ms);
     if (!flag) {
       back_off(++idle);
-      if (idle > 10)
+      if (idle > 10) {
+        iso__journal_tick(c->j); /* lines of slow cases reach the disk */
         maybe_progress(c);
+      }
       continue;
     }
     idle = 0;
@@ -415,6 +437,7 @@ static void coordinate(coordinator *c, const volatile sig_atomic_t *stop)
 /* One rank: run the cases here. */
 static void run_here(coordinator *c, iso_sweep_worker *w, const volatile sig_atomic_t *stop)
 {
+  iso__sweep_worker_stop_on(w, stop);
   for (size_t i = 0; i < c->count; i++) {
     if (iso__journal_done(c->j, i))
       continue;
@@ -426,13 +449,18 @@ static void run_here(coordinator *c, iso_sweep_worker *w, const volatile sig_ato
     size_t len = 0;
     double t0 = MPI_Wtime();
     int outcome = iso__sweep_run_case(w, i, &line, &len);
+    if (outcome < 0) {
+      c->stats->interrupted = 1;
+      break;
+    }
     c->busy += MPI_Wtime() - t0;
     c->timed++;
     iso_status st = iso__journal_append(c->j, line, len);
     if (st != ISO_OK) {
-      fail(c, st, "cannot append to the journal: %s", iso_strerror(st));
+      journal_fail(c, st);
       break;
     }
+    iso__journal_tick(c->j);
     count_outcome(c, outcome);
     maybe_progress(c);
   }

@@ -42,6 +42,7 @@
  */
 #define _GNU_SOURCE /* sync_file_range(), MAP_POPULATE (Linux; guarded below) */
 #include <errno.h>
+#include <dirent.h>
 #include <fcntl.h>
 #include <math.h>
 #include <pthread.h>
@@ -977,7 +978,12 @@ int iso__sweep_run_case(iso_sweep_worker *w, size_t i, const char **line, size_t
   }
   *line = w->line.p;
   *len = w->line.len;
-  return r->outcome;
+  return w->interrupted ? -1 : r->outcome;
+}
+
+void iso__sweep_worker_stop_on(iso_sweep_worker *w, const volatile sig_atomic_t *stop)
+{
+  w->stop = stop;
 }
 
 /* ---- tolerance corners ----------------------------------------------------------- */
@@ -1047,8 +1053,9 @@ struct iso_journal {
   double pending_since; /* when the oldest pending line came */
   double last_sync;
   int dirty;           /* written since the last fdatasync */
-  int sync_elsewhere;  /* the threaded runner's idle thread syncs, not append */
+  int sync_elsewhere;  /* the threaded runner's idle thread syncs (iso__journal_tick), not append */
   iso_status error;    /* first write error; the journal takes no more lines */
+  int error_errno;     /* its errno */
 };
 
 static iso_status set_msg(char *msg, size_t n, iso_status st, const char *fmt, ...)
@@ -1123,8 +1130,11 @@ static int write_all(int fd, const char *p, size_t n)
     ssize_t w = write(fd, p, n);
     if (w < 0 && errno == EINTR)
       continue;
-    if (w <= 0)
+    if (w <= 0) {
+      if (w == 0)
+        errno = EIO;
       return -1;
+    }
     p += w;
     n -= (size_t)w;
   }
@@ -1181,8 +1191,42 @@ static int parse_line(const char *p, size_t len, size_t n_cases, int check, jlin
   return 0;
 }
 
-static const char *const cleared_files[] = {"journal", "results.csv", "results.jsonl",
-                                            "summary.md", "baseline_changes.csv"};
+/* A file a run writes in DIR, removed when DIR is cleared for another
+ * sweep: the fixed names, and the pictures (frequencies.svg,
+ * scatter_<parameter>.svg, one per parameter of the sweep that made them). */
+static int is_run_output(const char *name)
+{
+  static const char *const fixed[] = {"journal", "results.csv", "results.jsonl",
+                                      "summary.md", "baseline_changes.csv", "frequencies.svg"};
+  for (size_t k = 0; k < sizeof fixed / sizeof fixed[0]; k++)
+    if (strcmp(name, fixed[k]) == 0)
+      return 1;
+  size_t n = strlen(name);
+  return strncmp(name, "scatter_", 8) == 0 && n > 12 && strcmp(name + n - 4, ".svg") == 0;
+}
+
+/* Removes every run output from DIR; 0, or -1 with errno and *what the
+ * file that could not go. */
+static int clear_outputs(const char *dir, char *what, size_t what_size)
+{
+  DIR *d = opendir(dir);
+  if (!d) {
+    snprintf(what, what_size, "%s", dir);
+    return -1;
+  }
+  int rc = 0;
+  for (struct dirent *e; rc == 0 && (e = readdir(d)) != NULL;) {
+    if (!is_run_output(e->d_name))
+      continue;
+    snprintf(what, what_size, "%s/%s", dir, e->d_name);
+    if (unlink(what) != 0 && errno != ENOENT)
+      rc = -1;
+  }
+  int saved = errno;
+  closedir(d);
+  errno = saved;
+  return rc;
+}
 
 /* DIR/sweep.id: what sweep the directory belongs to. */
 static int write_id(const char *dir, uint64_t fp, size_t n)
@@ -1269,19 +1313,19 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart, i
   if (!restart && id == 0)
     refused = set_msg(message, message_size, ISO_EINVAL,
                       "%s holds the cases of a different sweep (fingerprint %016llx, this "
-                      "sweep %016llx)",
+                      "sweep %016llx); run with --restart to discard them, or give another "
+                      "--out",
                       dir, found, (unsigned long long)fp);
   else if (!restart && id < 0 && access(path, F_OK) == 0)
     refused = set_msg(message, message_size, ISO_EINVAL,
-                      "%s holds a journal but no sweep.id: not this sweep's", dir);
+                      "%s holds a journal but no sweep.id: not this sweep's; run with "
+                      "--restart to discard it, or give another --out",
+                      dir);
   else if (restart || id != 1) {
-    for (size_t k = 0; k < sizeof cleared_files / sizeof cleared_files[0] && !refused; k++) {
-      char f[1100];
-      snprintf(f, sizeof f, "%s/%s", dir, cleared_files[k]);
-      if (unlink(f) != 0 && errno != ENOENT)
-        refused = set_msg(message, message_size, ISO_EIO, "cannot remove %s: %s", f,
-                          strerror(errno));
-    }
+    char f[1400];
+    if (clear_outputs(dir, f, sizeof f) != 0)
+      refused = set_msg(message, message_size, ISO_EIO, "cannot remove %s: %s", f,
+                        strerror(errno));
     if (!refused && write_id(dir, fp, n) != 0)
       refused = set_msg(message, message_size, ISO_EIO, "cannot write %s/sweep.id: %s", dir,
                         strerror(errno));
@@ -1369,6 +1413,25 @@ size_t iso__journal_unmet(const iso_journal *j)
   return atomic_load(&((iso_journal *)j)->unmet);
 }
 
+/* Records a failed write or sync (caller holds the mutex): the first one
+ * is the journal's error. */
+static void journal_failed(iso_journal *j, int err)
+{
+  if (j->error != ISO_OK)
+    return;
+  j->error = ISO_EIO;
+  j->error_errno = err;
+}
+
+void iso__journal_error_message(iso_journal *j, char *msg, size_t n)
+{
+  pthread_mutex_lock(&j->mu);
+  int err = j->error != ISO_OK ? j->error_errno : 0;
+  pthread_mutex_unlock(&j->mu);
+  set_msg(msg, n, ISO_EIO, "cannot write %s: %s", j->path,
+          err ? strerror(err) : "input/output error");
+}
+
 /* Writes the pending lines (caller holds the mutex; no append in flight:
  * the journal is flushed once the appending threads are done). */
 static iso_status write_pending(iso_journal *j)
@@ -1376,7 +1439,7 @@ static iso_status write_pending(iso_journal *j)
   if (j->pending_len == 0 || j->error)
     return j->error;
   if (write_all(j->fd, j->pending, j->pending_len) != 0)
-    j->error = ISO_EIO;
+    journal_failed(j, errno);
   j->pending_len = 0;
   j->dirty = 1;
   return j->error;
@@ -1388,7 +1451,7 @@ static int line_head(const iso_journal *j, const char *line, size_t len, size_t 
                      int *outcome)
 {
   size_t k = 0, i = 0;
-  while (k < len && k < 20 && line[k] >= '0' && line[k] <= '9')
+  while (k < len && k < 19 && line[k] >= '0' && line[k] <= '9') /* no overflow */
     i = i * 10 + (size_t)(line[k++] - '0');
   if (k == 0 || k + 2 >= len || line[k] != '\t' || line[k + 1] < '0' || line[k + 1] > '2' ||
       line[len - 1] != '\n' || i >= j->n)
@@ -1398,15 +1461,77 @@ static int line_head(const iso_journal *j, const char *line, size_t len, size_t 
   return 0;
 }
 
+/* A batch of whole lines taken out of the journal to be written with the
+ * mutex released. */
+typedef struct jbatch {
+  char *p;
+  size_t len, cap;
+} jbatch;
+
+/* Takes the pending lines out (caller holds the mutex) and carries on
+ * with the spare buffer, so that other threads append while this one
+ * writes. */
+static jbatch take_pending(iso_journal *j)
+{
+  jbatch b = {j->pending, j->pending_len, j->pending_cap};
+  j->pending = j->spare;
+  j->pending_cap = j->spare_cap;
+  j->pending_len = 0;
+  j->spare = NULL;
+  j->spare_cap = 0;
+  return b;
+}
+
+/* fdatasync() outside the mutex; a failure is the journal's error (Linux
+ * reports a lost writeback once only). */
+static void journal_sync(iso_journal *j)
+{
+  if (fdatasync(j->fd) == 0)
+    return;
+  int err = errno;
+  pthread_mutex_lock(&j->mu);
+  journal_failed(j, err);
+  pthread_mutex_unlock(&j->mu);
+}
+
+/* Writes a batch from take_pending() (mutex released), keeps its buffer as
+ * the spare, and syncs when may_sync and the last sync is
+ * JOURNAL_SYNC_SECONDS old.  Returns the journal's status. */
+static iso_status write_batch(iso_journal *j, jbatch b, double now, int may_sync)
+{
+  int bad = write_all(j->fd, b.p, b.len) != 0;
+  int err = errno;
+  int sync = 0;
+  pthread_mutex_lock(&j->mu);
+  if (bad)
+    journal_failed(j, err);
+  iso_status st = j->error;
+  if (!j->spare) {
+    j->spare = b.p;
+    j->spare_cap = b.cap;
+  } else
+    free(b.p);
+  j->dirty = 1;
+  if (st == ISO_OK && may_sync && now - j->last_sync >= JOURNAL_SYNC_SECONDS) {
+    sync = 1;
+    j->dirty = 0;
+    j->last_sync = now;
+  }
+  pthread_mutex_unlock(&j->mu);
+  if (sync)
+    journal_sync(j);
+  return st;
+}
+
 /* Appends n whole lines text[0..len) of cases idx[], outcomes out[] under
- * one acquisition of the mutex; the batch that fills up is written after
- * the mutex is released. */
+ * one acquisition of the mutex; the batch that fills up (JOURNAL_BATCH
+ * bytes, or its oldest line JOURNAL_BATCH_SECONDS old) is written after the
+ * mutex is released. */
 static iso_status journal_add(iso_journal *j, const char *text, size_t len, const size_t *idx,
                               const int *out, size_t n)
 {
   double now = now_seconds();
-  char *batch = NULL; /* a full batch this call writes, outside the lock */
-  size_t batch_len = 0, batch_cap = 0;
+  jbatch batch = {NULL, 0, 0};
   pthread_mutex_lock(&j->mu);
   iso_status st = j->error;
   for (size_t k = 0; k < n && st == ISO_OK; k++)
@@ -1438,44 +1563,12 @@ static iso_status journal_add(iso_journal *j, const char *text, size_t len, cons
     atomic_fetch_add(&j->count, n);
     atomic_fetch_add(&j->failures, failed);
     atomic_fetch_add(&j->unmet, unmet);
-    if (j->pending_len >= JOURNAL_BATCH || now - j->pending_since >= JOURNAL_BATCH_SECONDS) {
-      /* Hand the batch over and carry on with the spare buffer, so the
-       * other threads append while this one writes. */
-      batch = j->pending;
-      batch_len = j->pending_len;
-      batch_cap = j->pending_cap;
-      j->pending = j->spare;
-      j->pending_cap = j->spare_cap;
-      j->pending_len = 0;
-      j->spare = NULL;
-      j->spare_cap = 0;
-    }
+    if (j->pending_len >= JOURNAL_BATCH || now - j->pending_since >= JOURNAL_BATCH_SECONDS)
+      batch = take_pending(j);
   }
+  int may_sync = !j->sync_elsewhere;
   pthread_mutex_unlock(&j->mu);
-  if (!batch)
-    return st;
-  int bad = write_all(j->fd, batch, batch_len) != 0;
-  int sync = 0;
-  pthread_mutex_lock(&j->mu);
-  if (bad && j->error == ISO_OK)
-    j->error = ISO_EIO;
-  st = j->error;
-  if (!j->spare) {
-    j->spare = batch;
-    j->spare_cap = batch_cap;
-  } else
-    free(batch);
-  j->dirty = 1;
-  if (st == ISO_OK && !j->sync_elsewhere && now - j->last_sync >= JOURNAL_SYNC_SECONDS) {
-    sync = 1;
-    j->dirty = 0;
-    j->last_sync = now;
-  }
-  pthread_mutex_unlock(&j->mu);
-  /* fdatasync outside the lock too. */
-  if (sync)
-    fdatasync(j->fd);
-  return st;
+  return batch.p ? write_batch(j, batch, now, may_sync) : st;
 }
 
 iso_status iso__journal_append(iso_journal *j, const char *line, size_t len)
@@ -1487,22 +1580,25 @@ iso_status iso__journal_append(iso_journal *j, const char *line, size_t len)
   return journal_add(j, line, len, &idx, &out, 1);
 }
 
-/* fdatasync() of what was written, when something was and the last one is
- * JOURNAL_SYNC_SECONDS old: called by the threaded runner from its idle
- * thread, so the threads running cases never wait for the disk. */
-static void journal_sync_due(iso_journal *j)
+void iso__journal_tick(iso_journal *j)
 {
   double now = now_seconds();
+  jbatch batch = {NULL, 0, 0};
   int sync = 0;
   pthread_mutex_lock(&j->mu);
-  if (j->dirty && now - j->last_sync >= JOURNAL_SYNC_SECONDS) {
+  if (j->error == ISO_OK && j->pending_len > 0 &&
+      now - j->pending_since >= JOURNAL_BATCH_SECONDS)
+    batch = take_pending(j);
+  else if (j->dirty && now - j->last_sync >= JOURNAL_SYNC_SECONDS) {
     sync = 1;
     j->dirty = 0;
     j->last_sync = now;
   }
   pthread_mutex_unlock(&j->mu);
-  if (sync)
-    fdatasync(j->fd);
+  if (batch.p)
+    write_batch(j, batch, now, 1);
+  else if (sync)
+    journal_sync(j);
 }
 
 /* Flushes and syncs; the status of every write so far. */
@@ -1510,8 +1606,10 @@ static iso_status journal_flush(iso_journal *j)
 {
   pthread_mutex_lock(&j->mu);
   iso_status st = write_pending(j);
-  if (st == ISO_OK && j->dirty && fdatasync(j->fd) != 0)
-    st = j->error = ISO_EIO;
+  if (st == ISO_OK && j->dirty && fdatasync(j->fd) != 0) {
+    journal_failed(j, errno);
+    st = j->error;
+  }
   j->dirty = 0;
   pthread_mutex_unlock(&j->mu);
   return st;
@@ -1676,7 +1774,7 @@ typedef struct out_batch {
   size_t idx[THREAD_BATCH];
   int out[THREAD_BATCH];
   sbuf text;
-  double since;
+  double since;        /* when its first case started */
 } out_batch;
 
 /* results.csv and results.jsonl written in case order while a fresh run
@@ -1693,6 +1791,7 @@ typedef struct ordered_out {
   int writing;         /* a thread is writing ready batches (mutex released) */
   out_batch *spare;    /* empty batches to reuse */
   FILE *f[2];          /* csv, jsonl (temporary names) */
+  int fd[2];           /* their descriptors, for the main thread's writeback */
   char *iobuf[2];
   char tmp[2][1200], dst[2][1200];
 } ordered_out;
@@ -1744,6 +1843,7 @@ static void ordered_start(run_ctx *c, const char *dir)
     snprintf(o->tmp[k], sizeof o->tmp[k], "%s/.%s.tmp", dir, names[k]);
     snprintf(o->dst[k], sizeof o->dst[k], "%s/%s", dir, names[k]);
     o->f[k] = fopen(o->tmp[k], "w");
+    o->fd[k] = o->f[k] ? fileno(o->f[k]) : -1;
     o->iobuf[k] = malloc((size_t)1 << 20);
     if (!o->f[k])
       atomic_store(&o->on, 0);
@@ -1764,8 +1864,8 @@ static void ordered_writeback(run_ctx *c)
   if (!atomic_load(&o->on))
     return;
   for (int k = 0; k < 2; k++)
-    if (o->f[k])
-      sync_file_range(fileno(o->f[k]), 0, 0, SYNC_FILE_RANGE_WRITE);
+    if (o->fd[k] >= 0) /* not fileno(): a worker may be writing the stream */
+      sync_file_range(o->fd[k], 0, 0, SYNC_FILE_RANGE_WRITE);
 #else
   (void)c;
 #endif
@@ -1785,6 +1885,7 @@ static int ordered_end(run_ctx *c, int keep)
     if (fclose(o->f[k]) != 0)
       ok = 0;
     o->f[k] = NULL;
+    o->fd[k] = -1;
   }
   for (int k = 0; k < 2; k++) {
     if (ok && rename(o->tmp[k], o->dst[k]) != 0)
@@ -1916,12 +2017,12 @@ static out_batch *batch_flush(run_ctx *c, out_batch *b)
   if (b->n == 0)
     return b;
   iso_status st = journal_add(c->j, b->text.p, b->text.len, b->idx, b->out, b->n);
-  atomic_fetch_add(&c->ran, b->n);
   if (st != ISO_OK) {
     fail_run(c, st);
-    b->n = 0;
+    batch_free(b); /* not on the ordered writer's list yet */
     return NULL;
   }
+  atomic_fetch_add(&c->ran, b->n);
   if (!atomic_load(&c->ord.on)) {
     b->n = 0;
     b->text.len = 0;
@@ -1941,7 +2042,7 @@ static void *run_thread(void *arg)
   if (!w || !b || sb_grow(&b->text, THREAD_BATCH * 2048))
     fail_run(c, ISO_ENOMEM);
   if (w)
-    w->stop = c->stop;
+    iso__sweep_worker_stop_on(w, c->stop);
   while (w && b && !(c->stop && *c->stop) && atomic_load(&c->error) == 0) {
     size_t first = atomic_fetch_add(&c->next, c->chunk);
     if (first >= c->n)
@@ -1955,15 +2056,15 @@ static void *run_thread(void *arg)
       /* a batch holds consecutive cases only */
       if (b->n && b->first + b->n != i && !(b = batch_flush(c, b)))
         break;
+      if (b->n == 0)
+        b->since = now_seconds(); /* the batch's age counts from its first case's start */
       const char *line;
       size_t len;
       int out = iso__sweep_run_case(w, i, &line, &len);
-      if (w->interrupted)
-        break; /* not recorded: the case runs again next time */
-      if (b->n == 0) {
+      if (out < 0)
+        break; /* stopped: not recorded, the case runs again next time */
+      if (b->n == 0)
         b->first = i;
-        b->since = now_seconds();
-      }
       sb_put(&b->text, line, len);
       if (b->text.oom) {
         fail_run(c, ISO_ENOMEM);
@@ -2082,7 +2183,7 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
       if (c.running == 0)
         break;
       pthread_mutex_unlock(&c.mu);
-      journal_sync_due(j);
+      iso__journal_tick(j);
       ordered_writeback(&c);
       if (now_seconds() >= next_report) {
         report_progress(o, &c, t0);
@@ -2126,6 +2227,8 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
     if (status != ISO_OK)
       set_msg(st->message, sizeof st->message, status, "cannot write the results in %s: %s",
               dir, iso_strerror(status));
+  } else if (!st->message[0] && status == ISO_EIO) {
+    iso__journal_error_message(j, st->message, sizeof st->message);
   } else if (!st->message[0]) {
     set_msg(st->message, sizeof st->message, status, "%s", iso_strerror(status));
   }

@@ -18,7 +18,7 @@ if(ISOLAYOUT_MPI)
 
   set(ISO_SWEEP_MPI_REF ${CMAKE_CURRENT_BINARY_DIR}/sweep_mpi_ref)
   set(ISO_SWEEP_MPI_CASES np1 np2 np3 np4 grid_np3 resume_after_kill sigterm_every_rank
-      sigint_mpiexec other_sweep_refused ranks_differ_refused bad_file_one_message)
+      sigterm_optimize sigint_mpiexec other_sweep_refused ranks_differ_refused bad_file_one_message)
   foreach(c reference ${ISO_SWEEP_MPI_CASES})
     add_test(NAME sweep_mpi.${c}
       COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/sweep_mpi.sh $<TARGET_FILE:isolayout_cli>

@@ -218,6 +218,44 @@ sigterm_every_rank)
   [ $fail -eq 0 ] && echo "stopped after $done_before of 2000 cases; resumed on 4 ranks: $(tail -1 "$tmp/stdout")"
   ;;
 
+sigterm_optimize)
+  # SIGTERM while the ranks are in the middle of long optimize cases
+  # (about 4 s each: the avionics box with a 900,000-evaluation budget it
+  # spends whole, its grommets too soft): the cases in progress are cut
+  # short and not recorded, so the ranks exit at once (under 2.5 s), and the
+  # resumed run's files equal the threaded run's.
+  sed 's/max_evaluations: 20000,/max_evaluations: 900000,/' "$root/problems/avionics_box_si.yaml" > "$tmp/box.yaml"
+  grep -q 'max_evaluations: 900000,' "$tmp/box.yaml" || { bad "no budget to raise in avionics_box_si.yaml"; exit 1; }
+  printf 'base: box.yaml\naction: optimize\nplan: monte_carlo\nsamples: 4\nseed: 5\nparameters:\n  - {field: design.kz.hi, range: {from: 40000, to: 60000}}\n' > "$tmp/opt.yaml"
+  "$bin" sweep "$tmp/opt.yaml" --out "$tmp/threads" --jobs 2 > "$tmp/threads.out" 2>&1
+  want=$?
+  (exec "$mpiexec" $over -n 3 "$bin" sweep "$tmp/opt.yaml" --out "$tmp/out" > "$tmp/out.out" 2> "$tmp/out.err") &
+  run_pid=$!
+  pids=$run_pid
+  wait_lines "$tmp/out/journal" 1 $run_pid
+  ranks=$(descendants $run_pid)
+  t0=$(cut -d' ' -f1 /proc/uptime)
+  # shellcheck disable=SC2086
+  kill -TERM $ranks
+  wait $run_pid
+  st=$?
+  took=$(awk -v a="$t0" -v b="$(cut -d' ' -f1 /proc/uptime)" 'BEGIN { printf "%.2f", b - a }')
+  pids=
+  [ $st -eq 130 ] || bad "exit status $st after SIGTERM, expected 130: $(cat "$tmp/out.err")"
+  awk -v t="$took" 'BEGIN { exit !(t < 2.5) }' ||
+    bad "the ranks took $took s to stop: the cases in progress were not cut short"
+  done_before=$(lines "$tmp/out/journal")
+  [ "$done_before" -ge 1 ] && [ "$done_before" -lt 4 ] || bad "journal has $done_before lines"
+  grep -q interrupted "$tmp/out/journal" && bad "a case cut short was journaled"
+  mpi 3 sweep "$tmp/opt.yaml" --out "$tmp/out" > "$tmp/stdout" 2> "$tmp/stderr"
+  st=$?
+  [ $st -eq $want ] || { bad "resumed run exited $st, the threaded run $want"; cat "$tmp/stderr"; }
+  for f in results.csv results.jsonl; do
+    cmp -s "$tmp/threads/$f" "$tmp/out/$f" || bad "$f differs from the threaded run's"
+  done
+  [ $fail -eq 0 ] && echo "stopped in $took s after $done_before of 4 cases; resumed: $(tail -1 "$tmp/stdout")"
+  ;;
+
 sigint_mpiexec)
   # Ctrl-C on mpirun: Open MPI sends the ranks SIGCONT, SIGTERM a second
   # later, then SIGKILL.  Whichever ends them, the journal resumes.

@@ -174,14 +174,35 @@ concurrent_refused)
   "$bin" sweep kill.yaml --out run >two.out 2>two.err
   [ $? -eq 1 ] || fail "after the first run: $(cat two.err)"
   same_as_ref run ;;
+journal_write_fails)
+  # A journal that cannot be written (a full disk: /dev/full) ends the run
+  # with exit 3 and the reason, and no results file appears.
+  [ -w /dev/full ] || { echo "SKIP: no /dev/full"; exit 0; }
+  reference
+  mkdir run && cp ref/sweep.id run/ && ln -s /dev/full run/journal
+  "$bin" sweep kill.yaml --out run >run.out 2>run.err
+  st=$?
+  [ $st -eq 3 ] || fail "exit $st, expected 3: $(cat run.err)"
+  grep -q "^isolayout sweep: error: cannot write run/journal: No space left on device$" run.err ||
+    fail "stderr: $(cat run.err)"
+  [ ! -e run/results.csv ] && [ ! -e run/results.jsonl ] || fail "results written without a journal"
+  ls -a run | grep -q '\.tmp$' && fail "a temporary file was left: $(ls -a run)"
+  : ;;
 restart)
   reference
   cp -r ref run
   "$bin" sweep kill.yaml --out run >run.out 2>&1
   grep -q "^0 cases run" run.out || fail "a finished run ran cases again: $(cat run.out)"
+  # the pictures of a parameter this sweep does not have go too; files
+  # that are not a run's stay
+  echo '<svg/>' >run/scatter_body.cg.x.svg
+  echo 'notes' >run/notes.txt
   "$bin" sweep kill.yaml --out run --restart >run.out 2>&1
   grep -q "^$n cases run" run.out || fail "--restart did not run every case: $(cat run.out)"
   [ "$(lines run)" -eq $n ] || fail "the journal holds $(lines run) lines after --restart"
+  [ ! -e run/scatter_body.cg.x.svg ] || fail "--restart left another sweep's picture"
+  [ -f run/notes.txt ] || fail "--restart removed a file that is not a run's"
+  [ -f run/scatter_body.mass.svg ] || fail "no scatter picture after --restart: $(ls run)"
   same_as_ref run ;;
 changed_sweep_refused)
   reference

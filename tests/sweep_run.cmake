@@ -10,6 +10,7 @@ set(ISO_SWEEP_RUN_CASES
   optimize_rows_identical
   stop_then_resume
   optimize_stop_then_resume
+  finished_case_written_without_waiting
   torn_journal_lines_rerun
   changed_sweep_refused_unless_restart
   failed_cases_recorded
@@ -30,6 +31,7 @@ set(ISO_SWEEP_CLI_CASES
   power_loss_resume
   sigint_resume
   concurrent_refused
+  journal_write_fails
   restart
   changed_sweep_refused
   check_only

@@ -14,6 +14,7 @@
 #include <signal.h>
 #include <stdarg.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "isolayout.h"
@@ -439,6 +440,82 @@ static void optimize_stop_then_resume(void)
   tmp_clean();
 }
 
+/* A finished case reaches the journal file within a second or so even
+ * when the next case takes long (a slow optimize case): a kill -9 then
+ * loses nothing finished.  Cases of about two seconds each (the box's
+ * optimizer with a 400,000-evaluation budget it spends whole: the grommet
+ * family is too soft), one thread; the progress callback (on the runner's
+ * main thread, every 50 ms) looks at the journal file 1.2 s after the
+ * first case is counted done, then stops the run. */
+static double first_done_at;
+static size_t journal_lines_seen;
+static char watched_journal[1100];
+
+static double wall_seconds(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void watch_journal(const iso_sweep_progress *p, void *user)
+{
+  (void)user;
+  if (p->done == 0 || stop_now)
+    return;
+  double now = wall_seconds();
+  if (first_done_at == 0)
+    first_done_at = now;
+  if (now - first_done_at < 1.2)
+    return;
+  size_t len;
+  char *j = read_all(watched_journal, &len);
+  for (size_t k = 0; j && k < len; k++)
+    journal_lines_seen += j[k] == '\n';
+  free(j);
+  ASSERT_EQ_INT(p->done, 1); /* the second case is still running: the test means something */
+  stop_now = 1;
+}
+
+static void finished_case_written_without_waiting(void)
+{
+  const char *dir = tmp_dir();
+  char base[1024], path[1024], out[1024], src[1024];
+  path_of(base, sizeof base, dir, "box.yaml");
+  path_of(path, sizeof path, dir, "o.yaml");
+  path_of(out, sizeof out, dir, "run");
+  snprintf(src, sizeof src, "%s/problems/avionics_box_si.yaml", ISO_SOURCE_DIR);
+  size_t len;
+  char *text = read_all(src, &len);
+  char *at = text ? strstr(text, "max_evaluations: 20000,") : NULL;
+  ASSERT_TRUE(at != NULL);
+  if (!at) {
+    free(text);
+    tmp_clean();
+    return;
+  }
+  *at = '\0';
+  write_text(base, "%smax_evaluations: 400000,%s", text, at + strlen("max_evaluations: 20000,"));
+  free(text);
+  write_text(path,
+             "base: box.yaml\naction: optimize\nplan: monte_carlo\nsamples: 3\nseed: 5\n"
+             "parameters:\n  - {field: design.kz.hi, range: {from: 40000, to: 60000}}\n");
+  iso_sweep *s = load_sweep(path);
+  if (s) {
+    path_of(watched_journal, sizeof watched_journal, out, "journal");
+    stop_now = 0;
+    first_done_at = 0;
+    journal_lines_seen = 0;
+    iso_sweep_run_options o = {1, 0, &stop_now, watch_journal, NULL, 0.05};
+    iso_sweep_run_stats st;
+    ASSERT_EQ_INT(iso_sweep_run(s, out, &o, &st), ISO_EINTERRUPTED);
+    ASSERT_TRUE(first_done_at > 0);
+    ASSERT_EQ_INT(journal_lines_seen, 1);
+  }
+  iso_sweep_free(s);
+  tmp_clean();
+}
+
 /* A journal cut in the middle of its last line and with one flipped byte
  * in an earlier line (a power loss): both lines fail their check, the
  * journal is cut before the first of them, those cases run again, and the
@@ -833,6 +910,7 @@ static const test_case cases[] = {
     {"optimize_rows_identical", optimize_rows_identical},
     {"stop_then_resume", stop_then_resume},
     {"optimize_stop_then_resume", optimize_stop_then_resume},
+    {"finished_case_written_without_waiting", finished_case_written_without_waiting},
     {"torn_journal_lines_rerun", torn_journal_lines_rerun},
     {"changed_sweep_refused_unless_restart", changed_sweep_refused_unless_restart},
     {"failed_cases_recorded", failed_cases_recorded},

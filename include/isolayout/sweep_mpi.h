@@ -61,7 +61,8 @@ typedef struct iso_sweep_mpi_stats {
  * ended the run first (the finished cases are kept: run again to
  * continue); ISO_EINVAL when dir holds a different sweep and restart is 0,
  * or a rank loaded a different sweep than rank 0 (st->bad_rank), or s is
- * NULL on some rank or dir on rank 0 (st->message says which); ISO_EIO,
+ * NULL on some rank or dir on rank 0 (st->message says which); ISO_EBUSY
+ * when another run has dir (as iso_sweep_run()); ISO_EIO,
  * ISO_ENOMEM; ISO_EBUG for a malformed message between ranks.  Every
  * failure is agreed on by all ranks before any returns: none is left
  * waiting. */

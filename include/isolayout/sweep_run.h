@@ -71,8 +71,9 @@ typedef struct iso_sweep_run_stats {
  * written; ISO_EINTERRUPTED when *stop ended the run first (the finished
  * cases are kept: run again to continue); ISO_EINVAL when dir holds a
  * different sweep and restart is 0, or for bad options (st->message says
- * which); ISO_EIO, ISO_ENOMEM.  Failed and unmet cases do not stop a run:
- * they are outcomes (st->failed, st->unmet). */
+ * which); ISO_EBUSY when another run has dir (one run per directory at a
+ * time: DIR/.lock); ISO_EIO, ISO_ENOMEM.  Failed and unmet cases do not
+ * stop a run: they are outcomes (st->failed, st->unmet). */
 ISO_API iso_status iso_sweep_run(const iso_sweep *s, const char *dir,
                                  const iso_sweep_run_options *o, iso_sweep_run_stats *st);
 

@@ -45,10 +45,9 @@ void cli_release_stop(const cli_stop_saved *saved);
 /* The progress bar on stderr: redrawn in place on a terminal (tty), else
  * a line of its own. */
 void cli_sweep_progress(const iso_sweep_progress *p, int tty);
-/* A run's status as the exit status, with its message on stderr.
- * own_message: an ISO_EINVAL message that needs no --restart hint. */
+/* A run's status as the exit status, with its message on stderr. */
 int cli_sweep_status(const char *cmd, iso_status rs, size_t done, size_t total,
-                     const char *message, int own_message);
+                     const char *message);
 
 int cmd_modes(int argc, char **argv);
 int cmd_check(int argc, char **argv);

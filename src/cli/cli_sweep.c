@@ -67,8 +67,9 @@ void cli_sweep_progress(const iso_sweep_progress *p, int tty)
 }
 
 int cli_sweep_status(const char *cmd, iso_status rs, size_t done, size_t total,
-                     const char *message, int own_message)
+                     const char *message)
 {
+  const char *text = message && message[0] ? message : iso_strerror(rs);
   switch (rs) {
   case ISO_OK:
     return CLI_OK;
@@ -78,20 +79,12 @@ int cli_sweep_status(const char *cmd, iso_status rs, size_t done, size_t total,
             "continue\n",
             cmd, done, total);
     return CLI_INTERRUPTED;
-  case ISO_EINVAL:
-    if (own_message)
-      fprintf(stderr, "isolayout %s: error: %s\n", cmd, message);
-    else
-      fprintf(stderr, "isolayout %s: error: %s; run with --restart to discard them, or "
-                      "choose another --out\n",
-              cmd, message);
-    return CLI_BAD_INPUT;
-  case ISO_EBUSY:
-    fprintf(stderr, "isolayout %s: error: %s\n", cmd, message);
+  case ISO_EINVAL: /* a directory of another sweep, or a bad argument */
+  case ISO_EBUSY:  /* a directory in use */
+    fprintf(stderr, "isolayout %s: error: %s\n", cmd, text);
     return CLI_BAD_INPUT;
   default:
-    fprintf(stderr, "isolayout %s: error: %s\n", cmd,
-            message && message[0] ? message : iso_strerror(rs));
+    fprintf(stderr, "isolayout %s: error: %s\n", cmd, text);
     return CLI_FAILED;
   }
 }

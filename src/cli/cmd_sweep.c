@@ -175,7 +175,7 @@ static int run(const sweep_args *a, const iso_sweep *s, const char *dir,
   cli_release_stop(&saved);
   if (tty && rc != ISO_EINVAL && rc != ISO_EBUSY)
     fprintf(stderr, "\n");
-  return cli_sweep_status(a->cmd, rc, st->done, st->total, st->message, 0);
+  return cli_sweep_status(a->cmd, rc, st->done, st->total, st->message);
 }
 
 static void print_stats(const iso_sweep_run_stats *st)

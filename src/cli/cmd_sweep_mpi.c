@@ -238,7 +238,7 @@ int iso_cli_sweep_mpi(const char *path, const char *out, int restart, size_t job
     fputc('\n', stderr);
 
   if (rank == 0) {
-    rc = cli_sweep_status("sweep", rs, st.done, st.total, st.message, st.bad_rank >= 0);
+    rc = cli_sweep_status("sweep", rs, st.done, st.total, st.message);
     if (rc == CLI_OK)
       rc = report(path, s, out, baseline, &st);
     fflush(stdout);
