@@ -49,6 +49,21 @@ void cli_sweep_progress(const iso_sweep_progress *p, int tty);
 int cli_sweep_status(const char *cmd, iso_status rs, size_t done, size_t total,
                      const char *message);
 
+/* --baseline DIR2 (NULL: none) must hold a results.csv; checked before a
+ * run, so that a typo does not cost the whole sweep. */
+int cli_sweep_check_baseline(const char *cmd, const char *baseline);
+/* After a complete run: DIR/summary.md (iso_sweep_report(), OUT: *sum).
+ * CLI_OK, or CLI_FAILED with the reason on stderr. */
+int cli_sweep_report(const char *cmd, const iso_sweep *s, const char *dir, const char *baseline,
+                     iso_sweep_summary *sum);
+/* "baseline DIR2: N cases changed outcome ..." when there was one. */
+void cli_sweep_print_baseline(const char *baseline, const iso_sweep_summary *sum,
+                              const char *dir);
+/* The lines `isolayout sweep` prints after its report: counts, yield,
+ * baseline, the files written. */
+void cli_sweep_print_outcomes(const char *path, const iso_sweep_summary *sum, const char *dir,
+                              const char *baseline);
+
 int cmd_modes(int argc, char **argv);
 int cmd_check(int argc, char **argv);
 int cmd_frf(int argc, char **argv);

@@ -1,11 +1,14 @@
 /*
  * cli_sweep.c - what `isolayout sweep` shares between its threaded run
  * (cmd_sweep.c) and its MPI run (cmd_sweep_mpi.c): the stop signals, the
- * progress line and the exit status of a run.
+ * progress line, the exit status of a run, the --baseline check and the
+ * report printed after a complete run.
  */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 
@@ -87,4 +90,51 @@ int cli_sweep_status(const char *cmd, iso_status rs, size_t done, size_t total,
     fprintf(stderr, "isolayout %s: error: %s\n", cmd, text);
     return CLI_FAILED;
   }
+}
+
+int cli_sweep_check_baseline(const char *cmd, const char *baseline)
+{
+  if (!baseline)
+    return CLI_OK;
+  char path[1200];
+  snprintf(path, sizeof path, "%s/results.csv", baseline);
+  if (access(path, R_OK) != 0)
+    return cli_usage_error(cmd, "--baseline %s: no results.csv there (%s)", baseline,
+                           strerror(errno));
+  return CLI_OK;
+}
+
+int cli_sweep_report(const char *cmd, const iso_sweep *s, const char *dir, const char *baseline,
+                     iso_sweep_summary *sum)
+{
+  char msg[1024];
+  if (iso_sweep_report(s, dir, baseline, sum, msg, sizeof msg) != ISO_OK) {
+    fprintf(stderr, "isolayout %s: error: %s\n", cmd, msg);
+    return CLI_FAILED;
+  }
+  return CLI_OK;
+}
+
+void cli_sweep_print_baseline(const char *baseline, const iso_sweep_summary *sum,
+                              const char *dir)
+{
+  if (!sum->have_baseline)
+    return;
+  printf("baseline %s: %zu case%s changed outcome", baseline, sum->baseline_changed,
+         sum->baseline_changed == 1 ? "" : "s");
+  if (sum->baseline_missing)
+    printf(", %zu in only one run", sum->baseline_missing);
+  printf(" (listed in %s/baseline_changes.csv)\n", dir);
+}
+
+void cli_sweep_print_outcomes(const char *path, const iso_sweep_summary *sum, const char *dir,
+                              const char *baseline)
+{
+  printf("%s: %zu cases: %zu ok, %zu unmet, %zu failed\n", path, sum->cases, sum->ok,
+         sum->unmet, sum->failed);
+  if (sum->tolerance)
+    printf("yield %.2f %% (95 %% interval %.2f %% - %.2f %%)\n", 100 * sum->yield,
+           100 * sum->yield_lo, 100 * sum->yield_hi);
+  cli_sweep_print_baseline(baseline, sum, dir);
+  printf("wrote %s/results.csv, results.jsonl, summary.md and pictures\n", dir);
 }

@@ -11,11 +11,9 @@
  *
  * Exit status: 0 every case ok, 1 some case unmet or failed (failed cases
  * never stop a sweep), 2 bad input or usage (also a DIR holding another
- * sweep without --restart), 3 an I/O or memory failure, 130 interrupted.
+ * sweep without --restart, or one another run is using), 3 an I/O or memory
+ * failure, 130 interrupted.
  */
-#include <errno.h>
-#include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -191,40 +189,6 @@ static void print_stats(const iso_sweep_run_stats *st)
   printf("\n");
 }
 
-static int report(const sweep_args *a, const iso_sweep *s, const char *dir,
-                  iso_sweep_summary *sum)
-{
-  char msg[1024];
-  if (iso_sweep_report(s, dir, a->baseline, sum, msg, sizeof msg) != ISO_OK) {
-    fprintf(stderr, "isolayout %s: error: %s\n", a->cmd, msg);
-    return CLI_FAILED;
-  }
-  return CLI_OK;
-}
-
-static void print_baseline(const sweep_args *a, const iso_sweep_summary *sum, const char *dir)
-{
-  if (!sum->have_baseline)
-    return;
-  printf("baseline %s: %zu case%s changed outcome", a->baseline, sum->baseline_changed,
-         sum->baseline_changed == 1 ? "" : "s");
-  if (sum->baseline_missing)
-    printf(", %zu in only one run", sum->baseline_missing);
-  printf(" (listed in %s/baseline_changes.csv)\n", dir);
-}
-
-static int check_baseline(const sweep_args *a)
-{
-  if (!a->baseline)
-    return CLI_OK;
-  char path[1200];
-  snprintf(path, sizeof path, "%s/results.csv", a->baseline);
-  if (access(path, R_OK) != 0)
-    return cli_usage_error(a->cmd, "--baseline %s: no results.csv there (%s)", a->baseline,
-                           strerror(errno));
-  return CLI_OK;
-}
-
 int cmd_sweep(int argc, char **argv)
 {
   sweep_args a;
@@ -258,21 +222,15 @@ int cmd_sweep(int argc, char **argv)
     iso_sweep_free(s);
     return CLI_OK;
   }
-  if ((rc = check_baseline(&a))) {
+  if ((rc = cli_sweep_check_baseline(a.cmd, a.baseline))) {
     iso_sweep_free(s);
     return rc;
   }
   iso_sweep_run_stats st;
   iso_sweep_summary sum;
-  if ((rc = run(&a, s, dir, &st)) || (rc = report(&a, s, dir, &sum)))
+  if ((rc = run(&a, s, dir, &st)) || (rc = cli_sweep_report(a.cmd, s, dir, a.baseline, &sum)))
     goto done;
-  printf("%s: %zu cases: %zu ok, %zu unmet, %zu failed\n", a.path, sum.cases, sum.ok, sum.unmet,
-         sum.failed);
-  if (sum.tolerance)
-    printf("yield %.2f %% (95 %% interval %.2f %% - %.2f %%)\n", 100 * sum.yield,
-           100 * sum.yield_lo, 100 * sum.yield_hi);
-  print_baseline(&a, &sum, dir);
-  printf("wrote %s/results.csv, results.jsonl, summary.md and pictures\n", dir);
+  cli_sweep_print_outcomes(a.path, &sum, dir, a.baseline);
   print_stats(&st);
   rc = sum.unmet || sum.failed ? CLI_UNMET : CLI_OK;
 done:
@@ -311,7 +269,7 @@ int cmd_tolerance(int argc, char **argv)
   if ((rc = iso_cli_mpi_refuse("tolerance")) >= 0)
     return rc;
 #endif
-  if ((rc = check_baseline(&a)))
+  if ((rc = cli_sweep_check_baseline(a.cmd, a.baseline)))
     return rc;
   iso_sweep *s = NULL;
   iso_diag d;
@@ -327,7 +285,7 @@ int cmd_tolerance(int argc, char **argv)
   iso_sweep_run_stats st;
   iso_sweep_summary sum;
   iso_sweep_corner corners[ISO_SWEEP_CORNERS];
-  if ((rc = run(&a, s, dir, &st)) || (rc = report(&a, s, dir, &sum)))
+  if ((rc = run(&a, s, dir, &st)) || (rc = cli_sweep_report(a.cmd, s, dir, a.baseline, &sum)))
     goto done;
   if (iso_sweep_corners(s, a.relative, corners) != ISO_OK) {
     fprintf(stderr, "isolayout tolerance: error: out of memory\n");
@@ -347,7 +305,7 @@ int cmd_tolerance(int argc, char **argv)
   else if (sum.worst_case >= 0)
     printf("worst case: every case meets every goal (objective 0)\n");
   print_corners(corners);
-  print_baseline(&a, &sum, dir);
+  cli_sweep_print_baseline(a.baseline, &sum, dir);
   printf("wrote %s/results.csv, results.jsonl, summary.md and pictures\n", dir);
   print_stats(&st);
   rc = sum.unmet || sum.failed ? CLI_UNMET : CLI_OK;

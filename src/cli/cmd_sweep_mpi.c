@@ -13,10 +13,7 @@
  * sweep without --restart, or ranks that read different files), 3 an I/O
  * or memory failure, 130 interrupted.
  */
-#include <errno.h>
-#include <math.h>
 #include <mpi.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -116,24 +113,9 @@ static int report(const char *path, const iso_sweep *s, const char *dir, const c
                   const iso_sweep_mpi_stats *st)
 {
   iso_sweep_summary sum;
-  char msg[1024];
-  if (iso_sweep_report(s, dir, baseline, &sum, msg, sizeof msg) != ISO_OK) {
-    fprintf(stderr, "isolayout sweep: error: %s\n", msg);
+  if (cli_sweep_report("sweep", s, dir, baseline, &sum) != CLI_OK)
     return CLI_FAILED;
-  }
-  printf("%s: %zu cases: %zu ok, %zu unmet, %zu failed\n", path, sum.cases, sum.ok, sum.unmet,
-         sum.failed);
-  if (sum.tolerance)
-    printf("yield %.2f %% (95 %% interval %.2f %% - %.2f %%)\n", 100 * sum.yield,
-           100 * sum.yield_lo, 100 * sum.yield_hi);
-  if (sum.have_baseline) {
-    printf("baseline %s: %zu case%s changed outcome", baseline, sum.baseline_changed,
-           sum.baseline_changed == 1 ? "" : "s");
-    if (sum.baseline_missing)
-      printf(", %zu in only one run", sum.baseline_missing);
-    printf(" (listed in %s/baseline_changes.csv)\n", dir);
-  }
-  printf("wrote %s/results.csv, results.jsonl, summary.md and pictures\n", dir);
+  cli_sweep_print_outcomes(path, &sum, dir, baseline);
   printf("%zu cases run in %.3f s: %.0f cases/s on %d MPI ranks (rank 0 coordinates)", st->ran,
          st->wall_seconds, st->cases_per_second, st->ranks);
   if (st->resumed)
@@ -205,13 +187,8 @@ int iso_cli_sweep_mpi(const char *path, const char *out, int restart, size_t job
     rc = CLI_BAD_INPUT;
     goto done;
   }
-  if (rank == 0 && baseline) {
-    char bpath[1200];
-    snprintf(bpath, sizeof bpath, "%s/results.csv", baseline);
-    if (access(bpath, R_OK) != 0)
-      rc = cli_usage_error("sweep", "--baseline %s: no results.csv there (%s)", baseline,
-                           strerror(errno));
-  }
+  if (rank == 0)
+    rc = cli_sweep_check_baseline("sweep", baseline);
   MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (rc)
     goto done;
