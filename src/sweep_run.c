@@ -30,10 +30,14 @@
  * the arithmetic is the same, so is every bit of the row.
  *
  * Journal (sweep_int.h): a runner thread hands its finished lines over
- * THREAD_BATCH at a time (one mutex acquisition); the journal collects
- * them and writes a batch of whole lines (JOURNAL_BATCH bytes or
- * JOURNAL_BATCH_SECONDS old) with one write(2) outside the mutex, and
- * fdatasync()s at most every JOURNAL_SYNC_SECONDS.  A kill loses at most
+ * THREAD_BATCH at a time, or THREAD_BATCH_SECONDS after its batch's first
+ * case started (one mutex acquisition); the journal collects them and
+ * writes a batch of whole lines (JOURNAL_BATCH bytes or JOURNAL_BATCH_SECONDS
+ * old) with one write(2) outside the mutex, and fdatasync()s at most every
+ * JOURNAL_SYNC_SECONDS.  The runner's otherwise idle main thread calls
+ * iso__journal_tick() a few times a second, which writes lines that have
+ * waited too long (no other line came) and syncs, so the lines of slow
+ * cases reach the disk within about half a second.  A kill loses at most
  * the lines not yet written; a power loss may also cut the last line, which
  * its FNV-1a check catches: opening the journal truncates it at the first
  * line that is cut or fails its check, and those cases run again.  The
