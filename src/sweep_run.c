@@ -1044,7 +1044,8 @@ struct iso_journal {
   char dir[1024];
   char path[1100];     /* DIR/journal */
   int fd;
-  int lock_fd;         /* DIR/.lock, flock()ed while the journal is open */
+  int lock_fd;         /* DIR/.lock, flock()ed while the journal is open (where the
+                        * filesystem has flock) */
   size_t n;            /* cases */
   unsigned char *state; /* [n]: 0 not finished, else 1 + outcome */
   atomic_size_t count, failures, unmet;
@@ -1299,18 +1300,15 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart, i
   int lock_fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
   if (lock_fd < 0)
     return set_msg(message, message_size, ISO_EIO, "cannot open %s: %s", path, strerror(errno));
-  if (flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
-    iso_status st =
-        errno == EWOULDBLOCK
-            ? set_msg(message, message_size, ISO_EBUSY,
-                      "%s is in use by another isolayout sweep (wait for it, or give another "
-                      "--out)",
-                      dir)
-            : set_msg(message, message_size, ISO_EIO, "cannot lock %s: %s", path,
-                      strerror(errno));
+  if (flock(lock_fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
     close(lock_fd);
-    return st;
+    return set_msg(message, message_size, ISO_EBUSY,
+                   "%s is in use by another isolayout sweep (wait for it, or give another "
+                   "--out)",
+                   dir);
   }
+  /* Any other failure: a filesystem without flock (ENOSYS, ENOLCK,
+   * EOPNOTSUPP: Lustre without -o flock); the run goes on unguarded. */
   snprintf(path, sizeof path, "%s/journal", dir);
   int id = check_id(dir, fp, n, &found);
   iso_status refused = ISO_OK;

@@ -78,21 +78,30 @@ wait_lines() { # DIR MIN PID
 case $case in
 kill9_resume)
   reference
-  mid=0
-  for k in 1 2 3 4 5; do
+  # A run that finished before its kill (a fast machine) is started again
+  # from scratch with a shorter delay until a kill lands mid-run; after
+  # that, every later run resumes the killed one.
+  mid=0 hi=0.1
+  for k in 1 2 3 4 5 6 7 8; do
     before=$(lines run)
     "$bin" sweep kill.yaml --out run >/dev/null 2>&1 &
     pid=$!
     wait_lines run "$before" "$pid"
-    d=$(delay 0 0.1 "$k")
+    d=$(delay 0 "$hi" "$k")
     sleep "$d"
     kill -KILL "$pid" 2>/dev/null
     wait "$pid" 2>/dev/null
     pid=
     l=$(lines run)
     echo "kill $k: $d s after the journal grew past $before lines: $l of $n cases in it"
-    [ "$l" -lt "$n" ] && mid=$((mid + 1))
-    [ "$l" -lt "$n" ] || break
+    if [ "$l" -lt "$n" ]; then
+      mid=$((mid + 1))
+    elif [ $mid -eq 0 ]; then
+      rm -rf run
+      hi=$(awk -v h="$hi" 'BEGIN { printf "%.4f", h / 2 }')
+    else
+      break
+    fi
   done
   echo "$mid kills landed mid-run"
   [ $mid -ge 1 ] || fail "no kill landed before the sweep finished (machine too fast?)"
@@ -152,28 +161,33 @@ sigint_resume)
   same_as_ref run ;;
 concurrent_refused)
   # A second run on a directory in use is refused at once (exit 2, its
-  # files untouched); the first one completes as if alone.
-  reference
-  "$bin" sweep kill.yaml --out run >run.out 2>run.err &
+  # files untouched); the first one completes as if alone.  20,000 cases
+  # (a few seconds) so that the first is still going.
+  write_sweep long.yaml 5 20000
+  "$bin" sweep long.yaml --out run >run.out 2>run.err &
   pid=$!
   wait_lines run 0 "$pid"
   kill -0 "$pid" 2>/dev/null || fail "the first run ended before the second started"
-  "$bin" sweep kill.yaml --out run >two.out 2>two.err
+  "$bin" sweep long.yaml --out run >two.out 2>two.err
   st=$?
   [ $st -eq 2 ] || fail "second run: exit $st, expected 2: $(cat two.err)"
-  grep -q "run is in use by another isolayout sweep" two.err || fail "second run: $(cat two.err)"
-  "$bin" sweep kill.yaml --out run --restart >two.out 2>two.err
+  grep -q "^isolayout sweep: error: run is in use by another isolayout sweep" two.err ||
+    fail "second run: $(cat two.err)"
+  "$bin" sweep long.yaml --out run --restart >two.out 2>two.err
   [ $? -eq 2 ] || fail "--restart cleared a directory in use: $(cat two.err)"
+  kill -0 "$pid" 2>/dev/null || fail "the first run ended before the refusals were checked"
   wait "$pid"
   st=$?
   pid=
   [ $st -eq 1 ] || fail "first run: exit $st: $(cat run.err)"
-  same_as_ref run
-  [ "$(lines run)" -eq $n ] || fail "journal holds $(lines run) lines, expected $n"
+  grep -q "^20000 cases run" run.out || fail "first run: $(cat run.out)"
+  [ "$(lines run)" -eq 20000 ] || fail "journal holds $(lines run) lines, expected 20000"
+  [ "$(wc -l <run/results.csv | tr -d ' ')" -eq 20001 ] || fail "results.csv is not header + 20000 rows"
+  cut -d, -f1 run/results.csv | sed 1d | sort -n | uniq -d | grep -q . && fail "a case appears twice"
   # Once it has ended the directory is free again.
-  "$bin" sweep kill.yaml --out run >two.out 2>two.err
+  "$bin" sweep long.yaml --out run >two.out 2>two.err
   [ $? -eq 1 ] || fail "after the first run: $(cat two.err)"
-  same_as_ref run ;;
+  grep -q "^0 cases run" two.out || fail "the finished run ran cases again: $(cat two.out)" ;;
 journal_write_fails)
   # A journal that cannot be written (a full disk: /dev/full) ends the run
   # with exit 3 and the reason, and no results file appears.
