@@ -34,7 +34,8 @@ if(ISOLAYOUT_REFERENCE_LAPACK)
     message(STATUS "isolayout: reference LAPACK/BLAS through RPATH ${ISO_LAPACK_RPATH}")
   else()
     message(WARNING "isolayout: no reference LAPACK/BLAS under ${ISO_MULTIARCH_LIBDIR}/{lapack,blas} "
-                    "(Debian liblapack3, libblas3); using the system's default")
+                    "(Debian liblapack3, libblas3); using the system's default, with which "
+                    "the results.* tests (bit-exact committed results) may fail")
   endif()
 endif()
 
@@ -82,10 +83,13 @@ target_link_libraries(isolayout PUBLIC PkgConfig::LAPACKE PRIVATE PkgConfig::FYA
 target_compile_options(isolayout PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
 set_target_properties(isolayout PROPERTIES C_VISIBILITY_PRESET hidden VERSION ${PROJECT_VERSION})
 if(ISO_LAPACK_RPATH)
-  # Every program linked with the library (the CLI, tests, benchmarks, and
-  # users' programs through the exported target).  DT_RPATH, not RUNPATH:
-  # only DT_RPATH applies to the libraries liblapacke itself loads.
-  target_link_options(isolayout INTERFACE "LINKER:--disable-new-dtags" "LINKER:-rpath,${ISO_LAPACK_RPATH}")
+  # Every program of this build linked with the library (the CLI, tests,
+  # benchmarks; the installed CLI keeps it).  DT_RPATH, not RUNPATH: only
+  # DT_RPATH applies to the libraries liblapacke itself loads.  Not
+  # exported: a user's program links as its own build decides.
+  target_link_options(isolayout INTERFACE
+    "$<BUILD_INTERFACE:LINKER:--disable-new-dtags>"
+    "$<BUILD_INTERFACE:LINKER:-rpath,${ISO_LAPACK_RPATH}>")
 endif()
 
 add_executable(isolayout_cli

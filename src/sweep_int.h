@@ -44,6 +44,15 @@ char *iso__sweep_csv_header(const iso_sweep *s);
 #define ISO__SWEEP_OUT_VARIABLES 8u
 unsigned iso__sweep_outputs(const iso_sweep *s);
 
+/* Takes DIR/.lock (an exclusive flock, without waiting): one run or report
+ * per output directory at a time.  OUT: *fd, to give to
+ * iso__sweep_dir_unlock(); -1 when DIR cannot hold the lock file or its
+ * filesystem has no flock (the caller goes on unguarded; its own file
+ * access reports a missing or read-only DIR).  ISO_OK, or ISO_EBUSY with
+ * a message when another process holds the lock. */
+iso_status iso__sweep_dir_lock(const char *dir, int *fd, char *message, size_t message_size);
+void iso__sweep_dir_unlock(int fd);
+
 typedef struct iso_journal iso_journal;
 
 /* Opens DIR/journal (creating DIR and DIR/sweep.id).  A DIR made by a

@@ -19,7 +19,10 @@
  * time per case (one case until there is a measurement), at most a
  * 1/(2 workers) share of what is left (the tail stays balanced) and at most
  * CHUNK_BYTES of journal lines.  Cheap cases (a modes sweep: tens of
- * microseconds) travel in thousands, an optimize case alone.
+ * microseconds) travel in thousands.  An optimize case travels alone,
+ * whatever the average: its time is unpredictable (a millisecond when the
+ * start point is feasible, the whole budget when not), and a finished case
+ * must not wait in a worker's chunk behind a long one.
  *
  * Rank 0 polls with MPI_Iprobe and, when idle, sleeps up to a millisecond
  * between polls (MPI's blocking calls spin): it checks *stop and leaves the
@@ -211,6 +214,7 @@ typedef struct coordinator {
   size_t next;    /* first case not yet considered for handing out */
   size_t left;    /* unfinished cases not handed out yet */
   size_t workers; /* ranks that run cases */
+  int one_at_a_time; /* optimize: chunks of one case */
   chunk *held;    /* per rank: the chunk it holds */
   double busy;    /* seconds spent in cases, all ranks */
   size_t timed;   /* cases in busy */
@@ -277,7 +281,7 @@ static void maybe_progress(coordinator *c)
 static size_t chunk_size(const coordinator *c)
 {
   size_t n = 1;
-  if (c->timed) {
+  if (c->timed && !c->one_at_a_time) {
     double per = c->busy / (double)c->timed;
     n = per > CHUNK_SECONDS / CHUNK_MAX ? (size_t)(CHUNK_SECONDS / per) : CHUNK_MAX;
     size_t per_bytes = c->line_bytes / c->timed + sizeof(result_head);
@@ -501,6 +505,7 @@ iso_status iso_sweep_run_mpi(const iso_sweep *s, const char *dir,
   c.comm = comm;
   c.count = s ? iso_sweep_case_count(s) : 0;
   c.workers = size > 1 ? (size_t)size - 1 : 1;
+  c.one_at_a_time = s && iso_sweep_get_action(s) == ISO_SWEEP_OPTIMIZE;
   c.stats = stats;
   c.message = message;
   c.message_size = message_size;

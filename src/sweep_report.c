@@ -26,6 +26,7 @@
 #include <string.h>
 
 #include "isolayout/sweep_run.h"
+#include "sweep_int.h"
 #include "sweep_run_int.h"
 
 #define Z95 1.959963984540054
@@ -821,8 +822,30 @@ static void worst_case(FILE *f, const table *t, iso_sweep_summary *sum)
   fprintf(f, "\n");
 }
 
+static iso_status report_locked(const iso_sweep *s, const char *dir, const char *baseline_dir,
+                                iso_sweep_summary *sum_out, char *message, size_t message_size);
+
+/* The report holds the directory's lock too: a run started meanwhile is
+ * refused instead of clearing the files being read. */
 iso_status iso_sweep_report(const iso_sweep *s, const char *dir, const char *baseline_dir,
                             iso_sweep_summary *sum_out, char *message, size_t message_size)
+{
+  int fd = -1;
+  if (s && dir && *dir) {
+    iso_status st = iso__sweep_dir_lock(dir, &fd, message, message_size);
+    if (st != ISO_OK) {
+      if (sum_out)
+        memset(sum_out, 0, sizeof *sum_out);
+      return st;
+    }
+  }
+  iso_status st = report_locked(s, dir, baseline_dir, sum_out, message, message_size);
+  iso__sweep_dir_unlock(fd);
+  return st;
+}
+
+static iso_status report_locked(const iso_sweep *s, const char *dir, const char *baseline_dir,
+                                iso_sweep_summary *sum_out, char *message, size_t message_size)
 {
   char dummy[8];
   if (!message || message_size == 0) {

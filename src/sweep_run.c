@@ -1196,23 +1196,27 @@ static int parse_line(const char *p, size_t len, size_t n_cases, int check, jlin
   return 0;
 }
 
-/* A file a run writes in DIR, removed when DIR is cleared for another
- * sweep: the fixed names, and the pictures (frequencies.svg,
- * scatter_<parameter>.svg, one per parameter of the sweep that made them). */
-static int is_run_output(const char *name)
+/* A file a run writes in DIR: the fixed names and, with pictures, the
+ * pictures (frequencies.svg, scatter_<parameter>.svg: one per parameter of
+ * the sweep that made them). */
+static int is_run_output(const char *name, int pictures)
 {
-  static const char *const fixed[] = {"journal", "results.csv", "results.jsonl",
-                                      "summary.md", "baseline_changes.csv", "frequencies.svg"};
+  static const char *const fixed[] = {"journal", "results.csv", "results.jsonl", "summary.md",
+                                      "baseline_changes.csv"};
   for (size_t k = 0; k < sizeof fixed / sizeof fixed[0]; k++)
     if (strcmp(name, fixed[k]) == 0)
       return 1;
   size_t n = strlen(name);
-  return strncmp(name, "scatter_", 8) == 0 && n > 12 && strcmp(name + n - 4, ".svg") == 0;
+  return pictures && (strcmp(name, "frequencies.svg") == 0 ||
+                      (strncmp(name, "scatter_", 8) == 0 && n > 12 &&
+                       strcmp(name + n - 4, ".svg") == 0));
 }
 
-/* Removes every run output from DIR; 0, or -1 with errno and *what the
- * file that could not go. */
-static int clear_outputs(const char *dir, char *what, size_t what_size)
+/* Removes the run outputs from DIR, the pictures too when DIR was another
+ * sweep's (a directory that never was a sweep's keeps its pictures: they
+ * are the user's); 0, or -1 with errno and *what the file that could not
+ * go. */
+static int clear_outputs(const char *dir, int pictures, char *what, size_t what_size)
 {
   DIR *d = opendir(dir);
   if (!d) {
@@ -1221,7 +1225,7 @@ static int clear_outputs(const char *dir, char *what, size_t what_size)
   }
   int rc = 0;
   for (struct dirent *e; rc == 0 && (e = readdir(d)) != NULL;) {
-    if (!is_run_output(e->d_name))
+    if (!is_run_output(e->d_name, pictures))
       continue;
     snprintf(what, what_size, "%s/%s", dir, e->d_name);
     if (unlink(what) != 0 && errno != ENOENT)
@@ -1274,6 +1278,42 @@ static int check_id(const char *dir, uint64_t fp, size_t n, unsigned long long *
   return got == (unsigned long long)fp && cases == n;
 }
 
+iso_status iso__sweep_dir_lock(const char *dir, int *fd, char *message, size_t message_size)
+{
+  /* One run per directory: two at once would each run the cases the other
+   * has not recorded yet, and a report would read files a --restart is
+   * removing.  The lock file is never removed, so every run locks the same
+   * file; the kernel releases the lock when the holder ends, however it
+   * ends. */
+  char path[1100];
+  *fd = -1;
+  snprintf(path, sizeof path, "%s/.lock", dir);
+  int lock_fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (lock_fd < 0)
+    return ISO_OK; /* no such or no writable directory: what follows says so */
+  if (flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
+    if (errno == EWOULDBLOCK) {
+      close(lock_fd);
+      return set_msg(message, message_size, ISO_EBUSY,
+                     "%s is in use by another isolayout sweep (wait for it, or give another "
+                     "--out)",
+                     dir);
+    }
+    /* Any other failure: a filesystem without flock (ENOSYS, ENOLCK,
+     * EOPNOTSUPP: Lustre without -o flock); go on unguarded. */
+    close(lock_fd);
+    return ISO_OK;
+  }
+  *fd = lock_fd;
+  return ISO_OK;
+}
+
+void iso__sweep_dir_unlock(int fd)
+{
+  if (fd >= 0)
+    close(fd);
+}
+
 void iso__journal_close(iso_journal *j);
 
 iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart, iso_journal **out,
@@ -1292,23 +1332,10 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart, i
   uint64_t fp = iso_sweep_fingerprint(s);
   unsigned long long found = 0;
   char path[1100];
-  /* One run per directory: two at once would each run the cases the other
-   * has not recorded yet.  The lock file is never removed, so every run
-   * locks the same file; the kernel releases the lock when a run ends,
-   * however it ends. */
-  snprintf(path, sizeof path, "%s/.lock", dir);
-  int lock_fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-  if (lock_fd < 0)
-    return set_msg(message, message_size, ISO_EIO, "cannot open %s: %s", path, strerror(errno));
-  if (flock(lock_fd, LOCK_EX | LOCK_NB) != 0 && errno == EWOULDBLOCK) {
-    close(lock_fd);
-    return set_msg(message, message_size, ISO_EBUSY,
-                   "%s is in use by another isolayout sweep (wait for it, or give another "
-                   "--out)",
-                   dir);
-  }
-  /* Any other failure: a filesystem without flock (ENOSYS, ENOLCK,
-   * EOPNOTSUPP: Lustre without -o flock); the run goes on unguarded. */
+  int lock_fd = -1;
+  iso_status locked = iso__sweep_dir_lock(dir, &lock_fd, message, message_size);
+  if (locked != ISO_OK)
+    return locked;
   snprintf(path, sizeof path, "%s/journal", dir);
   int id = check_id(dir, fp, n, &found);
   iso_status refused = ISO_OK;
@@ -1325,7 +1352,7 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart, i
                       dir);
   else if (restart || id != 1) {
     char f[1400];
-    if (clear_outputs(dir, f, sizeof f) != 0)
+    if (clear_outputs(dir, restart || id == 0, f, sizeof f) != 0)
       refused = set_msg(message, message_size, ISO_EIO, "cannot remove %s: %s", f,
                         strerror(errno));
     if (!refused && write_id(dir, fp, n) != 0)
@@ -1333,13 +1360,13 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart, i
                         strerror(errno));
   }
   if (refused) {
-    close(lock_fd);
+    iso__sweep_dir_unlock(lock_fd);
     return refused;
   }
 
   iso_journal *j = calloc(1, sizeof *j);
   if (!j) {
-    close(lock_fd);
+    iso__sweep_dir_unlock(lock_fd);
     return ISO_ENOMEM;
   }
   j->lock_fd = lock_fd;
@@ -1748,8 +1775,7 @@ void iso__journal_close(iso_journal *j)
     journal_flush(j);
   if (j->fd >= 0)
     close(j->fd);
-  if (j->lock_fd >= 0)
-    close(j->lock_fd); /* releases the directory */
+  iso__sweep_dir_unlock(j->lock_fd); /* releases the directory */
   if (j->have_mu)
     pthread_mutex_destroy(&j->mu);
   free(j->pending);
@@ -1803,6 +1829,7 @@ typedef struct run_ctx {
   iso_journal *j;
   size_t n;
   size_t chunk;         /* consecutive cases handed out at once */
+  int one_at_a_time;    /* not modes: each case goes to the journal as it ends */
   atomic_size_t next;   /* the next case to hand out */
   atomic_size_t ran;    /* finished by this run */
   atomic_int error;     /* first failure of a thread (iso_status) */
@@ -2055,8 +2082,10 @@ static void *run_thread(void *arg)
         break;
       if (iso__journal_done(c->j, i))
         continue;
-      /* a batch holds consecutive cases only */
-      if (b->n && b->first + b->n != i && !(b = batch_flush(c, b)))
+      /* A batch holds consecutive cases only, and only modes cases (tens
+       * of microseconds each): an optimize or response case may take long,
+       * and the cases before it must not wait in the batch meanwhile. */
+      if (b->n && (b->first + b->n != i || c->one_at_a_time) && !(b = batch_flush(c, b)))
         break;
       if (b->n == 0)
         b->since = now_seconds(); /* the batch's age counts from its first case's start */
@@ -2131,7 +2160,8 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
   if (jobs > left)
     jobs = left ? left : 1;
 
-  run_ctx c = {.s = s, .j = j, .n = n, .stop = o ? o->stop : NULL};
+  run_ctx c = {.s = s, .j = j, .n = n, .stop = o ? o->stop : NULL,
+               .one_at_a_time = iso_sweep_get_action(s) != ISO_SWEEP_MODES};
   /* Chunks of consecutive cases (whole batches) when there are many per
    * thread; one at a time when few, so slow cases still spread out. */
   c.chunk = n / (jobs * 64);

@@ -11,6 +11,8 @@ set(ISO_SWEEP_RUN_CASES
   stop_then_resume
   optimize_stop_then_resume
   finished_case_written_without_waiting
+  directory_lock_refuses_a_second_holder
+  fresh_directory_keeps_user_pictures
   torn_journal_lines_rerun
   changed_sweep_refused_unless_restart
   failed_cases_recorded

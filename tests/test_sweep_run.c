@@ -441,12 +441,13 @@ static void optimize_stop_then_resume(void)
 }
 
 /* A finished case reaches the journal file within a second or so even
- * when the next case takes long (a slow optimize case): a kill -9 then
- * loses nothing finished.  Cases of about two seconds each (the box's
- * optimizer with a 400,000-evaluation budget it spends whole: the grommet
- * family is too soft), one thread; the progress callback (on the runner's
- * main thread, every 50 ms) looks at the journal file 1.2 s after the
- * first case is counted done, then stops the run. */
+ * when the next case takes long: a kill -9 then loses nothing finished.
+ * A grid of 128 optimize cases on one thread (so cases are handed out two
+ * at a time): case 0 a grommet family that meets the goals at once, case 1
+ * one too soft for them with a budget of 10^9 evaluations, which runs
+ * until the run is stopped.  The progress callback (on the runner's main
+ * thread, every 50 ms) looks at the journal file 1.2 s after case 0 is
+ * counted done, then stops the run. */
 static double first_done_at;
 static size_t journal_lines_seen;
 static char watched_journal[1100];
@@ -473,7 +474,7 @@ static void watch_journal(const iso_sweep_progress *p, void *user)
   for (size_t k = 0; j && k < len; k++)
     journal_lines_seen += j[k] == '\n';
   free(j);
-  ASSERT_EQ_INT(p->done, 1); /* the second case is still running: the test means something */
+  ASSERT_EQ_INT(p->done, 1); /* case 1 cannot have finished */
   stop_now = 1;
 }
 
@@ -495,11 +496,12 @@ static void finished_case_written_without_waiting(void)
     return;
   }
   *at = '\0';
-  write_text(base, "%smax_evaluations: 400000,%s", text, at + strlen("max_evaluations: 20000,"));
+  write_text(base, "%smax_evaluations: 1000000000,%s", text,
+             at + strlen("max_evaluations: 20000,"));
   free(text);
-  write_text(path,
-             "base: box.yaml\naction: optimize\nplan: monte_carlo\nsamples: 3\nseed: 5\n"
-             "parameters:\n  - {field: design.kz.hi, range: {from: 40000, to: 60000}}\n");
+  write_text(path, "base: box.yaml\naction: optimize\nplan: grid\nparameters:\n"
+                   "  - {field: body.mass, range: {from: 4.4, to: 4.6, count: 64}}\n"
+                   "  - {field: design.kz.hi, values: [400000, 50000]}\n");
   iso_sweep *s = load_sweep(path);
   if (s) {
     path_of(watched_journal, sizeof watched_journal, out, "journal");
@@ -511,6 +513,7 @@ static void finished_case_written_without_waiting(void)
     ASSERT_EQ_INT(iso_sweep_run(s, out, &o, &st), ISO_EINTERRUPTED);
     ASSERT_TRUE(first_done_at > 0);
     ASSERT_EQ_INT(journal_lines_seen, 1);
+    ASSERT_EQ_INT(st.done, 1);
   }
   iso_sweep_free(s);
   tmp_clean();
@@ -574,6 +577,59 @@ done:
 
 /* A directory holding another sweep's cases is refused with a message, and
  * cleared with restart. */
+/* The directory lock: a run and a report are refused (ISO_EBUSY) while
+ * another holder has DIR/.lock, and go once it is released; the lock is
+ * not held after a run or a report returns. */
+static void directory_lock_refuses_a_second_holder(void)
+{
+  const char *dir = tmp_dir();
+  iso_sweep *s = avionics_sweep(dir, "s.yaml", 200, 1);
+  char a[1024];
+  path_of(a, sizeof a, dir, "run");
+  if (s) {
+    iso_sweep_run_stats st;
+    ASSERT_EQ_INT(run_sweep(s, a, 2, 0, &st), ISO_OK);
+    int fd = -1;
+    char msg[512];
+    ASSERT_EQ_INT(iso__sweep_dir_lock(a, &fd, msg, sizeof msg), ISO_OK); /* free again */
+    ASSERT_TRUE(fd >= 0);
+    ASSERT_EQ_INT(run_sweep(s, a, 1, 0, &st), ISO_EBUSY);
+    ASSERT_TRUE(strstr(st.message, "in use by another isolayout sweep") != NULL);
+    ASSERT_EQ_INT(run_sweep(s, a, 1, 1, &st), ISO_EBUSY); /* --restart too */
+    iso_sweep_summary sum;
+    ASSERT_EQ_INT(iso_sweep_report(s, a, NULL, &sum, msg, sizeof msg), ISO_EBUSY);
+    iso__sweep_dir_unlock(fd);
+    ASSERT_EQ_INT(iso_sweep_report(s, a, NULL, &sum, msg, sizeof msg), ISO_OK);
+    ASSERT_EQ_INT(sum.cases, 200);
+    ASSERT_EQ_INT(run_sweep(s, a, 1, 0, &st), ISO_OK);
+    ASSERT_EQ_INT(st.ran, 0);
+  }
+  iso_sweep_free(s);
+  tmp_clean();
+}
+
+/* A directory that never held a sweep keeps its own pictures (only
+ * --restart removes a sweep's old pictures). */
+static void fresh_directory_keeps_user_pictures(void)
+{
+  const char *dir = tmp_dir();
+  iso_sweep *s = avionics_sweep(dir, "s.yaml", 50, 1);
+  char a[1024], pic[1100];
+  path_of(a, sizeof a, dir, "mine");
+  ASSERT_TRUE(mkdir(a, 0777) == 0);
+  path_of(pic, sizeof pic, a, "scatter_mine.svg");
+  write_text(pic, "<svg/>\n");
+  if (s) {
+    iso_sweep_run_stats st;
+    ASSERT_EQ_INT(run_sweep(s, a, 1, 0, &st), ISO_OK);
+    ASSERT_TRUE(access(pic, F_OK) == 0);
+    ASSERT_EQ_INT(run_sweep(s, a, 1, 1, &st), ISO_OK); /* --restart */
+    ASSERT_TRUE(access(pic, F_OK) != 0);
+  }
+  iso_sweep_free(s);
+  tmp_clean();
+}
+
 static void changed_sweep_refused_unless_restart(void)
 {
   const char *dir = tmp_dir();
@@ -911,6 +967,8 @@ static const test_case cases[] = {
     {"stop_then_resume", stop_then_resume},
     {"optimize_stop_then_resume", optimize_stop_then_resume},
     {"finished_case_written_without_waiting", finished_case_written_without_waiting},
+    {"directory_lock_refuses_a_second_holder", directory_lock_refuses_a_second_holder},
+    {"fresh_directory_keeps_user_pictures", fresh_directory_keeps_user_pictures},
     {"torn_journal_lines_rerun", torn_journal_lines_rerun},
     {"changed_sweep_refused_unless_restart", changed_sweep_refused_unless_restart},
     {"failed_cases_recorded", failed_cases_recorded},

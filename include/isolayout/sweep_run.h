@@ -9,6 +9,8 @@
  *                      loss) continues where it stopped when run again
  *   DIR/results.csv    one row per case in case order, written at the end
  *   DIR/results.jsonl  one JSON object per case in case order
+ *   DIR/.lock          flock()ed by a run or a report while it works: one
+ *                      at a time per directory (ISO_EBUSY for the second)
  * Rows are a pure function of the sweep and the case index, so the files
  * are byte-identical whatever the number of threads and however often the
  * run was interrupted.  iso_sweep_report() then reads results.csv back and
@@ -99,9 +101,10 @@ typedef struct iso_sweep_summary {
  * baseline comparison; plus the pictures frequencies.svg (a histogram per
  * mode) and scatter_<column>.svg (the first three parameters against the
  * six frequencies).  The changed cases also go to
- * dir/baseline_changes.csv.  The same results give the same bytes.  OUT: *sum (may be NULL); message (may be
- * NULL) says what went wrong.  Returns ISO_OK, ISO_EIO (a file cannot be
- * read or written, or results.csv is not a sweep's), ISO_ENOMEM.  A picture
+ * dir/baseline_changes.csv.  The same results give the same bytes.  OUT:
+ * *sum (may be NULL); message (may be NULL) says what went wrong.  Returns
+ * ISO_OK, ISO_EBUSY (a run holds dir), ISO_EIO (a file cannot be read or
+ * written, or results.csv is not a sweep's), ISO_ENOMEM.  A picture
  * that cannot be drawn is left out and noted in summary.md. */
 ISO_API iso_status iso_sweep_report(const iso_sweep *s, const char *dir,
                                     const char *baseline_dir, iso_sweep_summary *sum,

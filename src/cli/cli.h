@@ -53,7 +53,8 @@ int cli_sweep_status(const char *cmd, iso_status rs, size_t done, size_t total,
  * run, so that a typo does not cost the whole sweep. */
 int cli_sweep_check_baseline(const char *cmd, const char *baseline);
 /* After a complete run: DIR/summary.md (iso_sweep_report(), OUT: *sum).
- * CLI_OK, or CLI_FAILED with the reason on stderr. */
+ * CLI_OK, or with the reason on stderr CLI_BAD_INPUT (another run took
+ * DIR meanwhile) or CLI_FAILED. */
 int cli_sweep_report(const char *cmd, const iso_sweep *s, const char *dir, const char *baseline,
                      iso_sweep_summary *sum);
 /* "baseline DIR2: N cases changed outcome ..." when there was one. */

@@ -108,9 +108,10 @@ int cli_sweep_report(const char *cmd, const iso_sweep *s, const char *dir, const
                      iso_sweep_summary *sum)
 {
   char msg[1024];
-  if (iso_sweep_report(s, dir, baseline, sum, msg, sizeof msg) != ISO_OK) {
+  iso_status st = iso_sweep_report(s, dir, baseline, sum, msg, sizeof msg);
+  if (st != ISO_OK) {
     fprintf(stderr, "isolayout %s: error: %s\n", cmd, msg);
-    return CLI_FAILED;
+    return st == ISO_EBUSY ? CLI_BAD_INPUT : CLI_FAILED;
   }
   return CLI_OK;
 }

@@ -10,8 +10,8 @@
  *
  * Exit status, the same on every rank and as in cmd_sweep.c: 0 every case
  * ok, 1 some case unmet or failed, 2 bad input (also a DIR holding another
- * sweep without --restart, or ranks that read different files), 3 an I/O
- * or memory failure, 130 interrupted.
+ * sweep without --restart or one another run is using, or ranks that read
+ * different files), 3 an I/O or memory failure, 130 interrupted.
  */
 #include <mpi.h>
 #include <stdio.h>
