@@ -446,8 +446,8 @@ static void optimize_stop_then_resume(void)
  * at a time): case 0 a grommet family that meets the goals at once, case 1
  * one too soft for them with a budget of 10^9 evaluations, which runs
  * until the run is stopped.  The progress callback (on the runner's main
- * thread, every 50 ms) looks at the journal file 1.2 s after case 0 is
- * counted done, then stops the run. */
+ * thread, every 50 ms) looks at the journal file 0.8 s after case 0 is
+ * counted done (the tick writes a line within 0.5 s), then stops the run. */
 static double first_done_at;
 static size_t journal_lines_seen;
 static char watched_journal[1100];
@@ -467,7 +467,7 @@ static void watch_journal(const iso_sweep_progress *p, void *user)
   double now = wall_seconds();
   if (first_done_at == 0)
     first_done_at = now;
-  if (now - first_done_at < 1.2)
+  if (now - first_done_at < 0.8) /* README: written within half a second */
     return;
   size_t len;
   char *j = read_all(watched_journal, &len);
@@ -603,6 +603,12 @@ static void directory_lock_refuses_a_second_holder(void)
     ASSERT_EQ_INT(sum.cases, 200);
     ASSERT_EQ_INT(run_sweep(s, a, 1, 0, &st), ISO_OK);
     ASSERT_EQ_INT(st.ran, 0);
+    /* no directory to lock: the report's own error, not the lock's */
+    char missing[1100];
+    path_of(missing, sizeof missing, dir, "no-such-dir");
+    ASSERT_EQ_INT(iso_sweep_report(s, missing, NULL, &sum, msg, sizeof msg), ISO_EIO);
+    ASSERT_TRUE(strstr(msg, "results.csv") != NULL);
+    ASSERT_TRUE(access(missing, F_OK) != 0);
   }
   iso_sweep_free(s);
   tmp_clean();

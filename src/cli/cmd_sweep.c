@@ -64,6 +64,17 @@ static int common_option(sweep_args *a, int argc, char **argv, int *i, int *rc)
   return 1;
 }
 
+/* A word that is not an option: the FILE (once). */
+static int take_file(sweep_args *a, const char *s)
+{
+  if (s[0] == '-' && s[1])
+    return cli_usage_error(a->cmd, "unknown option '%s'", s);
+  if (a->path)
+    return cli_usage_error(a->cmd, "more than one FILE");
+  a->path = s;
+  return CLI_OK;
+}
+
 static int parse_sweep_args(int argc, char **argv, sweep_args *a)
 {
   for (int i = 1; i < argc; i++) {
@@ -78,11 +89,8 @@ static int parse_sweep_args(int argc, char **argv, sweep_args *a)
       a->check = 1;
       continue;
     }
-    if (s[0] == '-' && s[1])
-      return cli_usage_error(a->cmd, "unknown option '%s'", s);
-    if (a->path)
-      return cli_usage_error(a->cmd, "more than one FILE");
-    a->path = s;
+    if ((rc = take_file(a, s)))
+      return rc;
   }
   if (!a->path)
     return cli_usage_error(a->cmd, "missing FILE");
@@ -124,11 +132,8 @@ static int parse_tolerance_args(int argc, char **argv, sweep_args *a)
       }
       continue;
     }
-    if (s[0] == '-' && s[1])
-      return cli_usage_error(a->cmd, "unknown option '%s'", s);
-    if (a->path)
-      return cli_usage_error(a->cmd, "more than one FILE");
-    a->path = s;
+    if ((rc = take_file(a, s)))
+      return rc;
   }
   if (!a->path)
     return cli_usage_error(a->cmd, "missing FILE");
