@@ -56,6 +56,7 @@ endif()
 
 add_library(isolayout
   src/status.c
+  src/outdir.c
   src/model.c
   src/modal.c
   src/response.c
@@ -72,6 +73,7 @@ add_library(isolayout
   src/plot_env.c
   src/environment.c
   src/sweep.c
+  src/sweep_journal.c
   src/sweep_run.c
   src/sweep_report.c
   src/plot_sweep.c

@@ -6,6 +6,7 @@
 #define ISOLAYOUT_H
 
 #include "isolayout/status.h"
+#include "isolayout/outdir.h"
 #include "isolayout/model.h"
 #include "isolayout/modal.h"
 #include "isolayout/response.h"

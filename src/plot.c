@@ -17,7 +17,8 @@
  * Every picture uses a stream of its own (plmkstrm ... plend1) that renders
  * into memory (open_memstream handed over with plsfile, so PLplot never
  * opens a file, never prompts and cannot fail half-way through a file of
- * ours).  The bytes are then written to PATH.tmp and renamed onto PATH.
+ * ours).  The bytes are then written through iso__file_replace() (a fresh
+ * temporary name beside PATH, renamed onto it: outdir.c).
  * PLplot's recoverable errors (plabort) are caught by a handler that marks
  * the picture failed instead of printing.  The svg device writes no dates
  * or random ids, so the same input gives the same bytes.
@@ -34,6 +35,7 @@
 
 #include "isolayout/report.h"
 #include "isolayout/response.h"
+#include "outdir_int.h"
 #include "plot_int.h"
 
 /* ---- palette -------------------------------------------------------------- */
@@ -121,29 +123,6 @@ iso_status iso__pic_begin(iso_picture *p, PLINT w, PLINT h)
   return ISO_OK;
 }
 
-static iso_status write_file(const char *path, const char *buf, size_t len)
-{
-  size_t n = strlen(path);
-  char *tmp = malloc(n + 5);
-  if (!tmp)
-    return ISO_ENOMEM;
-  memcpy(tmp, path, n);
-  memcpy(tmp + n, ".tmp", 5);
-  int ok = 0;
-  FILE *f = fopen(tmp, "wb");
-  if (f) {
-    ok = fwrite(buf, 1, len, f) == len;
-    ok = fflush(f) == 0 && ok;
-    ok = !ferror(f) && ok;
-    ok = fclose(f) == 0 && ok;
-    ok = ok && rename(tmp, path) == 0;
-    if (!ok)
-      remove(tmp);
-  }
-  free(tmp);
-  return ok ? ISO_OK : ISO_EIO;
-}
-
 /* Ends the stream (which closes p->mem) and, when everything went well,
  * writes the picture to path. */
 iso_status iso__pic_end(iso_picture *p, const char *path)
@@ -155,7 +134,7 @@ iso_status iso__pic_end(iso_picture *p, const char *path)
   iso_status st = ISO_EIO;
   if (!pl_failed && p->buf && p->len >= sizeof tail - 1 &&
       memcmp(p->buf + p->len - (sizeof tail - 1), tail, sizeof tail - 1) == 0)
-    st = write_file(path, p->buf, p->len);
+    st = iso__file_replace(path, p->buf, p->len);
   free(p->buf);
   p->buf = NULL;
   return st;

@@ -7,7 +7,7 @@
  * into memory (open_memstream handed over with plsfile) and installs an
  * abort handler; the caller draws; iso__pic_end() ends the stream,
  * restores the previous one and, if nothing failed, writes the bytes to
- * PATH.tmp and renames that onto PATH (ISO_EIO otherwise, leaving no
+ * a fresh temporary name and renames that onto PATH (ISO_EIO otherwise, leaving no
  * file).  Nothing is printed on stdout or stderr, and the same input gives
  * the same bytes.  PLplot keeps global state: one thread at a time.
  */

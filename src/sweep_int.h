@@ -18,6 +18,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "isolayout/outdir.h"
+
 #include "isolayout/sweep.h"
 
 typedef struct iso_sweep_worker iso_sweep_worker;
@@ -44,22 +46,17 @@ char *iso__sweep_csv_header(const iso_sweep *s);
 #define ISO__SWEEP_OUT_VARIABLES 8u
 unsigned iso__sweep_outputs(const iso_sweep *s);
 
-/* Takes DIR/.lock (an exclusive flock, without waiting): one run or report
- * per output directory at a time.  OUT: *fd, to give to
- * iso__sweep_dir_unlock(); -1 when DIR cannot hold the lock file or its
- * filesystem has no flock (the caller goes on unguarded; its own file
- * access reports a missing or read-only DIR).  ISO_OK, or ISO_EBUSY with
- * a message when another process holds the lock. */
-iso_status iso__sweep_dir_lock(const char *dir, int *fd, char *message, size_t message_size);
-void iso__sweep_dir_unlock(int fd);
-
 typedef struct iso_journal iso_journal;
 
-/* Opens DIR/journal (creating DIR and DIR/sweep.id).  A DIR made by a
- * different sweep (fingerprint) is refused with ISO_EINVAL and a message,
- * unless restart, which clears it.  Reads the finished cases. */
-iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart,
+/* Opens DIR (iso_outdir_open() with flags: ISO_OUTDIR_RESTART,
+ * ISO_OUTDIR_FORCE) and DIR/journal (creating DIR/sweep.id).  A DIR made
+ * by a different sweep (fingerprint) is refused with ISO_EINVAL and a
+ * message, unless RESTART, which removes what the last run wrote.  Reads
+ * the finished cases.  The journal holds the directory until closed. */
+iso_status iso__journal_open(const char *dir, const iso_sweep *s, unsigned flags,
                              iso_journal **out, char *message, size_t message_size);
+/* The directory the journal holds, for the other files of the run. */
+iso_outdir *iso__journal_outdir(iso_journal *j);
 int iso__journal_done(const iso_journal *j, size_t i);
 size_t iso__journal_count(const iso_journal *j);    /* finished cases */
 size_t iso__journal_failures(const iso_journal *j); /* outcome 2 among them */
@@ -68,6 +65,15 @@ size_t iso__journal_unmet(const iso_journal *j);    /* outcome 1 among them */
  * or the oldest a quarter second old when the next line comes) and
  * fdatasync()ed at most every half second. */
 iso_status iso__journal_append(iso_journal *j, const char *line, size_t len);
+/* Appends n whole lines text[0..len) of cases idx[] with outcomes out[]
+ * under one acquisition of the mutex (a runner thread's batch).
+ * ISO_EINVAL when a case is recorded already. */
+iso_status iso__journal_add(iso_journal *j, const char *text, size_t len, const size_t *idx,
+                            const int *out, size_t n);
+/* on: an idle loop calls iso__journal_tick(), so appends never sync. */
+void iso__journal_sync_elsewhere(iso_journal *j, int on);
+/* Writes what is pending and syncs; the status of every write so far. */
+iso_status iso__journal_flush(iso_journal *j);
 /* Writes the lines waiting longer than the batch age and syncs when due:
  * called by an otherwise idle loop at least a few times a second, so a
  * finished case reaches the disk even when no other case follows soon. */

@@ -550,7 +550,10 @@ iso_status iso_sweep_run_mpi(const iso_sweep *s, const char *dir,
     }
   } else {
     if (rank == 0) {
-      st = iso__journal_open(dir, s, o->restart, &c.j, message, message_size);
+      st = iso__journal_open(dir, s,
+                             (o->restart ? ISO_OUTDIR_RESTART : 0) |
+                                 (o->force ? ISO_OUTDIR_FORCE : 0),
+                             &c.j, message, message_size);
       if (st == ISO_OK) {
         stats->resumed = stats->done = iso__journal_count(c.j);
         stats->failed = iso__journal_failures(c.j);

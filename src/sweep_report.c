@@ -26,6 +26,7 @@
 #include <string.h>
 
 #include "isolayout/sweep_run.h"
+#include "isolayout/outdir.h"
 #include "sweep_int.h"
 #include "sweep_run_int.h"
 
@@ -548,27 +549,8 @@ static void common_reasons(FILE *f, const table *t)
 
 /* ---- pictures ---------------------------------------------------------------------- */
 
-/* A file name from a column name: letters, digits, '.', '_' and '-' kept,
- * '*' (every isolator) as "all", anything else as '_'. */
-static void file_stem(char *out, size_t cap, const char *name)
-{
-  size_t n = 0;
-  for (const char *s = name; *s && n + 4 < cap; s++) {
-    char c = *s;
-    if (c == '*') {
-      memcpy(out + n, "all", 3);
-      n += 3;
-    } else if ((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-               c == '.' || c == '_' || c == '-')
-      out[n++] = c;
-    else
-      out[n++] = '_';
-  }
-  out[n] = '\0';
-}
-
 /* Draws the pictures and writes their lines of summary.md. */
-static void pictures(FILE *md, const char *dir, const table *t)
+static void pictures(FILE *md, iso_outdir *od, const table *t)
 {
   size_t fc[6];
   for (int j = 0; j < 6; j++) {
@@ -588,21 +570,24 @@ static void pictures(FILE *md, const char *dir, const table *t)
         f[j][r] = t->v[r * t->n_num + fc[j]];
     fprintf(md, "## Pictures\n\n");
     char path[1200], title[128];
-    snprintf(path, sizeof path, "%s/frequencies.svg", dir);
     snprintf(title, sizeof title, "Natural frequencies over %zu cases", t->n_rows);
     const double *const *cf = (const double *const *)f;
-    if (iso__plot_sweep_histograms(path, cf, t->n_rows, title) == ISO_OK)
+    if (iso_outdir_claim(od, "frequencies.svg", path, sizeof path) == ISO_OK &&
+        iso__plot_sweep_histograms(path, cf, t->n_rows, title) == ISO_OK)
       fprintf(md, "![histograms of the six frequencies](frequencies.svg)\n\n");
     else
       fprintf(md, "(frequencies.svg could not be drawn.)\n\n");
     for (size_t c = 0; c < t->n_param && c < MAX_SCATTER; c++) {
-      char stem[200];
+      char stem[ISO_OUTDIR_NAME_MAX + 1], name[ISO_OUTDIR_NAME_MAX + 16];
       for (size_t r = 0; r < t->n_rows; r++)
         x[r] = t->v[r * t->n_num + c];
-      file_stem(stem, sizeof stem, t->names[c + 3]);
-      snprintf(path, sizeof path, "%s/scatter_%s.svg", dir, stem);
-      if (iso__plot_sweep_scatter(path, x, cf, t->n_rows, t->names[c + 3], SCATTER_POINTS) ==
-          ISO_OK) {
+      /* A safe file name from the column name (outdir.h: '*' as "all"). */
+      if (iso_outdir_stem(od, t->names[c + 3], stem, sizeof stem) != ISO_OK)
+        snprintf(stem, sizeof stem, "%zu", c + 1);
+      snprintf(name, sizeof name, "scatter_%s.svg", stem);
+      if (iso_outdir_claim(od, name, path, sizeof path) == ISO_OK &&
+          iso__plot_sweep_scatter(path, x, cf, t->n_rows, t->names[c + 3], SCATTER_POINTS) ==
+              ISO_OK) {
         fprintf(md, "![frequencies against ");
         md_text(md, t->names[c + 3]);
         fprintf(md, "](scatter_%s.svg)\n\n", stem);
@@ -617,7 +602,7 @@ static void pictures(FILE *md, const char *dir, const table *t)
 
 /* ---- baseline ------------------------------------------------------------------------ */
 
-static iso_status baseline(FILE *md, const char *dir, const char *bdir, const table *t,
+static iso_status baseline(FILE *md, iso_outdir *od, const char *bdir, const table *t,
                            iso_sweep_summary *sum, char *msg, size_t msz)
 {
   table b;
@@ -626,15 +611,14 @@ static iso_status baseline(FILE *md, const char *dir, const char *bdir, const ta
     return st;
   sum->have_baseline = 1;
   /* Both tables are in case order; walk them together. */
-  char path[1200], tmp[1200];
-  snprintf(path, sizeof path, "%s/baseline_changes.csv", dir);
-  snprintf(tmp, sizeof tmp, "%s/.baseline_changes.csv.tmp", dir);
-  FILE *f = fopen(tmp, "w");
-  if (!f) {
+  iso_outfile *of;
+  st = iso_outdir_begin(od, "baseline_changes.csv", &of);
+  if (st != ISO_OK) {
     table_free(&b);
-    snprintf(msg, msz, "cannot write %s: %s", path, strerror(errno));
-    return ISO_EIO;
+    snprintf(msg, msz, "%s", iso_outdir_message(od));
+    return st;
   }
+  FILE *f = iso_outfile_stream(of);
   fprintf(f, "case,baseline,now,reason\n");
   size_t moved[3][3] = {{0}};
   fprintf(md, "## Against the baseline\n\n");
@@ -677,12 +661,10 @@ static iso_status baseline(FILE *md, const char *dir, const char *bdir, const ta
     i++;
     k++;
   }
-  int bad = ferror(f);
-  if (fclose(f) != 0 || bad || rename(tmp, path) != 0) {
-    remove(tmp);
+  if ((st = iso_outfile_end(of, 1)) != ISO_OK) {
     table_free(&b);
-    snprintf(msg, msz, "cannot write %s", path);
-    return ISO_EIO;
+    snprintf(msg, msz, "%s", iso_outdir_message(od));
+    return st;
   }
   if (listed > LIST_CHANGED)
     fprintf(md, "\n(%zu more in baseline_changes.csv.)\n", listed - LIST_CHANGED);
@@ -822,30 +804,40 @@ static void worst_case(FILE *f, const table *t, iso_sweep_summary *sum)
   fprintf(f, "\n");
 }
 
-static iso_status report_locked(const iso_sweep *s, const char *dir, const char *baseline_dir,
-                                iso_sweep_summary *sum_out, char *message, size_t message_size);
+static iso_status report_locked(iso_outdir *od, const iso_sweep *s, const char *dir,
+                                const char *baseline_dir, iso_sweep_summary *sum_out,
+                                char *message, size_t message_size);
 
-/* The report holds the directory's lock too: a run started meanwhile is
- * refused instead of clearing the files being read. */
+/* The report holds the directory too (isolayout/outdir.h, its lock): a run
+ * started meanwhile is refused instead of clearing the files being read.
+ * The run before it has taken the directory, so files it did not write
+ * are no reason to refuse here. */
 iso_status iso_sweep_report(const iso_sweep *s, const char *dir, const char *baseline_dir,
                             iso_sweep_summary *sum_out, char *message, size_t message_size)
 {
-  int fd = -1;
+  iso_outdir *od = NULL;
   if (s && dir && *dir) {
-    iso_status st = iso__sweep_dir_lock(dir, &fd, message, message_size);
+    iso_status st = iso_outdir_open(dir, ISO_OUTDIR_FORCE, &od, message, message_size);
     if (st != ISO_OK) {
       if (sum_out)
         memset(sum_out, 0, sizeof *sum_out);
       return st;
     }
   }
-  iso_status st = report_locked(s, dir, baseline_dir, sum_out, message, message_size);
-  iso__sweep_dir_unlock(fd);
+  iso_status st = report_locked(od, s, dir, baseline_dir, sum_out, message, message_size);
+  char closing[512];
+  iso_status cl = iso_outdir_close(od, st == ISO_OK, closing, sizeof closing);
+  if (st == ISO_OK && cl != ISO_OK) {
+    st = cl;
+    if (message && message_size)
+      snprintf(message, message_size, "%s", closing);
+  }
   return st;
 }
 
-static iso_status report_locked(const iso_sweep *s, const char *dir, const char *baseline_dir,
-                                iso_sweep_summary *sum_out, char *message, size_t message_size)
+static iso_status report_locked(iso_outdir *od, const iso_sweep *s, const char *dir,
+                                const char *baseline_dir, iso_sweep_summary *sum_out,
+                                char *message, size_t message_size)
 {
   char dummy[8];
   if (!message || message_size == 0) {
@@ -879,16 +871,14 @@ static iso_status report_locked(const iso_sweep *s, const char *dir, const char 
   sum->yield = t.n_rows ? (double)sum->ok / (double)t.n_rows : NAN;
   iso_wilson_interval(sum->ok, t.n_rows, Z95, &sum->yield_lo, &sum->yield_hi);
 
-  char path[1200], tmp[1200];
-  snprintf(path, sizeof path, "%s/summary.md", dir);
-  snprintf(tmp, sizeof tmp, "%s/.summary.md.tmp", dir);
   double *scratch = malloc((t.n_rows ? t.n_rows : 1) * sizeof *scratch);
-  FILE *f = scratch ? fopen(tmp, "w") : NULL;
-  if (!f) {
-    st = scratch ? ISO_EIO : ISO_ENOMEM;
-    snprintf(message, message_size, "cannot write %s", path);
+  iso_outfile *of = NULL;
+  st = scratch ? iso_outdir_begin(od, "summary.md", &of) : ISO_ENOMEM;
+  if (st != ISO_OK) {
+    snprintf(message, message_size, "%s", scratch ? iso_outdir_message(od) : "out of memory");
     goto done;
   }
+  FILE *f = iso_outfile_stream(of);
   header(f, s, &t);
   fprintf(f, "## Outcomes\n\n| outcome | cases | share |\n|---|---:|---:|\n");
   size_t counts[3] = {sum->ok, sum->unmet, sum->failed};
@@ -915,20 +905,15 @@ static iso_status report_locked(const iso_sweep *s, const char *dir, const char 
   outcome_by_parameter(f, &t);
   common_reasons(f, &t);
   if (baseline_dir) {
-    st = baseline(f, dir, baseline_dir, &t, sum, message, message_size);
+    st = baseline(f, od, baseline_dir, &t, sum, message, message_size);
     if (st != ISO_OK) {
-      fclose(f);
-      remove(tmp);
+      iso_outfile_end(of, 0);
       goto done;
     }
   }
-  pictures(f, dir, &t);
-  int bad = ferror(f);
-  if (fclose(f) != 0 || bad || rename(tmp, path) != 0) {
-    remove(tmp);
-    st = ISO_EIO;
-    snprintf(message, message_size, "cannot write %s", path);
-  }
+  pictures(f, od, &t);
+  if ((st = iso_outfile_end(of, 1)) != ISO_OK)
+    snprintf(message, message_size, "%s", iso_outdir_message(od));
 done:
   free(scratch);
   table_free(&t);

@@ -1,8 +1,7 @@
 /*
  * sweep_run.c - running a sweep: the per-thread worker that turns a case
- * index into its journal line, the journal that makes runs resumable, the
- * threaded runner built from the two (isolayout/sweep_run.h), and the
- * corners of a tolerance study.
+ * index into its journal line, the threaded runner built from it and the
+ * journal (isolayout/sweep_run.h), and the corners of a tolerance study.
  *
  * A case (iso_sweep_case() sets the worker's model and design) is run by
  * its action:
@@ -29,20 +28,15 @@
  * limits, which a stiffness or position sweep always does.  Reused or new,
  * the arithmetic is the same, so is every bit of the row.
  *
- * Journal (sweep_int.h): a runner thread hands its finished lines over
- * THREAD_BATCH at a time, or THREAD_BATCH_SECONDS after its batch's first
- * case started (one mutex acquisition); the journal collects them and
- * writes a batch of whole lines (JOURNAL_BATCH bytes or JOURNAL_BATCH_SECONDS
- * old) with one write(2) outside the mutex, and fdatasync()s at most every
- * JOURNAL_SYNC_SECONDS.  The runner's otherwise idle main thread calls
- * iso__journal_tick() a few times a second, which writes lines that have
- * waited too long (no other line came) and syncs, so the lines of slow
- * cases reach the disk within about half a second.  A kill loses at most
- * the lines not yet written; a power loss may also cut the last line, which
- * its FNV-1a check catches: opening the journal truncates it at the first
- * line that is cut or fails its check, and those cases run again.  The
- * results are written in case order from the journal when the last case
- * is in, each file through a temporary name.
+ * The journal (sweep_journal.c) records each finished case; a runner
+ * thread hands its finished lines over THREAD_BATCH at a time, or
+ * THREAD_BATCH_SECONDS after its batch's first case started (one mutex
+ * acquisition), and the runner's otherwise idle main thread calls
+ * iso__journal_tick() a few times a second so the lines of slow cases
+ * reach the disk within about half a second.  A fresh run also streams
+ * results.csv and results.jsonl in case order while it goes (the ordered
+ * writer); a resumed one writes them from the journal at the end.  Every
+ * file goes through the directory the journal holds (isolayout/outdir.h).
  */
 #define _GNU_SOURCE /* sync_file_range(), MAP_POPULATE (Linux; guarded below) */
 #include <errno.h>
@@ -68,18 +62,11 @@
 #include "isolayout/sweep_run.h"
 #include "sweep_int.h"
 #include "sweep_run_int.h"
+#include "util_int.h"
+#include "outdir_int.h"
 
-#define JOURNAL_BATCH ((size_t)64 << 10) /* bytes of lines written at once */
-#define JOURNAL_BATCH_SECONDS 0.25       /* oldest pending line */
-#define JOURNAL_SYNC_SECONDS 0.5         /* between fdatasync() calls */
+#define JOURNAL_SYNC_SECONDS 0.5         /* the journal's sync period (sweep_journal.c) */
 #define MAX_JOBS 1024
-
-static double now_seconds(void)
-{
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 /* ---- text buffers ---------------------------------------------------------- */
 
@@ -303,17 +290,6 @@ static void sb_json_text(sbuf *b, const char *s)
       sb_putc(b, (char)*p);
   }
   sb_putc(b, '"');
-}
-
-/* FNV-1a 64 of n bytes. */
-static uint64_t fnv1a(const char *p, size_t n)
-{
-  uint64_t h = 0xcbf29ce484222325ULL;
-  for (size_t i = 0; i < n; i++) {
-    h ^= (unsigned char)p[i];
-    h *= 0x100000001b3ULL;
-  }
-  return h;
 }
 
 static void hex16(char out[16], uint64_t h)
@@ -944,7 +920,7 @@ static void format_line(iso_sweep_worker *w, size_t i)
   sb_putc(L, '\t');
   sb_put(L, J->p, J->len);
   char h[17];
-  hex16(h, fnv1a(L->p, L->len));
+  hex16(h, iso__fnv1a(L->p, L->len));
   h[16] = '\n';
   sb_putc(L, '\t');
   sb_put(L, h, 17);
@@ -1038,752 +1014,6 @@ iso_status iso_sweep_corners(const iso_sweep *s, double rel, iso_sweep_corner c[
   return st == ISO_OK ? ISO_OK : ISO_ENOMEM;
 }
 
-/* ---- journal ------------------------------------------------------------------------ */
-
-struct iso_journal {
-  char dir[1024];
-  char path[1100];     /* DIR/journal */
-  int fd;
-  int lock_fd;         /* DIR/.lock, flock()ed while the journal is open (where the
-                        * filesystem has flock) */
-  size_t n;            /* cases */
-  unsigned char *state; /* [n]: 0 not finished, else 1 + outcome */
-  atomic_size_t count, failures, unmet;
-  pthread_mutex_t mu;
-  int have_mu;
-  char *pending;       /* whole lines not yet written */
-  size_t pending_len, pending_cap;
-  char *spare;         /* a written batch's buffer, to reuse (NULL: none) */
-  size_t spare_cap;
-  double pending_since; /* when the oldest pending line came */
-  double last_sync;
-  int dirty;           /* written since the last fdatasync */
-  int sync_elsewhere;  /* the threaded runner's idle thread syncs (iso__journal_tick), not append */
-  iso_status error;    /* first write error; the journal takes no more lines */
-  int error_errno;     /* its errno */
-};
-
-static iso_status set_msg(char *msg, size_t n, iso_status st, const char *fmt, ...)
-    ISO_PRINTF(4, 5);
-static iso_status set_msg(char *msg, size_t n, iso_status st, const char *fmt, ...)
-{
-  if (msg && n) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, n, fmt, ap);
-    va_end(ap);
-  }
-  return st;
-}
-
-/* mkdir -p. */
-static int make_dirs(const char *dir)
-{
-  char buf[1024];
-  if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf)
-    return -1;
-  for (char *p = buf + 1; *p; p++)
-    if (*p == '/') {
-      *p = '\0';
-      if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-        return -1;
-      *p = '/';
-    }
-  if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-    return -1;
-  struct stat sb;
-  return stat(buf, &sb) == 0 && S_ISDIR(sb.st_mode) ? 0 : -1;
-}
-
-static void sync_dir(const char *dir)
-{
-  int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
-    fsync(fd);
-    close(fd);
-  }
-}
-
-/* The whole file, mapped read-only (its pages are the page cache's: a
- * journal just written is not copied).  NULL (errno set) on failure; *len
- * its size.  An empty file gives a pointer to a static empty string. */
-static char *map_all(int fd, size_t *len)
-{
-  static const char empty[1];
-  struct stat sb;
-  if (fstat(fd, &sb) != 0)
-    return NULL;
-  *len = (size_t)sb.st_size;
-  if (*len == 0)
-    return (char *)empty; /* never written: the mapping is read-only */
-#ifndef MAP_POPULATE
-#define MAP_POPULATE 0
-#endif
-  void *p = mmap(NULL, *len, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-  return p == MAP_FAILED ? NULL : p;
-}
-
-static void unmap_all(char *p, size_t len)
-{
-  if (len)
-    munmap(p, len);
-}
-
-static int write_all(int fd, const char *p, size_t n)
-{
-  while (n > 0) {
-    ssize_t w = write(fd, p, n);
-    if (w < 0 && errno == EINTR)
-      continue;
-    if (w <= 0) {
-      if (w == 0)
-        errno = EIO;
-      return -1;
-    }
-    p += w;
-    n -= (size_t)w;
-  }
-  return 0;
-}
-
-/* The pieces of one journal line p[0..len) (len includes the '\n').
- * Returns 0 when the line is whole, its case is in range and, with check,
- * its FNV check matches (checked when a journal is opened; at the finish
- * every line is one that was checked then or written by this process). */
-typedef struct jline {
-  size_t index;
-  int outcome;
-  const char *csv, *json;
-  size_t csv_len, json_len;
-} jline;
-
-static int parse_line(const char *p, size_t len, size_t n_cases, int check, jline *out)
-{
-  /* ... "\t" 16 hex "\n" at the end */
-  if (len < 4 + 1 + 18 || p[len - 1] != '\n' || p[len - 18] != '\t')
-    return -1;
-  uint64_t want = 0;
-  for (size_t k = len - 17; k < len - 1; k++) {
-    char c = p[k];
-    int v = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
-    if (v < 0)
-      return -1;
-    want = want << 4 | (uint64_t)v;
-  }
-  size_t body = len - 18;
-  if (check && fnv1a(p, body) != want)
-    return -1;
-  size_t k = 0, idx = 0;
-  if (k >= body || p[k] < '0' || p[k] > '9')
-    return -1;
-  while (k < body && p[k] >= '0' && p[k] <= '9') {
-    if (idx > (SIZE_MAX - 9) / 10)
-      return -1;
-    idx = idx * 10 + (size_t)(p[k++] - '0');
-  }
-  if (k + 2 >= body || p[k] != '\t' || p[k + 1] < '0' || p[k + 1] > '2' || p[k + 2] != '\t')
-    return -1;
-  out->index = idx;
-  out->outcome = p[k + 1] - '0';
-  const char *csv = p + k + 3, *end = p + body;
-  const char *tab = memchr(csv, '\t', (size_t)(end - csv));
-  if (!tab || idx >= n_cases)
-    return -1;
-  out->csv = csv;
-  out->csv_len = (size_t)(tab - csv);
-  out->json = tab + 1;
-  out->json_len = (size_t)(end - tab - 1);
-  return 0;
-}
-
-/* A file a run writes in DIR: the fixed names and, with pictures, the
- * pictures (frequencies.svg, scatter_<parameter>.svg: one per parameter of
- * the sweep that made them). */
-static int is_run_output(const char *name, int pictures)
-{
-  static const char *const fixed[] = {"journal", "results.csv", "results.jsonl", "summary.md",
-                                      "baseline_changes.csv"};
-  for (size_t k = 0; k < sizeof fixed / sizeof fixed[0]; k++)
-    if (strcmp(name, fixed[k]) == 0)
-      return 1;
-  size_t n = strlen(name);
-  return pictures && (strcmp(name, "frequencies.svg") == 0 ||
-                      (strncmp(name, "scatter_", 8) == 0 && n > 12 &&
-                       strcmp(name + n - 4, ".svg") == 0));
-}
-
-/* Removes the run outputs from DIR, the pictures too when DIR was another
- * sweep's (a directory that never was a sweep's keeps its pictures: they
- * are the user's); 0, or -1 with errno and *what the file that could not
- * go. */
-static int clear_outputs(const char *dir, int pictures, char *what, size_t what_size)
-{
-  DIR *d = opendir(dir);
-  if (!d) {
-    snprintf(what, what_size, "%s", dir);
-    return -1;
-  }
-  int rc = 0;
-  for (struct dirent *e; rc == 0 && (e = readdir(d)) != NULL;) {
-    if (!is_run_output(e->d_name, pictures))
-      continue;
-    snprintf(what, what_size, "%s/%s", dir, e->d_name);
-    if (unlink(what) != 0 && errno != ENOENT)
-      rc = -1;
-  }
-  int saved = errno;
-  closedir(d);
-  errno = saved;
-  return rc;
-}
-
-/* DIR/sweep.id: what sweep the directory belongs to. */
-static int write_id(const char *dir, uint64_t fp, size_t n)
-{
-  char tmp[1100], dst[1100];
-  snprintf(tmp, sizeof tmp, "%s/.sweep.id.tmp", dir);
-  snprintf(dst, sizeof dst, "%s/sweep.id", dir);
-  int fd = open(tmp, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
-  if (fd < 0)
-    return -1;
-  char text[128];
-  int len = snprintf(text, sizeof text, "isolayout sweep\nfingerprint %016llx\ncases %zu\n",
-                     (unsigned long long)fp, n);
-  int bad = write_all(fd, text, (size_t)len) || fsync(fd) != 0;
-  if (close(fd) != 0 || bad || rename(tmp, dst) != 0) {
-    unlink(tmp);
-    return -1;
-  }
-  sync_dir(dir);
-  return 0;
-}
-
-/* 1: the id names this sweep; 0: another; -1: no readable id. */
-static int check_id(const char *dir, uint64_t fp, size_t n, unsigned long long *found)
-{
-  char path[1100];
-  snprintf(path, sizeof path, "%s/sweep.id", dir);
-  FILE *f = fopen(path, "r");
-  if (!f)
-    return -1;
-  char text[256];
-  size_t len = fread(text, 1, sizeof text - 1, f);
-  fclose(f);
-  text[len] = '\0';
-  unsigned long long got = 0;
-  size_t cases = 0;
-  if (sscanf(text, "isolayout sweep\nfingerprint %llx\ncases %zu", &got, &cases) != 2)
-    return 0;
-  *found = got;
-  return got == (unsigned long long)fp && cases == n;
-}
-
-iso_status iso__sweep_dir_lock(const char *dir, int *fd, char *message, size_t message_size)
-{
-  /* One run per directory: two at once would each run the cases the other
-   * has not recorded yet, and a report would read files a --restart is
-   * removing.  The lock file is never removed, so every run locks the same
-   * file; the kernel releases the lock when the holder ends, however it
-   * ends. */
-  char path[1100];
-  *fd = -1;
-  snprintf(path, sizeof path, "%s/.lock", dir);
-  int lock_fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-  if (lock_fd < 0)
-    return ISO_OK; /* no such or no writable directory: what follows says so */
-  if (flock(lock_fd, LOCK_EX | LOCK_NB) != 0) {
-    if (errno == EWOULDBLOCK) {
-      close(lock_fd);
-      return set_msg(message, message_size, ISO_EBUSY,
-                     "%s is in use by another isolayout sweep (wait for it, or give another "
-                     "--out)",
-                     dir);
-    }
-    /* Any other failure: a filesystem without flock (ENOSYS, ENOLCK,
-     * EOPNOTSUPP: Lustre without -o flock); go on unguarded. */
-    close(lock_fd);
-    return ISO_OK;
-  }
-  *fd = lock_fd;
-  return ISO_OK;
-}
-
-void iso__sweep_dir_unlock(int fd)
-{
-  if (fd >= 0)
-    close(fd);
-}
-
-void iso__journal_close(iso_journal *j);
-
-iso_status iso__journal_open(const char *dir, const iso_sweep *s, int restart, iso_journal **out,
-                             char *message, size_t message_size)
-{
-  if (message && message_size)
-    message[0] = '\0';
-  if (!dir || !*dir || !s || !out)
-    return set_msg(message, message_size, ISO_EINVAL, "no output directory");
-  *out = NULL;
-  if (strlen(dir) >= 1000)
-    return set_msg(message, message_size, ISO_EINVAL, "output directory name too long");
-  if (make_dirs(dir) != 0)
-    return set_msg(message, message_size, ISO_EIO, "cannot create %s: %s", dir, strerror(errno));
-  size_t n = iso_sweep_case_count(s);
-  uint64_t fp = iso_sweep_fingerprint(s);
-  unsigned long long found = 0;
-  char path[1100];
-  int lock_fd = -1;
-  iso_status locked = iso__sweep_dir_lock(dir, &lock_fd, message, message_size);
-  if (locked != ISO_OK)
-    return locked;
-  snprintf(path, sizeof path, "%s/journal", dir);
-  int id = check_id(dir, fp, n, &found);
-  iso_status refused = ISO_OK;
-  if (!restart && id == 0)
-    refused = set_msg(message, message_size, ISO_EINVAL,
-                      "%s holds the cases of a different sweep (fingerprint %016llx, this "
-                      "sweep %016llx); run with --restart to discard them, or give another "
-                      "--out",
-                      dir, found, (unsigned long long)fp);
-  else if (!restart && id < 0 && access(path, F_OK) == 0)
-    refused = set_msg(message, message_size, ISO_EINVAL,
-                      "%s holds a journal but no sweep.id: not this sweep's; run with "
-                      "--restart to discard it, or give another --out",
-                      dir);
-  else if (restart || id != 1) {
-    char f[1400];
-    if (clear_outputs(dir, restart || id == 0, f, sizeof f) != 0)
-      refused = set_msg(message, message_size, ISO_EIO, "cannot remove %s: %s", f,
-                        strerror(errno));
-    if (!refused && write_id(dir, fp, n) != 0)
-      refused = set_msg(message, message_size, ISO_EIO, "cannot write %s/sweep.id: %s", dir,
-                        strerror(errno));
-  }
-  if (refused) {
-    iso__sweep_dir_unlock(lock_fd);
-    return refused;
-  }
-
-  iso_journal *j = calloc(1, sizeof *j);
-  if (!j) {
-    iso__sweep_dir_unlock(lock_fd);
-    return ISO_ENOMEM;
-  }
-  j->lock_fd = lock_fd;
-  j->fd = -1;
-  snprintf(j->dir, sizeof j->dir, "%s", dir);
-  snprintf(j->path, sizeof j->path, "%s", path);
-  j->n = n;
-  j->state = calloc(n ? n : 1, 1);
-  if (!j->state || pthread_mutex_init(&j->mu, NULL) != 0) {
-    iso__journal_close(j);
-    return ISO_ENOMEM;
-  }
-  j->have_mu = 1;
-  j->fd = open(path, O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0666);
-  if (j->fd < 0) {
-    iso_status st = set_msg(message, message_size, ISO_EIO, "cannot open %s: %s", path,
-                            strerror(errno));
-    iso__journal_close(j);
-    return st;
-  }
-  sync_dir(dir);
-
-  /* The finished cases: every whole, checked line up to the first that is
-   * not (cut short by a power loss), where the file is truncated. */
-  size_t len = 0;
-  char *buf = map_all(j->fd, &len);
-  if (!buf) {
-    iso_status st = set_msg(message, message_size, errno == ENOMEM ? ISO_ENOMEM : ISO_EIO,
-                            "cannot read %s: %s", path, strerror(errno));
-    iso__journal_close(j);
-    return st;
-  }
-  size_t pos = 0;
-  size_t count = 0, failures = 0, unmet = 0;
-  while (pos < len) {
-    const char *nl = memchr(buf + pos, '\n', len - pos);
-    jline L;
-    if (!nl || parse_line(buf + pos, (size_t)(nl - buf) + 1 - pos, n, 1, &L) != 0 ||
-        j->state[L.index])
-      break;
-    j->state[L.index] = (unsigned char)(1 + L.outcome);
-    count++;
-    failures += L.outcome == 2;
-    unmet += L.outcome == 1;
-    pos = (size_t)(nl - buf) + 1;
-  }
-  unmap_all(buf, len);
-  if (pos < len && (ftruncate(j->fd, (off_t)pos) != 0 || fsync(j->fd) != 0)) {
-    iso_status st = set_msg(message, message_size, ISO_EIO, "cannot truncate %s: %s", path,
-                            strerror(errno));
-    iso__journal_close(j);
-    return st;
-  }
-  atomic_store(&j->count, count);
-  atomic_store(&j->failures, failures);
-  atomic_store(&j->unmet, unmet);
-  j->last_sync = now_seconds();
-  *out = j;
-  return ISO_OK;
-}
-
-int iso__journal_done(const iso_journal *j, size_t i) { return i < j->n && j->state[i] != 0; }
-size_t iso__journal_count(const iso_journal *j)
-{
-  return atomic_load(&((iso_journal *)j)->count);
-}
-size_t iso__journal_failures(const iso_journal *j)
-{
-  return atomic_load(&((iso_journal *)j)->failures);
-}
-size_t iso__journal_unmet(const iso_journal *j)
-{
-  return atomic_load(&((iso_journal *)j)->unmet);
-}
-
-/* Records a failed write or sync (caller holds the mutex): the first one
- * is the journal's error. */
-static void journal_failed(iso_journal *j, int err)
-{
-  if (j->error != ISO_OK)
-    return;
-  j->error = ISO_EIO;
-  j->error_errno = err;
-}
-
-void iso__journal_error_message(iso_journal *j, char *msg, size_t n)
-{
-  pthread_mutex_lock(&j->mu);
-  int err = j->error != ISO_OK ? j->error_errno : 0;
-  pthread_mutex_unlock(&j->mu);
-  set_msg(msg, n, ISO_EIO, "cannot write %s: %s", j->path,
-          err ? strerror(err) : "input/output error");
-}
-
-/* Writes the pending lines (caller holds the mutex; no append in flight:
- * the journal is flushed once the appending threads are done). */
-static iso_status write_pending(iso_journal *j)
-{
-  if (j->pending_len == 0 || j->error)
-    return j->error;
-  if (write_all(j->fd, j->pending, j->pending_len) != 0)
-    journal_failed(j, errno);
-  j->pending_len = 0;
-  j->dirty = 1;
-  return j->error;
-}
-
-/* The case index and outcome at the start of one of our lines (no check):
- * 0, or -1 when it is not a journal line of a case in range. */
-static int line_head(const iso_journal *j, const char *line, size_t len, size_t *idx,
-                     int *outcome)
-{
-  size_t k = 0, i = 0;
-  while (k < len && k < 19 && line[k] >= '0' && line[k] <= '9') /* no overflow */
-    i = i * 10 + (size_t)(line[k++] - '0');
-  if (k == 0 || k + 2 >= len || line[k] != '\t' || line[k + 1] < '0' || line[k + 1] > '2' ||
-      line[len - 1] != '\n' || i >= j->n)
-    return -1;
-  *idx = i;
-  *outcome = line[k + 1] - '0';
-  return 0;
-}
-
-/* A batch of whole lines taken out of the journal to be written with the
- * mutex released. */
-typedef struct jbatch {
-  char *p;
-  size_t len, cap;
-} jbatch;
-
-/* Takes the pending lines out (caller holds the mutex) and carries on
- * with the spare buffer, so that other threads append while this one
- * writes. */
-static jbatch take_pending(iso_journal *j)
-{
-  jbatch b = {j->pending, j->pending_len, j->pending_cap};
-  j->pending = j->spare;
-  j->pending_cap = j->spare_cap;
-  j->pending_len = 0;
-  j->spare = NULL;
-  j->spare_cap = 0;
-  return b;
-}
-
-/* fdatasync() outside the mutex; a failure is the journal's error (Linux
- * reports a lost writeback once only). */
-static void journal_sync(iso_journal *j)
-{
-  if (fdatasync(j->fd) == 0)
-    return;
-  int err = errno;
-  pthread_mutex_lock(&j->mu);
-  journal_failed(j, err);
-  pthread_mutex_unlock(&j->mu);
-}
-
-/* Writes a batch from take_pending() (mutex released), keeps its buffer as
- * the spare, and syncs when may_sync and the last sync is
- * JOURNAL_SYNC_SECONDS old.  Returns the journal's status. */
-static iso_status write_batch(iso_journal *j, jbatch b, double now, int may_sync)
-{
-  int bad = write_all(j->fd, b.p, b.len) != 0;
-  int err = errno;
-  int sync = 0;
-  pthread_mutex_lock(&j->mu);
-  if (bad)
-    journal_failed(j, err);
-  iso_status st = j->error;
-  if (!j->spare) {
-    j->spare = b.p;
-    j->spare_cap = b.cap;
-  } else
-    free(b.p);
-  j->dirty = 1;
-  if (st == ISO_OK && may_sync && now - j->last_sync >= JOURNAL_SYNC_SECONDS) {
-    sync = 1;
-    j->dirty = 0;
-    j->last_sync = now;
-  }
-  pthread_mutex_unlock(&j->mu);
-  if (sync)
-    journal_sync(j);
-  return st;
-}
-
-/* Appends n whole lines text[0..len) of cases idx[], outcomes out[] under
- * one acquisition of the mutex; the batch that fills up (JOURNAL_BATCH
- * bytes, or its oldest line JOURNAL_BATCH_SECONDS old) is written after the
- * mutex is released. */
-static iso_status journal_add(iso_journal *j, const char *text, size_t len, const size_t *idx,
-                              const int *out, size_t n)
-{
-  double now = now_seconds();
-  jbatch batch = {NULL, 0, 0};
-  pthread_mutex_lock(&j->mu);
-  iso_status st = j->error;
-  for (size_t k = 0; k < n && st == ISO_OK; k++)
-    if (j->state[idx[k]])
-      st = ISO_EINVAL; /* a case is never recorded twice */
-  if (st == ISO_OK && j->pending_len + len > j->pending_cap) {
-    size_t cap = j->pending_cap ? j->pending_cap : JOURNAL_BATCH + 4096;
-    while (cap < j->pending_len + len)
-      cap *= 2;
-    char *q = realloc(j->pending, cap);
-    if (!q)
-      st = ISO_ENOMEM;
-    else {
-      j->pending = q;
-      j->pending_cap = cap;
-    }
-  }
-  if (st == ISO_OK) {
-    if (j->pending_len == 0)
-      j->pending_since = now;
-    memcpy(j->pending + j->pending_len, text, len);
-    j->pending_len += len;
-    size_t failed = 0, unmet = 0;
-    for (size_t k = 0; k < n; k++) {
-      j->state[idx[k]] = (unsigned char)(1 + out[k]);
-      failed += out[k] == 2;
-      unmet += out[k] == 1;
-    }
-    atomic_fetch_add(&j->count, n);
-    atomic_fetch_add(&j->failures, failed);
-    atomic_fetch_add(&j->unmet, unmet);
-    if (j->pending_len >= JOURNAL_BATCH || now - j->pending_since >= JOURNAL_BATCH_SECONDS)
-      batch = take_pending(j);
-  }
-  int may_sync = !j->sync_elsewhere;
-  pthread_mutex_unlock(&j->mu);
-  return batch.p ? write_batch(j, batch, now, may_sync) : st;
-}
-
-iso_status iso__journal_append(iso_journal *j, const char *line, size_t len)
-{
-  size_t idx;
-  int out;
-  if (!j || !line || line_head(j, line, len, &idx, &out) != 0)
-    return ISO_EINVAL;
-  return journal_add(j, line, len, &idx, &out, 1);
-}
-
-void iso__journal_tick(iso_journal *j)
-{
-  double now = now_seconds();
-  jbatch batch = {NULL, 0, 0};
-  int sync = 0;
-  pthread_mutex_lock(&j->mu);
-  if (j->error == ISO_OK && j->pending_len > 0 &&
-      now - j->pending_since >= JOURNAL_BATCH_SECONDS)
-    batch = take_pending(j);
-  else if (j->dirty && now - j->last_sync >= JOURNAL_SYNC_SECONDS) {
-    sync = 1;
-    j->dirty = 0;
-    j->last_sync = now;
-  }
-  pthread_mutex_unlock(&j->mu);
-  if (batch.p)
-    write_batch(j, batch, now, 1);
-  else if (sync)
-    journal_sync(j);
-}
-
-/* Flushes and syncs; the status of every write so far. */
-static iso_status journal_flush(iso_journal *j)
-{
-  pthread_mutex_lock(&j->mu);
-  iso_status st = write_pending(j);
-  if (st == ISO_OK && j->dirty && fdatasync(j->fd) != 0) {
-    journal_failed(j, errno);
-    st = j->error;
-  }
-  j->dirty = 0;
-  pthread_mutex_unlock(&j->mu);
-  return st;
-}
-
-/* One results file: n spans of the journal (one per case, in case order)
- * plus a newline each, written to DIR/name through a temporary file; head
- * (may be NULL) first. */
-typedef struct results_file {
-  const iso_journal *j;
-  const char *name, *head, *base;
-  const size_t *off, *len;
-  iso_status status; /* OUT */
-} results_file;
-
-static iso_status write_results(const iso_journal *j, const char *name, const char *head,
-                                const char *base, const size_t *off, const size_t *len)
-{
-  char tmp[1200], dst[1200];
-  snprintf(tmp, sizeof tmp, "%s/.%s.tmp", j->dir, name);
-  snprintf(dst, sizeof dst, "%s/%s", j->dir, name);
-  FILE *f = fopen(tmp, "w");
-  if (!f)
-    return ISO_EIO;
-  static const size_t bufsize = (size_t)1 << 20;
-  char *iobuf = malloc(bufsize);
-  if (iobuf)
-    setvbuf(f, iobuf, _IOFBF, bufsize);
-  if (head) {
-    fputs(head, f);
-    fputc('\n', f);
-  }
-  for (size_t i = 0; i < j->n; i++) {
-    fwrite(base + off[i], 1, len[i], f);
-    fputc('\n', f);
-  }
-  int bad = fflush(f) != 0 || ferror(f) || fsync(fileno(f)) != 0;
-  if (fclose(f) != 0)
-    bad = 1;
-  free(iobuf);
-  if (bad || rename(tmp, dst) != 0) {
-    unlink(tmp);
-    return ISO_EIO;
-  }
-  return ISO_OK;
-}
-
-static void *write_results_thread(void *arg)
-{
-  results_file *r = arg;
-  r->status = write_results(r->j, r->name, r->head, r->base, r->off, r->len);
-  return NULL;
-}
-
-iso_status iso__journal_finish(iso_journal *j, const iso_sweep *s)
-{
-  if (!j || !s)
-    return ISO_EINVAL;
-  iso_status st = journal_flush(j);
-  if (st != ISO_OK)
-    return st;
-  if (iso__journal_count(j) != j->n)
-    return ISO_EINVAL;
-  struct stat sb;
-  if (fstat(j->fd, &sb) != 0)
-    return ISO_EIO;
-  size_t size = (size_t)sb.st_size;
-  size_t *off = calloc((j->n ? j->n : 1) * 4, sizeof *off);
-  if (!off)
-    return ISO_ENOMEM;
-  size_t *csv_off = off, *csv_len = off + j->n, *json_off = off + 2 * j->n,
-         *json_len = off + 3 * j->n;
-  size_t mapped = 0;
-  char *map = map_all(j->fd, &mapped);
-  if (!map || mapped != size) {
-    if (map)
-      unmap_all(map, mapped);
-    free(off);
-    return ISO_EIO;
-  }
-  /* Each case's line, in case order (the journal holds them in the order
-   * they finished). */
-  unsigned char *seen = calloc(j->n ? j->n : 1, 1);
-  size_t found = 0, pos = 0;
-  st = seen ? ISO_OK : ISO_ENOMEM;
-  while (st == ISO_OK && pos < size) {
-    const char *nl = memchr(map + pos, '\n', size - pos);
-    jline L;
-    if (!nl || parse_line(map + pos, (size_t)(nl - map) + 1 - pos, j->n, 0, &L) != 0 ||
-        seen[L.index]) {
-      st = ISO_EIO; /* the file changed under us */
-      break;
-    }
-    seen[L.index] = 1;
-    found++;
-    csv_off[L.index] = (size_t)(L.csv - map);
-    csv_len[L.index] = L.csv_len;
-    json_off[L.index] = (size_t)(L.json - map);
-    json_len[L.index] = L.json_len;
-    pos = (size_t)(nl - map) + 1;
-  }
-  if (st == ISO_OK && found != j->n)
-    st = ISO_EIO;
-  /* The two files at once: each is mostly copying and its fsync. */
-  char *head = st == ISO_OK ? iso__sweep_csv_header(s) : NULL;
-  if (st == ISO_OK && !head)
-    st = ISO_ENOMEM;
-  if (st == ISO_OK) {
-    results_file jr = {j, "results.jsonl", NULL, map, json_off, json_len, ISO_OK};
-    pthread_t t;
-    int threaded = pthread_create(&t, NULL, write_results_thread, &jr) == 0;
-    st = write_results(j, "results.csv", head, map, csv_off, csv_len);
-    if (threaded)
-      pthread_join(t, NULL);
-    else
-      write_results_thread(&jr);
-    if (st == ISO_OK)
-      st = jr.status;
-  }
-  if (st == ISO_OK)
-    sync_dir(j->dir);
-  unmap_all(map, size);
-  free(head);
-  free(seen);
-  free(off);
-  return st;
-}
-
-void iso__journal_close(iso_journal *j)
-{
-  if (!j)
-    return;
-  if (j->have_mu && j->fd >= 0)
-    journal_flush(j);
-  if (j->fd >= 0)
-    close(j->fd);
-  iso__sweep_dir_unlock(j->lock_fd); /* releases the directory */
-  if (j->have_mu)
-    pthread_mutex_destroy(&j->mu);
-  free(j->pending);
-  free(j->spare);
-  free(j->state);
-  free(j);
-}
-
 /* ---- the threaded runner --------------------------------------------------------------- */
 
 /* A thread's finished lines: cases first .. first + n - 1, consecutive,
@@ -1818,10 +1048,10 @@ typedef struct ordered_out {
   size_t waiting_bytes;
   int writing;         /* a thread is writing ready batches (mutex released) */
   out_batch *spare;    /* empty batches to reuse */
-  FILE *f[2];          /* csv, jsonl (temporary names) */
+  iso_outfile *of[2];  /* csv, jsonl (temporary names until the end) */
+  FILE *f[2];          /* their streams */
   int fd[2];           /* their descriptors, for the main thread's writeback */
   char *iobuf[2];
-  char tmp[2][1200], dst[2][1200];
 } ordered_out;
 
 typedef struct run_ctx {
@@ -1857,7 +1087,7 @@ static void batch_free(out_batch *b)
 }
 
 /* Opens the temporary results files and writes the header. */
-static void ordered_start(run_ctx *c, const char *dir)
+static void ordered_start(run_ctx *c)
 {
   ordered_out *o = &c->ord;
   static const char *const names[2] = {"results.csv", "results.jsonl"};
@@ -1869,10 +1099,11 @@ static void ordered_start(run_ctx *c, const char *dir)
   o->started = 1;
   atomic_store(&o->on, 1);
   for (int k = 0; k < 2; k++) {
-    snprintf(o->tmp[k], sizeof o->tmp[k], "%s/.%s.tmp", dir, names[k]);
-    snprintf(o->dst[k], sizeof o->dst[k], "%s/%s", dir, names[k]);
-    o->f[k] = fopen(o->tmp[k], "w");
-    o->fd[k] = o->f[k] ? fileno(o->f[k]) : -1;
+    o->of[k] = NULL;
+    if (iso_outdir_begin(iso__journal_outdir(c->j), names[k], &o->of[k]) != ISO_OK)
+      o->of[k] = NULL;
+    o->f[k] = iso_outfile_stream(o->of[k]);
+    o->fd[k] = iso_outfile_fd(o->of[k]);
     o->iobuf[k] = malloc((size_t)1 << 20);
     if (!o->f[k])
       atomic_store(&o->on, 0);
@@ -1907,20 +1138,13 @@ static int ordered_end(run_ctx *c, int keep)
   ordered_out *o = &c->ord;
   int ok = keep && atomic_load(&o->on) && o->frontier == c->n;
   for (int k = 0; k < 2; k++) {
-    if (!o->f[k])
+    if (!o->of[k])
       continue;
-    if (ok && (fflush(o->f[k]) != 0 || ferror(o->f[k]) || fsync(fileno(o->f[k])) != 0))
+    if (iso_outfile_end(o->of[k], ok) != ISO_OK)
       ok = 0;
-    if (fclose(o->f[k]) != 0)
-      ok = 0;
+    o->of[k] = NULL;
     o->f[k] = NULL;
     o->fd[k] = -1;
-  }
-  for (int k = 0; k < 2; k++) {
-    if (ok && rename(o->tmp[k], o->dst[k]) != 0)
-      ok = 0;
-    if (!ok)
-      unlink(o->tmp[k]);
     free(o->iobuf[k]);
     o->iobuf[k] = NULL;
   }
@@ -2045,7 +1269,7 @@ static out_batch *batch_flush(run_ctx *c, out_batch *b)
 {
   if (b->n == 0)
     return b;
-  iso_status st = journal_add(c->j, b->text.p, b->text.len, b->idx, b->out, b->n);
+  iso_status st = iso__journal_add(c->j, b->text.p, b->text.len, b->idx, b->out, b->n);
   if (st != ISO_OK) {
     fail_run(c, st);
     batch_free(b); /* not on the ordered writer's list yet */
@@ -2088,7 +1312,7 @@ static void *run_thread(void *arg)
       if (b->n && (b->first + b->n != i || c->one_at_a_time) && !(b = batch_flush(c, b)))
         break;
       if (b->n == 0)
-        b->since = now_seconds(); /* the batch's age counts from its first case's start */
+        b->since = iso__now_seconds(); /* the batch's age counts from its first case's start */
       const char *line;
       size_t len;
       int out = iso__sweep_run_case(w, i, &line, &len);
@@ -2103,7 +1327,7 @@ static void *run_thread(void *arg)
       }
       b->idx[b->n] = i;
       b->out[b->n++] = out;
-      if (b->n == THREAD_BATCH || now_seconds() - b->since >= THREAD_BATCH_SECONDS)
+      if (b->n == THREAD_BATCH || iso__now_seconds() - b->since >= THREAD_BATCH_SECONDS)
         b = batch_flush(c, b);
     }
     if (b)
@@ -2126,7 +1350,7 @@ static void report_progress(const iso_sweep_run_options *o, const run_ctx *c, do
     return;
   iso_sweep_progress p = {iso__journal_count(c->j), c->n, iso__journal_failures(c->j),
                           iso__journal_unmet(c->j), atomic_load(&((run_ctx *)c)->ran),
-                          now_seconds() - t0};
+                          iso__now_seconds() - t0};
   o->progress(&p, o->user);
 }
 
@@ -2142,13 +1366,14 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
   iso_sweep_run_stats st_local, *st = st_out ? st_out : &st_local;
   memset(st, 0, sizeof *st);
   if (!s || !dir || !*dir)
-    return set_msg(st->message, sizeof st->message, ISO_EINVAL, "no sweep or no directory");
+    return iso__set_message(st->message, sizeof st->message, ISO_EINVAL, "no sweep or no directory");
   if (o && (o->jobs > MAX_JOBS || o->progress_interval < 0))
-    return set_msg(st->message, sizeof st->message, ISO_EINVAL,
+    return iso__set_message(st->message, sizeof st->message, ISO_EINVAL,
                    "jobs must be at most %d and the progress interval >= 0", MAX_JOBS);
-  double t0 = now_seconds();
+  double t0 = iso__now_seconds();
   iso_journal *j = NULL;
-  iso_status status = iso__journal_open(dir, s, o ? o->restart : 0, &j, st->message,
+  unsigned flags = (o && o->restart ? ISO_OUTDIR_RESTART : 0) | (o && o->force ? ISO_OUTDIR_FORCE : 0);
+  iso_status status = iso__journal_open(dir, s, flags, &j, st->message,
                                         sizeof st->message);
   if (status != ISO_OK)
     return status;
@@ -2168,8 +1393,8 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
   c.chunk = c.chunk < 1 ? 1 : c.chunk > THREAD_BATCH ? THREAD_BATCH : c.chunk;
   atomic_init(&c.ord.on, 0);
   if (st->resumed == 0 && left > 0)
-    ordered_start(&c, dir);
-  j->sync_elsewhere = left > 0;
+    ordered_start(&c);
+  iso__journal_sync_elsewhere(j, left > 0);
   atomic_init(&c.next, 0);
   atomic_init(&c.ran, 0);
   atomic_init(&c.error, 0);
@@ -2203,7 +1428,7 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
     double every = o && o->progress_interval > 0 ? o->progress_interval : 0.25;
     if (every > JOURNAL_SYNC_SECONDS / 2)
       every = JOURNAL_SYNC_SECONDS / 2;
-    double next_report = now_seconds() + (o && o->progress_interval > 0 ? o->progress_interval
+    double next_report = iso__now_seconds() + (o && o->progress_interval > 0 ? o->progress_interval
                                                                           : 0.25);
     while (c.running > 0) {
       struct timespec ts;
@@ -2217,7 +1442,7 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
       pthread_mutex_unlock(&c.mu);
       iso__journal_tick(j);
       ordered_writeback(&c);
-      if (now_seconds() >= next_report) {
+      if (iso__now_seconds() >= next_report) {
         report_progress(o, &c, t0);
         next_report += o && o->progress_interval > 0 ? o->progress_interval : 0.25;
       }
@@ -2234,7 +1459,7 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
     atomic_store(&c.error, (int)ISO_ENOMEM);
 
   status = (iso_status)atomic_load(&c.error);
-  iso_status fl = journal_flush(j);
+  iso_status fl = iso__journal_flush(j);
   if (status == ISO_OK)
     status = fl;
   st->jobs = started;
@@ -2246,26 +1471,24 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
   report_progress(o, &c, t0);
   if (status == ISO_OK && st->done < n) {
     st->interrupted = 1;
-    status = set_msg(st->message, sizeof st->message, ISO_EINTERRUPTED,
+    status = iso__set_message(st->message, sizeof st->message, ISO_EINTERRUPTED,
                      "interrupted: %zu of %zu cases done", st->done, n);
   }
   /* The results: already written in order while the cases ran (a fresh
    * run), else from the journal. */
   int streamed = ordered_end(&c, status == ISO_OK) == 0;
-  if (status == ISO_OK && streamed) {
-    sync_dir(dir);
-  } else if (status == ISO_OK) {
+  if (status == ISO_OK && !streamed) {
     status = iso__journal_finish(j, s);
     if (status != ISO_OK)
-      set_msg(st->message, sizeof st->message, status, "cannot write the results in %s: %s",
+      iso__set_message(st->message, sizeof st->message, status, "cannot write the results in %s: %s",
               dir, iso_strerror(status));
   } else if (!st->message[0] && status == ISO_EIO) {
     iso__journal_error_message(j, st->message, sizeof st->message);
   } else if (!st->message[0]) {
-    set_msg(st->message, sizeof st->message, status, "%s", iso_strerror(status));
+    iso__set_message(st->message, sizeof st->message, status, "%s", iso_strerror(status));
   }
   iso__journal_close(j);
-  st->wall_seconds = now_seconds() - t0;
+  st->wall_seconds = iso__now_seconds() - t0;
   st->cases_per_second = st->wall_seconds > 0 ? (double)st->ran / st->wall_seconds : 0;
   return status;
 }

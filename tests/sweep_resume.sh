@@ -171,7 +171,7 @@ concurrent_refused)
   "$bin" sweep long.yaml --out run >two.out 2>two.err
   st=$?
   [ $st -eq 2 ] || fail "second run: exit $st, expected 2: $(cat two.err)"
-  grep -q "^isolayout sweep: error: run is in use by another isolayout sweep" two.err ||
+  grep -q "^isolayout sweep: error: run is in use by another isolayout run" two.err ||
     fail "second run: $(cat two.err)"
   "$bin" sweep long.yaml --out run --restart >two.out 2>two.err
   [ $? -eq 2 ] || fail "--restart cleared a directory in use: $(cat two.err)"
@@ -189,33 +189,42 @@ concurrent_refused)
   [ $? -eq 1 ] || fail "after the first run: $(cat two.err)"
   grep -q "^0 cases run" two.out || fail "the finished run ran cases again: $(cat two.out)" ;;
 journal_write_fails)
-  # A journal that cannot be written (a full disk: /dev/full) ends the run
-  # with exit 3 and the reason, and no results file appears.
-  [ -w /dev/full ] || { echo "SKIP: no /dev/full"; exit 0; }
+  # A journal that cannot be written (here: over the file size limit, with
+  # SIGXFSZ ignored so write(2) fails with EFBIG) ends the run with exit 3
+  # and the reason, and no results file appears.
   reference
-  mkdir run && cp ref/sweep.id run/ && ln -s /dev/full run/journal
-  "$bin" sweep kill.yaml --out run >run.out 2>run.err
+  ( trap '' XFSZ; ulimit -f 4; exec "$bin" sweep kill.yaml --out run >run.out 2>run.err )
   st=$?
   [ $st -eq 3 ] || fail "exit $st, expected 3: $(cat run.err)"
-  grep -q "^isolayout sweep: error: cannot write run/journal: No space left on device$" run.err ||
+  grep -q "^isolayout sweep: error: cannot write run/journal: File too large$" run.err ||
     fail "stderr: $(cat run.err)"
   [ ! -e run/results.csv ] && [ ! -e run/results.jsonl ] || fail "results written without a journal"
   ls -a run | grep -q '\.tmp$' && fail "a temporary file was left: $(ls -a run)"
+  [ ! -e run/.lock ] || fail "the lock file was left"
   : ;;
 restart)
   reference
   cp -r ref run
   "$bin" sweep kill.yaml --out run >run.out 2>&1
   grep -q "^0 cases run" run.out || fail "a finished run ran cases again: $(cat run.out)"
-  # the pictures of a parameter this sweep does not have go too; files
-  # that are not a run's stay
-  echo '<svg/>' >run/scatter_body.cg.x.svg
+  # --restart removes exactly what the last run wrote (its manifest): a
+  # picture of a parameter the new sweep does not have goes, files that
+  # are not the run's stay, whatever their names.
+  printf 'base: ring.yaml\naction: modes\nplan: latin_hypercube\nsamples: 50\nseed: 3\nparameters:\n  - {field: body.cg.x, range: {from: -0.01, to: 0.01}}\n' >other.yaml
+  "$bin" sweep other.yaml --out run --restart >run.out 2>&1
+  [ -f run/scatter_body.cg.x.svg ] || fail "no scatter picture of the other sweep: $(ls run)"
+  [ ! -e run/scatter_body.mass.svg ] || fail "--restart left the previous sweep's picture"
+  echo '<svg/>' >run/scatter_mine.svg
   echo 'notes' >run/notes.txt
+  "$bin" sweep kill.yaml --out run >run.out 2>run.err
+  [ $? -eq 2 ] || fail "a directory holding the user's files was taken without --restart"
+  grep -q "holds files isolayout did not write" run.err || fail "refusal: $(cat run.err)"
   "$bin" sweep kill.yaml --out run --restart >run.out 2>&1
   grep -q "^$n cases run" run.out || fail "--restart did not run every case: $(cat run.out)"
   [ "$(lines run)" -eq $n ] || fail "the journal holds $(lines run) lines after --restart"
   [ ! -e run/scatter_body.cg.x.svg ] || fail "--restart left another sweep's picture"
   [ -f run/notes.txt ] || fail "--restart removed a file that is not a run's"
+  [ -f run/scatter_mine.svg ] || fail "--restart removed the user's picture"
   [ -f run/scatter_body.mass.svg ] || fail "no scatter picture after --restart: $(ls run)"
   same_as_ref run ;;
 changed_sweep_refused)

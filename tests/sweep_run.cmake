@@ -12,7 +12,7 @@ set(ISO_SWEEP_RUN_CASES
   optimize_stop_then_resume
   finished_case_written_without_waiting
   directory_lock_refuses_a_second_holder
-  fresh_directory_keeps_user_pictures
+  foreign_directory_refused_user_files_kept
   torn_journal_lines_rerun
   changed_sweep_refused_unless_restart
   failed_cases_recorded

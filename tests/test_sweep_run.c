@@ -153,7 +153,7 @@ static iso_sweep *avionics_sweep(const char *dir, const char *name, size_t n, un
 static iso_status run_sweep(const iso_sweep *s, const char *dir, size_t jobs, int restart,
                             iso_sweep_run_stats *st)
 {
-  iso_sweep_run_options o = {jobs, restart, NULL, NULL, NULL, 0};
+  iso_sweep_run_options o = {jobs, restart, NULL, NULL, NULL, 0, 0};
   return iso_sweep_run(s, dir, &o, st);
 }
 
@@ -378,7 +378,7 @@ static void stop_then_resume(void)
   ASSERT_EQ_INT(run_sweep(s, a, 2, 0, &st), ISO_OK);
   stop_now = 0;
   stop_after = 1;
-  iso_sweep_run_options o = {2, 0, &stop_now, stop_when, NULL, 0.001};
+  iso_sweep_run_options o = {2, 0, &stop_now, stop_when, NULL, 0.001, 0};
   iso_status rc = iso_sweep_run(s, b, &o, &st);
   ASSERT_EQ_INT(rc, ISO_EINTERRUPTED);
   ASSERT_TRUE(st.interrupted);
@@ -424,7 +424,7 @@ static void optimize_stop_then_resume(void)
     ASSERT_EQ_INT(st.unmet, 6);
     stop_now = 0;
     stop_after = 1;
-    iso_sweep_run_options o = {2, 0, &stop_now, stop_when, NULL, 0.001};
+    iso_sweep_run_options o = {2, 0, &stop_now, stop_when, NULL, 0.001, 0};
     ASSERT_EQ_INT(iso_sweep_run(s, b, &o, &st), ISO_EINTERRUPTED);
     ASSERT_TRUE(st.done >= 1 && st.done < 6);
     char jp[1100];
@@ -508,7 +508,7 @@ static void finished_case_written_without_waiting(void)
     stop_now = 0;
     first_done_at = 0;
     journal_lines_seen = 0;
-    iso_sweep_run_options o = {1, 0, &stop_now, watch_journal, NULL, 0.05};
+    iso_sweep_run_options o = {1, 0, &stop_now, watch_journal, NULL, 0.05, 0};
     iso_sweep_run_stats st;
     ASSERT_EQ_INT(iso_sweep_run(s, out, &o, &st), ISO_EINTERRUPTED);
     ASSERT_TRUE(first_done_at > 0);
@@ -589,16 +589,17 @@ static void directory_lock_refuses_a_second_holder(void)
   if (s) {
     iso_sweep_run_stats st;
     ASSERT_EQ_INT(run_sweep(s, a, 2, 0, &st), ISO_OK);
-    int fd = -1;
+    iso_outdir *od = NULL;
     char msg[512];
-    ASSERT_EQ_INT(iso__sweep_dir_lock(a, &fd, msg, sizeof msg), ISO_OK); /* free again */
-    ASSERT_TRUE(fd >= 0);
+    ASSERT_EQ_INT(iso_outdir_open(a, 0, &od, msg, sizeof msg), ISO_OK); /* free again */
+    ASSERT_TRUE(od != NULL);
     ASSERT_EQ_INT(run_sweep(s, a, 1, 0, &st), ISO_EBUSY);
-    ASSERT_TRUE(strstr(st.message, "in use by another isolayout sweep") != NULL);
+    ASSERT_TRUE(strstr(st.message, "in use by another isolayout run") != NULL);
     ASSERT_EQ_INT(run_sweep(s, a, 1, 1, &st), ISO_EBUSY); /* --restart too */
     iso_sweep_summary sum;
     ASSERT_EQ_INT(iso_sweep_report(s, a, NULL, &sum, msg, sizeof msg), ISO_EBUSY);
-    iso__sweep_dir_unlock(fd);
+    ASSERT_EQ_INT(iso_outdir_close(od, 1, NULL, 0), ISO_OK);
+    ASSERT_TRUE(access(a, F_OK) == 0);
     ASSERT_EQ_INT(iso_sweep_report(s, a, NULL, &sum, msg, sizeof msg), ISO_OK);
     ASSERT_EQ_INT(sum.cases, 200);
     ASSERT_EQ_INT(run_sweep(s, a, 1, 0, &st), ISO_OK);
@@ -614,23 +615,30 @@ static void directory_lock_refuses_a_second_holder(void)
   tmp_clean();
 }
 
-/* A directory that never held a sweep keeps its own pictures (only
- * --restart removes a sweep's old pictures). */
-static void fresh_directory_keeps_user_pictures(void)
+/* A directory holding a file isolayout did not write is refused (and
+ * left as it was); --force writes there and keeps the file; --restart
+ * removes what the last run wrote, and only that. */
+static void foreign_directory_refused_user_files_kept(void)
 {
   const char *dir = tmp_dir();
   iso_sweep *s = avionics_sweep(dir, "s.yaml", 50, 1);
-  char a[1024], pic[1100];
+  char a[1024], pic[1100], lock[1100];
   path_of(a, sizeof a, dir, "mine");
   ASSERT_TRUE(mkdir(a, 0777) == 0);
   path_of(pic, sizeof pic, a, "scatter_mine.svg");
+  path_of(lock, sizeof lock, a, ".lock");
   write_text(pic, "<svg/>\n");
   if (s) {
     iso_sweep_run_stats st;
-    ASSERT_EQ_INT(run_sweep(s, a, 1, 0, &st), ISO_OK);
+    ASSERT_EQ_INT(run_sweep(s, a, 1, 0, &st), ISO_EEXIST);
+    ASSERT_TRUE(strstr(st.message, "scatter_mine.svg") != NULL);
+    ASSERT_TRUE(access(lock, F_OK) != 0); /* a refused run leaves no lock */
+    iso_sweep_run_options o = {1, 0, NULL, NULL, NULL, 0, 1};
+    ASSERT_EQ_INT(iso_sweep_run(s, a, &o, &st), ISO_OK); /* --force */
     ASSERT_TRUE(access(pic, F_OK) == 0);
     ASSERT_EQ_INT(run_sweep(s, a, 1, 1, &st), ISO_OK); /* --restart */
-    ASSERT_TRUE(access(pic, F_OK) != 0);
+    ASSERT_TRUE(access(pic, F_OK) == 0);
+    ASSERT_TRUE(access(lock, F_OK) != 0);
   }
   iso_sweep_free(s);
   tmp_clean();
@@ -974,7 +982,7 @@ static const test_case cases[] = {
     {"optimize_stop_then_resume", optimize_stop_then_resume},
     {"finished_case_written_without_waiting", finished_case_written_without_waiting},
     {"directory_lock_refuses_a_second_holder", directory_lock_refuses_a_second_holder},
-    {"fresh_directory_keeps_user_pictures", fresh_directory_keeps_user_pictures},
+    {"foreign_directory_refused_user_files_kept", foreign_directory_refused_user_files_kept},
     {"torn_journal_lines_rerun", torn_journal_lines_rerun},
     {"changed_sweep_refused_unless_restart", changed_sweep_refused_unless_restart},
     {"failed_cases_recorded", failed_cases_recorded},

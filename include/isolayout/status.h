@@ -33,7 +33,8 @@ extern "C" {
   XX(ENOTFOUND, -9, "no such item")                                            \
   XX(ENONFINITE, -10, "result is not finite")                                  \
   XX(EINTERRUPTED, -11, "interrupted")                                         \
-  XX(EBUSY, -12, "in use by another run")
+  XX(EBUSY, -12, "in use by another run")                                     \
+  XX(EEXIST, -13, "holds files isolayout did not write")
 
 typedef enum iso_status {
 #define XX(name, value, text) ISO_##name = (value),

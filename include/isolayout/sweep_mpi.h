@@ -53,7 +53,7 @@ typedef struct iso_sweep_mpi_stats {
 
 /* Runs the unfinished cases of s into dir, as iso_sweep_run() does, on the
  * ranks of MPI_COMM_WORLD; every rank calls it.  Of o (may be NULL) it
- * uses restart, stop, progress (called on rank 0 only), user and
+ * uses restart, force, stop, progress (called on rank 0 only), user and
  * progress_interval; jobs is ignored (one case at a time per rank).  Only
  * rank 0 uses dir and restart.  OUT: *st (may be NULL): rank 0's, on every
  * rank.  Returns rank 0's status on every rank: ISO_OK when every case is

@@ -46,13 +46,16 @@ typedef struct iso_sweep_progress {
 
 typedef struct iso_sweep_run_options {
   size_t jobs;                       /* threads; 0 = every online core */
-  int restart;                       /* clear a DIR that holds a different sweep */
+  int restart;                       /* remove what the last run in DIR wrote (its
+                                        manifest, isolayout/outdir.h) and start over */
   const volatile sig_atomic_t *stop; /* non-zero: hand out no more cases (SIGINT,
                                         SIGTERM); may be NULL */
   void (*progress)(const iso_sweep_progress *p, void *user); /* may be NULL; called
                                         from the calling thread */
   void *user;
   double progress_interval;          /* seconds between progress calls; 0 = 0.25 */
+  int force;                         /* write into a DIR holding files isolayout did
+                                        not write (ISO_OUTDIR_FORCE) */
 } iso_sweep_run_options;
 
 typedef struct iso_sweep_run_stats {

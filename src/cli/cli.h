@@ -31,6 +31,14 @@ void cli_json_string(FILE *f, const char *s);
 /* %.17g, or null for a non-finite value. */
 void cli_json_number(FILE *f, double v);
 void cli_json_array(FILE *f, const double *v, size_t n);
+/* Opens the output directory of CMD (isolayout/outdir.h) or prints why it
+ * cannot (exit status CLI_BAD_INPUT for a path that is not a usable
+ * directory, one in use or holding other files; CLI_FAILED for an I/O
+ * failure) and returns that status; CLI_OK with *od set. */
+int cli_open_outdir(const char *cmd, const char *dir, unsigned flags, iso_outdir **od);
+/* Closes it; with its message on stderr and CLI_FAILED when the final
+ * writes failed, else CLI_OK. */
+int cli_close_outdir(const char *cmd, iso_outdir *od, int ok);
 /* Warns on stderr about rigid-body (0 Hz) modes. */
 void cli_warn_rigid(const char *path, const iso_modes *r);
 

@@ -84,6 +84,7 @@ int cli_sweep_status(const char *cmd, iso_status rs, size_t done, size_t total,
     return CLI_INTERRUPTED;
   case ISO_EINVAL: /* a directory of another sweep, or a bad argument */
   case ISO_EBUSY:  /* a directory in use */
+  case ISO_EEXIST: /* a directory holding files isolayout did not write */
     fprintf(stderr, "isolayout %s: error: %s\n", cmd, text);
     return CLI_BAD_INPUT;
   default:

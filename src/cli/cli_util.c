@@ -117,3 +117,25 @@ void cli_warn_rigid(const char *path, const iso_modes *r)
             path, r->n_rigid, r->n_rigid > 1 ? "s" : "",
             r->n_rigid > 1 ? "some degrees of freedom" : "a degree of freedom");
 }
+
+int cli_open_outdir(const char *cmd, const char *dir, unsigned flags, iso_outdir **od)
+{
+  char msg[1600];
+  iso_status st = iso_outdir_open(dir, flags, od, msg, sizeof msg);
+  if (st == ISO_OK)
+    return CLI_OK;
+  fprintf(stderr, "isolayout %s: error: %s\n", cmd, msg[0] ? msg : iso_strerror(st));
+  return st == ISO_EIO || st == ISO_ENOMEM ? CLI_FAILED : CLI_BAD_INPUT;
+}
+
+int cli_close_outdir(const char *cmd, iso_outdir *od, int ok)
+{
+  if (!od)
+    return CLI_OK;
+  char msg[1600];
+  iso_status st = iso_outdir_close(od, ok, msg, sizeof msg);
+  if (st == ISO_OK)
+    return CLI_OK;
+  fprintf(stderr, "isolayout %s: error: %s\n", cmd, msg);
+  return CLI_FAILED;
+}

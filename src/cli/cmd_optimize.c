@@ -5,9 +5,13 @@
  *   DIR/report.md      summary, variables, goals, modes, convergence, pictures
  *   DIR/history.csv    evaluation, objective, best so far
  *   DIR/summary.json   the --json summary
- *   DIR/layout.svg, convergence.svg, transmissibility_{x,y,z}.svg
- * Every file is written under a temporary name and renamed when complete.
- * Ctrl-C stops the search; the best layout found so far is still written.
+ *   DIR/layout.svg, convergence.svg, transmissibility_{x,y,z}.svg,
+ *   DIR/env_<stem>.svg (one per environment; stem: a safe file name)
+ * DIR is taken (locked, checked to hold only isolayout's files) before the
+ * search, through isolayout/outdir.h: every file is written under a fresh
+ * temporary name and renamed when complete; files of the previous run that
+ * this one does not write are removed.  Ctrl-C or SIGTERM stops the
+ * search; the best layout found so far is still written.
  */
 #include <errno.h>
 #include <math.h>
@@ -21,18 +25,10 @@
 #include "cli.h"
 #include "isolayout/report.h"
 
-static volatile sig_atomic_t interrupted;
-
-static void on_sigint(int sig)
-{
-  (void)sig;
-  interrupted = 1;
-}
-
 typedef struct opt_args {
   const char *path, *out, *algorithm;
   size_t max_evals;
-  int has_max_evals, has_seed, has_max_seconds, json;
+  int has_max_evals, has_seed, has_max_seconds, json, force, restart;
   unsigned long seed;
   double max_seconds;
 } opt_args;
@@ -46,6 +42,10 @@ static int parse_args(int argc, char **argv, opt_args *a)
     double dv;
     if (!strcmp(s, "--json")) {
       a->json = 1;
+      continue;
+    }
+    if (!strcmp(s, "--force") || !strcmp(s, "--restart")) {
+      *(!strcmp(s, "--force") ? &a->force : &a->restart) = 1;
       continue;
     }
     if (!strcmp(s, "--out") || !strcmp(s, "--algorithm") || !strcmp(s, "--max-evaluations") ||
@@ -106,32 +106,40 @@ static void show_progress(const iso_progress *p, void *user)
 
 /* ---- files --------------------------------------------------------------- */
 
-typedef struct outdir {
-  char dir[1024];
-  char tmp[1100], dst[1100];
-} outdir;
-
-static FILE *open_out(outdir *o, const char *name)
+/* Every file goes through the run's output directory (isolayout/outdir.h):
+ * a fresh temporary name, renamed when complete. */
+static FILE *open_out(iso_outdir *od, const char *name, iso_outfile **of)
 {
-  snprintf(o->dst, sizeof o->dst, "%s/%s", o->dir, name);
-  snprintf(o->tmp, sizeof o->tmp, "%s/.%s.tmp", o->dir, name);
-  return fopen(o->tmp, "w");
+  if (iso_outdir_begin(od, name, of) != ISO_OK) {
+    fprintf(stderr, "isolayout optimize: error: %s\n", iso_outdir_message(od));
+    return NULL;
+  }
+  return iso_outfile_stream(*of);
 }
 
-static int close_out(outdir *o, FILE *f)
+static int close_out(iso_outdir *od, iso_outfile *of)
 {
-  int bad = ferror(f);
-  if (fclose(f) != 0 || bad || rename(o->tmp, o->dst) != 0) {
-    remove(o->tmp);
-    fprintf(stderr, "isolayout optimize: error: cannot write %s\n", o->dst);
+  if (iso_outfile_end(of, 1) != ISO_OK) {
+    fprintf(stderr, "isolayout optimize: error: %s\n", iso_outdir_message(od));
     return -1;
   }
   return 0;
 }
 
-static void path_in(const outdir *o, const char *name, char *buf, size_t n)
+/* A picture's path in the directory (recorded as this run's). */
+static int picture_path(iso_outdir *od, const char *name, char *buf, size_t n)
 {
-  snprintf(buf, n, "%s/%s", o->dir, name);
+  if (iso_outdir_claim(od, name, buf, n) != ISO_OK) {
+    fprintf(stderr, "isolayout optimize: warning: could not draw %s: %s\n", name,
+            iso_outdir_message(od));
+    return -1;
+  }
+  return 0;
+}
+
+static void draw_warning(const char *path)
+{
+  fprintf(stderr, "isolayout optimize: warning: could not draw %s\n", path);
 }
 
 static const char *goal_text(const iso_goal *g, char *buf, size_t n)
@@ -321,30 +329,28 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
     fprintf(f, "(No damping section: transmissibility pictures are not drawn.)\n");
 }
 
-/* mkdir -p: creates dir and any missing parents. */
-static int make_dirs(const char *dir)
-{
-  char buf[1024];
-  if (snprintf(buf, sizeof buf, "%s", dir) >= (int)sizeof buf)
-    return -1;
-  for (char *p = buf + 1; *p; p++)
-    if (*p == '/') {
-      *p = '\0';
-      if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-        return -1;
-      *p = '/';
-    }
-  return mkdir(buf, 0777) != 0 && errno != EEXIST ? -1 : 0;
-}
-
 /* The best layout's response to each environment: a table in report.md
  * and a picture env_<name>.svg per environment. */
-static void write_environments(FILE *f, const outdir *o, const iso_problem *p,
+static void write_environments(FILE *f, iso_outdir *od, const iso_problem *p,
                                const iso_model *best, const iso_optimize_result *r)
 {
   size_t n = iso_problem_environment_count(p);
   if (n == 0 || r->best.status != ISO_OK)
     return;
+  /* The pictures' names: env_<stem>.svg, the stem a safe file name made
+   * from the environment's name (outdir.h), shown where it differs. */
+  char (*stem)[ISO_OUTDIR_NAME_MAX + 1] = calloc(n, sizeof *stem);
+  int *drawn = calloc(n, sizeof *drawn);
+  if (!stem || !drawn) {
+    free(stem);
+    free(drawn);
+    fprintf(f, "## Environments\n\n(out of memory)\n\n");
+    return;
+  }
+  for (size_t e = 0; e < n; e++)
+    if (iso_outdir_stem(od, iso_problem_environment(p, e)->name, stem[e], sizeof stem[e]) !=
+        ISO_OK)
+      stem[e][0] = '\0';
   double zeta[6] = {0, 0, 0, 0, 0, 0};
   int damped = iso_model_get_damping(best, zeta) == ISO_OK;
   iso_units u = iso_model_units(best);
@@ -379,29 +385,35 @@ static void write_environments(FILE *f, const outdir *o, const iso_problem *p,
         fprintf(f, " %.1f %% |", 100 * fr[k]);
     }
     fprintf(f, " %s |\n", fr[0] > 1 || fr[1] > 1 ? "**exceeded**" : "ok");
-    char name[200], pic[1300];
-    snprintf(name, sizeof name, "env_%s.svg", env->name);
-    path_in(o, name, pic, sizeof pic);
-    if (iso_plot_environment(pic, best, env, &res) != ISO_OK)
-      fprintf(stderr, "isolayout optimize: warning: could not draw %s\n", pic);
+    char name[ISO_OUTDIR_NAME_MAX + 8], pic[ISO_OUTDIR_PATH_MAX + sizeof name + 2];
+    snprintf(name, sizeof name, "env_%s.svg", stem[e]);
+    if (stem[e][0] && picture_path(od, name, pic, sizeof pic) == 0) {
+      if (iso_plot_environment(pic, best, env, &res) == ISO_OK)
+        drawn[e] = 1;
+      else
+        draw_warning(pic);
+    }
     iso_env_result_free(&res);
   }
   fprintf(f, "\n");
-  for (size_t e = 0; e < n; e++)
-    fprintf(f, "![%s](env_%s.svg)\n\n", iso_problem_environment(p, e)->name,
-            iso_problem_environment(p, e)->name);
+  for (size_t e = 0; e < n; e++) {
+    const char *name = iso_problem_environment(p, e)->name;
+    if (!drawn[e])
+      continue;
+    if (strcmp(name, stem[e]) != 0)
+      fprintf(f, "Environment `%s` is drawn in `env_%s.svg` (its name made a safe file "
+                 "name).\n\n",
+              name, stem[e]);
+    fprintf(f, "![%s](env_%s.svg)\n\n", name, stem[e]);
+  }
+  free(stem);
+  free(drawn);
 }
 
-static int write_outputs(const opt_args *a, const char *dir, const iso_problem *p,
+static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p,
                          const iso_design *d, const iso_optimize_result *r)
 {
   const iso_model *base = iso_problem_model(p);
-  outdir o;
-  snprintf(o.dir, sizeof o.dir, "%s", dir);
-  if (make_dirs(dir) != 0) {
-    fprintf(stderr, "isolayout optimize: error: cannot create %s: %s\n", dir, strerror(errno));
-    return -1;
-  }
   iso_model *best = iso_model_clone(base);
   if (!best || iso_design_apply(d, r->x, best) != ISO_OK) {
     iso_model_free(best);
@@ -409,35 +421,36 @@ static int write_outputs(const opt_args *a, const char *dir, const iso_problem *
   }
   int rc = -1;
   FILE *f;
-  char pic[1100];
-  if (!(f = open_out(&o, "best.yaml")))
+  iso_outfile *of = NULL;
+  char pic[ISO_OUTDIR_PATH_MAX + ISO_OUTDIR_NAME_MAX + 2];
+  char best_path[ISO_OUTDIR_PATH_MAX + 16];
+  snprintf(best_path, sizeof best_path, "%s/best.yaml", iso_outdir_path(od));
+  if (!(f = open_out(od, "best.yaml", &of)))
     goto done;
   iso_problem_write(f, best, d, r->x);
   iso_problem_write_environments(f, p);
-  if (close_out(&o, f))
+  if (close_out(od, of))
     goto done;
-  char best_path[1100];
-  path_in(&o, "best.yaml", best_path, sizeof best_path);
-  if (!(f = open_out(&o, "history.csv")))
+  if (!(f = open_out(od, "history.csv", &of)))
     goto done;
   fprintf(f, "evaluation,objective,best\n");
   for (size_t e = 0; e < r->history_length; e++)
     fprintf(f, "%zu,%.17g,%.17g\n", e + 1, r->history[e], r->history_best[e]);
-  if (close_out(&o, f))
+  if (close_out(od, of))
     goto done;
-  if (!(f = open_out(&o, "summary.json")))
+  if (!(f = open_out(od, "summary.json", &of)))
     goto done;
   write_summary_json(f, d, r, best_path);
-  if (close_out(&o, f))
+  if (close_out(od, of))
     goto done;
   double zeta[6];
   int have_damping = iso_model_get_damping(best, zeta) == ISO_OK;
-  path_in(&o, "layout.svg", pic, sizeof pic);
-  if (iso_plot_layout(pic, best, d) != ISO_OK)
-    fprintf(stderr, "isolayout optimize: warning: could not draw %s\n", pic);
-  path_in(&o, "convergence.svg", pic, sizeof pic);
-  if (iso_plot_convergence(pic, r->history, r->history_best, r->history_length) != ISO_OK)
-    fprintf(stderr, "isolayout optimize: warning: could not draw %s\n", pic);
+  if (picture_path(od, "layout.svg", pic, sizeof pic) == 0 &&
+      iso_plot_layout(pic, best, d) != ISO_OK)
+    draw_warning(pic);
+  if (picture_path(od, "convergence.svg", pic, sizeof pic) == 0 &&
+      iso_plot_convergence(pic, r->history, r->history_best, r->history_length) != ISO_OK)
+    draw_warning(pic);
   if (have_damping && r->best.status == ISO_OK) {
     double fmin = 1e300, fmax = 0;
     for (int j = 0; j < 6; j++)
@@ -450,17 +463,17 @@ static int write_outputs(const opt_args *a, const char *dir, const iso_problem *
     for (int ax = 0; ax < 3; ax++) {
       char name[64];
       snprintf(name, sizeof name, "transmissibility_%s.svg", iso_dof_name(ax));
-      path_in(&o, name, pic, sizeof pic);
-      if (iso_plot_transmissibility(pic, &r->best.modes, zeta, ax, fmin / 10, fmax * 10, d) !=
-          ISO_OK)
-        fprintf(stderr, "isolayout optimize: warning: could not draw %s\n", pic);
+      if (picture_path(od, name, pic, sizeof pic) == 0 &&
+          iso_plot_transmissibility(pic, &r->best.modes, zeta, ax, fmin / 10, fmax * 10, d) !=
+              ISO_OK)
+        draw_warning(pic);
     }
   }
-  if (!(f = open_out(&o, "report.md")))
+  if (!(f = open_out(od, "report.md", &of)))
     goto done;
   write_report(f, a->path, best, d, r, have_damping);
-  write_environments(f, &o, p, best, r);
-  if (close_out(&o, f))
+  write_environments(f, od, p, best, r);
+  if (close_out(od, of))
     goto done;
   rc = 0;
 done:
@@ -484,7 +497,7 @@ int cmd_optimize(int argc, char **argv)
     iso_problem_free(p);
     return CLI_BAD_INPUT;
   }
-  iso_optimize_options o = {*iso_design_settings(d), &interrupted, NULL, NULL, 0.25, 0};
+  iso_optimize_options o = {*iso_design_settings(d), &cli_stop_flag, NULL, NULL, 0.25, 0};
   if (a.algorithm) {
     if (strlen(a.algorithm) >= sizeof o.settings.algorithm ||
         (strcmp(a.algorithm, "auto") && iso_optimize_algorithm_known(a.algorithm) == 0)) {
@@ -499,36 +512,49 @@ int cmd_optimize(int argc, char **argv)
     o.settings.seed = a.seed;
   if (a.has_max_seconds)
     o.settings.max_seconds = a.max_seconds;
-  int tty = isatty(STDERR_FILENO);
-  if (tty)
-    o.progress = show_progress;
-  struct sigaction sa, old;
-  memset(&sa, 0, sizeof sa);
-  sa.sa_handler = on_sigint;
-  sigemptyset(&sa.sa_mask);
-  sigaction(SIGINT, &sa, &old);
-
-  iso_optimize_result r;
-  iso_status st = iso_optimize(iso_problem_model(p), d, &o, &r);
-  sigaction(SIGINT, &old, NULL);
-  if (tty)
-    fprintf(stderr, "\n");
-  if (st) {
-    fprintf(stderr, "isolayout optimize: error: %s\n", iso_strerror(st));
-    iso_problem_free(p);
-    return st == ISO_EINVAL ? CLI_BAD_INPUT : CLI_FAILED;
-  }
-  char dir[1024];
+  /* The output directory is taken before the search: a path that cannot
+   * hold the results, or a directory in use or holding other files, is
+   * refused now, not after an hour of search. */
+  char dir[ISO_OUTDIR_PATH_MAX + 8];
   if (a.out)
     snprintf(dir, sizeof dir, "%s", a.out);
   else
     default_out(a.path, dir, sizeof dir);
-  if (write_outputs(&a, dir, p, d, &r)) {
+  iso_outdir *od = NULL;
+  unsigned flags = ISO_OUTDIR_REPLACE | (a.force ? ISO_OUTDIR_FORCE : 0) |
+                   (a.restart ? ISO_OUTDIR_RESTART : 0);
+  if ((rc = cli_open_outdir("optimize", dir, flags, &od)) != CLI_OK) {
+    iso_problem_free(p);
+    return rc;
+  }
+  int tty = isatty(STDERR_FILENO);
+  if (tty)
+    o.progress = show_progress;
+  /* SIGINT and SIGTERM stop the search; the best layout so far is still
+   * written (and the signals stay caught while it is, so no temporary
+   * file is left half-written). */
+  cli_stop_saved saved;
+  cli_catch_stop(&saved);
+  iso_optimize_result r;
+  iso_status st = iso_optimize(iso_problem_model(p), d, &o, &r);
+  if (tty)
+    fprintf(stderr, "\n");
+  if (st) {
+    cli_release_stop(&saved);
+    fprintf(stderr, "isolayout optimize: error: %s\n", iso_strerror(st));
+    iso_outdir_close(od, 0, NULL, 0);
+    iso_problem_free(p);
+    return st == ISO_EINVAL ? CLI_BAD_INPUT : CLI_FAILED;
+  }
+  int wrote = write_outputs(&a, od, p, d, &r) == 0;
+  int closed = cli_close_outdir("optimize", od, wrote);
+  cli_release_stop(&saved);
+  if (!wrote || closed != CLI_OK) {
     rc = CLI_FAILED;
     goto done;
   }
   if (a.json) {
-    char best_path[1100];
+    char best_path[sizeof dir + 16];
     snprintf(best_path, sizeof best_path, "%s/best.yaml", dir);
     write_summary_json(stdout, d, &r, best_path);
   } else {

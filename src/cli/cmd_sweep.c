@@ -30,7 +30,7 @@ typedef struct sweep_args {
   const char *cmd;
   const char *path, *out, *baseline;
   size_t jobs;
-  int restart, check;
+  int restart, force, check;
   /* tolerance */
   double relative;
   int has_relative, uniform;
@@ -44,8 +44,8 @@ static int common_option(sweep_args *a, int argc, char **argv, int *i, int *rc)
 {
   const char *s = argv[*i], *v = *i + 1 < argc ? argv[*i + 1] : NULL;
   *rc = CLI_OK;
-  if (!strcmp(s, "--restart")) {
-    a->restart = 1;
+  if (!strcmp(s, "--restart") || !strcmp(s, "--force")) {
+    *(!strcmp(s, "--force") ? &a->force : &a->restart) = 1;
     return 1;
   }
   if (strcmp(s, "--out") && strcmp(s, "--jobs") && strcmp(s, "--baseline"))
@@ -168,7 +168,7 @@ static void show_progress(const iso_sweep_progress *p, void *user)
 static int run(const sweep_args *a, const iso_sweep *s, const char *dir,
                iso_sweep_run_stats *st)
 {
-  iso_sweep_run_options o = {a->jobs, a->restart, &cli_stop_flag, NULL, NULL, 0.2};
+  iso_sweep_run_options o = {a->jobs, a->restart, &cli_stop_flag, NULL, NULL, 0.2, a->force};
   int tty = isatty(STDERR_FILENO);
   if (tty)
     o.progress = show_progress;
@@ -176,7 +176,7 @@ static int run(const sweep_args *a, const iso_sweep *s, const char *dir,
   cli_catch_stop(&saved);
   iso_status rc = iso_sweep_run(s, dir, &o, st);
   cli_release_stop(&saved);
-  if (tty && rc != ISO_EINVAL && rc != ISO_EBUSY)
+  if (tty && rc != ISO_EINVAL && rc != ISO_EBUSY && rc != ISO_EEXIST)
     fprintf(stderr, "\n");
   return cli_sweep_status(a->cmd, rc, st->done, st->total, st->message);
 }
@@ -211,7 +211,7 @@ int cmd_sweep(int argc, char **argv)
   /* Under mpirun / srun with more than one rank the MPI runner is the
    * whole command. */
   if (!a.check) {
-    int mrc = iso_cli_sweep_mpi(a.path, dir, a.restart, a.jobs, a.baseline);
+    int mrc = iso_cli_sweep_mpi(a.path, dir, a.restart, a.force, a.jobs, a.baseline);
     if (mrc >= 0)
       return mrc;
   }

@@ -149,7 +149,7 @@ int iso_cli_mpi_refuse(const char *cmd)
   return size > 1 ? CLI_BAD_INPUT : -1;
 }
 
-int iso_cli_sweep_mpi(const char *path, const char *out, int restart, size_t jobs,
+int iso_cli_sweep_mpi(const char *path, const char *out, int restart, int force, size_t jobs,
                       const char *baseline)
 {
   long announced = launcher_size();
@@ -203,6 +203,7 @@ int iso_cli_sweep_mpi(const char *path, const char *out, int restart, size_t job
   iso_sweep_run_options o;
   memset(&o, 0, sizeof o);
   o.restart = restart;
+  o.force = force;
   o.stop = &cli_stop_flag;
   o.progress = rank == 0 ? show_progress : NULL;
   o.user = &ps;
@@ -211,7 +212,7 @@ int iso_cli_sweep_mpi(const char *path, const char *out, int restart, size_t job
   iso_sweep_mpi_stats st;
   iso_status rs = iso_sweep_run_mpi(s, out, &o, &st);
   cli_release_stop(&saved);
-  if (tty && rs != ISO_EINVAL && rs != ISO_EBUSY)
+  if (tty && rs != ISO_EINVAL && rs != ISO_EBUSY && rs != ISO_EEXIST)
     fputc('\n', stderr);
 
   if (rank == 0) {

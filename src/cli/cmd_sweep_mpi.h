@@ -18,7 +18,7 @@
  * writes the summary; returns the exit status, the same on every rank.
  * jobs: the --jobs value, 0 when not given (ignored under MPI, with a
  * note); baseline: --baseline DIR2 or NULL. */
-int iso_cli_sweep_mpi(const char *path, const char *out, int restart, size_t jobs,
+int iso_cli_sweep_mpi(const char *path, const char *out, int restart, int force, size_t jobs,
                       const char *baseline);
 
 /* For the commands that do not run on MPI ranks (e.g. `isolayout
