@@ -22,9 +22,6 @@ typedef struct iso_env_set {
 int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_model *m,
                   iso_env_set **out);
 void iso__env_free(iso_env_set *s);
-/* Writes `environments:` so that iso__env_read reads it back to the same
- * values (time histories inline as `samples:`, 17 significant digits). */
-void iso__env_write(FILE *f, const iso_env_set *s);
 
 /* Modal transient response to a base acceleration along axis (0..2) that is
  * piecewise linear through (t[k], a[k]), k < n, a in length/s^2, starting at

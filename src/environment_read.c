@@ -1,7 +1,8 @@
 /*
  * environment_read.c - the `environments:` section of a problem file
  * (format in docs/environments.md): the reader with its time-history CSV
- * loader, and the writer that reads back to the same values.
+ * loader.  The writer that reads back to the same values is in
+ * problem_write.c, with the rest of the problem-file writer.
  *
  *   environments:
  *     - {name: random_y, kind: psd, axis: y, psd: [[20, 0.01], [2000, 0.007]]}
@@ -645,123 +646,4 @@ fail:
   free(refs);
   iso__env_free(s);
   return -1;
-}
-
-/* ---- writing ------------------------------------------------------------- */
-
-/* A YAML double-quoted string.  Escaped: the quote and backslash, C0
- * controls and DEL (\xNN), and the code points YAML would not keep as they
- * are inside quotes (C1 controls, U+2028, U+2029, U+FEFF: \uNNNN).  Other
- * bytes, UTF-8 or not, are copied. */
-static void quote(FILE *f, const char *s)
-{
-  fputc('"', f);
-  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-    if (*p == '"' || *p == '\\') {
-      fprintf(f, "\\%c", *p);
-    } else if (*p < 0x20 || *p == 0x7f) {
-      fprintf(f, "\\x%02x", *p);
-    } else if (p[0] == 0xc2 && p[1] >= 0x80 && p[1] <= 0x9f) {
-      fprintf(f, "\\u%04x", p[1]);
-      p++;
-    } else if (p[0] == 0xe2 && p[1] == 0x80 && (p[2] == 0xa8 || p[2] == 0xa9)) {
-      fprintf(f, "\\u%04x", 0x2000 | (p[2] - 0x80));
-      p += 2;
-    } else if (p[0] == 0xef && p[1] == 0xbb && p[2] == 0xbf) {
-      fputs("\\ufeff", f);
-      p += 2;
-    } else {
-      fputc(*p, f);
-    }
-  }
-  fputc('"', f);
-}
-
-/* duration_s as a duration_ms that reads back (ms / 1000) to the same
- * double, when one exists among the neighbours of s * 1000. */
-static int duration_ms_of(double s, double *ms)
-{
-  double m0 = s * 1000.0, up = m0, down = m0;
-  if (m0 / 1000.0 == s) {
-    *ms = m0;
-    return 1;
-  }
-  for (int i = 0; i < 4; i++) {
-    up = nextafter(up, INFINITY);
-    down = nextafter(down, 0.0);
-    if (up / 1000.0 == s) {
-      *ms = up;
-      return 1;
-    }
-    if (down > 0 && down / 1000.0 == s) {
-      *ms = down;
-      return 1;
-    }
-  }
-  return 0;
-}
-
-static void write_pairs(FILE *f, const char *key, const double *x, const double *y, size_t n)
-{
-  fprintf(f, "    %s:\n", key);
-  for (size_t i = 0; i < n; i++)
-    fprintf(f, "      - [%.17g, %.17g]\n", x[i], y[i]);
-}
-
-static void write_env(FILE *f, const iso_environment *e)
-{
-  fputs("  - name: ", f);
-  quote(f, e->name);
-  fprintf(f, "\n    kind: %s\n", iso_env_kind_name(e->kind));
-  if (e->kind != ISO_ENV_STATIC && e->axis >= 0 && e->axis < 3)
-    fprintf(f, "    axis: %c\n", "xyz"[e->axis]);
-  double ms;
-  switch (e->kind) {
-  case ISO_ENV_PSD:
-    write_pairs(f, "psd", e->f_hz, e->value, e->n);
-    break;
-  case ISO_ENV_HALF_SINE:
-    fprintf(f, "    peak_g: %.17g\n", e->peak_g);
-    if (duration_ms_of(e->duration_s, &ms))
-      fprintf(f, "    duration_ms: %.17g\n", ms);
-    else
-      fprintf(f, "    duration_s: %.17g\n", e->duration_s);
-    break;
-  case ISO_ENV_TIME_HISTORY:
-    write_pairs(f, "samples", e->t_s, e->value, e->n);
-    break;
-  case ISO_ENV_SINE:
-    fprintf(f, "    amplitude_g: %.17g\n    frequency_hz: [", e->amplitude_g);
-    for (size_t i = 0; i < e->n; i++)
-      fprintf(f, "%s%.17g", i ? ", " : "", e->f_hz[i]);
-    fputs("]\n", f);
-    if (e->n == 2 && !e->sweep)
-      fputs("    sweep: false\n", f);
-    break;
-  case ISO_ENV_STATIC:
-    fprintf(f, "    g: [%.17g, %.17g, %.17g]\n", e->load_g[0], e->load_g[1], e->load_g[2]);
-    break;
-  case ISO_ENV_KIND_COUNT:
-    break;
-  }
-}
-
-void iso__env_write(FILE *f, const iso_env_set *s)
-{
-  if (!s || s->n == 0)
-    return;
-  fputs("environments:\n", f);
-  for (size_t i = 0; i < s->n; i++)
-    write_env(f, &s->env[i]);
-}
-
-iso_status iso_problem_write_environments(FILE *f, const struct iso_problem *p)
-{
-  size_t n = iso_problem_environment_count(p);
-  if (n) {
-    fputs("environments:\n", f);
-    for (size_t i = 0; i < n; i++)
-      write_env(f, iso_problem_environment(p, i));
-  }
-  return ferror(f) ? ISO_EIO : ISO_OK;
 }

@@ -1,27 +1,53 @@
 /*
- * problem_write.c - a model (and design) back to a problem file
- * (see isolayout/report.h).  Every number is written with %.17g, which
- * reads back to the same double, so the written file re-analyzes to the
- * same modes bit for bit.
+ * problem_write.c - a model, its design and its environments back to a
+ * problem file (see isolayout/report.h).  Every number is written with
+ * %.17g, which reads back to the same double, so the written file
+ * re-analyzes to the same modes and responses bit for bit.
+ *
+ * A time history of more than INLINE_SAMPLES samples is not inlined when
+ * the file is written into an output directory (iso_problem_write_file):
+ * its samples go to history_<stem>.csv beside it, each number in the
+ * shortest form that reads back to the same double, and the environment
+ * names that file.  A record inlined whole would pass the reader's node or
+ * size limits long before the CSV reader's, and the file would not load.
  */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "design_int.h"
+#include "isolayout/outdir.h"
+#include "isolayout/problem.h"
 #include "isolayout/report.h"
 #include "model_int.h"
 
-/* A YAML double-quoted string (JSON escapes are valid YAML). */
+#define INLINE_SAMPLES 4096
+
+/* A YAML double-quoted string.  Escaped: the quote and backslash, C0
+ * controls and DEL (\xNN), and the code points YAML would not keep as they
+ * are inside quotes (C1 controls, U+2028, U+2029, U+FEFF: \uNNNN).  Other
+ * bytes, UTF-8 or not, are copied. */
 static void quote(FILE *f, const char *s)
 {
   fputc('"', f);
   for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-    if (*p == '"' || *p == '\\')
+    if (*p == '"' || *p == '\\') {
       fprintf(f, "\\%c", *p);
-    else if (*p < 0x20)
+    } else if (*p < 0x20 || *p == 0x7f) {
       fprintf(f, "\\x%02x", *p);
-    else
+    } else if (p[0] == 0xc2 && p[1] >= 0x80 && p[1] <= 0x9f) {
+      fprintf(f, "\\u%04x", p[1]);
+      p++;
+    } else if (p[0] == 0xe2 && p[1] == 0x80 && (p[2] == 0xa8 || p[2] == 0xa9)) {
+      fprintf(f, "\\u%04x", 0x2000 | (p[2] - 0x80));
+      p += 2;
+    } else if (p[0] == 0xef && p[1] == 0xbb && p[2] == 0xbf) {
+      fputs("\\ufeff", f);
+      p += 2;
+    } else {
       fputc(*p, f);
+    }
   }
   fputc('"', f);
 }
@@ -182,4 +208,162 @@ iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d, c
   if (d)
     write_design(f, d, x);
   return ferror(f) ? ISO_EIO : ISO_OK;
+}
+
+/* ---- environments ------------------------------------------------------- */
+
+/* duration_s as a duration_ms that reads back (ms / 1000) to the same
+ * double, when one exists among the neighbours of s * 1000. */
+static int duration_ms_of(double s, double *ms)
+{
+  double m0 = s * 1000.0, up = m0, down = m0;
+  if (m0 / 1000.0 == s) {
+    *ms = m0;
+    return 1;
+  }
+  for (int i = 0; i < 4; i++) {
+    up = nextafter(up, INFINITY);
+    down = nextafter(down, 0.0);
+    if (up / 1000.0 == s) {
+      *ms = up;
+      return 1;
+    }
+    if (down > 0 && down / 1000.0 == s) {
+      *ms = down;
+      return 1;
+    }
+  }
+  return 0;
+}
+
+static void write_pairs(FILE *f, const char *key, const double *x, const double *y, size_t n)
+{
+  fprintf(f, "    %s:\n", key);
+  for (size_t i = 0; i < n; i++)
+    fprintf(f, "      - [%.17g, %.17g]\n", x[i], y[i]);
+}
+
+/* v in the shortest of %.15g, %.16g, %.17g that reads back to v; the
+ * length.  out[32]. */
+static int shortest(char *out, double v)
+{
+  for (int prec = 15; prec < 17; prec++) {
+    int n = snprintf(out, 32, "%.*g", prec, v);
+    if (strtod(out, NULL) == v)
+      return n;
+  }
+  return snprintf(out, 32, "%.17g", v);
+}
+
+/* DIR/history_<stem>.csv: the samples of e, "time_s,acceleration_g" then
+ * one line each.  OUT: name[size].  ISO_ERANGE when the file would pass the
+ * reader's size limit. */
+static iso_status write_history_csv(iso_outdir *od, const iso_environment *e, char *name,
+                                    size_t size)
+{
+  char stem[ISO_OUTDIR_NAME_MAX + 1];
+  iso_status st = iso_outdir_stem(od, e->name, stem, sizeof stem);
+  if (st != ISO_OK)
+    return st;
+  snprintf(name, size, "history_%.180s.csv", stem);
+  iso_outfile *of;
+  if ((st = iso_outdir_begin(od, name, &of)) != ISO_OK)
+    return st;
+  FILE *f = iso_outfile_stream(of);
+  size_t bytes = (size_t)fprintf(f, "time_s,acceleration_g\n");
+  for (size_t i = 0; i < e->n; i++) {
+    char a[32], b[32];
+    int la = shortest(a, e->t_s[i]), lb = shortest(b, e->value[i]);
+    fprintf(f, "%s,%s\n", a, b);
+    bytes += (size_t)la + (size_t)lb + 2;
+  }
+  if (bytes > ISO_PROBLEM_MAX_BYTES) {
+    iso_outfile_end(of, 0);
+    return ISO_ERANGE;
+  }
+  return iso_outfile_end(of, 1);
+}
+
+static void write_env(FILE *f, const iso_environment *e, const char *history_file)
+{
+  fputs("  - name: ", f);
+  quote(f, e->name);
+  fprintf(f, "\n    kind: %s\n", iso_env_kind_name(e->kind));
+  if (e->kind != ISO_ENV_STATIC && e->axis >= 0 && e->axis < 3)
+    fprintf(f, "    axis: %c\n", "xyz"[e->axis]);
+  double ms;
+  switch (e->kind) {
+  case ISO_ENV_PSD:
+    write_pairs(f, "psd", e->f_hz, e->value, e->n);
+    break;
+  case ISO_ENV_HALF_SINE:
+    fprintf(f, "    peak_g: %.17g\n", e->peak_g);
+    if (duration_ms_of(e->duration_s, &ms))
+      fprintf(f, "    duration_ms: %.17g\n", ms);
+    else
+      fprintf(f, "    duration_s: %.17g\n", e->duration_s);
+    break;
+  case ISO_ENV_TIME_HISTORY:
+    if (history_file) {
+      fputs("    file: ", f);
+      quote(f, history_file);
+      fputc('\n', f);
+    } else
+      write_pairs(f, "samples", e->t_s, e->value, e->n);
+    break;
+  case ISO_ENV_SINE:
+    fprintf(f, "    amplitude_g: %.17g\n    frequency_hz: [", e->amplitude_g);
+    for (size_t i = 0; i < e->n; i++)
+      fprintf(f, "%s%.17g", i ? ", " : "", e->f_hz[i]);
+    fputs("]\n", f);
+    if (e->n == 2 && !e->sweep)
+      fputs("    sweep: false\n", f);
+    break;
+  case ISO_ENV_STATIC:
+    fprintf(f, "    g: [%.17g, %.17g, %.17g]\n", e->load_g[0], e->load_g[1], e->load_g[2]);
+    break;
+  case ISO_ENV_KIND_COUNT:
+    break;
+  }
+}
+
+iso_status iso_problem_write_environments(FILE *f, const struct iso_problem *p)
+{
+  size_t n = iso_problem_environment_count(p);
+  if (n) {
+    fputs("environments:\n", f);
+    for (size_t i = 0; i < n; i++)
+      write_env(f, iso_problem_environment(p, i), NULL);
+  }
+  return ferror(f) ? ISO_EIO : ISO_OK;
+}
+
+iso_status iso_problem_write_file(iso_outdir *od, const char *name, const iso_model *m,
+                                  const iso_design *d, const double *x,
+                                  const struct iso_problem *p)
+{
+  if (!od || !name || !m)
+    return ISO_EINVAL;
+  iso_outfile *of;
+  iso_status st = iso_outdir_begin(od, name, &of);
+  if (st != ISO_OK)
+    return st;
+  FILE *f = iso_outfile_stream(of);
+  st = iso_problem_write(f, m, d, x);
+  size_t n = p ? iso_problem_environment_count(p) : 0;
+  if (st == ISO_OK && n)
+    fputs("environments:\n", f);
+  for (size_t i = 0; i < n && st == ISO_OK; i++) {
+    const iso_environment *e = iso_problem_environment(p, i);
+    char file[ISO_OUTDIR_NAME_MAX + 1];
+    int beside = e->kind == ISO_ENV_TIME_HISTORY && e->n > INLINE_SAMPLES;
+    if (beside)
+      st = write_history_csv(od, e, file, sizeof file);
+    if (st == ISO_OK)
+      write_env(f, e, beside ? file : NULL);
+  }
+  if (st == ISO_OK && ferror(f))
+    st = ISO_EIO;
+  iso_status end = iso_outfile_end(of, st == ISO_OK);
+  return st != ISO_OK ? st : end;
 }

@@ -23,6 +23,38 @@ best_reanalyzes_to_same_modes)
     got=$(sed 's/.*"frequencies_hz": \(\[[^]]*\]\).*/\1/' "$tmp/modes")
     [ -n "$want" ] && [ "$want" = "$got" ] || fail "$s: optimize reported $want, best.yaml gives $got"
   done ;;
+best_loads_with_long_history)
+  # A recorded shock of 800,000 samples (over what a YAML file inlines):
+  # best.yaml names a CSV beside it, loads, and gives the same responses.
+  awk 'BEGIN { print "time,accel"; for (i = 0; i < 800000; i++) printf "%.7f,%.6f\n", i * 1e-5, 20 * sin(i * 0.0031) * exp(-i * 2e-5) }' >"$tmp/long.csv"
+  sed -e 's|file: shock_z.csv|file: long.csv|' problems/avionics_environments.yaml |
+    sed -e 's|^    - peak_acceleration.*||' -e 's|^    - sway.*||' -e 's|^    - grms.*||' >"$tmp/p.yaml"
+  grep -q 'file: long.csv' "$tmp/p.yaml" || fail "avionics_environments.yaml has no pyro_z record any more"
+  "$bin" optimize "$tmp/p.yaml" --out "$tmp/o" --max-evaluations 30 >/dev/null 2>"$tmp/err"
+  [ $? -le 1 ] || fail "optimize: $(cat "$tmp/err")"
+  [ -f "$tmp/o/history_pyro_z.csv" ] || fail "no history_pyro_z.csv beside best.yaml: $(ls "$tmp/o")"
+  grep -q 'file: "history_pyro_z.csv"' "$tmp/o/best.yaml" || fail "best.yaml does not name the CSV"
+  [ "$(wc -c <"$tmp/o/best.yaml")" -lt 100000 ] || fail "best.yaml still inlines the record"
+  "$bin" check "$tmp/o/best.yaml" >/dev/null 2>"$tmp/err" || fail "best.yaml does not load: $(cat "$tmp/err")"
+  "$bin" response "$tmp/o/best.yaml" --environment pyro_z --json >"$tmp/a.json"
+  [ $? -le 1 ] || fail "response of best.yaml"
+  # the same layout from the original record: best.yaml's own numbers with
+  # the record named as given
+  sed 's|file: "history_pyro_z.csv"|file: "'"$tmp"'/long.csv"|' "$tmp/o/best.yaml" >"$tmp/o2.yaml"
+  "$bin" response "$tmp/o2.yaml" --environment pyro_z --json >"$tmp/b.json"
+  [ $? -le 1 ] || fail "response of the original record"
+  cmp -s "$tmp/a.json" "$tmp/b.json" || fail "the record written beside best.yaml gives other responses" ;;
+every_written_problem_loads)
+  # Every shipped study's best.yaml loads and re-analyzes (modes, and the
+  # responses where it has environments).
+  for s in $(cat results/STUDIES); do
+    "$bin" optimize "problems/$s.yaml" --out "$tmp/$s" >/dev/null 2>"$tmp/err" || fail "$s: $(cat "$tmp/err")"
+    "$bin" check "$tmp/$s/best.yaml" >/dev/null 2>"$tmp/err" || fail "$s/best.yaml: $(cat "$tmp/err")"
+    if grep -q '^environments:' "$tmp/$s/best.yaml"; then
+      "$bin" response "$tmp/$s/best.yaml" >/dev/null 2>"$tmp/err"
+      [ $? -le 1 ] || fail "$s/best.yaml response: $(cat "$tmp/err")"
+    fi
+  done ;;
 unmet_exit_1)
   sed 's/min_hz: 40, max_hz: 80/min_hz: 400, max_hz: 410/' problems/seed_band_study.yaml >"$tmp/p.yaml"
   "$bin" optimize "$tmp/p.yaml" --out "$tmp/o" --max-evaluations 300 >/dev/null

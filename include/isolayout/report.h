@@ -17,6 +17,7 @@
 #include "isolayout/export.h"
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
+#include "isolayout/outdir.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -34,6 +35,17 @@ ISO_API iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_desi
  * iso_problem_write(), this makes best.yaml complete. */
 struct iso_problem;
 ISO_API iso_status iso_problem_write_environments(FILE *f, const struct iso_problem *p);
+
+/* Writes DIR/name (isolayout/outdir.h) as iso_problem_write() and
+ * iso_problem_write_environments() together would (p may be NULL: no
+ * environments), except that a time history of more than 4096 samples is
+ * written beside it as DIR/history_<stem>.csv and named by `file:`, so
+ * that the file loads back whatever the record's length.  ISO_OK; ISO_EIO
+ * (iso_outdir_message() says why); ISO_ERANGE when a record's CSV would
+ * pass the reader's 64 MiB limit (nothing is written). */
+ISO_API iso_status iso_problem_write_file(iso_outdir *od, const char *name,
+                                          const iso_model *m, const iso_design *d,
+                                          const double *x, const struct iso_problem *p);
 
 /* Three views (X-Y, X-Z, Y-Z) of the isolators with their names, the CG,
  * and for every isolator whose position a variable drives, the box its

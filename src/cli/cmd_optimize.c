@@ -425,12 +425,15 @@ static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p
   char pic[ISO_OUTDIR_PATH_MAX + ISO_OUTDIR_NAME_MAX + 2];
   char best_path[ISO_OUTDIR_PATH_MAX + 16];
   snprintf(best_path, sizeof best_path, "%s/best.yaml", iso_outdir_path(od));
-  if (!(f = open_out(od, "best.yaml", &of)))
+  /* best.yaml, with long time histories beside it (so that it loads) */
+  iso_status wst = iso_problem_write_file(od, "best.yaml", best, d, r->x, p);
+  if (wst != ISO_OK) {
+    fprintf(stderr, "isolayout optimize: error: %s\n",
+            wst == ISO_ERANGE ? "a time history is too long to be written in a form "
+                                "isolayout reads back (over 64 MiB as CSV)"
+                              : iso_outdir_message(od));
     goto done;
-  iso_problem_write(f, best, d, r->x);
-  iso_problem_write_environments(f, p);
-  if (close_out(od, of))
-    goto done;
+  }
   if (!(f = open_out(od, "history.csv", &of)))
     goto done;
   fprintf(f, "evaluation,objective,best\n");

@@ -6,14 +6,17 @@
  *   isolayout response FILE [--environment NAME] [--at X,Y,Z ...] [--json] [--out DIR]
  *
  * --out DIR writes DIR/response.json, a CSV per environment
- * (<name>.csv: the curve of the CG responses) and a picture per
- * environment (<name>.svg), each under a temporary name renamed when done.
+ * (<stem>.csv: the curve of the CG responses) and a picture per
+ * environment (<stem>.svg), where stem is a safe file name made from the
+ * environment's name (response.json's "files" gives each), through
+ * isolayout/outdir.h: DIR locked and checked to hold only isolayout's
+ * files (--force, --restart), each file under a fresh temporary name
+ * renamed when done, the previous run's other files removed.
  */
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
 #include "cli.h"
 #include "isolayout/report.h"
@@ -22,7 +25,7 @@
 
 typedef struct resp_args {
   const char *path, *env_name, *out;
-  int json;
+  int json, force, restart;
   size_t n_at;
   double at[MAX_AT][3];
 } resp_args;
@@ -34,6 +37,10 @@ static int parse_args(int argc, char **argv, resp_args *a)
     const char *s = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
     if (!strcmp(s, "--json")) {
       a->json = 1;
+    } else if (!strcmp(s, "--force")) {
+      a->force = 1;
+    } else if (!strcmp(s, "--restart")) {
+      a->restart = 1;
     } else if (!strcmp(s, "--environment") || !strcmp(s, "--out") || !strcmp(s, "--at")) {
       if (!v)
         return cli_usage_error("response", "%s needs a value", s);
@@ -191,17 +198,18 @@ static void json_env(FILE *f, const iso_model *m, const iso_environment *e, cons
   fprintf(f, "}");
 }
 
-/* Writes DIR/<name>.csv with the environment's curve. */
-static int write_curve_csv(const char *dir, const iso_environment *e, const iso_env_result *r)
+/* Writes DIR/<stem>.csv with the environment's curve. */
+static int write_curve_csv(iso_outdir *od, const char *stem, const iso_environment *e,
+                           const iso_env_result *r)
 {
   if (!r->n_curve)
     return 0;
-  char tmp[1200], dst[1200];
-  snprintf(dst, sizeof dst, "%s/%s.csv", dir, e->name);
-  snprintf(tmp, sizeof tmp, "%s/.%s.csv.tmp", dir, e->name);
-  FILE *f = fopen(tmp, "w");
-  if (!f)
+  char name[ISO_OUTDIR_NAME_MAX + 8];
+  snprintf(name, sizeof name, "%s.csv", stem);
+  iso_outfile *of;
+  if (iso_outdir_begin(od, name, &of) != ISO_OK)
     return -1;
+  FILE *f = iso_outfile_stream(of);
   const char *x = e->kind == ISO_ENV_PSD || e->kind == ISO_ENV_SINE ? "frequency_hz" : "time_s";
   const char *in = e->kind == ISO_ENV_PSD    ? "input_g2_per_hz"
                    : e->kind == ISO_ENV_SINE ? "input_amplitude_g"
@@ -216,12 +224,64 @@ static int write_curve_csv(const char *dir, const iso_environment *e, const iso_
       fprintf(f, ",%.10g", r->curve[k][i]);
     fprintf(f, "\n");
   }
-  int bad = ferror(f);
-  if (fclose(f) != 0 || bad || rename(tmp, dst) != 0) {
-    remove(tmp);
-    return -1;
+  return iso_outfile_end(of, 1) == ISO_OK ? 0 : -1;
+}
+
+/* --out DIR: the curves, the pictures and response.json of the analyzed
+ * environments.  CLI_OK, or the exit status with the reason printed. */
+static int write_out(const resp_args *a, const iso_problem *p, size_t only,
+                     const iso_env_result *res)
+{
+  const iso_model *m = iso_problem_model(p);
+  size_t n_env = iso_problem_environment_count(p);
+  iso_outdir *od = NULL;
+  unsigned flags = ISO_OUTDIR_REPLACE | (a->force ? ISO_OUTDIR_FORCE : 0) |
+                   (a->restart ? ISO_OUTDIR_RESTART : 0);
+  int rc = cli_open_outdir("response", a->out, flags, &od);
+  if (rc != CLI_OK)
+    return rc;
+  char (*stem)[ISO_OUTDIR_NAME_MAX + 1] = calloc(n_env, sizeof *stem);
+  int ok = stem != NULL;
+  for (size_t e = 0; e < n_env && ok; e++) {
+    if (only != (size_t)-1 && e != only)
+      continue;
+    const iso_environment *env = iso_problem_environment(p, e);
+    ok = iso_outdir_stem(od, env->name, stem[e], sizeof stem[e]) == ISO_OK &&
+         write_curve_csv(od, stem[e], env, &res[e]) == 0;
+    if (!ok)
+      break;
+    char name[ISO_OUTDIR_NAME_MAX + 8], pic[ISO_OUTDIR_PATH_MAX + sizeof name + 2];
+    snprintf(name, sizeof name, "%s.svg", stem[e]);
+    if (iso_outdir_claim(od, name, pic, sizeof pic) != ISO_OK ||
+        iso_plot_environment(pic, m, env, &res[e]) != ISO_OK)
+      fprintf(stderr, "isolayout response: warning: could not draw %s/%s\n", a->out, name);
   }
-  return 0;
+  iso_outfile *of = NULL;
+  if (ok && (ok = iso_outdir_begin(od, "response.json", &of) == ISO_OK) != 0) {
+    FILE *f = iso_outfile_stream(of);
+    fprintf(f, "{\"environments\": [");
+    for (size_t e = 0, k = 0; e < n_env; e++)
+      if (only == (size_t)-1 || e == only) {
+        fprintf(f, "%s", k++ ? ", " : "");
+        json_env(f, m, iso_problem_environment(p, e), a, &res[e]);
+      }
+    fprintf(f, "], \"files\": {");
+    for (size_t e = 0, k = 0; e < n_env; e++)
+      if (only == (size_t)-1 || e == only) {
+        fprintf(f, "%s", k++ ? ", " : "");
+        cli_json_string(f, iso_problem_environment(p, e)->name);
+        fprintf(f, ": ");
+        cli_json_string(f, stem[e]);
+      }
+    fprintf(f, "}}\n");
+    ok = iso_outfile_end(of, 1) == ISO_OK;
+  }
+  if (!ok)
+    fprintf(stderr, "isolayout response: error: %s\n",
+            stem ? iso_outdir_message(od) : "out of memory");
+  free(stem);
+  rc = cli_close_outdir("response", od, ok);
+  return ok ? rc : CLI_FAILED;
 }
 
 int cmd_response(int argc, char **argv)
@@ -287,44 +347,8 @@ int cmd_response(int argc, char **argv)
       goto done;
     }
   }
-  if (a.out) {
-    if (mkdir(a.out, 0777) != 0 && errno != EEXIST) {
-      fprintf(stderr, "isolayout response: error: cannot create %s: %s\n", a.out, strerror(errno));
-      goto done;
-    }
-    for (size_t e = 0; e < n_env; e++) {
-      if (only != (size_t)-1 && e != only)
-        continue;
-      const iso_environment *env = iso_problem_environment(p, e);
-      if (write_curve_csv(a.out, env, &res[e])) {
-        fprintf(stderr, "isolayout response: error: cannot write %s/%s.csv\n", a.out, env->name);
-        goto done;
-      }
-      char pic[1200];
-      snprintf(pic, sizeof pic, "%s/%s.svg", a.out, env->name);
-      if (iso_plot_environment(pic, m, env, &res[e]) != ISO_OK)
-        fprintf(stderr, "isolayout response: warning: could not draw %s\n", pic);
-    }
-    char tmp[1200], dst[1200];
-    snprintf(dst, sizeof dst, "%s/response.json", a.out);
-    snprintf(tmp, sizeof tmp, "%s/.response.json.tmp", a.out);
-    FILE *f = fopen(tmp, "w");
-    if (!f)
-      goto done;
-    fprintf(f, "{\"environments\": [");
-    for (size_t e = 0, k = 0; e < n_env; e++)
-      if (only == (size_t)-1 || e == only) {
-        fprintf(f, "%s", k++ ? ", " : "");
-        json_env(f, m, iso_problem_environment(p, e), &a, &res[e]);
-      }
-    fprintf(f, "]}\n");
-    int bad = ferror(f);
-    if (fclose(f) != 0 || bad || rename(tmp, dst) != 0) {
-      remove(tmp);
-      fprintf(stderr, "isolayout response: error: cannot write %s\n", dst);
-      goto done;
-    }
-  }
+  if (a.out && (rc = write_out(&a, p, only, res)) != CLI_OK)
+    goto done;
   if (a.json) {
     printf("{\"environments\": [");
     for (size_t e = 0, k = 0; e < n_env; e++)
