@@ -27,6 +27,7 @@ set(ISO_OUTDIR_CLI_CASES
   out_is_not_a_directory
   foreign_directory_refused
   previous_run_pruned
+  lock_removed_mid_run
 )
 foreach(c ${ISO_OUTDIR_CLI_CASES})
   add_test(NAME outdir_cli.${c}

@@ -207,6 +207,38 @@ previous_run_pruned)
   "$bin" optimize p.yaml --out out >/dev/null 2>err.txt || fail "second: $(cat err.txt)"
   ls out | grep -q '^env_' && fail "the first run's pictures are still there: $(ls out)"
   : ;;
+lock_removed_mid_run)
+  # DIR/.lock removed under a running sweep lets a second run in: both run
+  # cases the other has not recorded, and the journal holds some cases
+  # twice.  Every finished case must count once: a third run finds all of
+  # them done and the results hold each case once.
+  awk -v n=3000 'BEGIN {
+    print "units: SI"
+    print "body: {mass: 40, inertia: {Jx: 2.1, Jy: 2.5, Jz: 3.2}, cg: [0.01, -0.02, 0.05]}"
+    print "isolators:"
+    for (i = 0; i < n; i++) {
+      a = 6.283185307179586 * i / n
+      printf "  - {name: M%d, position: [%.6f, %.6f, -0.05], stiffness: [%d, %d, %d]}\n", i, 0.5 * cos(a), 0.35 * sin(a), 800 + i % 7, 900 + i % 5, 1500 + i % 11
+    }
+  }' >p.yaml
+  printf 'base: p.yaml\naction: modes\nplan: latin_hypercube\nsamples: 20000\nseed: 2\nparameters:\n  - {field: body.mass, range: {from: 30, to: 50}}\n' >s.yaml
+  "$bin" sweep s.yaml --out out --jobs 1 >out.txt 2>err.txt &
+  pid=$!
+  t=0
+  while [ ! -s out/journal ] && [ $t -lt 1200 ]; do sleep 0.05; t=$((t + 1)); done
+  rm -f out/.lock
+  "$bin" sweep s.yaml --out out --jobs 1 >two.txt 2>two.err
+  st=$?
+  wait "$pid"
+  st1=$?
+  pid=
+  [ $st -le 1 ] && [ $st1 -le 1 ] || fail "runs: exit $st1 and $st: $(cat err.txt two.err)"
+  [ "$(wc -l <out/journal | tr -d ' ')" -gt 20000 ] || fail "the two runs did not overlap (no case twice in the journal)"
+  "$bin" sweep s.yaml --out out >three.txt 2>three.err
+  grep -q "^0 cases run" three.txt || fail "finished cases ran again: $(cat three.txt three.err)"
+  [ "$(sed 1d out/results.csv | wc -l | tr -d ' ')" -eq 20000 ] || fail "results.csv does not hold 20000 rows"
+  cut -d, -f1 out/results.csv | sed 1d | sort -n | uniq -d | grep -q . && fail "a case appears twice in results.csv"
+  : ;;
 *)
   fail "unknown case $case" ;;
 esac
