@@ -126,7 +126,7 @@ static void same_file(const char *a, const char *b, const char *name)
 static void threaded(const iso_sweep *s, const char *dir, iso_sweep_run_stats *st)
 {
   if (rank == 0) {
-    iso_sweep_run_options o = {1, 0, NULL, NULL, NULL, 0};
+    iso_sweep_run_options o = {1, 0, NULL, NULL, NULL, 0, 0};
     iso_status rc = iso_sweep_run(s, dir, &o, st);
     if (rc != ISO_OK)
       FAILF("threaded run: %s: %s", iso_status_name(rc), st->message);
@@ -194,7 +194,7 @@ static void stop_on_rank0_then_resume(void)
   path_in(b, sizeof b, "threads");
   size_t calls = 0;
   stop_flag = 0;
-  iso_sweep_run_options o = {0, 0, &stop_flag, stop_at_2000, &calls, 1e-6};
+  iso_sweep_run_options o = {0, 0, &stop_flag, stop_at_2000, &calls, 1e-6, 0};
   iso_sweep_mpi_stats st;
   iso_status rc = iso_sweep_run_mpi(s, a, &o, &st);
   ASSERT_EQ_INT(rc, ISO_EINTERRUPTED);
@@ -232,7 +232,7 @@ static void stop_before_start(void)
   char a[512];
   path_in(a, sizeof a, "mpi");
   stop_flag = 1;
-  iso_sweep_run_options o = {0, 0, &stop_flag, NULL, NULL, 0};
+  iso_sweep_run_options o = {0, 0, &stop_flag, NULL, NULL, 0, 0};
   iso_sweep_mpi_stats st;
   iso_status rc = iso_sweep_run_mpi(s, a, &o, &st);
   ASSERT_EQ_INT(rc, ISO_EINTERRUPTED);
