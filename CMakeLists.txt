@@ -66,6 +66,7 @@ add_library(isolayout
   src/problem.c
   src/environment_read.c
   src/design.c
+  src/design_read.c
   src/objective.c
   src/optimize.c
   src/problem_write.c

@@ -57,15 +57,15 @@ const char *iso_opt_outcome_name(iso_opt_outcome o)
   return "failed";
 }
 
-int iso__optimizer_settings_check(const char *name);
-int iso__optimizer_settings_check(const char *name)
+/* -1 when name is not an NLopt algorithm name (NLopt's own table). */
+static int algorithm_unknown(const char *name)
 {
   return (int)nlopt_algorithm_from_string(name) < 0 ? -1 : 0;
 }
 
 int iso_optimize_algorithm_known(const char *name)
 {
-  return strcmp(name, "auto") == 0 || iso__optimizer_settings_check(name) == 0;
+  return strcmp(name, "auto") == 0 || algorithm_unknown(name) == 0;
 }
 
 const char *iso_optimize_code_name(int code)
@@ -445,7 +445,7 @@ iso_status iso_optimize(const iso_model *base, const iso_design *d,
   memset(res, 0, sizeof *res);
   const char *alg = opt->settings.algorithm;
   int is_auto = alg[0] == '\0' || strcmp(alg, "auto") == 0;
-  if (!is_auto && iso__optimizer_settings_check(alg))
+  if (!is_auto && algorithm_unknown(alg))
     return ISO_EINVAL;
   size_t n = d->n_var;
   int hard_c = 0;

@@ -1,0 +1,575 @@
+/*
+ * design_read.c - reads the design section of a problem file (format in
+ * docs/optimizer.md) against the model, with a positioned diagnostic for
+ * every error:
+ *
+ *   design:
+ *     variables: [{name, set: [I1.x, -I4.x, "*.ky"], bounds: [lo, hi], start}]
+ *     goals: [{band: {...}}, {target: {...}}, {decoupling: {...}}, {separation: {...}},
+ *             environment goals]
+ *     optimizer: {algorithm, local_algorithm, max_evaluations, max_seconds, seed}
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <nlopt.h>
+
+#include "design_int.h"
+#include "env_int.h"
+#include "model_int.h"
+
+/* ---- variables ----------------------------------------------------------- */
+
+/* The fields already driven, [n_iso * ISO_FIELD_COUNT]: variable index + 1. */
+typedef struct claim_map {
+  size_t *owner;
+  const iso_var_int *vars; /* to name the owner */
+} claim_map;
+
+static int add_link(iso_pctx *c, const ynode *at, iso_var_int *v, size_t vi, claim_map *cl,
+                    size_t iso, iso_field f, double sign, const iso_model *m)
+{
+  size_t slot = iso * ISO_FIELD_COUNT + (size_t)f;
+  if (cl->owner[slot] == vi + 1)
+    return iso__pfail(c, at, "%s.%s is listed twice in variable '%s'", m->iso[iso].name,
+                      iso_field_name(f), v->name);
+  if (cl->owner[slot])
+    return iso__pfail(c, at, "%s.%s is already driven by variable '%s'; a field can have "
+                             "only one variable",
+                      m->iso[iso].name, iso_field_name(f), cl->vars[cl->owner[slot] - 1].name);
+  cl->owner[slot] = vi + 1;
+  /* links and set_text grow together, so that they always have n_links
+   * entries (set_text NULL but for the first link of each entry). */
+  if (v->n_links == v->cap_links) {
+    size_t cap = v->cap_links ? 2 * v->cap_links : 4;
+    iso_link *p = realloc(v->links, cap * sizeof *p);
+    if (!p)
+      return iso__pfail(c, at, "out of memory");
+    v->links = p;
+    char **t = realloc(v->set_text, cap * sizeof *t);
+    if (!t)
+      return iso__pfail(c, at, "out of memory");
+    v->set_text = t;
+    v->cap_links = cap;
+  }
+  v->links[v->n_links] = (iso_link){iso, f, sign};
+  v->set_text[v->n_links++] = NULL;
+  return 0;
+}
+
+static int read_set_entry(iso_pctx *c, const ynode *e, iso_var_int *v, size_t vi,
+                          claim_map *cl, const iso_model *m)
+{
+  const char *s;
+  if (iso__pstring(c, e, "a set entry", &s))
+    return -1;
+  double sign = 1;
+  const char *p = s;
+  if (*p == '-') {
+    sign = -1;
+    p++;
+  }
+  const char *dot = strrchr(p, '.');
+  if (!dot || dot == p || !dot[1])
+    return iso__pfail(c, e, "set entry '%s' must be ISOLATOR.FIELD, e.g. I1.x or *.ky", s);
+  iso_field f = iso_field_from_name(dot + 1);
+  if (f == ISO_FIELD_COUNT)
+    return iso__pfail(c, e, "unknown field '%s' in '%s'; fields are x y z kx ky kz rx ry rz",
+                      dot + 1, s);
+  size_t nlen = (size_t)(dot - p);
+  size_t before = v->n_links;
+  if (nlen == 1 && *p == '*') {
+    for (size_t i = 0; i < m->n_iso; i++)
+      if (add_link(c, e, v, vi, cl, i, f, sign, m))
+        return -1;
+  } else {
+    size_t i;
+    for (i = 0; i < m->n_iso; i++)
+      if (strlen(m->iso[i].name) == nlen && strncmp(m->iso[i].name, p, nlen) == 0)
+        break;
+    if (i == m->n_iso)
+      return iso__pfail(c, e, "no isolator named '%.*s' (in set entry '%s')", (int)nlen, p, s);
+    if (add_link(c, e, v, vi, cl, i, f, sign, m))
+      return -1;
+  }
+  /* Keep the entry's text with its first link (best.yaml writes it back). */
+  char *text = malloc(strlen(s) + 1);
+  if (!text)
+    return iso__pfail(c, e, "out of memory");
+  strcpy(text, s);
+  v->set_text[before] = text;
+  return 0;
+}
+
+static int read_variable(iso_pctx *c, const ynode *n, size_t vi, iso_design *d,
+                         claim_map *cl, const iso_model *m)
+{
+  static const char *const keys[] = {"name", "set", "bounds", "start", NULL};
+  char what[64];
+  snprintf(what, sizeof what, "design variable %zu", vi + 1);
+  if (iso__pexpect_map(c, n, what) || iso__pcheck_keys(c, n, what, keys))
+    return -1;
+  iso_var_int *v = &d->var[vi];
+  const ynode *e;
+  const char *name;
+  if (!(e = iso__prequire(c, n, what, "name")) || iso__pstring(c, e, "variable name", &name))
+    return -1;
+  for (size_t j = 0; j < vi; j++)
+    if (strcmp(d->var[j].name, name) == 0)
+      return iso__pfail(c, e, "duplicate variable name '%s'", name);
+  if (!(v->name = malloc(strlen(name) + 1)))
+    return iso__pfail(c, e, "out of memory");
+  strcpy(v->name, name);
+  if (!(e = iso__prequire(c, n, what, "set")) || iso__pexpect_seq(c, e, "set"))
+    return -1;
+  if (e->n == 0)
+    return iso__pfail(c, e, "set must name at least one field");
+  for (size_t i = 0; i < e->n; i++)
+    if (read_set_entry(c, e->item[i], v, vi, cl, m))
+      return -1;
+  double b[2];
+  if (!(e = iso__prequire(c, n, what, "bounds")) || iso__pvector(c, e, "bounds", 2, b))
+    return -1;
+  if (!(b[0] < b[1]))
+    return iso__pfail(c, e, "bounds [%g, %g] are empty: the lower must be below the upper",
+                      b[0], b[1]);
+  v->lo = b[0];
+  v->hi = b[1];
+  const iso_link *l0 = &v->links[0];
+  v->start = l0->sign * iso_model_get_field(m, l0->isolator, l0->field);
+  if ((e = iso__pget(n, "start"))) {
+    if (iso__pnumber(c, e, "start", &v->start))
+      return -1;
+  }
+  if (!(v->start >= v->lo && v->start <= v->hi))
+    return iso__pfail(c, e ? e : n,
+                      "start %.17g of variable '%s'%s is outside its bounds [%.17g, %.17g]",
+                      v->start, v->name, e ? "" : " (the layout's value, as no start is given)",
+                      v->lo, v->hi);
+  for (size_t l = 0; l < v->n_links; l++) {
+    const iso_link *k = &v->links[l];
+    double lowest = k->sign > 0 ? v->lo : -v->hi; /* smallest field value */
+    if (k->field >= ISO_FIELD_KX && k->field <= ISO_FIELD_KZ && lowest < 0)
+      return iso__pfail(c, iso__pget(n, "bounds"),
+                        "bounds of '%s' allow a negative stiffness (%s.%s = %g)", v->name,
+                        m->iso[k->isolator].name, iso_field_name(k->field), lowest);
+  }
+  return 0;
+}
+
+/* ---- goals --------------------------------------------------------------- */
+
+static int read_modes(iso_pctx *c, const ynode *n, unsigned *mask)
+{
+  if (n->kind == YN_SCALAR && !n->quoted && strcmp(n->text, "all") == 0) {
+    *mask = 0x3f;
+    return 0;
+  }
+  if (n->kind != YN_SEQ || n->n == 0)
+    return iso__pfail(c, n, "modes must be 'all' or a list of mode numbers 1..6");
+  *mask = 0;
+  for (size_t i = 0; i < n->n; i++) {
+    double v;
+    if (iso__pnumber(c, n->item[i], "mode number", &v))
+      return -1;
+    if (v != floor(v) || v < 1 || v > 6)
+      return iso__pfail(c, n->item[i], "mode numbers are 1..6 (ascending order), got %g", v);
+    *mask |= 1u << (int)(v - 1);
+  }
+  return 0;
+}
+
+static int read_dof(iso_pctx *c, const ynode *n, int *dof)
+{
+  const char *s;
+  if (iso__pstring(c, n, "dof", &s))
+    return -1;
+  *dof = iso_dof_from_name(s);
+  if (*dof == ISO_NDOF)
+    return iso__pfail(c, n, "unknown dof '%s'; dofs are x y z rx ry rz", s);
+  return 0;
+}
+
+static int positive(iso_pctx *c, const ynode *n, const char *what, double *v)
+{
+  if (iso__pnumber(c, n, what, v))
+    return -1;
+  if (!(*v > 0))
+    return iso__pfail(c, n, "%s must be > 0, got %g", what, *v);
+  return 0;
+}
+
+/* dof: or at: (+ axis:) for goals on a CG DOF or a body point. */
+static int read_output(iso_pctx *c, const ynode *p, const char *what, iso_goal *g, int need)
+{
+  const ynode *dof = iso__pget(p, "dof"), *at = iso__pget(p, "at"), *axis = iso__pget(p, "axis");
+  if (need && !!dof == !!at)
+    return iso__pfail(c, p, "a %s takes exactly one of dof or at", what);
+  if (dof && at)
+    return iso__pfail(c, at, "a %s takes dof or at, not both", what);
+  if (dof && read_dof(c, dof, &g->dof))
+    return -1;
+  if (at) {
+    if (iso__pvector(c, at, "at", 3, g->at))
+      return -1;
+    g->has_at = 1;
+  }
+  if (axis) {
+    if (!at)
+      return iso__pfail(c, axis, "axis applies to a point (at)");
+    int a;
+    if (read_dof(c, axis, &a))
+      return -1;
+    if (a > 2)
+      return iso__pfail(c, axis, "axis of a point is x, y or z");
+    g->axis = a;
+  }
+  return 0;
+}
+
+static int read_env_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g)
+{
+  const ynode *e;
+  const char *s;
+  if (g->kind != ISO_GOAL_TRANSMISSIBILITY) {
+    if (!(e = iso__prequire(c, p, what, "environment")) ||
+        iso__pstring(c, e, "environment", &s))
+      return -1;
+    if (strlen(s) >= sizeof g->environment)
+      return iso__pfail(c, e, "environment name is too long");
+    strcpy(g->environment, s);
+    g->env_line = e->line;
+    g->env_col = e->col;
+  }
+  const char *limit = g->kind == ISO_GOAL_PEAK_ACCELERATION ? "max_g"
+                      : g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD
+                          ? "max_fraction"
+                          : "max";
+  if (!(e = iso__prequire(c, p, what, limit)) || positive(c, e, limit, &g->max))
+    return -1;
+  switch (g->kind) {
+  case ISO_GOAL_GRMS:
+  case ISO_GOAL_PEAK_ACCELERATION:
+    return read_output(c, p, what, g, 1);
+  case ISO_GOAL_STATIC_DEFLECTION:
+    return read_output(c, p, what, g, 0);
+  case ISO_GOAL_TRANSMISSIBILITY:
+    if (!(e = iso__prequire(c, p, what, "input")) || read_dof(c, e, &g->input))
+      return -1;
+    if (g->input > 2)
+      return iso__pfail(c, e, "input is a base excitation axis: x, y or z");
+    if (!(e = iso__prequire(c, p, what, "at_hz")) || positive(c, e, "at_hz", &g->at_hz))
+      return -1;
+    return read_output(c, p, what, g, 1);
+  default:
+    return 0;
+  }
+}
+
+int iso__design_bind(iso_pctx *c, iso_design *d, const iso_env_set *envs, const iso_model *m,
+                     const ynode *at)
+{
+  for (size_t i = 0; i < d->n_goal; i++) {
+    iso_goal *g = &d->goal[i];
+    if (g->kind < ISO_GOAL_GRMS)
+      continue;
+    ynode pos = {YN_SCALAR, g->env_line, g->env_col, 0, NULL, 0, 0, NULL, 0, NULL};
+    ynode gpos = {YN_SCALAR, g->line, g->col, 0, NULL, 0, 0, NULL, 0, NULL};
+    if (g->kind != ISO_GOAL_TRANSMISSIBILITY) {
+      const iso_environment *env = NULL;
+      for (size_t k = 0; envs && k < envs->n; k++)
+        if (strcmp(envs->env[k].name, g->environment) == 0)
+          env = &envs->env[k];
+      if (!env)
+        return iso__pfail(c, &pos, "no environment named '%s'", g->environment);
+      iso_env_kind k = env->kind;
+      int ok = g->kind == ISO_GOAL_GRMS                ? k == ISO_ENV_PSD
+               : g->kind == ISO_GOAL_PEAK_ACCELERATION ? (k == ISO_ENV_HALF_SINE ||
+                                                          k == ISO_ENV_TIME_HISTORY)
+               : g->kind == ISO_GOAL_ISOLATOR_LOAD ||
+                       g->kind == ISO_GOAL_STATIC_DEFLECTION
+                   ? k == ISO_ENV_STATIC
+                   : 1;
+      if (!ok)
+        return iso__pfail(c, &pos, "a %s goal cannot use the %s environment '%s'",
+                          iso_goal_kind_name(g->kind), iso_env_kind_name(k), env->name);
+      g->env = env;
+    }
+    if (g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD) {
+      int any = 0;
+      for (size_t k = 0; k < m->n_iso; k++)
+        any |= g->kind == ISO_GOAL_SWAY ? m->iso[k].sway_space > 0 : m->iso[k].rated_load > 0;
+      if (!any)
+        return iso__pfail(c, &gpos, "a %s goal needs isolators with a %s",
+                          iso_goal_kind_name(g->kind),
+                          g->kind == ISO_GOAL_SWAY ? "sway_space" : "rated_load");
+    }
+    int dynamic =
+        g->kind == ISO_GOAL_TRANSMISSIBILITY || (g->env && g->env->kind != ISO_ENV_STATIC);
+    if (dynamic && !m->has_damping)
+      return iso__pfail(c, at, "a %s goal needs a damping section", iso_goal_kind_name(g->kind));
+  }
+  return 0;
+}
+
+static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
+{
+  static const char *const kinds[] = {"band",          "target",           "decoupling",
+                                      "separation",    "grms",             "peak_acceleration",
+                                      "sway",          "isolator_load",    "static_deflection",
+                                      "transmissibility", NULL};
+  if (iso__pexpect_map(c, n, "a goal") || iso__pcheck_keys(c, n, "a goal", kinds))
+    return -1;
+  if (n->n != 1)
+    return iso__pfail(c, n, "a goal is a mapping with exactly one kind (band, target, "
+                            "decoupling, separation, grms, peak_acceleration, sway, "
+                            "isolator_load, static_deflection, transmissibility)");
+  const ynode *key = n->item[0], *p = n->item[1], *e;
+  memset(g, 0, sizeof *g);
+  g->weight = 1;
+  g->dof = -1;
+  g->line = key->line;
+  g->col = key->col;
+  g->axis = -1;
+  for (int k = 0; k < ISO_GOAL_KIND_COUNT; k++)
+    if (strcmp(key->text, iso_goal_kind_name((iso_goal_kind)k)) == 0)
+      g->kind = (iso_goal_kind)k;
+  static const char *const band_keys[] = {"modes", "dof", "min_hz", "max_hz", "weight", "hard", NULL};
+  static const char *const target_keys[] = {"mode", "hz", "tolerance", "weight", "hard", NULL};
+  static const char *const dec_keys[] = {"min_fraction", "dofs", "weight", "hard", NULL};
+  static const char *const sep_keys[] = {"min_ratio", "weight", "hard", NULL};
+  static const char *const grms_keys[] = {"environment", "dof", "at", "axis", "max", "weight", "hard", NULL};
+  static const char *const peak_keys[] = {"environment", "dof", "at", "axis", "max_g", "weight", "hard", NULL};
+  static const char *const frac_keys[] = {"environment", "max_fraction", "weight", "hard", NULL};
+  static const char *const defl_keys[] = {"environment", "dof", "max", "weight", "hard", NULL};
+  static const char *const tr_keys[] = {"input", "dof", "at", "axis", "at_hz", "max", "weight", "hard", NULL};
+  static const char *const *const keysets[] = {band_keys, target_keys, dec_keys,  sep_keys,
+                                               grms_keys, peak_keys,   frac_keys, frac_keys,
+                                               defl_keys, tr_keys};
+  char what[32];
+  snprintf(what, sizeof what, "%s goal", key->text);
+  if (iso__pexpect_map(c, p, what) || iso__pcheck_keys(c, p, what, keysets[g->kind]))
+    return -1;
+  if ((e = iso__pget(p, "weight")) && positive(c, e, "weight", &g->weight))
+    return -1;
+  if ((e = iso__pget(p, "hard")) && iso__pbool(c, e, "hard", &g->hard))
+    return -1;
+  switch (g->kind) {
+  case ISO_GOAL_BAND: {
+    const ynode *modes = iso__pget(p, "modes"), *dof = iso__pget(p, "dof");
+    if (!!modes == !!dof)
+      return iso__pfail(c, p, "a band goal takes exactly one of modes or dof");
+    if (modes && read_modes(c, modes, &g->modes))
+      return -1;
+    if (dof && read_dof(c, dof, &g->dof))
+      return -1;
+    if (!(e = iso__prequire(c, p, what, "min_hz")) || iso__pnumber(c, e, "min_hz", &g->min_hz))
+      return -1;
+    if (g->min_hz < 0)
+      return iso__pfail(c, e, "min_hz must be >= 0, got %g", g->min_hz);
+    if (!(e = iso__prequire(c, p, what, "max_hz")) || positive(c, e, "max_hz", &g->max_hz))
+      return -1;
+    if (!(g->max_hz > g->min_hz))
+      return iso__pfail(c, e, "max_hz %g must be above min_hz %g", g->max_hz, g->min_hz);
+    break;
+  }
+  case ISO_GOAL_TARGET: {
+    double mode;
+    if (!(e = iso__prequire(c, p, what, "mode")) || iso__pnumber(c, e, "mode", &mode))
+      return -1;
+    if (mode != floor(mode) || mode < 1 || mode > 6)
+      return iso__pfail(c, e, "mode must be 1..6, got %g", mode);
+    g->mode = (int)mode - 1;
+    if (!(e = iso__prequire(c, p, what, "hz")) || positive(c, e, "hz", &g->hz))
+      return -1;
+    g->tolerance = 0.01;
+    if ((e = iso__pget(p, "tolerance"))) {
+      if (iso__pnumber(c, e, "tolerance", &g->tolerance))
+        return -1;
+      if (!(g->tolerance >= 0 && g->tolerance < 1))
+        return iso__pfail(c, e, "tolerance is relative and must be in [0, 1), got %g",
+                          g->tolerance);
+    }
+    break;
+  }
+  case ISO_GOAL_DECOUPLING:
+    if (!(e = iso__prequire(c, p, what, "min_fraction")) ||
+        iso__pnumber(c, e, "min_fraction", &g->min_fraction))
+      return -1;
+    if (!(g->min_fraction > 0 && g->min_fraction <= 1))
+      return iso__pfail(c, e, "min_fraction must be in (0, 1], got %g", g->min_fraction);
+    g->dofs = 0x3f;
+    if ((e = iso__pget(p, "dofs"))) {
+      if (iso__pexpect_seq(c, e, "dofs"))
+        return -1;
+      if (e->n == 0)
+        return iso__pfail(c, e, "dofs must list at least one of x y z rx ry rz");
+      g->dofs = 0;
+      for (size_t i = 0; i < e->n; i++) {
+        int dof;
+        if (read_dof(c, e->item[i], &dof))
+          return -1;
+        g->dofs |= 1u << dof;
+      }
+    }
+    break;
+  case ISO_GOAL_SEPARATION:
+    if (!(e = iso__prequire(c, p, what, "min_ratio")) ||
+        iso__pnumber(c, e, "min_ratio", &g->min_ratio))
+      return -1;
+    if (!(g->min_ratio >= 1))
+      return iso__pfail(c, e, "min_ratio must be >= 1, got %g", g->min_ratio);
+    break;
+  case ISO_GOAL_GRMS:
+  case ISO_GOAL_PEAK_ACCELERATION:
+  case ISO_GOAL_SWAY:
+  case ISO_GOAL_ISOLATOR_LOAD:
+  case ISO_GOAL_STATIC_DEFLECTION:
+  case ISO_GOAL_TRANSMISSIBILITY:
+    return read_env_goal(c, p, what, g);
+  case ISO_GOAL_KIND_COUNT:
+    break;
+  }
+  return 0;
+}
+
+/* ---- optimizer ----------------------------------------------------------- */
+
+static int read_name(iso_pctx *c, const ynode *e, char *dst, size_t size, const char *what)
+{
+  const char *s;
+  if (iso__pstring(c, e, what, &s))
+    return -1;
+  if (strlen(s) >= size)
+    return iso__pfail(c, e, "%s is too long", what);
+  strcpy(dst, s);
+  return 0;
+}
+
+/* An NLopt algorithm name, by NLopt's own table. */
+static int algorithm_unknown(const char *name)
+{
+  return (int)nlopt_algorithm_from_string(name) < 0;
+}
+
+static int read_optimizer(iso_pctx *c, const ynode *n, iso_optimizer_settings *o)
+{
+  static const char *const keys[] = {"algorithm", "local_algorithm", "max_evaluations",
+                                     "max_seconds", "seed", NULL};
+  if (iso__pexpect_map(c, n, "design.optimizer") ||
+      iso__pcheck_keys(c, n, "design.optimizer", keys))
+    return -1;
+  const ynode *e;
+  double v;
+  if ((e = iso__pget(n, "algorithm"))) {
+    if (read_name(c, e, o->algorithm, sizeof o->algorithm, "algorithm"))
+      return -1;
+    if (strcmp(o->algorithm, "auto") != 0 && algorithm_unknown(o->algorithm))
+      return iso__pfail(c, e, "unknown algorithm '%s': use auto or an NLopt name such as "
+                              "LN_BOBYQA, LD_MMA, GN_ISRES, G_MLSL_LDS, AUGLAG",
+                        o->algorithm);
+  }
+  if ((e = iso__pget(n, "local_algorithm"))) {
+    if (read_name(c, e, o->local_algorithm, sizeof o->local_algorithm, "local_algorithm"))
+      return -1;
+    if (algorithm_unknown(o->local_algorithm))
+      return iso__pfail(c, e, "unknown local_algorithm '%s'", o->local_algorithm);
+  }
+  if ((e = iso__pget(n, "max_evaluations"))) {
+    if (iso__pnumber(c, e, "max_evaluations", &v))
+      return -1;
+    if (v != floor(v) || v < 1 || v > 1e12)
+      return iso__pfail(c, e, "max_evaluations must be an integer in [1, 1e12], got %g", v);
+    o->max_evaluations = (size_t)v;
+  }
+  if ((e = iso__pget(n, "max_seconds"))) {
+    if (iso__pnumber(c, e, "max_seconds", &o->max_seconds))
+      return -1;
+    if (o->max_seconds < 0)
+      return iso__pfail(c, e, "max_seconds must be >= 0, got %g", o->max_seconds);
+  }
+  if ((e = iso__pget(n, "seed"))) {
+    if (iso__pnumber(c, e, "seed", &v))
+      return -1;
+    if (v != floor(v) || v < 0 || v > 4294967295.0)
+      return iso__pfail(c, e, "seed must be an integer in [0, 2^32), got %g", v);
+    o->seed = (unsigned long)v;
+  }
+  return 0;
+}
+
+/* ---- the section --------------------------------------------------------- */
+
+int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design **out)
+{
+  static const char *const keys[] = {"variables", "goals", "optimizer", NULL};
+  *out = NULL;
+  if (iso__pexpect_map(c, n, "design") || iso__pcheck_keys(c, n, "design", keys))
+    return -1;
+  iso_design *d = calloc(1, sizeof *d);
+  claim_map cl = {NULL, NULL};
+  if (!d)
+    return iso__pfail(c, n, "out of memory");
+  strcpy(d->opt.algorithm, "auto");
+  d->opt.max_evaluations = 20000;
+  d->opt.max_seconds = 60;
+  d->opt.seed = 1;
+  const ynode *vars, *goals, *e;
+  if (!(vars = iso__prequire(c, n, "design", "variables")) ||
+      iso__pexpect_seq(c, vars, "design.variables"))
+    goto fail;
+  if (vars->n == 0) {
+    iso__pfail(c, vars, "design.variables must list at least one variable");
+    goto fail;
+  }
+  cl.owner = calloc(m->n_iso * ISO_FIELD_COUNT, sizeof *cl.owner);
+  d->var = calloc(vars->n, sizeof *d->var);
+  d->pub = calloc(vars->n, sizeof *d->pub);
+  cl.vars = d->var;
+  if (!cl.owner || !d->var || !d->pub) {
+    iso__pfail(c, n, "out of memory");
+    goto fail;
+  }
+  for (size_t i = 0; i < vars->n; i++) {
+    d->n_var = i + 1;
+    if (read_variable(c, vars->item[i], i, d, &cl, m))
+      goto fail;
+    d->pub[i] = (iso_variable){d->var[i].name, d->var[i].n_links, d->var[i].links,
+                               d->var[i].lo, d->var[i].hi, d->var[i].start};
+  }
+  if (!(goals = iso__prequire(c, n, "design", "goals")) ||
+      iso__pexpect_seq(c, goals, "design.goals"))
+    goto fail;
+  if (goals->n == 0 || goals->n > ISO_MAX_GOALS) {
+    iso__pfail(c, goals, "design.goals must list 1 to %d goals", ISO_MAX_GOALS);
+    goto fail;
+  }
+  for (size_t i = 0; i < goals->n; i++) {
+    if (read_goal(c, goals->item[i], &d->goal[i]))
+      goto fail;
+    d->n_goal = i + 1;
+  }
+  if ((e = iso__pget(n, "optimizer")) && read_optimizer(c, e, &d->opt))
+    goto fail;
+  /* The isolators whose kb depends on a variable, each once. */
+  d->refresh = malloc(m->n_iso * sizeof *d->refresh);
+  if (!d->refresh) {
+    iso__pfail(c, n, "out of memory");
+    goto fail;
+  }
+  for (size_t i = 0; i < m->n_iso; i++)
+    for (int f = ISO_FIELD_KX; f < ISO_FIELD_COUNT; f++)
+      if (cl.owner[i * ISO_FIELD_COUNT + (size_t)f]) {
+        d->refresh[d->n_refresh++] = i;
+        break;
+      }
+  free(cl.owner);
+  *out = d;
+  return 0;
+fail:
+  free(cl.owner);
+  iso__design_free(d);
+  return -1;
+}
