@@ -33,6 +33,15 @@ const iso_goal *iso_design_goal(const iso_design *d, size_t i)
   return i < d->n_goal ? &d->goal[i] : NULL;
 }
 const iso_optimizer_settings *iso_design_settings(const iso_design *d) { return &d->opt; }
+const iso_objective_spec *iso_design_objective(const iso_design *d) { return &d->objective; }
+
+iso_status iso_design_set_settings(iso_design *d, const iso_optimizer_settings *s)
+{
+  if (!d || !s)
+    return ISO_EINVAL;
+  d->opt = *s;
+  return ISO_OK;
+}
 
 /* Runs inside the objective: fields are written directly and each touched
  * isolator's body-axis stiffness is recomputed once, not once per field. */
@@ -98,6 +107,7 @@ iso_design *iso_design_clone(const iso_design *d)
   memcpy(c->goal, d->goal, sizeof c->goal);
   c->n_goal = d->n_goal;
   c->opt = d->opt;
+  c->objective = d->objective;
   if (d->n_var) {
     c->var = calloc(d->n_var, sizeof *c->var);
     c->pub = calloc(d->n_var, sizeof *c->pub);

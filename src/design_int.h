@@ -22,6 +22,7 @@ struct iso_design {
   size_t n_goal;
   iso_goal goal[ISO_MAX_GOALS];
   iso_optimizer_settings opt;
+  iso_objective_spec objective;
   size_t n_refresh;
   size_t *refresh; /* isolators whose stiffness or rotation a variable drives */
 

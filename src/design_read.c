@@ -229,7 +229,8 @@ static int read_output(iso_pctx *c, const ynode *p, const char *what, iso_goal *
   return 0;
 }
 
-static int read_env_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g)
+static int read_env_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g,
+                         int need_limit)
 {
   const ynode *e;
   const char *s;
@@ -247,7 +248,8 @@ static int read_env_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal
                       : g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD
                           ? "max_fraction"
                           : "max";
-  if (!(e = iso__prequire(c, p, what, limit)) || positive(c, e, limit, &g->max))
+  g->max = HUGE_VAL; /* an objective measures the value; no limit */
+  if (need_limit && (!(e = iso__prequire(c, p, what, limit)) || positive(c, e, limit, &g->max)))
     return -1;
   switch (g->kind) {
   case ISO_GOAL_GRMS:
@@ -268,49 +270,58 @@ static int read_env_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal
   }
 }
 
+/* One environment goal (or objective measure) tied to its environment. */
+static int bind_goal(iso_pctx *c, iso_goal *g, const iso_env_set *envs, const iso_model *m,
+                     const ynode *at)
+{
+  if (g->kind < ISO_GOAL_GRMS)
+    return 0;
+  ynode pos = {YN_SCALAR, g->env_line, g->env_col, 0, NULL, 0, 0, NULL, 0, NULL};
+  ynode gpos = {YN_SCALAR, g->line, g->col, 0, NULL, 0, 0, NULL, 0, NULL};
+  if (g->kind != ISO_GOAL_TRANSMISSIBILITY) {
+    const iso_environment *env = NULL;
+    for (size_t k = 0; envs && k < envs->n; k++)
+      if (strcmp(envs->env[k].name, g->environment) == 0)
+        env = &envs->env[k];
+    if (!env)
+      return iso__pfail(c, &pos, "no environment named '%s'", g->environment);
+    iso_env_kind k = env->kind;
+    int ok = g->kind == ISO_GOAL_GRMS                ? k == ISO_ENV_PSD
+             : g->kind == ISO_GOAL_PEAK_ACCELERATION ? (k == ISO_ENV_HALF_SINE ||
+                                                        k == ISO_ENV_TIME_HISTORY)
+             : g->kind == ISO_GOAL_ISOLATOR_LOAD ||
+                     g->kind == ISO_GOAL_STATIC_DEFLECTION
+                 ? k == ISO_ENV_STATIC
+                 : 1;
+    if (!ok)
+      return iso__pfail(c, &pos, "a %s goal cannot use the %s environment '%s'",
+                        iso_goal_kind_name(g->kind), iso_env_kind_name(k), env->name);
+    g->env = env;
+  }
+  if (g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD) {
+    int any = 0;
+    for (size_t k = 0; k < m->n_iso; k++)
+      any |= g->kind == ISO_GOAL_SWAY ? m->iso[k].sway_space > 0 : m->iso[k].rated_load > 0;
+    if (!any)
+      return iso__pfail(c, &gpos, "a %s goal needs isolators with a %s",
+                        iso_goal_kind_name(g->kind),
+                        g->kind == ISO_GOAL_SWAY ? "sway_space" : "rated_load");
+  }
+  int dynamic =
+      g->kind == ISO_GOAL_TRANSMISSIBILITY || (g->env && g->env->kind != ISO_ENV_STATIC);
+  if (dynamic && !m->has_damping)
+    return iso__pfail(c, at, "a %s goal needs a damping section", iso_goal_kind_name(g->kind));
+  return 0;
+}
+
 int iso__design_bind(iso_pctx *c, iso_design *d, const iso_env_set *envs, const iso_model *m,
                      const ynode *at)
 {
-  for (size_t i = 0; i < d->n_goal; i++) {
-    iso_goal *g = &d->goal[i];
-    if (g->kind < ISO_GOAL_GRMS)
-      continue;
-    ynode pos = {YN_SCALAR, g->env_line, g->env_col, 0, NULL, 0, 0, NULL, 0, NULL};
-    ynode gpos = {YN_SCALAR, g->line, g->col, 0, NULL, 0, 0, NULL, 0, NULL};
-    if (g->kind != ISO_GOAL_TRANSMISSIBILITY) {
-      const iso_environment *env = NULL;
-      for (size_t k = 0; envs && k < envs->n; k++)
-        if (strcmp(envs->env[k].name, g->environment) == 0)
-          env = &envs->env[k];
-      if (!env)
-        return iso__pfail(c, &pos, "no environment named '%s'", g->environment);
-      iso_env_kind k = env->kind;
-      int ok = g->kind == ISO_GOAL_GRMS                ? k == ISO_ENV_PSD
-               : g->kind == ISO_GOAL_PEAK_ACCELERATION ? (k == ISO_ENV_HALF_SINE ||
-                                                          k == ISO_ENV_TIME_HISTORY)
-               : g->kind == ISO_GOAL_ISOLATOR_LOAD ||
-                       g->kind == ISO_GOAL_STATIC_DEFLECTION
-                   ? k == ISO_ENV_STATIC
-                   : 1;
-      if (!ok)
-        return iso__pfail(c, &pos, "a %s goal cannot use the %s environment '%s'",
-                          iso_goal_kind_name(g->kind), iso_env_kind_name(k), env->name);
-      g->env = env;
-    }
-    if (g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD) {
-      int any = 0;
-      for (size_t k = 0; k < m->n_iso; k++)
-        any |= g->kind == ISO_GOAL_SWAY ? m->iso[k].sway_space > 0 : m->iso[k].rated_load > 0;
-      if (!any)
-        return iso__pfail(c, &gpos, "a %s goal needs isolators with a %s",
-                          iso_goal_kind_name(g->kind),
-                          g->kind == ISO_GOAL_SWAY ? "sway_space" : "rated_load");
-    }
-    int dynamic =
-        g->kind == ISO_GOAL_TRANSMISSIBILITY || (g->env && g->env->kind != ISO_ENV_STATIC);
-    if (dynamic && !m->has_damping)
-      return iso__pfail(c, at, "a %s goal needs a damping section", iso_goal_kind_name(g->kind));
-  }
+  for (size_t i = 0; i < d->n_goal; i++)
+    if (bind_goal(c, &d->goal[i], envs, m, at))
+      return -1;
+  if (d->objective.kind == ISO_OBJ_MEASURE && bind_goal(c, &d->objective.measure, envs, m, at))
+    return -1;
   return 0;
 }
 
@@ -428,7 +439,7 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
   case ISO_GOAL_ISOLATOR_LOAD:
   case ISO_GOAL_STATIC_DEFLECTION:
   case ISO_GOAL_TRANSMISSIBILITY:
-    return read_env_goal(c, p, what, g);
+    return read_env_goal(c, p, what, g, 1);
   case ISO_GOAL_KIND_COUNT:
     break;
   }
@@ -436,6 +447,131 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
 }
 
 /* ---- optimizer ----------------------------------------------------------- */
+
+/* ---- objective ------------------------------------------------------------ */
+
+/* `objective: {maximize|minimize: QUANTITY, ...}` (docs/optimizer.md):
+ * the quantity's keys are those of the goal of that name, without its
+ * limit, weight and hard. */
+static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o)
+{
+  if (iso__pexpect_map(c, n, "design.objective"))
+    return -1;
+  const ynode *mx = iso__pget(n, "maximize"), *mn = iso__pget(n, "minimize");
+  if (!!mx == !!mn)
+    return iso__pfail(c, n, "design.objective takes exactly one of maximize or minimize");
+  const ynode *q = mx ? mx : mn;
+  const char *name;
+  if (iso__pstring(c, q, mx ? "maximize" : "minimize", &name))
+    return -1;
+  memset(o, 0, sizeof *o);
+  o->maximize = mx != NULL;
+  iso_goal *g = &o->measure;
+  g->weight = 1;
+  g->dof = -1;
+  g->axis = -1;
+  g->line = q->line;
+  g->col = q->col;
+  static const char *const margin_keys[] = {"maximize", NULL};
+  static const char *const dec_keys[] = {"maximize", "dofs", NULL};
+  static const char *const sep_keys[] = {"maximize", NULL};
+  static const char *const freq_keys[] = {"maximize", "minimize", "mode", "dof", NULL};
+  static const char *const grms_keys[] = {"minimize", "environment", "dof", "at", "axis", NULL};
+  static const char *const frac_keys[] = {"minimize", "environment", NULL};
+  static const char *const defl_keys[] = {"minimize", "environment", "dof", NULL};
+  static const char *const tr_keys[] = {"minimize", "input", "dof", "at", "axis", "at_hz", NULL};
+  static const struct {
+    const char *name;
+    int kind; /* iso_goal_kind, or -1 for margin, -2 for frequency */
+    int sense; /* 1 maximize only, 0 minimize only, 2 either */
+    const char *const *keys;
+  } table[] = {
+      {"margin", -1, 1, margin_keys},
+      {"decoupling", ISO_GOAL_DECOUPLING, 1, dec_keys},
+      {"separation", ISO_GOAL_SEPARATION, 1, sep_keys},
+      {"frequency", -2, 2, freq_keys},
+      {"grms", ISO_GOAL_GRMS, 0, grms_keys},
+      {"peak_acceleration", ISO_GOAL_PEAK_ACCELERATION, 0, grms_keys},
+      {"sway", ISO_GOAL_SWAY, 0, frac_keys},
+      {"isolator_load", ISO_GOAL_ISOLATOR_LOAD, 0, frac_keys},
+      {"static_deflection", ISO_GOAL_STATIC_DEFLECTION, 0, defl_keys},
+      {"transmissibility", ISO_GOAL_TRANSMISSIBILITY, 0, tr_keys},
+  };
+  size_t t = 0, nt = sizeof table / sizeof table[0];
+  while (t < nt && strcmp(table[t].name, name) != 0)
+    t++;
+  if (t == nt) {
+    if (!strcmp(name, "yield"))
+      return iso__pfail(c, q, "objective yield needs a design.robust section, which this "
+                              "version of isolayout does not read yet");
+    return iso__pfail(c, q, "unknown objective '%s' (margin, decoupling, separation, "
+                            "frequency, grms, peak_acceleration, sway, isolator_load, "
+                            "static_deflection, transmissibility)",
+                      name);
+  }
+  if (table[t].sense != 2 && table[t].sense != o->maximize)
+    return iso__pfail(c, q, "%s is an objective to %s", name,
+                      table[t].sense ? "maximize" : "minimize");
+  char what[48];
+  snprintf(what, sizeof what, "%s objective", name);
+  if (iso__pcheck_keys(c, n, what, table[t].keys))
+    return -1;
+  snprintf(o->quantity, sizeof o->quantity, "%s", name);
+  const ynode *e;
+  switch (table[t].kind) {
+  case -1:
+    o->kind = ISO_OBJ_MARGIN;
+    return 0;
+  case -2: {
+    o->kind = ISO_OBJ_MEASURE;
+    const ynode *mode = iso__pget(n, "mode"), *dof = iso__pget(n, "dof");
+    if (!!mode == !!dof)
+      return iso__pfail(c, n, "a frequency objective takes exactly one of mode or dof");
+    if (dof) {
+      g->kind = ISO_GOAL_BAND;
+      g->min_hz = 0;
+      g->max_hz = HUGE_VAL;
+      return read_dof(c, dof, &g->dof);
+    }
+    double m;
+    if (iso__pnumber(c, mode, "mode", &m))
+      return -1;
+    if (m != floor(m) || m < 1 || m > 6)
+      return iso__pfail(c, mode, "mode must be 1..6, got %g", m);
+    g->kind = ISO_GOAL_TARGET;
+    g->mode = (int)m - 1;
+    g->hz = 1;
+    g->tolerance = 0.5;
+    return 0;
+  }
+  default:
+    o->kind = ISO_OBJ_MEASURE;
+    g->kind = (iso_goal_kind)table[t].kind;
+    break;
+  }
+  if (g->kind == ISO_GOAL_DECOUPLING) {
+    g->dofs = 0x3f;
+    if ((e = iso__pget(n, "dofs"))) {
+      if (iso__pexpect_seq(c, e, "dofs"))
+        return -1;
+      if (e->n == 0)
+        return iso__pfail(c, e, "dofs must list at least one of x y z rx ry rz");
+      g->dofs = 0;
+      for (size_t i = 0; i < e->n; i++) {
+        int dof;
+        if (read_dof(c, e->item[i], &dof))
+          return -1;
+        g->dofs |= 1u << dof;
+      }
+    }
+    return 0;
+  }
+  if (g->kind == ISO_GOAL_SEPARATION) {
+    g->min_ratio = 1;
+    return 0;
+  }
+  return read_env_goal(c, n, what, g, 0);
+}
 
 static int read_name(iso_pctx *c, const ynode *e, char *dst, size_t size, const char *what)
 {
@@ -457,7 +593,7 @@ static int algorithm_unknown(const char *name)
 static int read_optimizer(iso_pctx *c, const ynode *n, iso_optimizer_settings *o)
 {
   static const char *const keys[] = {"algorithm", "local_algorithm", "max_evaluations",
-                                     "max_seconds", "seed", NULL};
+                                     "max_seconds", "seed", "margin", NULL};
   if (iso__pexpect_map(c, n, "design.optimizer") ||
       iso__pcheck_keys(c, n, "design.optimizer", keys))
     return -1;
@@ -497,6 +633,12 @@ static int read_optimizer(iso_pctx *c, const ynode *n, iso_optimizer_settings *o
       return iso__pfail(c, e, "seed must be an integer in [0, 2^32), got %g", v);
     o->seed = (unsigned long)v;
   }
+  if ((e = iso__pget(n, "margin"))) {
+    if (iso__pnumber(c, e, "margin", &o->margin))
+      return -1;
+    if (!(o->margin >= 0 && o->margin <= 0.1))
+      return iso__pfail(c, e, "margin must be in [0, 0.1], got %g", o->margin);
+  }
   return 0;
 }
 
@@ -504,7 +646,7 @@ static int read_optimizer(iso_pctx *c, const ynode *n, iso_optimizer_settings *o
 
 int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design **out)
 {
-  static const char *const keys[] = {"variables", "goals", "optimizer", NULL};
+  static const char *const keys[] = {"variables", "goals", "objective", "optimizer", NULL};
   *out = NULL;
   if (iso__pexpect_map(c, n, "design") || iso__pcheck_keys(c, n, "design", keys))
     return -1;
@@ -516,6 +658,7 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
   d->opt.max_evaluations = 20000;
   d->opt.max_seconds = 60;
   d->opt.seed = 1;
+  d->opt.margin = 1e-3;
   const ynode *vars, *goals, *e;
   if (!(vars = iso__prequire(c, n, "design", "variables")) ||
       iso__pexpect_seq(c, vars, "design.variables"))
@@ -551,6 +694,8 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
       goto fail;
     d->n_goal = i + 1;
   }
+  if ((e = iso__pget(n, "objective")) && read_objective(c, e, &d->objective))
+    goto fail;
   if ((e = iso__pget(n, "optimizer")) && read_optimizer(c, e, &d->opt))
     goto fail;
   /* The isolators whose kb depends on a variable, each once. */

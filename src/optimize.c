@@ -4,9 +4,30 @@
  * Every evaluation goes through one wrapper that counts it, keeps the best
  * point, records the history, enforces the evaluation and time budgets and
  * the caller's stop flag (nlopt_force_stop), and reports progress.  The
- * search strategies only decide where to evaluate.
+ * search strategies only decide where to evaluate, and which function of
+ * the evaluation the algorithm sees (the mode):
+ *
+ *   PENALTY  the objective layer's f: the penalties (hard goals weighted
+ *            by ISO_HARD_WEIGHT, or left to constraints)
+ *   SHIFTED  the same penalties with every item's g moved by the margin:
+ *            sum w max(0, g + margin)^2 over each goal's worst item; it is 0
+ *            only inside the goals, so a polish that reaches the boundary
+ *            from outside does not stop there on its step tolerance
+ *   SCORE    the objective's score (smaller is better), with the goals as
+ *            constraints c = g + margin <= 0 where the algorithm takes them
+ *            and as a shifted penalty where it does not
+ *
+ * "Best" is one rule whatever the algorithm saw: a layout that meets every
+ * hard goal beats one that does not; then one that meets every goal beats
+ * one that does not; among those that meet every goal one the margin
+ * inside them beats one that is not, two such compare by the objective
+ * (with none, both are equally good: the first stays), two that are not by
+ * the shifted penalty (the nearer inside); among the others the smaller
+ * violation (the hard-weighted penalty) wins.
  */
+#include <float.h>
 #include <limits.h>
+#include <stdint.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -35,7 +56,19 @@ typedef struct search {
   size_t best_sat;
   size_t hist_cap;       /* entries allocated in res->history(_best) */
   int hist_lost;         /* the history could not grow: it is truncated */
+  int mode;              /* MODE_*: what evaluate() returns */
+  double margin;         /* settings.margin */
+  const iso_objective_spec *spec; /* the design's objective; NULL: none */
+  iso_objective *mobj;   /* an environment measure's own scorer, or NULL */
+  iso_design *mdesign;   /* its one-goal design */
+  double best_score, best_hard; /* of the best point */
+  double best_inside;    /* its shifted penalty: 0 when every item is the margin inside */
+  double *shift;         /* [n] auto: the seed's rotation of the Halton sample */
+  int constrained;       /* SCORE: the goals are NLopt constraints */
+  size_t stalled_runs;   /* auto's objective phase: runs in a row without a better score */
 } search;
+
+enum { MODE_PENALTY = 0, MODE_SHIFTED, MODE_SCORE };
 
 static double now_seconds(void)
 {
@@ -136,6 +169,106 @@ static double unscale(const search *s, size_t i, double u)
   return x < s->lo[i] ? s->lo[i] : x > s->hi[i] ? s->hi[i] : x;
 }
 
+/* The shifted penalty (see the top): every goal's worst item moved by the
+ * margin. */
+static double shifted_penalty(const search *s, const iso_evaluation *ev)
+{
+  if (ev->status != ISO_OK)
+    return ISO_DEGENERATE_PENALTY;
+  double f = 0;
+  for (size_t g = 0; g < s->d->n_goal; g++) {
+    double v = ev->goal[g].violation + s->margin;
+    if (v > 0)
+      f += s->d->goal[g].weight * (s->d->goal[g].hard ? ISO_HARD_WEIGHT : 1.0) * v * v;
+  }
+  return f;
+}
+
+/* The hard goals' part of the violation (0 when every hard goal is met). */
+static double hard_violation(const iso_design *d, const iso_evaluation *ev)
+{
+  if (ev->status != ISO_OK)
+    return ev->objective;
+  double f = 0;
+  for (size_t g = 0; g < d->n_goal; g++)
+    if (d->goal[g].hard && !ev->goal[g].satisfied)
+      f += ev->goal[g].penalty + DBL_MIN; /* met exactly at g = 0: penalty 0 */
+  return f;
+}
+
+static double floor_freq(double f) { return f > ISO_FREQ_FLOOR_HZ ? f : ISO_FREQ_FLOOR_HZ; }
+
+/* The objective's value at x (ev: its scoring); NAN when it has none. */
+static double measure_value(search *s, const double *x, const iso_evaluation *ev)
+{
+  const iso_objective_spec *o = s->spec;
+  if (ev->status != ISO_OK)
+    return NAN;
+  if (o->kind == ISO_OBJ_MARGIN) {
+    double m = INFINITY;
+    for (size_t g = 0; g < s->d->n_goal; g++)
+      if (-ev->goal[g].violation < m)
+        m = -ev->goal[g].violation;
+    return m;
+  }
+  const iso_goal *g = &o->measure;
+  double v = INFINITY;
+  switch (g->kind) {
+  case ISO_GOAL_DECOUPLING:
+    for (int j = 0; j < 6; j++)
+      if ((g->dofs >> ev->assignment[j]) & 1u && ev->modes.ked[j][ev->assignment[j]] < v)
+        v = ev->modes.ked[j][ev->assignment[j]];
+    return v;
+  case ISO_GOAL_SEPARATION:
+    for (int j = 0; j + 1 < 6; j++) {
+      double r = floor_freq(ev->modes.freq_hz[j + 1]) / floor_freq(ev->modes.freq_hz[j]);
+      v = r < v ? r : v;
+    }
+    return v;
+  case ISO_GOAL_TARGET:
+    return ev->modes.freq_hz[g->mode];
+  case ISO_GOAL_BAND:
+    for (int j = 0; j < 6; j++)
+      if (ev->assignment[j] == g->dof)
+        return ev->modes.freq_hz[j];
+    return NAN;
+  default: /* an environment quantity: its own one-goal scorer */
+    iso_objective_eval(s->mobj, x, NULL, NULL);
+    return iso_objective_last(s->mobj)->goal[0].value;
+  }
+}
+
+/* Smaller is better; +inf for a value that could not be measured. */
+static double score_of(const search *s, double value, const iso_evaluation *ev)
+{
+  if (!s->spec)
+    return shifted_penalty(s, ev);
+  if (!isfinite(value))
+    return value == -INFINITY && !s->spec->maximize ? -INFINITY : INFINITY;
+  return s->spec->maximize ? -value : value;
+}
+
+/* The one rule of "best" (see the top). */
+static int better(const search *s, double viol, double hard, double inside, double score,
+                  size_t n_sat)
+{
+  const iso_optimize_result *r = s->res;
+  if (r->evaluations == 0)
+    return 1;
+  if ((hard <= 0) != (s->best_hard <= 0))
+    return hard <= 0;
+  if (viol <= 0 && r->objective <= 0) {
+    /* both meet every goal: one the margin inside them wins; between two
+     * such, the score; between two that are not, the nearer inside */
+    if ((inside <= 0) != (s->best_inside <= 0))
+      return inside <= 0;
+    return inside <= 0 ? score < s->best_score : inside < s->best_inside;
+  }
+  if (viol != r->objective)
+    return viol < r->objective;
+  return n_sat > s->best_sat;
+}
+
 /* The one place an evaluation happens. */
 static double evaluate(search *s, const double *xin, double *grad)
 {
@@ -148,16 +281,27 @@ static double evaluate(search *s, const double *xin, double *grad)
   double f = iso_objective_eval(s->obj, x, grad, NULL);
   const iso_evaluation *ev = iso_objective_last(s->obj);
   double full = full_objective(s->d, ev);
+  double hard = hard_violation(s->d, ev);
+  double value = s->spec ? measure_value(s, x, ev) : NAN;
+  double score = score_of(s, value, ev);
+  double inside = shifted_penalty(s, ev);
   if (grad && s->unit)
     for (size_t i = 0; i < s->n; i++)
       grad[i] *= s->hi[i] - s->lo[i];
   iso_optimize_result *r = s->res;
-  size_t e = r->evaluations++;
-  if (e == 0 || full < r->objective ||
-      (full == r->objective && ev->n_satisfied > s->best_sat)) {
+  if (better(s, full, hard, inside, score, ev->n_satisfied)) {
     r->objective = full;
     memcpy(r->x, x, s->n * sizeof *x);
     s->best_sat = ev->n_satisfied;
+    s->best_score = score;
+    s->best_hard = hard;
+    s->best_inside = inside;
+    r->objective_value = value;
+  }
+  size_t e = r->evaluations++;
+  if (full <= 0 && !r->first_feasible_evaluation) {
+    r->first_feasible_evaluation = e + 1;
+    r->first_feasible_value = value;
   }
   if (e >= s->hist_cap && grow_history(s))
     s->hist_lost = 1;
@@ -170,6 +314,12 @@ static double evaluate(search *s, const double *xin, double *grad)
     s->stopping = 1;
     if (s->running)
       nlopt_force_stop(s->running);
+  }
+  if (s->mode == MODE_SHIFTED)
+    return shifted_penalty(s, ev);
+  if (s->mode == MODE_SCORE) {
+    double sc = isfinite(score) ? score : 1e300;
+    return s->constrained ? sc : sc + 1e4 * shifted_penalty(s, ev);
   }
   return f;
 }
@@ -193,6 +343,8 @@ static double nlopt_constraint(unsigned n, const double *u, double *grad, void *
   for (size_t i = 0; i < s->n; i++)
     s->xc[i] = unscale(s, i, u[i]);
   double c = iso_objective_constraint(s->obj, h->goal, s->xc, grad);
+  if (s->mode == MODE_SCORE)
+    c += s->margin; /* the objective's search keeps every goal this far inside */
   if (grad)
     for (size_t i = 0; i < s->n; i++)
       grad[i] *= s->hi[i] - s->lo[i];
@@ -241,13 +393,30 @@ static int cmp_candidate(const void *a, const void *b)
   return x->index < y->index ? -1 : x->index > y->index;
 }
 
-/* One bounded LN_BOBYQA polish from u0 (unit cube), at most maxeval. */
+static double nlopt_constraint(unsigned n, const double *u, double *grad, void *data);
+
+/* One bounded local run from u (unit cube), at most maxeval: LN_BOBYQA on
+ * the current mode's function (stopping at 0), or with goals LN_COBYLA
+ * under every goal as a constraint (the objective's phase). */
 static int polish(search *s, double *u, size_t maxeval, double step)
 {
   size_t n = s->n;
-  nlopt_opt o = nlopt_create(NLOPT_LN_BOBYQA, (unsigned)n);
+  int cobyla = s->mode == MODE_SCORE && s->constrained;
+  nlopt_opt o = nlopt_create(cobyla ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA, (unsigned)n);
   if (!o)
     return -1;
+  hard_ctx *hc = NULL;
+  if (cobyla) {
+    hc = calloc(s->d->n_goal, sizeof *hc);
+    if (!hc) {
+      nlopt_destroy(o);
+      return -1;
+    }
+    for (size_t g = 0; g < s->d->n_goal; g++) {
+      hc[g] = (hard_ctx){s, g};
+      nlopt_add_inequality_constraint(o, nlopt_constraint, &hc[g], 0.0);
+    }
+  }
   double *lb = calloc(n, sizeof *lb), *ub = malloc(n * sizeof *ub), *dx = malloc(n * sizeof *dx);
   if (!lb || !ub || !dx) {
     free(lb), free(ub), free(dx);
@@ -262,7 +431,7 @@ static int polish(search *s, double *u, size_t maxeval, double step)
   nlopt_set_upper_bounds(o, ub);
   nlopt_set_initial_step(o, dx);
   nlopt_set_min_objective(o, nlopt_objective, s);
-  nlopt_set_stopval(o, 0.0);
+  nlopt_set_stopval(o, s->mode == MODE_SCORE ? -HUGE_VAL : 0.0);
   nlopt_set_maxeval(o, clamp_int(maxeval));
   nlopt_set_xtol_rel(o, 1e-10);
   nlopt_set_ftol_abs(o, 1e-14);
@@ -273,8 +442,67 @@ static int polish(search *s, double *u, size_t maxeval, double step)
   s->res->nlopt_code = rc;
   s->res->local_runs++;
   free(lb), free(ub), free(dx);
+  free(hc);
   nlopt_destroy(o);
   return 0;
+}
+
+/* The unit-cube point of the best layout. */
+static void best_unit(const search *s, double *u)
+{
+  for (size_t i = 0; i < s->n; i++)
+    u[i] = (s->res->x[i] - s->lo[i]) / (s->hi[i] - s->lo[i]);
+}
+
+/* A polish of the shifted penalties from the best point (u: scratch);
+ * the mode is the penalties' again afterwards. */
+static int push(search *s, double *u, size_t maxeval)
+{
+  best_unit(s, u);
+  s->mode = MODE_SHIFTED;
+  int rc = polish(s, u, maxeval, 0.02);
+  s->mode = MODE_PENALTY;
+  return rc;
+}
+
+/* The objective's phase of auto, from a layout that meets every goal:
+ * LN_COBYLA runs maximizing (or minimizing) the objective with every goal
+ * as a constraint kept the margin inside, from the best point with
+ * shrinking first steps and then from the global stage's next candidates
+ * that met the goals, until MAX_STALLED runs in a row bring no
+ * improvement or the budget is spent. */
+#define MAX_STALLED 3
+static void objective_phase(search *s, const double *cand_u, const candidate *c, size_t have)
+{
+  size_t n = s->n;
+  iso_optimize_result *r = s->res;
+  double *u = malloc(n * sizeof *u);
+  if (!u)
+    return;
+  s->mode = MODE_SCORE;
+  s->constrained = 1;
+  size_t stalled = 0, next = 0, runs = 0;
+  double step = 0.1;
+  while (!s->stopping && stalled < MAX_STALLED) {
+    double before = s->best_score;
+    if (runs % 2 == 0 || next >= have) {
+      best_unit(s, u);
+    } else {
+      memcpy(u, cand_u + c[next].index * n, n * sizeof *u);
+      next++;
+    }
+    size_t left = s->budget - r->evaluations;
+    size_t share = left / 4 > 40 * n ? left / 4 : 40 * n;
+    if (share > left)
+      share = left;
+    if (share < 2 * n + 2 || polish(s, u, share, step))
+      break;
+    runs++;
+    stalled = s->best_score < before ? 0 : stalled + 1;
+    step = step > 0.005 ? step / 2 : 0.1;
+  }
+  s->stalled_runs = stalled;
+  free(u);
 }
 
 static iso_status run_auto(search *s)
@@ -314,7 +542,7 @@ static iso_status run_auto(search *s)
       double *uk = u + k * n;
       if (k > 0)
         for (size_t i = 0; i < n; i++)
-          uk[i] = halton(round * samples + k, base[i]);
+          uk[i] = fmod(halton(round * samples + k, base[i]) + s->shift[i], 1.0);
       c[have].f = evaluate(s, uk, NULL);
       c[have].index = k;
       have++;
@@ -331,9 +559,26 @@ static iso_status run_auto(search *s)
         share = left;
       if (share < 2 * n + 2 || polish(s, x0, share, 0.1))
         break;
+      /* A polish of the penalties that ended outside the goals, by however
+       * little (its function is flat at their boundary), is pushed on
+       * with every item aimed the margin inside. */
+      if (r->objective > 0 && s->margin > 0 && !s->stopping && push(s, x0, share))
+        break;
     }
     if (k < have && !s->stopping && r->objective > 0)
       break; /* the budget is too small for another polish */
+    /* Met: moved the margin inside the goals, where a polish can. */
+    if (r->objective <= 0 && s->margin > 0 && s->best_inside > 0 && !s->stopping) {
+      size_t left = s->budget - r->evaluations, share = 40 * n < left ? 40 * n : left;
+      if (share >= 2 * n + 2)
+        push(s, x0, share);
+    }
+    if (r->objective <= 0 && s->spec) {
+      /* Every goal met: the objective's phase, its extra starts being the
+       * round's candidates in the order of their violation. */
+      objective_phase(s, u, c, have);
+      break;
+    }
   }
   free(x0), free(u), free(c), free(base);
   return ISO_OK;
@@ -345,6 +590,8 @@ static nlopt_algorithm default_local(const char *name)
 {
   return name[1] == 'D' ? NLOPT_LD_MMA : NLOPT_LN_BOBYQA;
 }
+
+static int takes_constraints(const char *name, size_t n);
 
 static iso_status run_nlopt(search *s, const char *name)
 {
@@ -391,9 +638,15 @@ static iso_status run_nlopt(search *s, const char *name)
     nlopt_set_maxeval(local, clamp_int(s->budget / 10 > 100 ? s->budget / 10 : 100));
     nlopt_set_local_optimizer(o, local);
   }
-  /* Hard goals as constraints where the algorithm takes them. */
+  /* Hard goals as constraints where the algorithm takes them; with an
+   * objective every goal is one, and the algorithm sees the score. */
+  if (s->spec) {
+    s->mode = MODE_SCORE;
+    s->constrained = takes_constraints(name, n);
+    nlopt_set_stopval(o, -HUGE_VAL);
+  }
   for (size_t g = 0; g < s->d->n_goal; g++) {
-    if (!s->d->goal[g].hard)
+    if (!s->d->goal[g].hard && !(s->spec && s->constrained))
       continue;
     hc[g] = (hard_ctx){s, g};
     if (nlopt_add_inequality_constraint(o, nlopt_constraint, &hc[g], 0.0) != NLOPT_SUCCESS) {
@@ -439,6 +692,52 @@ void iso_optimize_result_free(iso_optimize_result *res)
   memset(res, 0, sizeof *res);
 }
 
+/* splitmix64: the seed's stream for auto's rotation. */
+static uint64_t splitmix(uint64_t *x)
+{
+  uint64_t z = (*x += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+/* An environment measure's own scorer: a one-goal copy of the design. */
+static int measure_scorer(search *s, const iso_model *base)
+{
+  const iso_objective_spec *o = s->spec;
+  if (!o || o->kind != ISO_OBJ_MEASURE || o->measure.kind < ISO_GOAL_GRMS)
+    return 0;
+  s->mdesign = iso_design_clone(s->d);
+  if (!s->mdesign)
+    return -1;
+  s->mdesign->goal[0] = o->measure;
+  s->mdesign->n_goal = 1;
+  s->mobj = iso_objective_new(base, s->mdesign, 0);
+  return s->mobj ? 0 : -1;
+}
+
+static void ending_text(const search *s, int is_auto)
+{
+  iso_optimize_result *r = s->res;
+  const char *e = r->interrupted ? "interrupted"
+                  : r->evaluations >= s->budget ? "evaluation budget spent"
+                  : s->opt->settings.max_seconds > 0 &&
+                          r->wall_seconds >= s->opt->settings.max_seconds
+                      ? "time limit reached"
+                  : NULL;
+  if (e)
+    snprintf(r->ending, sizeof r->ending, "%s", e);
+  else if (is_auto && s->spec && r->objective <= 0)
+    snprintf(r->ending, sizeof r->ending, "no improvement in %d local runs in a row",
+             MAX_STALLED);
+  else if (is_auto && r->objective <= 0)
+    snprintf(r->ending, sizeof r->ending, "every goal met");
+  else
+    snprintf(r->ending, sizeof r->ending, "%s (NLopt: %s)",
+             is_auto ? "the local runs converged" : "the algorithm ended",
+             iso_optimize_code_name(r->nlopt_code));
+}
+
 iso_status iso_optimize(const iso_model *base, const iso_design *d,
                         const iso_optimize_options *opt, iso_optimize_result *res)
 {
@@ -446,6 +745,13 @@ iso_status iso_optimize(const iso_model *base, const iso_design *d,
   const char *alg = opt->settings.algorithm;
   int is_auto = alg[0] == '\0' || strcmp(alg, "auto") == 0;
   if (!is_auto && algorithm_unknown(alg))
+    return ISO_EINVAL;
+  const iso_objective_spec *spec = iso_design_objective(d);
+  if (spec->kind == ISO_OBJ_NONE)
+    spec = NULL;
+  /* The objective has no analytic gradient: gradient-based algorithms
+   * cannot search it. */
+  if (spec && !is_auto && alg[1] == 'D')
     return ISO_EINVAL;
   size_t n = d->n_var;
   int hard_c = 0;
@@ -457,22 +763,31 @@ iso_status iso_optimize(const iso_model *base, const iso_design *d,
   s.opt = opt;
   s.res = res;
   s.n = n;
+  s.spec = spec;
+  s.margin = opt->settings.margin >= 0 ? opt->settings.margin : 0;
   s.budget = opt->settings.max_evaluations ? opt->settings.max_evaluations : 20000;
   res->n = n;
+  res->settings = opt->settings;
+  if (is_auto)
+    strcpy(res->settings.algorithm, "auto");
+  res->objective_value = res->first_feasible_value = NAN;
   res->x = calloc(n, sizeof *res->x);
   res->x_start = malloc(n * sizeof *res->x_start);
   double *lo = malloc(n * sizeof *lo), *hi = malloc(n * sizeof *hi);
   s.xs = malloc(n * sizeof *s.xs);
   s.xc = malloc(n * sizeof *s.xc);
-  s.obj = iso_objective_new(base, d, hard_c);
+  s.shift = malloc(n * sizeof *s.shift);
+  s.obj = iso_objective_new(base, d, hard_c && !spec);
   iso_status st = ISO_ENOMEM;
-  if (!res->x || !res->x_start || grow_history(&s) || !lo || !hi ||
-      !s.xs || !s.xc || !s.obj)
+  if (!res->x || !res->x_start || grow_history(&s) || !lo || !hi || !s.xs || !s.xc ||
+      !s.shift || !s.obj || measure_scorer(&s, base))
     goto done;
+  uint64_t stream = (uint64_t)opt->settings.seed;
   for (size_t i = 0; i < n; i++) {
     lo[i] = d->var[i].lo;
     hi[i] = d->var[i].hi;
     res->x_start[i] = d->var[i].start;
+    s.shift[i] = (double)(splitmix(&stream) >> 11) * 0x1.0p-53; /* [0, 1) */
   }
   s.lo = lo;
   s.hi = hi;
@@ -490,16 +805,21 @@ iso_status iso_optimize(const iso_model *base, const iso_design *d,
   /* Score the best point in full. */
   iso_objective_eval(s.obj, res->x, NULL, &res->best);
   res->best.objective = res->objective = full_objective(d, &res->best);
+  if (spec)
+    res->objective_value = measure_value(&s, res->x, &res->best);
   if (res->best.status != ISO_OK)
     res->outcome = ISO_OPT_FAILED;
   else if (res->best.n_satisfied == d->n_goal)
     res->outcome = ISO_OPT_SATISFIED;
   else
     res->outcome = ISO_OPT_UNSATISFIED;
+  ending_text(&s, is_auto);
   snprintf(res->message, sizeof res->message, "%s after %zu evaluations%s (%s)",
            iso_opt_outcome_name(res->outcome), res->evaluations,
            res->interrupted ? ", interrupted" : "",
-           is_auto ? "auto: Halton sample + LN_BOBYQA polish" : alg);
+           is_auto ? (spec ? "auto: Halton sample + LN_BOBYQA polish + LN_COBYLA objective"
+                           : "auto: Halton sample + LN_BOBYQA polish")
+                   : alg);
   progress(&s, 1);
   st = ISO_OK;
 done:
@@ -507,7 +827,10 @@ done:
   free(hi);
   free(s.xs);
   free(s.xc);
+  free(s.shift);
   iso_objective_free(s.obj);
+  iso_objective_free(s.mobj);
+  iso_design_free(s.mdesign);
   if (st)
     iso_optimize_result_free(res);
   return st;

@@ -60,9 +60,10 @@ static void vec(FILE *f, const double *v, size_t n)
   fputc(']', f);
 }
 
-static void write_goal(FILE *f, const iso_goal *g)
+/* The keys of a goal after its kind; an objective's measure (limit 0)
+ * has no limit. */
+static void write_goal_keys(FILE *f, const iso_goal *g, int limit)
 {
-  fprintf(f, "    - {%s: {", iso_goal_kind_name(g->kind));
   switch (g->kind) {
   case ISO_GOAL_BAND:
     if (g->dof >= 0) {
@@ -79,15 +80,19 @@ static void write_goal(FILE *f, const iso_goal *g)
         }
       fprintf(f, "]");
     }
-    fprintf(f, ", min_hz: %.17g, max_hz: %.17g", g->min_hz, g->max_hz);
+    if (limit)
+      fprintf(f, ", min_hz: %.17g, max_hz: %.17g", g->min_hz, g->max_hz);
     break;
   case ISO_GOAL_TARGET:
-    fprintf(f, "mode: %d, hz: %.17g, tolerance: %.17g", g->mode + 1, g->hz, g->tolerance);
+    fprintf(f, "mode: %d", g->mode + 1);
+    if (limit)
+      fprintf(f, ", hz: %.17g, tolerance: %.17g", g->hz, g->tolerance);
     break;
   case ISO_GOAL_DECOUPLING:
-    fprintf(f, "min_fraction: %.17g", g->min_fraction);
+    if (limit)
+      fprintf(f, "min_fraction: %.17g", g->min_fraction);
     if (g->dofs != 0x3f) {
-      fprintf(f, ", dofs: [");
+      fprintf(f, "%sdofs: [", limit ? ", " : "");
       int first = 1;
       for (int k = 0; k < 6; k++)
         if ((g->dofs >> k) & 1u) {
@@ -98,7 +103,8 @@ static void write_goal(FILE *f, const iso_goal *g)
     }
     break;
   case ISO_GOAL_SEPARATION:
-    fprintf(f, "min_ratio: %.17g", g->min_ratio);
+    if (limit)
+      fprintf(f, "min_ratio: %.17g", g->min_ratio);
     break;
   case ISO_GOAL_GRMS:
   case ISO_GOAL_PEAK_ACCELERATION:
@@ -120,16 +126,38 @@ static void write_goal(FILE *f, const iso_goal *g)
     } else if (g->dof >= 0) {
       fprintf(f, ", dof: %s", iso_dof_name(g->dof));
     }
-    fprintf(f, ", %s: %.17g",
-            g->kind == ISO_GOAL_PEAK_ACCELERATION ? "max_g"
-            : g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD ? "max_fraction"
-                                                                             : "max",
-            g->max);
+    if (limit)
+      fprintf(f, ", %s: %.17g",
+              g->kind == ISO_GOAL_PEAK_ACCELERATION ? "max_g"
+              : g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD
+                  ? "max_fraction"
+                  : "max",
+              g->max);
     break;
   case ISO_GOAL_KIND_COUNT:
     break;
   }
+}
+
+static void write_goal(FILE *f, const iso_goal *g)
+{
+  fprintf(f, "    - {%s: {", iso_goal_kind_name(g->kind));
+  write_goal_keys(f, g, 1);
   fprintf(f, ", weight: %.17g, hard: %s}}\n", g->weight, g->hard ? "true" : "false");
+}
+
+/* `objective: {maximize|minimize: QUANTITY, keys}`: the reader's form. */
+static void write_objective(FILE *f, const iso_objective_spec *o)
+{
+  fprintf(f, "  objective: {%s: %s", o->maximize ? "maximize" : "minimize", o->quantity);
+  const iso_goal *g = &o->measure;
+  int keys = o->kind == ISO_OBJ_MEASURE && g->kind != ISO_GOAL_SEPARATION &&
+             !(g->kind == ISO_GOAL_DECOUPLING && g->dofs == 0x3f);
+  if (keys) {
+    fputs(", ", f);
+    write_goal_keys(f, g, 0);
+  }
+  fputs("}\n", f);
 }
 
 static void write_design(FILE *f, const iso_design *d, const double *x)
@@ -154,6 +182,8 @@ static void write_design(FILE *f, const iso_design *d, const double *x)
   fprintf(f, "  goals:\n");
   for (size_t g = 0; g < d->n_goal; g++)
     write_goal(f, &d->goal[g]);
+  if (d->objective.kind != ISO_OBJ_NONE)
+    write_objective(f, &d->objective);
   const iso_optimizer_settings *o = &d->opt;
   fprintf(f, "  optimizer: {algorithm: ");
   quote(f, o->algorithm);
@@ -161,8 +191,8 @@ static void write_design(FILE *f, const iso_design *d, const double *x)
     fprintf(f, ", local_algorithm: ");
     quote(f, o->local_algorithm);
   }
-  fprintf(f, ", max_evaluations: %zu, max_seconds: %.17g, seed: %lu}\n", o->max_evaluations,
-          o->max_seconds, o->seed);
+  fprintf(f, ", max_evaluations: %zu, max_seconds: %.17g, seed: %lu, margin: %.17g}\n",
+          o->max_evaluations, o->max_seconds, o->seed, o->margin);
 }
 
 iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d, const double *x)

@@ -13,6 +13,10 @@ set(ISO_OPTIMIZE_CASES
   stop_flag_bobyqa
   stop_flag_isres
   stop_flag_mlsl
+  objective_margin_centres_the_band
+  objective_frequency_at_the_band_edge
+  auto_seed_changes_the_sample
+  auto_ends_inside_the_goals
   degenerate_mma
   degenerate_slsqp
   degenerate_auto

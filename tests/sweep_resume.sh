@@ -289,9 +289,9 @@ baseline)
   "$bin" sweep small2.yaml --out new2 --baseline nowhere >out 2>err
   [ $? -eq 2 ] && [ ! -e new2 ] || fail "a missing baseline was not refused: $(cat err)" ;;
 tolerance)
-  "$bin" tolerance "$root/results/avionics_box_si/best.yaml" --relative 0.1 --samples 600 --out tol >out 2>err
+  "$bin" tolerance "$root/results/avionics_box_si/best.yaml" --relative 0.3 --samples 600 --out tol >out 2>err
   st=$?
-  [ $st -eq 1 ] || fail "exit $st (the optimum sits on its limits: some samples fail): $(cat err)"
+  [ $st -eq 1 ] || fail "exit $st (at 3 sigma = 30 % some samples fail): $(cat err)"
   grep -q "^yield [0-9.]* %: [0-9]* of 600 cases meet every goal (95 % interval [0-9.]* % - [0-9.]* %)" out || fail "no yield line: $(cat out)"
   grep -q "^worst case: [0-9]*, objective" out || fail "no worst case: $(cat out)"
   for c in "all -r" "all +r" "kx -r" "kx +r" "ky -r" "ky +r" "kz -r" "kz +r"; do

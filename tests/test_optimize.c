@@ -85,7 +85,15 @@ static void check_result(const iso_problem *p, const iso_optimize_options *opt,
   /* History: every evaluation's objective, and the best so far. */
   if (r->history_length != r->evaluations)
     FAILF("%s: history_length %zu, evaluations %zu", what, r->history_length, r->evaluations);
+  /* Without hard goals the best is the running minimum of the history.
+   * With them a layout meeting every hard goal beats any that does not,
+   * whatever its penalty: the best is then one of the evaluated values, at
+   * or above the running minimum. */
+  int any_hard = 0;
+  for (size_t g = 0; g < iso_design_goal_count(d); g++)
+    any_hard |= iso_design_goal(d, g)->hard;
   double lo = INFINITY;
+  int seen = 0;
   for (size_t e = 0; e < r->history_length; e++) {
     if (isnan(r->history[e]) || isnan(r->history_best[e])) {
       FAILF("%s: NaN in the history at %zu", what, e);
@@ -93,12 +101,14 @@ static void check_result(const iso_problem *p, const iso_optimize_options *opt,
     }
     if (r->history[e] < lo)
       lo = r->history[e];
-    if (r->history_best[e] != lo) {
+    seen |= r->history[e] == r->objective;
+    if (any_hard ? r->history_best[e] < lo : r->history_best[e] != lo) {
       FAILF("%s: history_best[%zu] = %.17g, running min %.17g", what, e, r->history_best[e], lo);
       break;
     }
   }
-  if (lo != r->objective)
+  if (any_hard ? !seen || r->history_best[r->history_length - 1] != r->objective
+               : lo != r->objective)
     FAILF("%s: best of the history %.17g, objective %.17g", what, lo, r->objective);
   iso_opt_outcome want = ev.status != ISO_OK                             ? ISO_OPT_FAILED
                          : ev.n_satisfied == iso_design_goal_count(d) ? ISO_OPT_SATISFIED
@@ -574,13 +584,17 @@ static void stop_run(const char *alg, const char *local)
   ASSERT_TRUE(r.evaluations >= 100);
   ASSERT_TRUE(strstr(r.message, "interrupted") != NULL);
   ASSERT_TRUE(r.outcome == ISO_OPT_UNSATISFIED);
-  /* x is the best seen. */
+  /* x is one of the layouts seen (the best by the rule of optimize.c: the
+   * study's decoupling goal is hard, so not always the smallest penalty). */
   double best = INFINITY;
   size_t at = 0;
-  for (size_t e = 0; e < r.history_length; e++)
+  int seen = 0;
+  for (size_t e = 0; e < r.history_length; e++) {
     if (r.history[e] < best)
       best = r.history[e], at = e;
-  ASSERT_NEAR(r.objective, best, 0);
+    seen |= r.history[e] == r.objective;
+  }
+  ASSERT_TRUE(seen && r.objective >= best);
   ASSERT_TRUE(isfinite(r.objective));
   printf("%s%s%s: stopped at %zu, %zu evaluations (best at %zu, %.6g), %zu progress calls: "
          "%s\n",
@@ -860,6 +874,143 @@ static void test_large_budget(void)
   iso_problem_free(p);
 }
 
+/* ---- objectives: known answers -------------------------------------------------- */
+
+/* Four equal mounts in a square under a CG at the centre: the z mode is
+ * decoupled, f_z = sqrt(4 kz / m) / (2 pi), whatever the other fields.
+ * One variable, kz. */
+#define SQUARE_TEXT \
+    "units: SI\n" \
+    "body: {mass: 12.5, inertia: [0.31, 0.37, 0.52]}\n" \
+    "defaults: {stiffness: [41000, 43000, 60000]}\n" \
+    "isolators:\n" \
+    "  - {name: A, position: [0.15, 0.1, -0.05]}\n" \
+    "  - {name: B, position: [-0.15, 0.1, -0.05]}\n" \
+    "  - {name: C, position: [0.15, -0.1, -0.05]}\n" \
+    "  - {name: D, position: [-0.15, -0.1, -0.05]}\n" \
+    "design:\n" \
+    "  variables:\n" \
+    "    - {name: kz, set: [\"*.kz\"], bounds: [20000, 900000], start: 60000}\n" \
+    "  goals:\n" \
+    "    - band: {dof: z, min_hz: 20, max_hz: 45}\n" \
+    "  objective: %s\n" \
+    "  optimizer: {algorithm: %s, max_evaluations: 3000, seed: 1%s}\n"
+
+static double z_frequency(const iso_optimize_result *r)
+{
+  for (int j = 0; j < 6; j++)
+    if (r->best.assignment[j] == 2)
+      return r->best.modes.freq_hz[j];
+  return NAN;
+}
+
+static void run_square(const char *objective, const char *alg, const char *extra,
+                       iso_optimize_result *r, iso_problem **pp)
+{
+  *pp = load_fmt(SQUARE_TEXT, objective, alg, extra);
+  memset(r, 0, sizeof *r);
+  if (!*pp)
+    return;
+  iso_optimize_options opt = options_for(*pp, NULL, 0);
+  ASSERT_EQ_INT(iso_optimize(iso_problem_model(*pp), iso_problem_design(*pp), &opt, r), ISO_OK);
+}
+
+/* maximize margin: the band's normalized margin min(ln(f/20), ln(45/f)) is
+ * largest at the geometric centre, f = sqrt(20 * 45) = 30 Hz, where it is
+ * ln(1.5).  For auto and for a single derivative-free NLopt algorithm. */
+static void objective_margin_centres_the_band(void)
+{
+  static const char *const algs[] = {"auto", "LN_COBYLA"};
+  for (int a = 0; a < 2; a++) {
+    iso_problem *p;
+    iso_optimize_result r;
+    run_square("{maximize: margin}", algs[a], "", &r, &p);
+    if (!p)
+      continue;
+    ASSERT_EQ_INT(r.outcome, ISO_OPT_SATISFIED);
+    ASSERT_REL(z_frequency(&r), 30.0, 1e-5);
+    ASSERT_REL(r.objective_value, log(1.5), 1e-5);
+    ASSERT_TRUE(r.first_feasible_evaluation > 0);
+    ASSERT_TRUE(r.objective_value >= r.first_feasible_value);
+    printf("%s: margin %.9f (ln 1.5 = %.9f), f_z %.6f Hz, first feasible at %zu (%.6f), %s\n",
+           algs[a], r.objective_value, log(1.5), z_frequency(&r), r.first_feasible_evaluation,
+           r.first_feasible_value, r.ending);
+    iso_optimize_result_free(&r);
+    iso_problem_free(p);
+  }
+}
+
+/* maximize frequency of the z mode: the band's upper edge, kept the margin
+ * inside it (g = ln(f / 45) <= -margin): f = 45 exp(-margin); minimize:
+ * 20 exp(margin).  The settings' margin is honoured, 0 included. */
+static void objective_frequency_at_the_band_edge(void)
+{
+  static const struct {
+    const char *obj, *extra;
+    double want;
+  } t[] = {
+      {"{maximize: frequency, dof: z}", "", 45.0 * 0.999000499833375},
+      {"{maximize: frequency, dof: z}", ", margin: 0.01", 45.0 * 0.990049833749168},
+      {"{minimize: frequency, dof: z}", "", 20.0 * 1.001000500166708},
+      {"{minimize: frequency, dof: z}", ", margin: 0", 20.0},
+  };
+  for (size_t k = 0; k < sizeof t / sizeof t[0]; k++) {
+    iso_problem *p;
+    iso_optimize_result r;
+    run_square(t[k].obj, "auto", t[k].extra, &r, &p);
+    if (!p)
+      continue;
+    ASSERT_EQ_INT(r.outcome, ISO_OPT_SATISFIED);
+    ASSERT_REL(z_frequency(&r), t[k].want, 2e-6);
+    ASSERT_REL(r.objective_value, z_frequency(&r), 1e-12);
+    iso_optimize_result_free(&r);
+    iso_problem_free(p);
+  }
+}
+
+/* The seed rotates auto's sample: another seed, another history; the same
+ * seed, the same bits. */
+static void auto_seed_changes_the_sample(void)
+{
+  iso_problem *p = load_fmt(STUDY_TEXT, "1.08", "0.6", "y");
+  if (!p)
+    return;
+  iso_optimize_options o1 = options_for(p, "auto", 400), o2 = o1;
+  o1.full_budget = o2.full_budget = 1;
+  o2.settings.seed = 2;
+  iso_optimize_result a, b, c;
+  ASSERT_EQ_INT(iso_optimize(iso_problem_model(p), iso_problem_design(p), &o1, &a), ISO_OK);
+  ASSERT_EQ_INT(iso_optimize(iso_problem_model(p), iso_problem_design(p), &o2, &b), ISO_OK);
+  ASSERT_EQ_INT(iso_optimize(iso_problem_model(p), iso_problem_design(p), &o1, &c), ISO_OK);
+  size_t n = a.history_length < b.history_length ? a.history_length : b.history_length;
+  ASSERT_TRUE(n > 2 && memcmp(a.history, b.history, n * sizeof *a.history) != 0);
+  ASSERT_TRUE(same_result(&a, &c));
+  ASSERT_TRUE(strcmp(a.settings.algorithm, "auto") == 0 && b.settings.seed == 2);
+  iso_optimize_result_free(&a);
+  iso_optimize_result_free(&b);
+  iso_optimize_result_free(&c);
+  iso_problem_free(p);
+}
+
+/* auto's answer to a satisfiable study is inside its goals: every item
+ * at g <= -margin, not on the boundary. */
+static void auto_ends_inside_the_goals(void)
+{
+  iso_problem *p = load_fmt(STUDY_TEXT, "1.08", "0.6", "y");
+  if (!p)
+    return;
+  iso_optimize_options o = options_for(p, "auto", 20000);
+  iso_optimize_result r;
+  ASSERT_EQ_INT(iso_optimize(iso_problem_model(p), iso_problem_design(p), &o, &r), ISO_OK);
+  ASSERT_EQ_INT(r.outcome, ISO_OPT_SATISFIED);
+  for (size_t g = 0; g < r.best.n_goals; g++)
+    if (!(r.best.goal[g].violation <= -o.settings.margin * (1 - 1e-9)))
+      FAILF("goal %zu: g = %.3g, not %g inside", g + 1, r.best.goal[g].violation,
+            o.settings.margin);
+  iso_optimize_result_free(&r);
+  iso_problem_free(p);
+}
+
 static const test_case cases[] = {
     {"known_bounce_target", test_known_bounce_target},
     {"known_rocking_position", test_known_rocking_position},
@@ -873,6 +1024,10 @@ static const test_case cases[] = {
     {"stop_flag_bobyqa", test_stop_flag_bobyqa},
     {"stop_flag_isres", test_stop_flag_isres},
     {"stop_flag_mlsl", test_stop_flag_mlsl},
+    {"objective_margin_centres_the_band", objective_margin_centres_the_band},
+    {"objective_frequency_at_the_band_edge", objective_frequency_at_the_band_edge},
+    {"auto_seed_changes_the_sample", auto_seed_changes_the_sample},
+    {"auto_ends_inside_the_goals", auto_ends_inside_the_goals},
     {"degenerate_mma", test_degenerate_mma},
     {"degenerate_slsqp", test_degenerate_slsqp},
     {"degenerate_auto", test_degenerate_auto},

@@ -83,8 +83,31 @@ typedef struct iso_optimizer_settings {
   char local_algorithm[64]; /* for G_MLSL*, AUGLAG*; "" = default */
   size_t max_evaluations;   /* default 20000 */
   double max_seconds;       /* default 60; 0 = no limit */
-  unsigned long seed;       /* default 1 */
+  unsigned long seed;       /* default 1; also shifts auto's low-discrepancy sample */
+  double margin;            /* auto aims every goal item at g <= -margin (default
+                               1e-3), so that a satisfied answer is inside its goals */
 } iso_optimizer_settings;
+
+/* What "best" means among the layouts that meet every goal (`objective:`
+ * in the design section; docs/optimizer.md).  ISO_OBJ_NONE: the goals
+ * alone (the first layout that meets them).  ISO_OBJ_MARGIN: the smallest
+ * normalized margin -g over every goal item, maximized.  ISO_OBJ_MEASURE:
+ * the value of measure (a goal whose limit is not used: decoupling ->
+ * smallest KED share of the selected DOFs, separation -> smallest
+ * ratio, target -> the mode's frequency, band with dof -> the frequency of
+ * the mode assigned to it, an environment goal -> its value). */
+typedef enum iso_objective_kind {
+  ISO_OBJ_NONE = 0,
+  ISO_OBJ_MARGIN,
+  ISO_OBJ_MEASURE
+} iso_objective_kind;
+
+typedef struct iso_objective_spec {
+  iso_objective_kind kind;
+  int maximize;          /* 1: larger is better; 0: smaller */
+  char quantity[32];     /* as written: "margin", "decoupling", "frequency", "grms", ... */
+  iso_goal measure;      /* ISO_OBJ_MEASURE */
+} iso_objective_spec;
 
 typedef struct iso_design iso_design;
 
@@ -93,6 +116,19 @@ ISO_API const iso_variable *iso_design_variable(const iso_design *d, size_t i);
 ISO_API size_t iso_design_goal_count(const iso_design *d);
 ISO_API const iso_goal *iso_design_goal(const iso_design *d, size_t i);
 ISO_API const iso_optimizer_settings *iso_design_settings(const iso_design *d);
+/* The design's objective (kind ISO_OBJ_NONE when it has none). */
+ISO_API const iso_objective_spec *iso_design_objective(const iso_design *d);
+/* A copy the caller owns (free with iso_design_free(), which accepts
+ * NULL); NULL when out of memory.  Sweeps and the optimizer change copies:
+ * bounds, settings. */
+ISO_API iso_design *iso_design_clone(const iso_design *d);
+ISO_API void iso_design_free(iso_design *d);
+/* New bounds [lo, hi] of variable (the start is clamped into them).
+ * ISO_EINVAL; ISO_ERANGE for empty or non-finite bounds or bounds that
+ * would allow a negative stiffness. */
+ISO_API iso_status iso_design_set_bounds(iso_design *d, size_t variable, double lo, double hi);
+/* Replaces the settings (for the settings a run actually used). */
+ISO_API iso_status iso_design_set_settings(iso_design *d, const iso_optimizer_settings *s);
 /* "band", "target", "decoupling", "separation". */
 ISO_API const char *iso_goal_kind_name(iso_goal_kind k);
 

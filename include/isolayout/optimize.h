@@ -2,11 +2,15 @@
  * isolayout/optimize.h - search the design variables with NLopt.
  *
  * algorithm "auto": rounds of a global stage that evaluates a Halton
- * low-discrepancy sample covering the bounds (and, first, the start point)
- * and local polishes (NLopt LN_BOBYQA in the unit-scaled box) from the
- * round's best points in turn, until every goal is satisfied (objective
- * 0), the budget is spent or the caller stops it.
- * Hard goals enter its objective weighted by ISO_HARD_WEIGHT.
+ * low-discrepancy sample covering the bounds (and, first, the start point),
+ * rotated by the seed, and local polishes (NLopt LN_BOBYQA in the
+ * unit-scaled box) of the goals' penalties with every item aimed the
+ * settings' margin inside, from the round's best points in turn, until
+ * every goal is satisfied, the budget is spent or the caller stops it.
+ * Hard goals enter its penalties weighted by ISO_HARD_WEIGHT, and a layout
+ * that meets every hard goal always beats one that does not.  With an
+ * objective (design.h), once every goal is met, LN_COBYLA runs improve it
+ * with every goal as a constraint, until three in a row bring nothing.
  *
  * Any other name is an NLopt algorithm ("LN_BOBYQA", "LD_MMA",
  * "GN_ISRES", "G_MLSL_LDS", "AUGLAG", ...), looked up with
@@ -75,6 +79,13 @@ typedef struct iso_optimize_result {
   double *history_best;      /* [history_length] best so far */
   size_t history_length;     /* = evaluations unless memory ran out */
   size_t local_runs;         /* auto: local polishes started */
+  /* with an objective (iso_design_objective()): */
+  double objective_value;    /* its value at x (NAN: none, or not measurable) */
+  size_t first_feasible_evaluation; /* 1-based; 0: no evaluated layout met every goal */
+  double first_feasible_value; /* the objective's value there */
+  iso_optimizer_settings settings; /* the settings the search ran with */
+  char ending[96];           /* how it ended: "every goal met", "evaluation budget
+                                spent", "no improvement in 3 local runs", ... */
 } iso_optimize_result;
 
 /* Runs the search.  OUT: *res (free with iso_optimize_result_free()).

@@ -77,10 +77,6 @@ ISO_API int iso_sweep_is_tolerance(const iso_sweep *s);
 ISO_API iso_status iso_sweep_case(const iso_sweep *s, size_t i, double *values, iso_model *m,
                                   iso_design *d, char *message, size_t message_size);
 
-/* ---- design copies (sweeps change bounds) -------------------------------- */
-ISO_API iso_design *iso_design_clone(const iso_design *d);
-ISO_API void iso_design_free(iso_design *d);
-ISO_API iso_status iso_design_set_bounds(iso_design *d, size_t variable, double lo, double hi);
 
 #ifdef __cplusplus
 }

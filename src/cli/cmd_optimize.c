@@ -228,6 +228,30 @@ static void write_summary_json(FILE *f, const iso_design *d, const iso_optimize_
   }
   fprintf(f, "], \"best_file\": ");
   cli_json_string(f, best_file);
+  /* how the search ran and ended, and the objective */
+  const iso_optimizer_settings *o = &r->settings;
+  fprintf(f, ", \"settings\": {\"algorithm\": ");
+  cli_json_string(f, o->algorithm);
+  fprintf(f, ", \"local_algorithm\": ");
+  cli_json_string(f, o->local_algorithm);
+  fprintf(f, ", \"max_evaluations\": %zu, \"max_seconds\": ", o->max_evaluations);
+  cli_json_number(f, o->max_seconds);
+  fprintf(f, ", \"seed\": %lu, \"margin\": ", o->seed);
+  cli_json_number(f, o->margin);
+  fprintf(f, "}, \"ending\": ");
+  cli_json_string(f, r->ending);
+  const iso_objective_spec *spec = iso_design_objective(d);
+  if (spec->kind != ISO_OBJ_NONE) {
+    fprintf(f, ", \"design_objective\": {\"sense\": \"%s\", \"quantity\": ",
+            spec->maximize ? "maximize" : "minimize");
+    cli_json_string(f, spec->quantity);
+    fprintf(f, ", \"best\": ");
+    cli_json_number(f, r->objective_value);
+    fprintf(f, ", \"first_feasible_evaluation\": %zu, \"at_first_feasible\": ",
+            r->first_feasible_evaluation);
+    cli_json_number(f, r->first_feasible_value);
+    fprintf(f, "}");
+  }
   fprintf(f, "}\n");
 }
 
@@ -281,6 +305,18 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
           iso_units_name(u), iso_design_variable_count(d), iso_design_goal_count(d));
   fprintf(f, "**Result: %s** - objective %.6g after %zu evaluations (%s).\n\n",
           iso_opt_outcome_name(r->outcome), r->objective, r->evaluations, r->message);
+  const iso_objective_spec *spec = iso_design_objective(d);
+  if (spec->kind != ISO_OBJ_NONE) {
+    fprintf(f, "**Objective: %s %s** - %.6g at the best layout",
+            spec->maximize ? "maximize" : "minimize", spec->quantity, r->objective_value);
+    if (r->first_feasible_evaluation)
+      fprintf(f, "; %.6g at the first layout that met every goal (evaluation %zu)",
+              r->first_feasible_value, r->first_feasible_evaluation);
+    else
+      fprintf(f, "; no evaluated layout met every goal");
+    fprintf(f, ".  Among layouts that meet every goal the better objective wins (docs/"
+               "optimizer.md).\n\n");
+  }
   fprintf(f, "## Variables\n\n| variable | drives | start | best | bounds | on a bound |\n");
   fprintf(f, "|---|---|---:|---:|---|:---:|\n");
   for (size_t i = 0; i < r->n; i++) {
@@ -315,6 +351,10 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
     }
   fprintf(f, "- evaluations: %zu; local polishes (auto): %zu; NLopt's last code: %s\n",
           r->evaluations, r->local_runs, iso_optimize_code_name(r->nlopt_code));
+  fprintf(f, "- the search ended: %s\n", r->ending);
+  fprintf(f, "- settings: algorithm %s, at most %zu evaluations, seed %lu, margin %g\n",
+          r->settings.algorithm, r->settings.max_evaluations, r->settings.seed,
+          r->settings.margin);
   fprintf(f, "- objective at the start: %.6g; best: %.6g\n",
           r->history_length ? r->history[0] : NAN, r->objective);
   if (first_sat)
@@ -425,8 +465,13 @@ static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p
   char pic[ISO_OUTDIR_PATH_MAX + ISO_OUTDIR_NAME_MAX + 2];
   char best_path[ISO_OUTDIR_PATH_MAX + 16];
   snprintf(best_path, sizeof best_path, "%s/best.yaml", iso_outdir_path(od));
-  /* best.yaml, with long time histories beside it (so that it loads) */
-  iso_status wst = iso_problem_write_file(od, "best.yaml", best, d, r->x, p);
+  /* best.yaml, with the settings the search ran with and long time
+   * histories beside it (so that it loads) */
+  iso_design *used = iso_design_clone(d);
+  iso_status wst = used ? iso_design_set_settings(used, &r->settings) : ISO_ENOMEM;
+  if (wst == ISO_OK)
+    wst = iso_problem_write_file(od, "best.yaml", best, used, r->x, p);
+  iso_design_free(used);
   if (wst != ISO_OK) {
     fprintf(stderr, "isolayout optimize: error: %s\n",
             wst == ISO_ERANGE ? "a time history is too long to be written in a form "
@@ -508,6 +553,13 @@ int cmd_optimize(int argc, char **argv)
       return cli_usage_error("optimize", "unknown algorithm '%s'", a.algorithm);
     }
     strcpy(o.settings.algorithm, a.algorithm);
+  }
+  if (iso_design_objective(d)->kind != ISO_OBJ_NONE && o.settings.algorithm[1] == 'D') {
+    iso_problem_free(p);
+    return cli_usage_error("optimize", "the design's objective has no gradient for %s: use "
+                                       "auto or a derivative-free algorithm (LN_COBYLA, "
+                                       "GN_ISRES, ...)",
+                           o.settings.algorithm);
   }
   if (a.has_max_evals)
     o.settings.max_evaluations = a.max_evals;
