@@ -192,6 +192,26 @@ static int read_dof(iso_pctx *c, const ynode *n, int *dof)
   return 0;
 }
 
+/* `dofs: [z, rx]` (e may be NULL: every DOF) as a bit mask. */
+static int read_dofs(iso_pctx *c, const ynode *e, unsigned *mask)
+{
+  *mask = 0x3f;
+  if (!e)
+    return 0;
+  if (iso__pexpect_seq(c, e, "dofs"))
+    return -1;
+  if (e->n == 0)
+    return iso__pfail(c, e, "dofs must list at least one of x y z rx ry rz");
+  *mask = 0;
+  for (size_t i = 0; i < e->n; i++) {
+    int dof;
+    if (read_dof(c, e->item[i], &dof))
+      return -1;
+    *mask |= 1u << dof;
+  }
+  return 0;
+}
+
 static int positive(iso_pctx *c, const ynode *n, const char *what, double *v)
 {
   if (iso__pnumber(c, n, what, v))
@@ -411,20 +431,8 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
       return -1;
     if (!(g->min_fraction > 0 && g->min_fraction <= 1))
       return iso__pfail(c, e, "min_fraction must be in (0, 1], got %g", g->min_fraction);
-    g->dofs = 0x3f;
-    if ((e = iso__pget(p, "dofs"))) {
-      if (iso__pexpect_seq(c, e, "dofs"))
-        return -1;
-      if (e->n == 0)
-        return iso__pfail(c, e, "dofs must list at least one of x y z rx ry rz");
-      g->dofs = 0;
-      for (size_t i = 0; i < e->n; i++) {
-        int dof;
-        if (read_dof(c, e->item[i], &dof))
-          return -1;
-        g->dofs |= 1u << dof;
-      }
-    }
+    if (read_dofs(c, iso__pget(p, "dofs"), &g->dofs))
+      return -1;
     break;
   case ISO_GOAL_SEPARATION:
     if (!(e = iso__prequire(c, p, what, "min_ratio")) ||
@@ -517,7 +525,6 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o)
   if (iso__pcheck_keys(c, n, what, table[t].keys))
     return -1;
   snprintf(o->quantity, sizeof o->quantity, "%s", name);
-  const ynode *e;
   switch (table[t].kind) {
   case -1:
     o->kind = ISO_OBJ_MARGIN;
@@ -550,21 +557,7 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o)
     break;
   }
   if (g->kind == ISO_GOAL_DECOUPLING) {
-    g->dofs = 0x3f;
-    if ((e = iso__pget(n, "dofs"))) {
-      if (iso__pexpect_seq(c, e, "dofs"))
-        return -1;
-      if (e->n == 0)
-        return iso__pfail(c, e, "dofs must list at least one of x y z rx ry rz");
-      g->dofs = 0;
-      for (size_t i = 0; i < e->n; i++) {
-        int dof;
-        if (read_dof(c, e->item[i], &dof))
-          return -1;
-        g->dofs |= 1u << dof;
-      }
-    }
-    return 0;
+    return read_dofs(c, iso__pget(n, "dofs"), &g->dofs);
   }
   if (g->kind == ISO_GOAL_SEPARATION) {
     g->min_ratio = 1;
