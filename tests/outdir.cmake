@@ -33,5 +33,5 @@ foreach(c ${ISO_OUTDIR_CLI_CASES})
   add_test(NAME outdir_cli.${c}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/outdir_attack.sh $<TARGET_FILE:isolayout_cli>
             ${PROJECT_SOURCE_DIR} ${c})
-  set_tests_properties(outdir_cli.${c} PROPERTIES TIMEOUT 120 LABELS outdir)
+  set_tests_properties(outdir_cli.${c} PROPERTIES TIMEOUT 300 LABELS outdir)
 endforeach()

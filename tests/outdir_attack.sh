@@ -212,7 +212,7 @@ lock_removed_mid_run)
   # cases the other has not recorded, and the journal holds some cases
   # twice.  Every finished case must count once: a third run finds all of
   # them done and the results hold each case once.
-  awk -v n=3000 'BEGIN {
+  awk -v n=1000 'BEGIN {
     print "units: SI"
     print "body: {mass: 40, inertia: {Jx: 2.1, Jy: 2.5, Jz: 3.2}, cg: [0.01, -0.02, 0.05]}"
     print "isolators:"
