@@ -11,7 +11,8 @@
  *           again.  Then the manifest DIR/.isolayout is read and the
  *           directory listed: a name neither listed nor ours (the lock,
  *           the manifest, a temporary file of a killed run, which is
- *           removed) makes the directory foreign.
+ *           removed, or of a live process, which is left) makes the
+ *           directory foreign.
  * Manifest: "isolayout output\n" then one name a line.  It is rewritten
  *           (temporary file and rename) before a new name is first
  *           renamed into place, so a killed run never leaves a file that
@@ -27,6 +28,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdatomic.h>
 #include <stdint.h>
@@ -175,6 +177,24 @@ static int is_temp_name(const char *s)
     k--;
   }
   return k > 1;
+}
+
+/* The process that made a temporary file (its pid is the name's first
+ * number) is running. */
+static int temp_owner_alive(const char *s)
+{
+  size_t n = strlen(s), k = n - 4; /* before ".tmp" */
+  while (k > 0 && s[k - 1] != '.')
+    k--; /* the counter */
+  size_t end = k - 1, b = end;
+  while (b > 0 && s[b - 1] != '.')
+    b--; /* the pid */
+  long pid = 0;
+  for (size_t i = b; i < end; i++)
+    pid = pid * 10 + (s[i] - '0');
+  if (pid <= 0 || pid > 4194304)
+    return 0;
+  return kill((pid_t)pid, 0) == 0 || errno == EPERM;
 }
 
 /* Creates a fresh temporary file for name in dfd: OUT: tmp[cap]. */
@@ -427,7 +447,10 @@ static iso_status scan(iso_outdir *od, size_t *n_foreign, char *shown, size_t sh
         !strcmp(s, MANIFEST_NAME) || list_has(&od->old, s))
       continue;
     if (is_temp_name(s)) {
-      unlinkat(od->dfd, s, 0); /* a killed run's; we hold the lock */
+      /* A killed run's goes; a live process's stays (one that lost its
+       * lock when DIR/.lock was removed under it is still writing). */
+      if (!temp_owner_alive(s))
+        unlinkat(od->dfd, s, 0);
       continue;
     }
     if ((*n_foreign)++ < FOREIGN_SHOWN) {
@@ -721,9 +744,12 @@ iso_status iso_outfile_end(iso_outfile *of, int keep)
   iso_outdir *od = of->od;
   int bad = !keep;
   int err = 0;
-  if (!bad && (fflush(of->f) != 0 || ferror(of->f) || fdatasync(fileno(of->f)) != 0)) {
+  if (!bad && (fflush(of->f) != 0 || fdatasync(fileno(of->f)) != 0)) {
     bad = 1;
     err = errno;
+  } else if (!bad && ferror(of->f)) {
+    bad = 1; /* an earlier write failed; its errno is gone by now */
+    err = EIO;
   }
   if (fclose(of->f) != 0 && !bad) {
     bad = 1;

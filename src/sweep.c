@@ -816,9 +816,12 @@ static iso_status load_base(iso_pctx *c, const ynode *at, const char *path, int 
 }
 
 /* Reads a sweep from text.  name: for diagnostics and for resolving a
- * relative base.  tol: a generated tolerance study (base used as given,
- * read errors name it).  h: the fingerprint so far, which the base
- * problem's bytes complete. */
+ * relative base.  tol: a generated tolerance study of the problem file
+ * name (the text has no base key: the path, whatever bytes it holds, is
+ * not YAML), whose diagnostics all name that file: a read error or an
+ * error inside it at its own position, anything else (the generated text
+ * has no position the user could look up) at 1:1.  h: the fingerprint so
+ * far, which the base problem's bytes complete. */
 static iso_status load_text(const char *name, const char *text, size_t len, int tol,
                             uint64_t h, iso_sweep **out, iso_diag *diag)
 {
@@ -838,6 +841,7 @@ static iso_status load_text(const char *name, const char *text, size_t len, int 
   const ynode *root = iso__ytree_root(tree), *n, *params = NULL;
   char *base_path = NULL;
   size_t *driven = NULL;
+  int in_base = 0; /* the diagnostic is the base problem's own */
   iso_sweep *s = calloc(1, sizeof *s);
   st = ISO_EPARSE;
   if (!s) {
@@ -906,20 +910,24 @@ static iso_status load_text(const char *name, const char *text, size_t len, int 
     s->seed = (uint64_t)v;
   }
   /* The base problem. */
-  if (!(n = iso__prequire(&c, root, "the sweep file", "base")) ||
-      iso__pstring(&c, n, "base", &str))
+  if (tol)
+    str = name;
+  else if (!(n = iso__prequire(&c, root, "the sweep file", "base")) ||
+           iso__pstring(&c, n, "base", &str))
     goto done;
   if (!str[0]) {
     iso__pfail(&c, n, "base must name the base problem file");
     goto done;
   }
   if (!(base_path = resolve_base(name, str, tol))) {
-    iso__pfail(&c, n, "out of memory");
+    iso__pfail(&c, tol ? root : n, "out of memory");
     st = ISO_ENOMEM;
     goto done;
   }
-  if ((st = load_base(&c, n, base_path, tol, s, &h)) != ISO_OK)
+  if ((st = load_base(&c, tol ? root : n, base_path, tol, s, &h)) != ISO_OK) {
+    in_base = 1;
     goto done; /* an error inside the base keeps the base's FILE:LINE:COL */
+  }
   snprintf(diag->file, sizeof diag->file, "%s", name);
   st = ISO_EPARSE;
   const iso_model *m = iso_problem_model(s->base);
@@ -988,6 +996,10 @@ static iso_status load_text(const char *name, const char *text, size_t len, int 
   st = ISO_OK;
 done:
   if (st != ISO_OK) {
+    if (tol && !in_base) {
+      snprintf(diag->file, sizeof diag->file, "%s", name);
+      diag->line = diag->column = 1;
+    }
     iso__diag_sanitize(diag);
     iso_sweep_free(s);
     s = NULL;
@@ -1014,44 +1026,15 @@ iso_status iso_sweep_load(const char *path, iso_sweep **out, iso_diag *diag)
   return st;
 }
 
-/* A YAML double-quoted scalar of s. */
-static size_t yaml_quote(char *dst, size_t cap, const char *s)
-{
-  size_t o = 0;
-#define PUT(ch)                                                                                \
-  do {                                                                                         \
-    if (o + 1 < cap)                                                                           \
-      dst[o] = (ch);                                                                           \
-    o++;                                                                                       \
-  } while (0)
-  PUT('"');
-  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-    if (*p == '"' || *p == '\\') {
-      PUT('\\');
-      PUT((char)*p);
-    } else if (*p < 0x20 || *p == 0x7f) {
-      char hex[5];
-      snprintf(hex, sizeof hex, "\\x%02x", *p);
-      for (int k = 0; k < 4; k++)
-        PUT(hex[k]);
-    } else {
-      PUT((char)*p);
-    }
-  }
-  PUT('"');
-#undef PUT
-  if (cap)
-    dst[o < cap ? o : cap - 1] = '\0';
-  return o;
-}
-
 iso_status iso_sweep_tolerance(const char *problem_path, double relative, int uniform,
                                size_t samples, unsigned long seed, iso_sweep **out,
                                iso_diag *diag)
 {
   *out = NULL;
+  /* An argument out of range has no position in the file: 1:1, as for
+   * the other errors about the whole file. */
   snprintf(diag->file, sizeof diag->file, "%s", problem_path ? problem_path : "");
-  diag->line = diag->column = 0;
+  diag->line = diag->column = 1;
   if (!problem_path || !problem_path[0]) {
     snprintf(diag->message, sizeof diag->message, "no problem file given");
     return ISO_EINVAL;
@@ -1070,34 +1053,19 @@ iso_status iso_sweep_tolerance(const char *problem_path, double relative, int un
     snprintf(diag->message, sizeof diag->message, "seed must be in [0, 2^53], got %lu", seed);
     return ISO_EINVAL;
   }
-  /* The sweep file this study is, in memory. */
-  size_t qlen = yaml_quote(NULL, 0, problem_path);
-  size_t cap = qlen + 512;
-  char *text = malloc(cap);
-  if (!text) {
-    snprintf(diag->message, sizeof diag->message, "out of memory");
-    return ISO_ENOMEM;
-  }
+  /* The sweep file this study is, in memory, but for its base: the path
+   * goes to load_text() as it is (a path is bytes, not YAML text). */
   char settings[256];
   int sl = snprintf(settings, sizeof settings,
                     "action: modes\nplan: monte_carlo\nsamples: %zu\nseed: %lu\n"
                     "parameters:\n  - {field: \"*.k*\", tolerance: {relative: %.17g, "
                     "distribution: %s}}\n",
                     samples, seed, relative, uniform ? "uniform" : "normal");
-  memcpy(text, "base: ", 6);
-  yaml_quote(text + 6, qlen + 1, problem_path);
-  size_t len = 6 + qlen;
-  text[len++] = '\n';
-  memcpy(text + len, settings, (size_t)sl);
-  len += (size_t)sl;
-  text[len] = '\0';
   /* The fingerprint: the settings (not the path: the same study run from
    * another directory is the same study), then the problem's bytes. */
   uint64_t h = fnv1a_block(FNV_OFFSET, "isolayout tolerance study\n", 26);
   h = fnv1a_block(h, settings, (size_t)sl);
-  iso_status st = load_text(problem_path, text, len, 1, h, out, diag);
-  free(text);
-  return st;
+  return load_text(problem_path, settings, (size_t)sl, 1, h, out, diag);
 }
 
 /* ---- cases --------------------------------------------------------------- */

@@ -52,7 +52,9 @@ typedef struct iso_journal iso_journal;
  * ISO_OUTDIR_FORCE) and DIR/journal (creating DIR/sweep.id).  A DIR made
  * by a different sweep (fingerprint) is refused with ISO_EINVAL and a
  * message, unless RESTART, which removes what the last run wrote.  Reads
- * the finished cases.  The journal holds the directory until closed. */
+ * the finished cases, 1 MiB at a time (the journal is never held whole),
+ * and truncates the journal at its first line that is not whole and
+ * checked.  The journal holds the directory until closed. */
 iso_status iso__journal_open(const char *dir, const iso_sweep *s, unsigned flags,
                              iso_journal **out, char *message, size_t message_size);
 /* The directory the journal holds, for the other files of the run. */
@@ -79,10 +81,16 @@ iso_status iso__journal_flush(iso_journal *j);
  * finished case reaches the disk even when no other case follows soon. */
 void iso__journal_tick(iso_journal *j);
 /* "cannot write DIR/journal: REASON" for the journal's first failed write
- * or sync (after a call returned ISO_EIO). */
+ * or sync (after a call returned ISO_EIO); else, after
+ * iso__journal_finish() failed, its sentence ("cannot write
+ * DIR/results.csv: No space left on device", "cannot read DIR/journal:
+ * ..."). */
 void iso__journal_error_message(iso_journal *j, char *msg, size_t n);
 /* Writes DIR/results.csv and DIR/results.jsonl in case order (temp + rename)
- * once every case is finished. */
+ * once every case is finished, reading the journal a window at a time
+ * (memory: a few MB and 16 bytes per case, whatever the journal's size).
+ * ISO_OK; ISO_EINVAL (cases missing); ISO_EIO, ISO_ENOMEM with the reason in
+ * iso__journal_error_message(). */
 iso_status iso__journal_finish(iso_journal *j, const iso_sweep *s);
 void iso__journal_close(iso_journal *j);
 

@@ -16,12 +16,22 @@
  * those cases run again.  A case found twice (two runs that both ran it,
  * after the lock file was removed under them) is counted once.  The
  * results are written in case order from the journal when the last case is
- * in.
+ * in (a resumed run; a fresh one streams them as it goes, sweep_run.c).
+ *
+ * Neither needs the journal in memory: opening it reads it JOURNAL_READ
+ * bytes at a time (a line may span two reads, or be longer than the
+ * buffer) and notes where each case's line is (16 bytes per case); the
+ * finish looks for the lines appended since, then two threads write
+ * results.csv and results.jsonl, each reading the lines in case order
+ * through its own JOURNAL_READ window (pread; the lines are nearly in case
+ * order, so a window serves many).
+ *
+ * The estimate of what a run writes (iso_sweep_estimate()) is here too: it
+ * knows the journal line and the results' rows.
  *
  * The directory is opened through isolayout/outdir.h: its lock, its
  * manifest (what --restart removes) and every file written in it.
  */
-#define _GNU_SOURCE /* MAP_POPULATE (Linux; guarded below) */
 #include <errno.h>
 #include <fcntl.h>
 #include <pthread.h>
@@ -30,11 +40,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include "isolayout/outdir.h"
+#include "isolayout/sweep_run.h"
 #include "outdir_int.h"
 #include "sweep_int.h"
 #include "util_int.h"
@@ -62,81 +72,194 @@ struct iso_journal {
   int sync_elsewhere;  /* the threaded runner's idle thread syncs (iso__journal_tick), not append */
   iso_status error;    /* first write error; the journal takes no more lines */
   int error_errno;     /* its errno */
+  uint64_t *line_off;  /* [n] where each finished case's line is in the file, */
+  size_t *line_len;    /* [n] and its length (0: not found yet); NULL until needed */
+  size_t located;      /* cases with a line_len */
+  uint64_t located_end; /* the lines before this offset are located */
+  char finish_msg[ISO_OUTDIR_PATH_MAX + 256]; /* why iso__journal_finish() failed ("" until then) */
 };
 
-/* The whole file, mapped read-only (its pages are the page cache's: a
- * journal just written is not copied).  NULL (errno set) on failure; *len
- * its size.  An empty file gives a pointer to a static empty string. */
-static char *map_all(int fd, size_t *len)
+/* ---- reading the journal -------------------------------------------------- */
+
+/* The journal is read JOURNAL_READ bytes at a time, when it is opened (its
+ * lines checked) and when the results are written from it (in case order,
+ * through a window), so neither needs the whole file in memory: a line may
+ * span two reads, or be longer than the buffer (a tolerance study of a
+ * large layout has megabytes per case). */
+#define JOURNAL_READ ((size_t)1 << 20)
+#define LINE_TAIL 18 /* "\t", 16 hex digits, "\n" */
+
+static uint64_t fnv_more(uint64_t h, const char *p, size_t n)
 {
-  static const char empty[1];
-  struct stat sb;
-  if (fstat(fd, &sb) != 0)
-    return NULL;
-  *len = (size_t)sb.st_size;
-  if (*len == 0)
-    return (char *)empty; /* never written: the mapping is read-only */
-#ifndef MAP_POPULATE
-#define MAP_POPULATE 0
-#endif
-  void *p = mmap(NULL, *len, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-  return p == MAP_FAILED ? NULL : p;
+  for (size_t i = 0; i < n; i++) {
+    h ^= (unsigned char)p[i];
+    h *= 0x100000001b3ULL;
+  }
+  return h;
 }
 
-static void unmap_all(char *p, size_t len)
-{
-  if (len)
-    munmap(p, len);
-}
+/* The checks of one journal line "<i>\t<outcome>\t<csv>\t<json>\t<check>\n",
+ * fed its body (everything before the last tab) in pieces, then given its
+ * tail.  A line is good when its body starts with decimal digits (no
+ * overflow), a tab, an outcome 0..2 and a tab, holds one more tab (between
+ * the CSV row and the JSON object), its case is in range, its tail is a
+ * tab, 16 lowercase hex digits and the newline, and, with hash, those
+ * digits are the FNV-1a 64 of the body (checked when a journal is opened;
+ * at the finish every line is one that was checked then or written by this
+ * process). */
+typedef enum jstate { J_FIRST, J_DIGITS, J_OUTCOME, J_TAB, J_CSV, J_JSON, J_BAD } jstate;
 
-/* The pieces of one journal line p[0..len) (len includes the '\n').
- * Returns 0 when the line is whole, its case is in range and, with check,
- * its FNV check matches (checked when a journal is opened; at the finish
- * every line is one that was checked then or written by this process). */
-typedef struct jline {
-  size_t index;
+typedef struct jcheck {
+  jstate state;
+  size_t index;  /* the case */
   int outcome;
-  const char *csv, *json;
-  size_t csv_len, json_len;
-} jline;
+  int hash;      /* check the FNV */
+  uint64_t h;    /* FNV-1a 64 of the body so far */
+  size_t len;    /* bytes of the body so far */
+} jcheck;
 
-static int parse_line(const char *p, size_t len, size_t n_cases, int check, jline *out)
+static void check_begin(jcheck *c, int hash)
 {
-  /* ... "\t" 16 hex "\n" at the end */
-  if (len < 4 + 1 + 18 || p[len - 1] != '\n' || p[len - 18] != '\t')
+  memset(c, 0, sizeof *c);
+  c->state = J_FIRST;
+  c->hash = hash;
+  c->h = 0xcbf29ce484222325ULL;
+}
+
+static void check_body(jcheck *c, const char *p, size_t n)
+{
+  if (c->hash)
+    c->h = fnv_more(c->h, p, n);
+  c->len += n;
+  size_t k = 0;
+  while (k < n && c->state < J_CSV) { /* the head, a byte at a time */
+    char ch = p[k++];
+    switch (c->state) {
+    case J_FIRST:
+    case J_DIGITS:
+      if (ch >= '0' && ch <= '9') {
+        if (c->index > (SIZE_MAX - 9) / 10) {
+          c->state = J_BAD;
+          break;
+        }
+        c->index = c->index * 10 + (size_t)(ch - '0');
+        c->state = J_DIGITS;
+      } else
+        c->state = c->state == J_DIGITS && ch == '\t' ? J_OUTCOME : J_BAD;
+      break;
+    case J_OUTCOME:
+      c->outcome = ch - '0';
+      c->state = ch >= '0' && ch <= '2' ? J_TAB : J_BAD;
+      break;
+    default: /* J_TAB */
+      c->state = ch == '\t' ? J_CSV : J_BAD;
+      break;
+    }
+  }
+  if (c->state == J_CSV && k < n && memchr(p + k, '\t', n - k))
+    c->state = J_JSON;
+}
+
+/* 0 when the line whose body was fed and whose tail is t[LINE_TAIL] is
+ * good, else -1. */
+static int check_end(const jcheck *c, const char *t, size_t n_cases)
+{
+  if (c->state != J_JSON || c->index >= n_cases || t[0] != '\t' || t[LINE_TAIL - 1] != '\n')
     return -1;
   uint64_t want = 0;
-  for (size_t k = len - 17; k < len - 1; k++) {
-    char c = p[k];
-    int v = c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+  for (int k = 1; k < LINE_TAIL - 1; k++) {
+    char ch = t[k];
+    int v = ch >= '0' && ch <= '9' ? ch - '0' : ch >= 'a' && ch <= 'f' ? ch - 'a' + 10 : -1;
     if (v < 0)
       return -1;
     want = want << 4 | (uint64_t)v;
   }
-  size_t body = len - 18;
-  if (check && iso__fnv1a(p, body) != want)
+  return c->hash && c->h != want ? -1 : 0;
+}
+
+/* What a scan calls for each good line: where it is in the file (offset,
+ * length with its newline), its case and outcome. */
+typedef void (*line_fn)(void *ctx, uint64_t off, size_t len, size_t index, int outcome);
+
+/* Reads fd from byte from to its end, JOURNAL_READ bytes at a time, and
+ * calls fn for each line up to the first that is not good (jcheck; a last
+ * line cut short is not).  OUT: *good_end, where that line starts (the
+ * end of the file when every line is good).  Returns 0; 1 when it stopped
+ * at a line that is not good; -1 (errno set) when reading failed. */
+static int scan_lines(int fd, uint64_t from, size_t n_cases, int hash, line_fn fn, void *ctx,
+                      uint64_t *good_end)
+{
+  *good_end = from;
+  char *buf = malloc(JOURNAL_READ);
+  if (!buf) {
+    errno = ENOMEM;
     return -1;
-  size_t k = 0, idx = 0;
-  if (k >= body || p[k] < '0' || p[k] > '9')
-    return -1;
-  while (k < body && p[k] >= '0' && p[k] <= '9') {
-    if (idx > (SIZE_MAX - 9) / 10)
-      return -1;
-    idx = idx * 10 + (size_t)(p[k++] - '0');
   }
-  if (k + 2 >= body || p[k] != '\t' || p[k + 1] < '0' || p[k + 1] > '2' || p[k + 2] != '\t')
-    return -1;
-  out->index = idx;
-  out->outcome = p[k + 1] - '0';
-  const char *csv = p + k + 3, *end = p + body;
-  const char *tab = memchr(csv, '\t', (size_t)(end - csv));
-  if (!tab || idx >= n_cases)
-    return -1;
-  out->csv = csv;
-  out->csv_len = (size_t)(tab - csv);
-  out->json = tab + 1;
-  out->json_len = (size_t)(end - tab - 1);
-  return 0;
+  /* buf[0, have) holds the file from byte base; the current line starts at
+   * buf[start] (a long line: its first c.len bytes were checked already and
+   * dropped); its newline is not in buf[start, scan). */
+  uint64_t base = from, line_off = from;
+  size_t have = 0, start = 0, scan = 0;
+  jcheck c;
+  check_begin(&c, hash);
+  int rc = 0;
+  for (;;) {
+    const char *nl = scan < have ? memchr(buf + scan, '\n', have - scan) : NULL;
+    if (nl) {
+      size_t end = (size_t)(nl - buf) + 1, seg = end - start;
+      if (seg < LINE_TAIL) { /* only a short line: a long one keeps its last bytes */
+        rc = 1;
+        break;
+      }
+      check_body(&c, buf + start, seg - LINE_TAIL);
+      if (check_end(&c, buf + end - LINE_TAIL, n_cases) != 0) {
+        rc = 1;
+        break;
+      }
+      fn(ctx, line_off, c.len + LINE_TAIL, c.index, c.outcome);
+      line_off = base + end;
+      start = scan = end;
+      check_begin(&c, hash);
+      continue;
+    }
+    /* No newline in what was read: make room, then read on. */
+    if (start > 0) {
+      memmove(buf, buf + start, have - start);
+      base += start;
+      have -= start;
+      start = 0;
+    }
+    if (have == JOURNAL_READ) {
+      /* A line longer than the buffer: check all of it but the last
+       * LINE_TAIL bytes, which may be its tail, and keep those. */
+      check_body(&c, buf, have - LINE_TAIL);
+      memmove(buf, buf + have - LINE_TAIL, LINE_TAIL);
+      base += have - LINE_TAIL;
+      have = LINE_TAIL;
+      if (c.state == J_BAD) {
+        rc = 1;
+        break;
+      }
+    }
+    scan = have;
+    ssize_t r = pread(fd, buf + have, JOURNAL_READ - have, (off_t)(base + have));
+    if (r < 0 && errno == EINTR)
+      continue;
+    if (r < 0) {
+      rc = -1;
+      break;
+    }
+    if (r == 0) {
+      rc = have > start || c.len > 0; /* a last line cut short */
+      break;
+    }
+    have += (size_t)r;
+  }
+  int err = errno;
+  *good_end = line_off;
+  free(buf);
+  errno = err;
+  return rc;
 }
 
 /* DIR/sweep.id: what sweep the directory belongs to. */
@@ -166,6 +289,39 @@ static int check_id(iso_outdir *od, uint64_t fp, size_t n, unsigned long long *f
 }
 
 void iso__journal_close(iso_journal *j);
+
+/* The line_off and line_len arrays, none located yet.  0 or -1. */
+static int locate_alloc(iso_journal *j)
+{
+  j->line_off = calloc(j->n ? j->n : 1, sizeof *j->line_off);
+  j->line_len = calloc(j->n ? j->n : 1, sizeof *j->line_len);
+  j->located = 0;
+  j->located_end = 0;
+  return j->line_off && j->line_len ? 0 : -1;
+}
+
+/* The outcomes counted while the journal is opened. */
+typedef struct open_counts {
+  iso_journal *j;
+  size_t failures, unmet; /* the count is j->located */
+} open_counts;
+
+/* A good line found when the journal is opened: its case is finished,
+ * unless an earlier line recorded it (the first counts), and where its
+ * line is is kept for the finish. */
+static void count_line(void *ctx, uint64_t off, size_t len, size_t index, int outcome)
+{
+  open_counts *oc = ctx;
+  iso_journal *j = oc->j;
+  if (j->state[index])
+    return; /* a second run's line for the same case */
+  j->state[index] = (unsigned char)(1 + outcome);
+  j->line_off[index] = off;
+  j->line_len[index] = len;
+  j->located++;
+  oc->failures += outcome == 2;
+  oc->unmet += outcome == 1;
+}
 
 iso_status iso__journal_open(const char *dir, const iso_sweep *s, unsigned flags,
                              iso_journal **out, char *message, size_t message_size)
@@ -230,39 +386,36 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, unsigned flags
    * runs that both ran a case (after DIR/.lock was removed under the
    * first) leave two lines for it: the first counts, the second is kept
    * in the file and skipped. */
-  size_t len = 0;
-  char *buf = map_all(j->fd, &len);
-  if (!buf) {
+  struct stat sb;
+  if (fstat(j->fd, &sb) != 0) {
+    iso_status st = iso__set_message(message, message_size, ISO_EIO, "cannot read %s: %s",
+                                     j->path, strerror(errno));
+    iso__journal_close(j);
+    return st;
+  }
+  if (sb.st_size > 0 && locate_alloc(j) != 0) {
+    iso__journal_close(j);
+    return iso__set_message(message, message_size, ISO_ENOMEM, "out of memory");
+  }
+  uint64_t good_end = 0;
+  open_counts oc = {j, 0, 0};
+  int scanned = sb.st_size > 0 ? scan_lines(j->fd, 0, n, 1, count_line, &oc, &good_end) : 0;
+  if (scanned < 0) {
     iso_status st = iso__set_message(message, message_size, errno == ENOMEM ? ISO_ENOMEM : ISO_EIO,
                             "cannot read %s: %s", j->path, strerror(errno));
     iso__journal_close(j);
     return st;
   }
-  size_t pos = 0;
-  size_t count = 0, failures = 0, unmet = 0;
-  while (pos < len) {
-    const char *nl = memchr(buf + pos, '\n', len - pos);
-    jline L;
-    if (!nl || parse_line(buf + pos, (size_t)(nl - buf) + 1 - pos, n, 1, &L) != 0)
-      break;
-    pos = (size_t)(nl - buf) + 1;
-    if (j->state[L.index])
-      continue; /* a second run's line for the same case: the first counts */
-    j->state[L.index] = (unsigned char)(1 + L.outcome);
-    count++;
-    failures += L.outcome == 2;
-    unmet += L.outcome == 1;
-  }
-  unmap_all(buf, len);
-  if (pos < len && (ftruncate(j->fd, (off_t)pos) != 0 || fsync(j->fd) != 0)) {
+  if (scanned > 0 && (ftruncate(j->fd, (off_t)good_end) != 0 || fsync(j->fd) != 0)) {
     iso_status st = iso__set_message(message, message_size, ISO_EIO, "cannot truncate %s: %s",
                             j->path, strerror(errno));
     iso__journal_close(j);
     return st;
   }
-  atomic_store(&j->count, count);
-  atomic_store(&j->failures, failures);
-  atomic_store(&j->unmet, unmet);
+  atomic_store(&j->count, j->located);
+  atomic_store(&j->failures, oc.failures);
+  atomic_store(&j->unmet, oc.unmet);
+  j->located_end = good_end;
   j->last_sync = iso__now_seconds();
   *out = j;
   return ISO_OK;
@@ -295,10 +448,13 @@ static void journal_failed(iso_journal *j, int err)
 void iso__journal_error_message(iso_journal *j, char *msg, size_t n)
 {
   pthread_mutex_lock(&j->mu);
-  int err = j->error != ISO_OK ? j->error_errno : 0;
+  int failed = j->error != ISO_OK, err = failed ? j->error_errno : 0;
   pthread_mutex_unlock(&j->mu);
-  iso__set_message(msg, n, ISO_EIO, "cannot write %s: %s", j->path,
-          err ? strerror(err) : "input/output error");
+  if (!failed && j->finish_msg[0])
+    iso__set_message(msg, n, ISO_EIO, "%s", j->finish_msg);
+  else
+    iso__set_message(msg, n, ISO_EIO, "cannot write %s: %s", j->path,
+                     err ? strerror(err) : "input/output error");
 }
 
 /* Writes the pending lines (caller holds the mutex; no append in flight:
@@ -484,120 +640,253 @@ iso_status iso__journal_flush(iso_journal *j)
   return st;
 }
 
-/* One results file: n spans of the journal (one per case, in case order)
- * plus a newline each, written to DIR/name through a temporary file; head
- * (may be NULL) first. */
+/* ---- the results, from the journal ------------------------------------------ */
+
+/* A line appended since the journal was opened, found at the finish. */
+static void locate_line(void *ctx, uint64_t off, size_t len, size_t index, int outcome)
+{
+  iso_journal *j = ctx;
+  (void)outcome;
+  if (j->line_len[index])
+    return; /* a duplicate (see iso__journal_open): the first counts */
+  j->line_off[index] = off;
+  j->line_len[index] = len;
+  j->located++;
+}
+
+/* A JOURNAL_READ window on the journal, read with pread(). */
+typedef struct jwindow {
+  int fd;
+  char *buf;   /* [JOURNAL_READ] */
+  uint64_t at; /* file offset of buf[0] */
+  size_t have; /* bytes in buf */
+} jwindow;
+
+/* Bytes [off, off + n) of the journal (n <= JOURNAL_READ) through the
+ * window, which is read anew when they are not in it: from off, or a
+ * little before it for a step back (the lines of two threads' batches
+ * interleave, so case order steps back a batch now and then).  NULL with
+ * errno set on a read error, errno 0 when the file is shorter. */
+static const char *window_get(jwindow *w, uint64_t off, size_t n)
+{
+  if (off >= w->at && off - w->at + n <= w->have)
+    return w->buf + (off - w->at);
+  uint64_t back = off < w->at ? JOURNAL_READ / 8 : 0;
+  if (back > off)
+    back = off;
+  if (n > JOURNAL_READ - back)
+    back = 0;
+  w->at = off - back;
+  w->have = 0;
+  while (w->have < JOURNAL_READ) {
+    ssize_t r = pread(w->fd, w->buf + w->have, JOURNAL_READ - w->have,
+                      (off_t)(w->at + w->have));
+    if (r < 0 && errno == EINTR)
+      continue;
+    if (r < 0)
+      return NULL;
+    if (r == 0)
+      break;
+    w->have += (size_t)r;
+  }
+  if (back + n > w->have) {
+    errno = 0;
+    return NULL;
+  }
+  return w->buf + back;
+}
+
+/* One results file, written from the journal by its own thread: part 0
+ * the CSV row of each line, 1 its JSON object, each with a newline, in
+ * case order; head (may be NULL) first.  The caller opened of and ends it
+ * (iso_outfile_end), after the thread has written and synced it. */
 typedef struct results_file {
   const iso_journal *j;
-  const char *name, *head, *base;
-  const size_t *off, *len;
-  iso_status status; /* OUT */
+  int part;
+  const char *head;
+  iso_outfile *of;
+  char *iobuf;   /* of's stream buffer: freed once of is ended */
+  int read_err;  /* OUT: reading the journal failed (errno, or -1: it changed) */
+  int write_err; /* OUT: writing or syncing of failed (errno, or -1) */
 } results_file;
 
-static iso_status write_results(const iso_journal *j, const char *name, const char *head,
-                                const char *base, const size_t *off, const size_t *len)
+/* Copies the part of the line at off, len (a good line) to f through w,
+ * in pieces of at most JOURNAL_READ bytes.  0, or -1 with r's error set. */
+static int copy_part(results_file *r, jwindow *w, FILE *f, uint64_t off, size_t len)
 {
-  iso_outfile *of;
-  iso_status st = iso_outdir_begin(j->od, name, &of);
-  if (st != ISO_OK)
+  size_t body = len - LINE_TAIL; /* the JSON ends at the last tab */
+  int tabs = 0;                  /* the head has two, the CSV row ends at the third */
+  for (size_t done = 0; done < body;) {
+    size_t n = body - done < JOURNAL_READ ? body - done : JOURNAL_READ;
+    const char *p = window_get(w, off + done, n);
+    if (!p) {
+      r->read_err = errno ? errno : -1;
+      return -1;
+    }
+    size_t k = 0;
+    while (k < n && tabs < 3) {
+      const char *t = memchr(p + k, '\t', n - k);
+      size_t upto = t ? (size_t)(t - p) : n;
+      if (tabs == 2 && r->part == 0 && fwrite(p + k, 1, upto - k, f) != upto - k)
+        goto write_failed;
+      k = t ? upto + 1 : n;
+      tabs += t != NULL;
+    }
+    if (k < n && r->part == 1 && fwrite(p + k, 1, n - k, f) != n - k)
+      goto write_failed;
+    done += n;
+    if (tabs == 3 && r->part == 0)
+      break; /* the rest is the JSON object */
+  }
+  if (tabs < 3) {
+    r->read_err = -1; /* not the line it was */
+    return -1;
+  }
+  if (fputc('\n', f) == EOF)
+    goto write_failed;
+  return 0;
+write_failed:
+  r->write_err = errno ? errno : -1;
+  return -1;
+}
+
+static void *write_results(void *arg)
+{
+  results_file *r = arg;
+  const iso_journal *j = r->j;
+  FILE *f = iso_outfile_stream(r->of);
+  jwindow w = {j->fd, malloc(JOURNAL_READ), 0, 0};
+  if (!w.buf || !f) {
+    r->write_err = ENOMEM;
+    free(w.buf);
+    return NULL;
+  }
+  if ((r->iobuf = malloc(JOURNAL_READ)))
+    setvbuf(f, r->iobuf, _IOFBF, JOURNAL_READ);
+  errno = 0;
+  if (r->head && (fputs(r->head, f) == EOF || fputc('\n', f) == EOF))
+    r->write_err = errno ? errno : -1;
+  for (size_t i = 0; i < j->n && !r->write_err; i++)
+    if (copy_part(r, &w, f, j->line_off[i], j->line_len[i]) != 0)
+      break;
+  /* Written and synced here, so that the two files' syncs overlap; the
+   * caller's iso_outfile_end() then has nothing left to wait for. */
+  errno = 0;
+  if (!r->write_err && !r->read_err &&
+      (fflush(f) != 0 || fdatasync(iso_outfile_fd(r->of)) != 0))
+    r->write_err = errno ? errno : -1;
+  free(w.buf);
+  return NULL;
+}
+
+/* The finish's failure as a sentence, into j->finish_msg (the first one
+ * stays); returns st. */
+static iso_status finish_failed(iso_journal *j, iso_status st, const char *fmt, ...)
+    ISO_PRINTF(3, 4);
+static iso_status finish_failed(iso_journal *j, iso_status st, const char *fmt, ...)
+{
+  if (j->finish_msg[0])
     return st;
-  FILE *f = iso_outfile_stream(of);
-  static const size_t bufsize = (size_t)1 << 20;
-  char *iobuf = malloc(bufsize);
-  if (iobuf)
-    setvbuf(f, iobuf, _IOFBF, bufsize);
-  if (head) {
-    fputs(head, f);
-    fputc('\n', f);
-  }
-  for (size_t i = 0; i < j->n; i++) {
-    fwrite(base + off[i], 1, len[i], f);
-    fputc('\n', f);
-  }
-  st = iso_outfile_end(of, 1);
-  free(iobuf);
+  va_list ap;
+  va_start(ap, fmt);
+  vsnprintf(j->finish_msg, sizeof j->finish_msg, fmt, ap);
+  va_end(ap);
   return st;
 }
 
-static void *write_results_thread(void *arg)
+static const char *err_text(int err) { return err > 0 ? strerror(err) : "input/output error"; }
+
+/* Ends r's file (kept when every step went well) and says why not. */
+static iso_status end_results(iso_journal *j, results_file *r, const char *name, int keep)
 {
-  results_file *r = arg;
-  r->status = write_results(r->j, r->name, r->head, r->base, r->off, r->len);
-  return NULL;
+  const char *dir = iso_outdir_path(j->od);
+  if (r->read_err) {
+    iso_outfile_end(r->of, 0);
+    return r->read_err > 0 ? finish_failed(j, ISO_EIO, "cannot read %s: %s", j->path,
+                                           strerror(r->read_err))
+                           : finish_failed(j, ISO_EIO, "%s changed while the results were "
+                                                       "written from it", j->path);
+  }
+  if (r->write_err) {
+    iso_outfile_end(r->of, 0);
+    return r->write_err == ENOMEM ? finish_failed(j, ISO_ENOMEM, "out of memory writing %s/%s",
+                                                  dir, name)
+                                  : finish_failed(j, ISO_EIO, "cannot write %s/%s: %s", dir,
+                                                  name, err_text(r->write_err));
+  }
+  iso_status st = iso_outfile_end(r->of, keep);
+  if (keep && st != ISO_OK)
+    finish_failed(j, st, "%s", iso_outdir_message(j->od));
+  return keep ? st : ISO_OK;
 }
 
 iso_status iso__journal_finish(iso_journal *j, const iso_sweep *s)
 {
   if (!j || !s)
     return ISO_EINVAL;
+  j->finish_msg[0] = '\0';
   iso_status st = iso__journal_flush(j);
   if (st != ISO_OK)
     return st;
   if (iso__journal_count(j) != j->n)
-    return ISO_EINVAL;
-  struct stat sb;
-  if (fstat(j->fd, &sb) != 0)
-    return ISO_EIO;
-  size_t size = (size_t)sb.st_size;
-  size_t *off = calloc((j->n ? j->n : 1) * 4, sizeof *off);
-  if (!off)
-    return ISO_ENOMEM;
-  size_t *csv_off = off, *csv_len = off + j->n, *json_off = off + 2 * j->n,
-         *json_len = off + 3 * j->n;
-  size_t mapped = 0;
-  char *map = map_all(j->fd, &mapped);
-  if (!map || mapped != size) {
-    if (map)
-      unmap_all(map, mapped);
-    free(off);
-    return ISO_EIO;
+    return finish_failed(j, ISO_EINVAL, "%s: %zu of %zu cases are finished", j->path,
+                         iso__journal_count(j), j->n);
+  /* Where each case's line is (the journal holds them in the order they
+   * finished): the lines found when the journal was opened are located,
+   * those this run appended are looked for now.  Then the two files at
+   * once, each read in case order. */
+  char *head = iso__sweep_csv_header(s);
+  if (!head || (!j->line_len && locate_alloc(j) != 0)) {
+    st = finish_failed(j, ISO_ENOMEM, "out of memory writing the results in %s",
+                       iso_outdir_path(j->od));
+    goto done;
   }
-  /* Each case's line, in case order (the journal holds them in the order
-   * they finished). */
-  unsigned char *seen = calloc(j->n ? j->n : 1, 1);
-  size_t found = 0, pos = 0;
-  st = seen ? ISO_OK : ISO_ENOMEM;
-  while (st == ISO_OK && pos < size) {
-    const char *nl = memchr(map + pos, '\n', size - pos);
-    jline L;
-    if (!nl || parse_line(map + pos, (size_t)(nl - map) + 1 - pos, j->n, 0, &L) != 0) {
-      st = ISO_EIO; /* the file changed under us */
-      break;
-    }
-    if (seen[L.index]) { /* a duplicate (see iso__journal_open): the first counts */
-      pos = (size_t)(nl - map) + 1;
-      continue;
-    }
-    seen[L.index] = 1;
-    found++;
-    csv_off[L.index] = (size_t)(L.csv - map);
-    csv_len[L.index] = L.csv_len;
-    json_off[L.index] = (size_t)(L.json - map);
-    json_len[L.index] = L.json_len;
-    pos = (size_t)(nl - map) + 1;
+  uint64_t good_end = 0;
+  int scanned = scan_lines(j->fd, j->located_end, j->n, 0, locate_line, j, &good_end);
+  if (scanned < 0) {
+    st = errno == ENOMEM ? finish_failed(j, ISO_ENOMEM, "out of memory reading %s", j->path)
+                         : finish_failed(j, ISO_EIO, "cannot read %s: %s", j->path,
+                                         strerror(errno));
+    goto done;
   }
-  if (st == ISO_OK && found != j->n)
-    st = ISO_EIO;
-  /* The two files at once: each is mostly copying and its fsync. */
-  char *head = st == ISO_OK ? iso__sweep_csv_header(s) : NULL;
-  if (st == ISO_OK && !head)
-    st = ISO_ENOMEM;
+  j->located_end = good_end;
+  /* Every case located: what follows (a line another run is writing,
+   * after DIR/.lock was removed under this one) is not needed. */
+  if (j->located != j->n) {
+    st = finish_failed(j, ISO_EIO, "%s changed while the results were written from it",
+                       j->path);
+    goto done;
+  }
+  results_file r[2] = {{j, 0, head, NULL, NULL, 0, 0}, {j, 1, NULL, NULL, NULL, 0, 0}};
+  static const char *const names[2] = {"results.csv", "results.jsonl"};
+  for (int k = 0; k < 2 && st == ISO_OK; k++)
+    if ((st = iso_outdir_begin(j->od, names[k], &r[k].of)) != ISO_OK)
+      finish_failed(j, st, "%s", iso_outdir_message(j->od));
   if (st == ISO_OK) {
-    results_file jr = {j, "results.jsonl", NULL, map, json_off, json_len, ISO_OK};
     pthread_t t;
-    int threaded = pthread_create(&t, NULL, write_results_thread, &jr) == 0;
-    st = write_results(j, "results.csv", head, map, csv_off, csv_len);
+    int threaded = pthread_create(&t, NULL, write_results, &r[1]) == 0;
+    write_results(&r[0]);
     if (threaded)
       pthread_join(t, NULL);
     else
-      write_results_thread(&jr);
-    if (st == ISO_OK)
-      st = jr.status;
+      write_results(&r[1]);
   }
-  unmap_all(map, size);
+  /* Both ended, kept only when both were written (a failure drops the
+   * other file too); the first failure is told. */
+  int keep = st == ISO_OK;
+  for (int k = 0; k < 2; k++)
+    keep = keep && !r[k].read_err && !r[k].write_err;
+  for (int k = 0; k < 2; k++) {
+    if (!r[k].of)
+      continue;
+    iso_status e = end_results(j, &r[k], names[k], keep && st == ISO_OK);
+    if (st == ISO_OK && e != ISO_OK)
+      st = e;
+  }
+  free(r[0].iobuf);
+  free(r[1].iobuf);
+done:
   free(head);
-  free(seen);
-  free(off);
   return st;
 }
 
@@ -615,6 +904,8 @@ void iso__journal_close(iso_journal *j)
   free(j->pending);
   free(j->spare);
   free(j->state);
+  free(j->line_off);
+  free(j->line_len);
   free(j);
 }
 
@@ -626,4 +917,140 @@ void iso__journal_sync_elsewhere(iso_journal *j, int on)
   pthread_mutex_lock(&j->mu);
   j->sync_elsewhere = on;
   pthread_mutex_unlock(&j->mu);
+}
+
+/* ---- the size of a run (iso_sweep_estimate(), isolayout/sweep_run.h) ------------ */
+
+/* Every number is taken to be ISO_SWEEP_VALUE_WIDTH bytes wide; the text
+ * around the numbers (names, keys, punctuation) is counted exactly as
+ * sweep_run.c writes it, for a case that misses its first goal (the
+ * reason "goals not met: 1 KIND"), or an ok one without goals. */
+#define LIT(s) (sizeof(s) - 1)
+
+/* Bytes of a JSON string of s as the rows write it: quoted, '"' and '\\'
+ * escaped, control bytes turned into spaces. */
+static uint64_t json_text_len(const char *s)
+{
+  uint64_t n = 2;
+  for (; *s; s++)
+    n += 1 + (*s == '"' || *s == '\\');
+  return n;
+}
+
+/* ", \"name\": " */
+static uint64_t json_key_len(const char *s) { return LIT(", ") + json_text_len(s) + LIT(": "); }
+
+static uint64_t digits(uint64_t v)
+{
+  uint64_t n = 1;
+  while (v >= 10) {
+    v /= 10;
+    n++;
+  }
+  return n;
+}
+
+/* The digits of 0, 1, ..., n - 1 together. */
+static uint64_t index_digits(uint64_t n)
+{
+  uint64_t total = 0, lo = 0, hi = 10, d = 1;
+  while (lo < n) {
+    uint64_t top = hi < n ? hi : n;
+    total += (top - lo) * d;
+    if (hi > UINT64_MAX / 10)
+      break;
+    lo = hi;
+    hi *= 10;
+    d++;
+  }
+  return total;
+}
+
+static uint64_t add_sat(uint64_t a, uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
+static uint64_t mul_sat(uint64_t a, uint64_t b)
+{
+  return a && b > UINT64_MAX / a ? UINT64_MAX : a * b;
+}
+
+iso_status iso_sweep_estimate(const iso_sweep *s, iso_sweep_size *out)
+{
+  if (!s || !out)
+    return ISO_EINVAL;
+  memset(out, 0, sizeof *out);
+  const uint64_t W = ISO_SWEEP_VALUE_WIDTH;
+  const iso_problem *p = iso_sweep_base(s);
+  const iso_design *d = iso_problem_design(p);
+  iso_sweep_action act = iso_sweep_get_action(s);
+  unsigned outputs = iso__sweep_outputs(s);
+  size_t n_col = iso_sweep_column_count(s);
+  size_t n_goals = d ? iso_design_goal_count(d) : 0;
+  /* case (digits counted below), outcome, reason */
+  const char *outcome = n_goals ? "unmet" : "ok";
+  char reason[64] = "";
+  if (n_goals)
+    snprintf(reason, sizeof reason, "goals not met: 1 %s",
+             iso_goal_kind_name(iso_design_goal(d, 0)->kind));
+  uint64_t csv = LIT(",") + strlen(outcome) + LIT(",") + strlen(reason);
+  uint64_t json = LIT("{\"case\": ") + LIT(", \"outcome\": \"") + strlen(outcome) +
+                  LIT("\", \"reason\": ") + json_text_len(reason);
+  /* parameters */
+  csv += n_col * (1 + W);
+  json += LIT(", \"parameters\": {") + n_col * W + LIT("}");
+  for (size_t c = 0; c < n_col; c++)
+    json += json_key_len(iso_sweep_column_name(s, c)) - (c ? 0 : LIT(", "));
+  /* frequencies, objective, goals */
+  if (outputs & ISO__SWEEP_OUT_FREQUENCIES) {
+    csv += 6 * (1 + W);
+    json += LIT(", \"frequencies_hz\": [") + 6 * W + 5 * LIT(", ") + LIT("]");
+  }
+  if (outputs & ISO__SWEEP_OUT_OBJECTIVE) {
+    csv += 1 + W;
+    json += LIT(", \"objective\": ") + W;
+  }
+  if (outputs & ISO__SWEEP_OUT_GOALS) {
+    csv += 2 * (1 + digits(n_goals));
+    json += LIT(", \"goals_met\": ") + digits(n_goals) + LIT(", \"goals\": [") + LIT("]");
+    for (size_t g = 0; g < n_goals; g++)
+      json += (g ? LIT(", ") : 0) + LIT("{\"kind\": \"") +
+              strlen(iso_goal_kind_name(iso_design_goal(d, g)->kind)) +
+              LIT("\", \"satisfied\": true, \"value\": ") + W + LIT(", \"margin\": ") + W +
+              LIT("}");
+  }
+  /* optimize: evaluations and the best point */
+  if (act == ISO_SWEEP_OPTIMIZE && d && (outputs & ISO__SWEEP_OUT_VARIABLES)) {
+    size_t n_var = iso_design_variable_count(d);
+    uint64_t ev = digits(iso_design_settings(d)->max_evaluations);
+    csv += 1 + ev + n_var * (1 + W);
+    json += LIT(", \"evaluations\": ") + ev + LIT(", \"variables\": {") + n_var * W + LIT("}");
+    for (size_t v = 0; v < n_var; v++)
+      json += json_key_len(iso_design_variable(d, v)->name) - (v ? 0 : LIT(", "));
+  }
+  /* response: per environment max sway, max load and the CG's six values */
+  if (act == ISO_SWEEP_RESPONSE) {
+    size_t n_env = iso_problem_environment_count(p);
+    json += LIT(", \"environments\": {") + LIT("}");
+    for (size_t e = 0; e < n_env; e++) {
+      csv += 8 * (1 + W);
+      json += json_key_len(iso_problem_environment(p, e)->name) - (e ? 0 : LIT(", ")) +
+              LIT("{\"max_sway\": ") + W + LIT(", \"max_load\": ") + W + LIT(", \"cg\": [") +
+              6 * W + 5 * LIT(", ") + LIT("]}");
+    }
+  }
+  json += LIT("}");
+  /* The files: a journal line is "<i>\t<o>\t<csv>\t<json>\t<16 hex>\n"; the
+   * results hold the row and the object with a newline each, and the
+   * CSV its header.  The case index is in the line three times. */
+  uint64_t n = iso_sweep_case_count(s), dg = index_digits(n);
+  char *head = iso__sweep_csv_header(s);
+  if (!head)
+    return ISO_ENOMEM;
+  uint64_t head_len = strlen(head) + 1;
+  free(head);
+  out->cases = (size_t)n;
+  out->row_bytes = csv + 1 + json + 1;
+  out->journal = add_sat(mul_sat(n, csv + json + LIT("\t0\t\t\t") + 16 + 1), mul_sat(3, dg));
+  out->csv = add_sat(add_sat(head_len, mul_sat(n, csv + 1)), dg);
+  out->jsonl = add_sat(mul_sat(n, json + 1), dg);
+  out->total = add_sat(add_sat(out->journal, out->csv), out->jsonl);
+  return ISO_OK;
 }

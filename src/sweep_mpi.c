@@ -580,9 +580,8 @@ iso_status iso_sweep_run_mpi(const iso_sweep *s, const char *dir,
     if (st == ISO_OK && stats->done == c.count) {
       stats->interrupted = 0; /* a stop that came after the last case */
       st = iso__journal_finish(c.j, s);
-      if (st != ISO_OK)
-        set_message(message, message_size, "cannot write the results in %s: %s", dir,
-                    iso_strerror(st));
+      if (st != ISO_OK) /* "cannot write DIR/results.csv: No space left on device" */
+        iso__journal_error_message(c.j, message, message_size);
     } else if (st == ISO_OK) {
       st = ISO_EINTERRUPTED;
       stats->interrupted = 1;

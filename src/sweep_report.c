@@ -155,6 +155,9 @@ static char *read_file(const char *path, size_t *len)
   return buf;
 }
 
+/* DIR/results.csv into t.  ISO_OK; ISO_ENOTFOUND (no such file), ISO_EIO
+ * (it cannot be read), ISO_EPARSE (it is not a sweep's results: its header
+ * or a row), ISO_ENOMEM; msg says which. */
 static iso_status load_table(const char *dir, table *t, char *msg, size_t msz)
 {
   char path[1200];
@@ -163,8 +166,9 @@ static iso_status load_table(const char *dir, table *t, char *msg, size_t msz)
   size_t len = 0;
   char *text = read_file(path, &len);
   if (!text) {
-    snprintf(msg, msz, "cannot read %s: %s", path, strerror(errno));
-    return ISO_EIO;
+    int err = errno;
+    snprintf(msg, msz, "cannot read %s: %s", path, strerror(err));
+    return err == ENOENT || err == ENOTDIR ? ISO_ENOTFOUND : err == ENOMEM ? ISO_ENOMEM : ISO_EIO;
   }
   iso_status st = ISO_ENOMEM;
   const char *p = text, *end = text + len;
@@ -189,7 +193,7 @@ static iso_status load_table(const char *dir, table *t, char *msg, size_t msz)
       goto done;
     t->n_cols++;
   }
-  st = ISO_EIO;
+  st = ISO_EPARSE;
   if (t->n_cols < 4 || strcmp(t->names[0], "case") || strcmp(t->names[1], "outcome") ||
       strcmp(t->names[2], "reason")) {
     snprintf(msg, msz, "%s is not a sweep's results (header)", path);
@@ -214,7 +218,7 @@ static iso_status load_table(const char *dir, table *t, char *msg, size_t msz)
   t->v = malloc((rows ? rows : 1) * (t->n_num ? t->n_num : 1) * sizeof *t->v);
   if (!t->idx || !t->outcome || !t->reason || !t->v)
     goto done;
-  st = ISO_EIO;
+  st = ISO_EPARSE;
   while (p < end && t->n_rows < rows) {
     size_t r = t->n_rows;
     int last = 0;
@@ -602,14 +606,88 @@ static void pictures(FILE *md, iso_outdir *od, const table *t)
 
 /* ---- baseline ------------------------------------------------------------------------ */
 
-static iso_status baseline(FILE *md, iso_outdir *od, const char *bdir, const table *t,
-                           iso_sweep_summary *sum, char *msg, size_t msz)
+/* Which sweep the baseline directory's sweep.id names, against this one
+ * (rows: the cases in its results.csv), into *out with a warning sentence
+ * when it is not this sweep's. */
+static void baseline_identity(const iso_sweep *s, const char *bdir, size_t rows,
+                              iso_sweep_baseline *out)
+{
+  memset(out, 0, sizeof *out);
+  out->cases = rows;
+  char path[1200], text[256];
+  snprintf(path, sizeof path, "%s/sweep.id", bdir);
+  FILE *f = fopen(path, "rb");
+  size_t len = f ? fread(text, 1, sizeof text - 1, f) : 0;
+  if (f)
+    fclose(f);
+  text[len] = '\0';
+  out->has_id = sscanf(text, "isolayout sweep\nfingerprint %llx\ncases %zu", &out->fingerprint,
+                       &out->id_cases) == 2;
+  size_t n = iso_sweep_case_count(s);
+  unsigned long long fp = (unsigned long long)iso_sweep_fingerprint(s);
+  int same_sweep = out->has_id && out->fingerprint == fp && out->id_cases == n;
+  out->same = same_sweep && rows == n;
+  if (out->same)
+    return;
+  char counts[128] = "";
+  if (rows != n)
+    snprintf(counts, sizeof counts, "; it holds %zu case%s, this sweep %zu", rows,
+             rows == 1 ? "" : "s", n);
+  if (!out->has_id)
+    snprintf(out->warning, sizeof out->warning,
+             "%.600s has no sweep.id: which sweep made it cannot be told%s; its cases are "
+             "compared with this run's by case number all the same",
+             bdir, counts);
+  else if (!same_sweep)
+    snprintf(out->warning, sizeof out->warning,
+             "%.600s was made by a different sweep (sweep.id fingerprint %016llx, %zu cases; "
+             "this sweep %016llx, %zu cases: the sweep file or its base problem differ)%s; "
+             "its cases are compared with this run's by case number all the same",
+             bdir, out->fingerprint, out->id_cases, fp, n, counts);
+  else
+    snprintf(out->warning, sizeof out->warning,
+             "%.600s is this sweep's, but%s; its cases are compared with this run's by case "
+             "number all the same",
+             bdir, counts + 1);
+}
+
+iso_status iso_sweep_baseline_check(const iso_sweep *s, const char *baseline_dir,
+                                    iso_sweep_baseline *out, char *message, size_t message_size)
+{
+  char dummy[8];
+  if (!message || message_size == 0) {
+    message = dummy;
+    message_size = sizeof dummy;
+  }
+  message[0] = '\0';
+  iso_sweep_baseline local, *b = out ? out : &local;
+  memset(b, 0, sizeof *b);
+  if (!s || !baseline_dir || !*baseline_dir) {
+    snprintf(message, message_size, "no sweep or no baseline directory");
+    return ISO_EINVAL;
+  }
+  table t;
+  iso_status st = load_table(baseline_dir, &t, message, message_size);
+  if (st == ISO_ENOTFOUND)
+    snprintf(message, message_size, "no results.csv in %.600s (%s)", baseline_dir,
+             "is it the directory of an earlier sweep run?");
+  if (st != ISO_OK)
+    return st;
+  baseline_identity(s, baseline_dir, t.n_rows, b);
+  table_free(&t);
+  return ISO_OK;
+}
+
+static iso_status baseline(FILE *md, iso_outdir *od, const iso_sweep *s, const char *bdir,
+                           const table *t, iso_sweep_summary *sum, char *msg, size_t msz)
 {
   table b;
   iso_status st = load_table(bdir, &b, msg, msz);
   if (st != ISO_OK)
     return st;
   sum->have_baseline = 1;
+  iso_sweep_baseline id;
+  baseline_identity(s, bdir, b.n_rows, &id);
   /* Both tables are in case order; walk them together. */
   iso_outfile *of;
   st = iso_outdir_begin(od, "baseline_changes.csv", &of);
@@ -625,6 +703,11 @@ static iso_status baseline(FILE *md, iso_outdir *od, const char *bdir, const tab
   fprintf(md, "Baseline: `");
   md_text(md, bdir);
   fprintf(md, "` (%zu cases; this run %zu).\n\n", b.n_rows, t->n_rows);
+  if (!id.same) {
+    fprintf(md, "**Warning:** ");
+    md_text(md, id.warning);
+    fprintf(md, ".\n\n");
+  }
   size_t i = 0, k = 0, listed = 0;
   while (i < t->n_rows || k < b.n_rows) {
     if (k >= b.n_rows || (i < t->n_rows && t->idx[i] < b.idx[k])) {
@@ -644,10 +727,10 @@ static iso_status baseline(FILE *md, iso_outdir *od, const char *bdir, const tab
       fprintf(f, "%zu,%s,%s,", t->idx[i], outcome_names[was], outcome_names[now]);
       const char *r = t->reason[i] ? t->reason[i] : "";
       fputc('"', f);
-      for (const char *s = r; *s; s++) {
-        if (*s == '"')
+      for (const char *q = r; *q; q++) {
+        if (*q == '"')
           fputc('"', f);
-        fputc(*s, f);
+        fputc(*q, f);
       }
       fputs("\"\n", f);
       if (listed++ == 0)
@@ -856,7 +939,7 @@ static iso_status report_locked(iso_outdir *od, const iso_sweep *s, const char *
   table t;
   iso_status st = load_table(dir, &t, message, message_size);
   if (st != ISO_OK)
-    return st;
+    return st == ISO_ENOTFOUND || st == ISO_EPARSE ? ISO_EIO : st;
   /* This run's parameters are the sweep's columns (a run without the
    * frequency columns has no "f1" to end them). */
   size_t np = iso_sweep_column_count(s);
@@ -905,7 +988,7 @@ static iso_status report_locked(iso_outdir *od, const iso_sweep *s, const char *
   outcome_by_parameter(f, &t);
   common_reasons(f, &t);
   if (baseline_dir) {
-    st = baseline(f, od, baseline_dir, &t, sum, message, message_size);
+    st = baseline(f, od, s, baseline_dir, &t, sum, message, message_size);
     if (st != ISO_OK) {
       iso_outfile_end(of, 0);
       goto done;
@@ -917,5 +1000,7 @@ static iso_status report_locked(iso_outdir *od, const iso_sweep *s, const char *
 done:
   free(scratch);
   table_free(&t);
-  return st;
+  /* A results.csv missing or not a sweep's is a file that cannot be read
+   * (the contract of iso_sweep_report()). */
+  return st == ISO_ENOTFOUND || st == ISO_EPARSE ? ISO_EIO : st;
 }

@@ -1479,9 +1479,8 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
   int streamed = ordered_end(&c, status == ISO_OK) == 0;
   if (status == ISO_OK && !streamed) {
     status = iso__journal_finish(j, s);
-    if (status != ISO_OK)
-      iso__set_message(st->message, sizeof st->message, status, "cannot write the results in %s: %s",
-              dir, iso_strerror(status));
+    if (status != ISO_OK) /* "cannot write DIR/results.csv: No space left on device" */
+      iso__journal_error_message(j, st->message, sizeof st->message);
   } else if (!st->message[0] && status == ISO_EIO) {
     iso__journal_error_message(j, st->message, sizeof st->message);
   } else if (!st->message[0]) {

@@ -11,6 +11,7 @@ set(ISO_SWEEP_PLAN_CASES
   tolerance_normal_stats
   tolerance_uniform_bounds
   tolerance_equals_file
+  tolerance_diagnostics_positioned
   negative_stiffness_fails
   column_twice
   limits_and_damping

@@ -21,7 +21,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 # ring.yaml: 1000 mounts on an ellipse under the CG; kill.yaml: mass and
 # kz drawn on a latin hypercube, every case scored on the band and
 # separation goals (mixed outcomes).
-awk -v n=1000 'BEGIN {
+ring() { # N: a ring of N mounts on stdout
+awk -v n="$1" 'BEGIN {
   print "units: SI"
   print "body: {mass: 40, inertia: {Jx: 2.1, Jy: 2.5, Jz: 3.2}, cg: [0.01, -0.02, 0.05]}"
   print "isolators:"
@@ -35,7 +36,9 @@ awk -v n=1000 'BEGIN {
   print "  goals:"
   print "    - {band: {modes: all, min_hz: 20, max_hz: 58}}"
   print "    - {separation: {min_ratio: 1.015}}"
-}' >ring.yaml
+}'
+}
+ring 1000 >ring.yaml
 write_sweep() { # FILE SEED CASES
   printf 'base: ring.yaml\naction: modes\nplan: latin_hypercube\nsamples: %s\nseed: %s\nparameters:\n  - {field: body.mass, range: {from: 30, to: 50}}\n  - {field: "*.kz", range: {from: 1000, to: 2500}}\n' "$3" "$2" >"$1"
 }
@@ -250,7 +253,8 @@ check_only)
   "$bin" sweep kill.yaml --check --out chk >out 2>err
   st=$?
   [ $st -eq 0 ] || fail "--check: exit $st: $(cat err)"
-  [ "$(cat out)" = "kill.yaml: ok ($n cases)" ] || fail "--check stdout: $(cat out)"
+  grep -q "^kill.yaml: ok ($n cases; journal and results about [0-9.]* MB)$" out && [ "$(wc -l <out)" -eq 1 ] ||
+    fail "--check stdout: $(cat out)"
   [ ! -e chk ] || fail "--check created the output directory"
   printf 'base: ring.yaml\naction: modes\nplan: grid\nparameters:\n  - {field: body.mass, values: [1, 2]}\n  - {field: nosuch.kz, values: [1]}\n' >bad.yaml
   "$bin" sweep bad.yaml --check >out 2>err
@@ -302,6 +306,147 @@ tolerance)
   [ $? -eq 2 ] && grep -q "different sweep" err || fail "a changed tolerance was not refused: $(cat err)"
   "$bin" tolerance "$root/results/avionics_box_si/best.yaml" --samples 600 >out 2>err
   [ $? -eq 2 ] && grep -q -- "missing --relative" err || fail "no --relative: $(cat err)" ;;
+size_refused_over_limit)
+  # A sweep of 10^8 cases (some 155 GB of journal and results) is refused
+  # by --check and by a run, before anything is written: exit 2 with the
+  # estimate and the ways on.  --yes lets it through (tried with --check
+  # only).  So is a tolerance study of 140,000 isolators at the default
+  # 1000 samples (some 44 GB: a row of 420,000 stiffnesses per case).
+  sed 's/^samples: 3000$/samples: 100000000/; s/latin_hypercube/monte_carlo/' kill.yaml >huge.yaml
+  for args in "--check" "--out big"; do
+    # shellcheck disable=SC2086
+    "$bin" sweep huge.yaml $args >out 2>err
+    st=$?
+    [ $st -eq 2 ] || fail "sweep huge.yaml $args: exit $st, expected 2: $(cat err)"
+    [ ! -s out ] || fail "sweep huge.yaml $args: stdout: $(cat out)"
+    [ "$(wc -l <err)" -eq 1 ] &&
+      grep -q "^isolayout sweep: error: huge.yaml: 100000000 cases would write about [0-9.]* GB ([0-9.]* GB journal, [0-9.]* GB results.csv, [0-9.]* GB results.jsonl), over the 10 GB limit; run it with --yes to write it all the same (or set the limit with --max-bytes SIZE), or make it smaller (fewer samples" err ||
+      fail "sweep huge.yaml $args: stderr: $(cat err)"
+  done
+  [ ! -e big ] || fail "a refused run made its directory"
+  "$bin" sweep huge.yaml --check --yes >out 2>err || fail "--check --yes: $(cat err)"
+  grep -q "^huge.yaml: ok (100000000 cases; journal and results about 1[0-9][0-9] GB)$" out ||
+    fail "--check --yes: $(cat out)"
+  ring 140000 >big_ring.yaml
+  "$bin" tolerance big_ring.yaml --relative 0.1 --out tol >out 2>err
+  st=$?
+  [ $st -eq 2 ] || fail "tolerance of 140000 isolators: exit $st, expected 2: $(cat err)"
+  grep -q "^isolayout tolerance: error: big_ring.yaml: 1000 cases would write about 4[0-9.]* GB (.*), over the 10 GB limit; run it with --yes .* (fewer --samples)$" err ||
+    fail "tolerance of 140000 isolators: $(cat err)"
+  [ ! -e tol ] || fail "a refused tolerance study made its directory" ;;
+size_outputs_shrink)
+  # Under a limit of 3 MB (--max-bytes) the 3000-case sweep (about 4.6 MB)
+  # is refused, the same sweep with outputs: [frequencies_hz] fits and
+  # runs (writing less than the limit and about what was announced), and
+  # --yes runs the whole one.
+  "$bin" sweep kill.yaml --max-bytes 3M --out full >out 2>err
+  st=$?
+  [ $st -eq 2 ] && grep -q "over the 3 MB limit" err || fail "over --max-bytes 3M: exit $st: $(cat err)"
+  [ ! -e full ] || fail "a refused run made its directory"
+  cat kill.yaml >few.yaml
+  echo 'outputs: [frequencies_hz]' >>few.yaml
+  "$bin" sweep few.yaml --max-bytes 3M --out few >out 2>err
+  st=$?
+  [ $st -le 1 ] || fail "outputs: [frequencies_hz] under --max-bytes 3M: exit $st: $(cat err)"
+  grep -q "^isolayout sweep: few.yaml: $n cases; journal and results about [0-9.]* MB ([0-9.]* MB journal, [0-9.]* kB results.csv, [0-9.]* kB results.jsonl)$" err ||
+    fail "no estimate at the start: $(cat err)"
+  said=$(sed -n 's/^isolayout sweep: few.yaml: [0-9]* cases; journal and results about \([0-9.]*\) MB.*/\1/p' err)
+  wrote=$(cat few/journal few/results.csv few/results.jsonl | wc -c | tr -d ' ')
+  [ "$wrote" -le 3000000 ] || fail "wrote $wrote bytes, over the 3 MB limit"
+  awk -v s="$said" -v w="$wrote" 'BEGIN { r = s * 1e6 / w; exit !(r > 0.9 && r < 1.1) }' ||
+    fail "announced about $said MB, wrote $wrote bytes"
+  "$bin" sweep kill.yaml --max-bytes 3M --yes --out full >out 2>err
+  st=$?
+  [ $st -eq 1 ] || fail "--yes: exit $st: $(cat err)"
+  [ "$(lines full)" -eq $n ] || fail "--yes: the journal holds $(lines full) lines"
+  "$bin" sweep kill.yaml --max-bytes lots >out 2>err
+  [ $? -eq 2 ] && grep -q -- "--max-bytes needs a size" err || fail "--max-bytes lots: $(cat err)" ;;
+tolerance_errors_positioned)
+  # Every error of `isolayout tolerance` names a place: an argument out of
+  # range is a usage error, a problem file's error its FILE:LINE:COL (1:1
+  # for a file that cannot be read); never FILE:0:0.  A path is a path,
+  # whatever bytes it holds.
+  best=$root/results/avionics_box_si/best.yaml
+  "$bin" tolerance "$best" --relative 0.1 --samples 200000000 --out t >out 2>err
+  st=$?
+  [ $st -eq 2 ] || fail "--samples 2e8: exit $st: $(cat err)"
+  grep -q ':0:0:' err && fail "a 0:0 position: $(cat err)"
+  grep -q '^isolayout tolerance: error: --samples needs an integer in \[1, 10^8\]$' err ||
+    fail "--samples 2e8: $(cat err)"
+  printf 'units: SI\nbody: {mass: 1, inertia: {Jx: 1, Jy: 1, Jz: 1}, cg: [0, 0, 0]}\nisolators: []\n' >bad.yaml
+  "$bin" tolerance bad.yaml --relative 0.1 --out t >out 2>err
+  st=$?
+  [ $st -eq 2 ] && grep -q '^bad.yaml:3:12: error: ' err || fail "bad.yaml: exit $st: $(cat err)"
+  "$bin" tolerance nosuch.yaml --relative 0.1 --out t >out 2>err
+  st=$?
+  [ $st -eq 2 ] && grep -q '^nosuch.yaml:1:1: error: cannot open the file' err || fail "nosuch.yaml: exit $st: $(cat err)"
+  [ ! -e t ] || fail "a refused study made its directory"
+  odd=$(printf 'odd\377"q\\name.yaml')
+  cp "$best" "$odd"
+  "$bin" tolerance "$odd" --relative 0.1 --samples 50 --out t >out 2>err
+  st=$?
+  [ $st -le 1 ] || fail "a path with a 0xff byte, a quote and a backslash: exit $st: $(cat err)"
+  grep -q "^yield [0-9.]* %: [0-9]* of 50 cases" out || fail "no yield: $(cat out)" ;;
+baseline_bad_refused)
+  # --baseline must name a sweep's results: a missing one, a results.csv
+  # that is not a sweep's (its header, a row cut short) or that cannot be
+  # read is refused before the run (exit 2, no output directory).  A
+  # baseline of another sweep is compared, with a warning on stderr and in
+  # summary.md; one of the same sweep without.
+  write_sweep small.yaml 3 1200
+  "$bin" sweep small.yaml --out base >/dev/null 2>&1
+  mkdir hdr cut isdir
+  echo 'name,value' >hdr/results.csv
+  head -c 3000 base/results.csv >cut/results.csv
+  mkdir isdir/results.csv
+  for b in nowhere hdr cut isdir; do
+    case $b in
+    nowhere) want="no results.csv in nowhere" ;;
+    hdr) want="hdr/results.csv is not a sweep's results (header)" ;;
+    cut) want="cut/results.csv: row [0-9]* does not match the header" ;;
+    isdir) want="cannot read isdir/results.csv: Is a directory" ;;
+    esac
+    "$bin" sweep small.yaml --out new --baseline $b >out 2>err
+    st=$?
+    [ $st -eq 2 ] || fail "--baseline $b: exit $st, expected 2: $(cat err)"
+    grep -q "^isolayout sweep: error: --baseline $b: $want" err || fail "--baseline $b: $(cat err)"
+    [ ! -e new ] || fail "--baseline $b: the run went ahead"
+    "$bin" tolerance "$root/results/avionics_box_si/best.yaml" --relative 0.1 --samples 50 --out tnew --baseline $b >out 2>err
+    st=$?
+    [ $st -eq 2 ] && [ ! -e tnew ] || fail "tolerance --baseline $b: exit $st: $(cat err)"
+  done
+  write_sweep other.yaml 4 1200
+  "$bin" sweep other.yaml --out other --baseline base >out 2>err
+  st=$?
+  [ $st -le 1 ] || fail "--baseline of another sweep: exit $st: $(cat err)"
+  grep -q "^isolayout sweep: warning: --baseline base was made by a different sweep (sweep.id fingerprint [0-9a-f]*, 1200 cases; this sweep [0-9a-f]*, 1200 cases" err ||
+    fail "no warning for another sweep's baseline: $(cat err)"
+  grep -q '^\*\*Warning:\*\* base was made by a different sweep' other/summary.md || fail "summary.md has no warning"
+  grep -q "^baseline base: [0-9]* cases\{0,1\} changed outcome" out || fail "not compared: $(cat out)"
+  "$bin" sweep small.yaml --out same --baseline base >out 2>err
+  [ $? -le 1 ] || fail "--baseline of the same sweep: $(cat err)"
+  grep -q 'warning' err && fail "a warning for the same sweep: $(cat err)"
+  grep -q 'Warning' same/summary.md && fail "summary.md warns for the same sweep"
+  : ;;
+results_write_fails)
+  # The results written from the journal (a resumed run) cannot be written
+  # (over the file size limit, SIGXFSZ ignored: EFBIG, as a full disk gives
+  # ENOSPC): exit 3 with the file and the system's reason, not "input/output
+  # error"; no results file or temporary file is left.
+  reference
+  cp -r ref run
+  rm run/results.csv run/results.jsonl
+  ( trap '' XFSZ; ulimit -f 100; exec "$bin" sweep kill.yaml --out run >run.out 2>run.err )
+  st=$?
+  [ $st -eq 3 ] || fail "exit $st, expected 3: $(cat run.err)"
+  grep -q "^isolayout sweep: error: cannot write run/results.csv: File too large$" run.err ||
+    fail "stderr: $(cat run.err)"
+  [ ! -e run/results.csv ] && [ ! -e run/results.jsonl ] || fail "a results file was left"
+  ls -a run | grep -q '\.tmp$' && fail "a temporary file was left: $(ls -a run)"
+  [ ! -e run/.lock ] || fail "the lock file was left"
+  "$bin" sweep kill.yaml --out run >run.out 2>run.err
+  [ $? -eq 1 ] || fail "the run after: $(cat run.err)"
+  same_as_ref run ;;
 *)
   fail "unknown case $case" ;;
 esac

@@ -1,7 +1,8 @@
 # The threaded sweep runner, its journal and report (src/sweep_run.c,
 # src/sweep_report.c), and `isolayout sweep` / `isolayout tolerance` from
 # the command line (tests/sweep_resume.sh: kill -9, power loss, Ctrl-C,
-# --restart, a changed sweep, --check, --baseline, --jobs).  The resume
+# --restart, a changed sweep, --check, --baseline, --jobs, the size limit,
+# tolerance diagnostics, a bad baseline, a results write failure).  The resume
 # cases take a few seconds in a release build; the timeouts leave room for
 # sanitizer builds, several times slower.
 set(ISO_SWEEP_RUN_CASES
@@ -22,6 +23,11 @@ set(ISO_SWEEP_RUN_CASES
   corners_scale_frequencies
   baseline_lists_changed_cases
   pictures_of_a_constant_mode
+  baseline_check_refuses_and_warns
+  estimate_matches_written_bytes
+  estimate_of_a_huge_sweep
+  journal_resume_memory_bounded
+  journal_long_lines
 )
 iso_add_test_program(test_sweep_run SOURCES test_sweep_run.c CASES ${ISO_SWEEP_RUN_CASES})
 foreach(c ${ISO_SWEEP_RUN_CASES})
@@ -40,6 +46,11 @@ set(ISO_SWEEP_CLI_CASES
   jobs_identical
   baseline
   tolerance
+  size_refused_over_limit
+  size_outputs_shrink
+  tolerance_errors_positioned
+  baseline_bad_refused
+  results_write_fails
 )
 foreach(c ${ISO_SWEEP_CLI_CASES})
   add_test(NAME sweep_cli.${c}

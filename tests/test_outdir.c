@@ -338,10 +338,17 @@ static void replace_prunes_the_previous_run(void)
   ASSERT_TRUE(od && iso_outdir_write(od, "a.txt", "1\n", 2) == ISO_OK);
   ASSERT_TRUE(iso_outdir_write(od, "b.txt", "1\n", 2) == ISO_OK);
   ASSERT_EQ_INT(iso_outdir_close(od, 1, NULL, 0), ISO_OK);
-  snprintf(stale, sizeof stale, "%s/.best.yaml.99999.7.tmp", d);
+  /* a killed run's temporary file goes (no process 4999999: past Linux's
+   * largest pid); a live process's stays (this one's) */
+  snprintf(stale, sizeof stale, "%s/.best.yaml.4999999.7.tmp", d);
   write_file(stale, "half a file");
+  char live[1300];
+  snprintf(live, sizeof live, "%s/.report.md.%ld.7.tmp", d, (long)getpid());
+  write_file(live, "being written");
   od = open_ok(d, ISO_OUTDIR_REPLACE);
   ASSERT_TRUE(access(stale, F_OK) != 0);
+  ASSERT_TRUE(access(live, F_OK) == 0);
+  unlink(live);
   ASSERT_TRUE(od && iso_outdir_write(od, "a.txt", "2\n", 2) == ISO_OK);
   ASSERT_EQ_INT(iso_outdir_close(od, 0, NULL, 0), ISO_OK); /* failed */
   ASSERT_TRUE(access(b, F_OK) == 0);

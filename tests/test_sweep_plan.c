@@ -503,6 +503,57 @@ static void tolerance_equals_file(void)
   ASSERT_TRUE(d.line == 1 && d.column == 1 && strstr(d.message, "cannot open") != NULL);
 }
 
+/* Every diagnostic of a tolerance study names a real place: the problem
+ * file at the error's own line and column, or 1:1 (an argument out of
+ * range, a file that cannot be read), never 0:0; and a path that is not
+ * valid YAML text (a 0xff byte, quotes, a backslash) is just a path. */
+static void tolerance_diagnostics_positioned(void)
+{
+  iso_sweep *a = NULL;
+  iso_diag d;
+  ASSERT_EQ_INT(iso_sweep_tolerance(PROBLEMS "seed_example2.yaml", 0.1, 0, 200000000, 1, &a, &d),
+                ISO_EINVAL);
+  ASSERT_TRUE(strstr(d.message, "samples") != NULL);
+  ASSERT_TRUE(d.line == 1 && d.column == 1);
+  ASSERT_EQ_INT(iso_sweep_tolerance(PROBLEMS "seed_example2.yaml", 1.5, 0, 10, 1, &a, &d),
+                ISO_EINVAL);
+  ASSERT_TRUE(d.line == 1 && d.column == 1);
+  /* an error inside the problem: its own position */
+  const char *bad = write_sweep("bad_problem.yaml",
+                                "units: SI\nbody: {mass: 1, inertia: {Jx: 1, Jy: 1, Jz: 1}, "
+                                "cg: [0, 0, 0]}\nisolators: []\n");
+  ASSERT_EQ_INT(iso_sweep_tolerance(bad, 0.1, 0, 10, 1, &a, &d), ISO_EPARSE);
+  ASSERT_TRUE(strcmp(d.file, bad) == 0);
+  ASSERT_EQ_INT(d.line, 3);
+  ASSERT_EQ_INT(d.column, 12);
+  /* paths that YAML would have to quote or cannot hold */
+  static const char *const names[] = {"odd\xff" "name.yaml", "q\"uo\\te.yaml", "tab\tname.yaml"};
+  char src[600];
+  snprintf(src, sizeof src, "%s", PROBLEMS "seed_example2.yaml");
+  FILE *in = fopen(src, "rb");
+  char buf[65536];
+  size_t len = in ? fread(buf, 1, sizeof buf, in) : 0;
+  if (in)
+    fclose(in);
+  ASSERT_TRUE(len > 0);
+  for (size_t k = 0; k < sizeof names / sizeof names[0]; k++) {
+    const char *path = write_sweep(names[k], "");
+    FILE *f = fopen(path, "wb");
+    ASSERT_TRUE(f && fwrite(buf, 1, len, f) == len);
+    if (f)
+      fclose(f);
+    iso_status st = iso_sweep_tolerance(path, 0.1, 0, 10, 1, &a, &d);
+    if (st != ISO_OK)
+      FAILF("tolerance study of '%s': %s:%d:%d: %s", names[k], d.file, d.line, d.column,
+            d.message);
+    if (a) {
+      ASSERT_EQ_INT(iso_sweep_case_count(a), 10);
+      iso_sweep_free(a);
+      a = NULL;
+    }
+  }
+}
+
 static void negative_stiffness_fails(void)
 {
   iso_sweep *s = load_text("neg.yaml", with_base("seed_example1.yaml",
@@ -896,6 +947,7 @@ static const test_case cases[] = {
     {"tolerance_normal_stats", tolerance_normal_stats},
     {"tolerance_uniform_bounds", tolerance_uniform_bounds},
     {"tolerance_equals_file", tolerance_equals_file},
+    {"tolerance_diagnostics_positioned", tolerance_diagnostics_positioned},
     {"negative_stiffness_fails", negative_stiffness_fails},
     {"column_twice", column_twice},
     {"limits_and_damping", limits_and_damping},

@@ -4,7 +4,9 @@
  * thread count, resuming after a stop or a torn journal line, refusing a
  * changed sweep, failed cases recorded without stopping the run, the
  * number format against printf, a yield with a known answer, the Wilson
- * interval, the tolerance corners and the baseline comparison.
+ * interval, the tolerance corners, the baseline comparison and its check,
+ * the estimate of what a run writes, and the journal read in chunks
+ * (bounded memory, lines longer than the read buffer).
  *
  * Every sweep here runs in a fresh directory under $TMPDIR (or /tmp) that
  * the case removes at its end.
@@ -949,6 +951,377 @@ static void baseline_lists_changed_cases(void)
   tmp_clean();
 }
 
+/* A baseline that is not a sweep's results is refused before a run (so the
+ * CLI exits 2 without running), one of another sweep is compared with a
+ * warning in the check and in summary.md. */
+static void baseline_check_refuses_and_warns(void)
+{
+  const char *dir = tmp_dir();
+  iso_sweep *s1 = avionics_sweep(dir, "s1.yaml", 120, 1);
+  iso_sweep *s2 = avionics_sweep(dir, "s2.yaml", 120, 2);
+  iso_sweep *s3 = avionics_sweep(dir, "s3.yaml", 90, 1);
+  char a[1024], b[1024], p[1100], bad[1024];
+  path_of(a, sizeof a, dir, "a");
+  path_of(b, sizeof b, dir, "b");
+  if (s1 && s2 && s3) {
+    iso_sweep_run_stats st;
+    ASSERT_EQ_INT(run_sweep(s1, a, 2, 0, &st), ISO_OK);
+    ASSERT_EQ_INT(run_sweep(s2, b, 2, 0, &st), ISO_OK);
+    iso_sweep_baseline info;
+    char msg[1200];
+    /* missing */
+    path_of(bad, sizeof bad, dir, "nowhere");
+    ASSERT_EQ_INT(iso_sweep_baseline_check(s1, bad, &info, msg, sizeof msg), ISO_ENOTFOUND);
+    ASSERT_TRUE(strstr(msg, "no results.csv") != NULL);
+    /* not a sweep's results: its header, then a row cut short */
+    path_of(bad, sizeof bad, dir, "bad");
+    ASSERT_TRUE(mkdir(bad, 0777) == 0);
+    path_of(p, sizeof p, bad, "results.csv");
+    write_text(p, "name,value\nx,1\n");
+    ASSERT_EQ_INT(iso_sweep_baseline_check(s1, bad, &info, msg, sizeof msg), ISO_EPARSE);
+    ASSERT_TRUE(strstr(msg, "not a sweep's results") != NULL);
+    char ra[1100];
+    path_of(ra, sizeof ra, a, "results.csv");
+    size_t len;
+    char *text = read_all(ra, &len);
+    ASSERT_TRUE(text != NULL && len > 3000);
+    if (text)
+      write_text(p, "%.3000s", text);
+    free(text);
+    ASSERT_EQ_INT(iso_sweep_baseline_check(s1, bad, &info, msg, sizeof msg), ISO_EPARSE);
+    ASSERT_TRUE(strstr(msg, "does not match the header") != NULL);
+    /* unreadable: results.csv is a directory */
+    ASSERT_TRUE(remove(p) == 0 && mkdir(p, 0777) == 0);
+    ASSERT_EQ_INT(iso_sweep_baseline_check(s1, bad, &info, msg, sizeof msg), ISO_EIO);
+    ASSERT_TRUE(strstr(msg, "Is a directory") != NULL);
+    /* this sweep's own, another sweep's, another case count */
+    ASSERT_EQ_INT(iso_sweep_baseline_check(s1, a, &info, msg, sizeof msg), ISO_OK);
+    ASSERT_TRUE(info.same && info.has_id && info.cases == 120 && !info.warning[0]);
+    ASSERT_EQ_INT(iso_sweep_baseline_check(s2, a, &info, msg, sizeof msg), ISO_OK);
+    ASSERT_TRUE(!info.same && info.has_id);
+    ASSERT_TRUE(info.fingerprint == (unsigned long long)iso_sweep_fingerprint(s1));
+    ASSERT_TRUE(strstr(info.warning, "different sweep") != NULL);
+    ASSERT_EQ_INT(iso_sweep_baseline_check(s3, a, &info, msg, sizeof msg), ISO_OK);
+    ASSERT_TRUE(!info.same && strstr(info.warning, "it holds 120 cases, this sweep 90"));
+    /* the report says so in summary.md, and not for its own sweep */
+    iso_sweep_summary sum;
+    ASSERT_EQ_INT(iso_sweep_report(s2, b, a, &sum, msg, sizeof msg), ISO_OK);
+    path_of(p, sizeof p, b, "summary.md");
+    char *md = read_all(p, &len);
+    ASSERT_TRUE(md && strstr(md, "**Warning:**") && strstr(md, "different sweep"));
+    free(md);
+    ASSERT_EQ_INT(iso_sweep_report(s1, a, a, &sum, msg, sizeof msg), ISO_OK);
+    path_of(p, sizeof p, a, "summary.md");
+    md = read_all(p, &len);
+    ASSERT_TRUE(md && strstr(md, "## Against the baseline") && !strstr(md, "**Warning:**"));
+    free(md);
+  }
+  iso_sweep_free(s1);
+  iso_sweep_free(s2);
+  iso_sweep_free(s3);
+  tmp_clean();
+}
+
+/* ---- the size of a run ------------------------------------------------------------------- */
+
+static double file_bytes(const char *dir, const char *name)
+{
+  char p[1100];
+  path_of(p, sizeof p, dir, name);
+  struct stat sb;
+  if (stat(p, &sb) != 0) {
+    FAILF("no %s", p);
+    return 0;
+  }
+  return (double)sb.st_size;
+}
+
+/* Runs s into dir and compares what it wrote with iso_sweep_estimate():
+ * each file within tol, the three together within all. */
+static void estimate_against_run(const iso_sweep *s, const char *dir, double tol, double all)
+{
+  iso_sweep_size z;
+  ASSERT_EQ_INT(iso_sweep_estimate(s, &z), ISO_OK);
+  ASSERT_EQ_INT(z.cases, iso_sweep_case_count(s));
+  ASSERT_TRUE(z.total == z.journal + z.csv + z.jsonl);
+  iso_sweep_run_stats st;
+  ASSERT_EQ_INT(run_sweep(s, dir, 2, 0, &st), ISO_OK);
+  double j = file_bytes(dir, "journal"), c = file_bytes(dir, "results.csv"),
+         l = file_bytes(dir, "results.jsonl");
+  fprintf(stderr, "%s: journal %.0f bytes (estimate / written %.3f), results.csv %.0f (%.3f), "
+                  "results.jsonl %.0f (%.3f), all %.3f\n",
+          dir, j, (double)z.journal / j, c, (double)z.csv / c, l, (double)z.jsonl / l,
+          (double)z.total / (j + c + l));
+  ASSERT_REL((double)z.journal, j, tol);
+  ASSERT_REL((double)z.csv, c, tol);
+  ASSERT_REL((double)z.jsonl, l, tol);
+  ASSERT_REL((double)z.total, j + c + l, all);
+}
+
+/* The estimate of what a run writes, against what runs of every action
+ * write: within 10 % in all and 15 % for each file (the estimate's case
+ * misses its first goal: a sweep whose cases all meet their goals has no
+ * reason and an objective of 0 in its rows, one whose cases miss several
+ * has longer reasons; the CSV rows, the shortest, show it most).  The
+ * optimize sweep: 15 % and 25 %, its every case is ok and its best
+ * stiffnesses sit on their bounds (short integers): a short row. */
+static void estimate_matches_written_bytes(void)
+{
+  const char *dir = tmp_dir();
+  char path[1024], out[1024];
+  /* modes, goals scored */
+  iso_sweep *s = avionics_sweep(dir, "m.yaml", 400, 3);
+  path_of(out, sizeof out, dir, "m");
+  if (s)
+    estimate_against_run(s, out, 0.15, 0.10);
+  iso_sweep_free(s);
+  /* modes, the frequencies only */
+  path_of(path, sizeof path, dir, "f.yaml");
+  write_text(path,
+             "base: %s/problems/avionics_box_si.yaml\naction: modes\nplan: monte_carlo\n"
+             "samples: 300\nseed: 2\noutputs: [frequencies_hz]\nparameters:\n"
+             "  - {field: body.mass, range: {from: 3.85, to: 5.35}}\n",
+             ISO_SOURCE_DIR);
+  path_of(out, sizeof out, dir, "f");
+  if ((s = load_sweep(path)))
+    estimate_against_run(s, out, 0.15, 0.10);
+  iso_sweep_free(s);
+  /* a tolerance study (a column per stiffness) */
+  char best[1024];
+  snprintf(best, sizeof best, "%s/results/avionics_box_si/best.yaml", ISO_SOURCE_DIR);
+  iso_diag d;
+  path_of(out, sizeof out, dir, "t");
+  if (iso_sweep_tolerance(best, 0.1, 0, 500, 1, &s, &d) == ISO_OK)
+    estimate_against_run(s, out, 0.15, 0.10);
+  else
+    FAILF("%s:%d:%d: %s", d.file, d.line, d.column, d.message);
+  iso_sweep_free(s);
+  /* response: each environment's columns */
+  path_of(path, sizeof path, dir, "r.yaml");
+  write_text(path,
+             "base: %s/problems/avionics_environments.yaml\naction: response\n"
+             "plan: monte_carlo\nsamples: 8\nseed: 4\nparameters:\n"
+             "  - {field: body.mass, tolerance: {relative: 0.1}}\n",
+             ISO_SOURCE_DIR);
+  path_of(out, sizeof out, dir, "r");
+  if ((s = load_sweep(path)))
+    estimate_against_run(s, out, 0.15, 0.10);
+  iso_sweep_free(s);
+  /* optimize: evaluations and the best point */
+  path_of(path, sizeof path, dir, "o.yaml");
+  write_text(path,
+             "base: %s/problems/avionics_box_si.yaml\naction: optimize\nplan: monte_carlo\n"
+             "samples: 6\nseed: 5\nparameters:\n"
+             "  - {field: body.mass, range: {from: 3.5, to: 6}}\n",
+             ISO_SOURCE_DIR);
+  path_of(out, sizeof out, dir, "o");
+  if ((s = load_sweep(path)))
+    estimate_against_run(s, out, 0.25, 0.15);
+  iso_sweep_free(s);
+  tmp_clean();
+}
+
+/* What a sweep of 10^8 cases would write, without running it: far over
+ * ISO_SWEEP_MAX_BYTES, and the outputs: key shrinks it. */
+static void estimate_of_a_huge_sweep(void)
+{
+  const char *dir = tmp_dir();
+  char path[1024];
+#define HUGE_SWEEP(outputs)                                                              \
+  "base: %s/problems/avionics_box_si.yaml\naction: modes\nplan: monte_carlo\n"              \
+  "samples: 100000000\n" outputs "parameters:\n"                                          \
+  "  - {field: body.mass, range: {from: 3.85, to: 5.35}}\n"                                \
+  "  - {field: \"*.kz\", range: {from: 61000, to: 195000}}\n"
+  path_of(path, sizeof path, dir, "all.yaml");
+  write_text(path, HUGE_SWEEP(""), ISO_SOURCE_DIR);
+  iso_sweep *all = load_sweep(path);
+  path_of(path, sizeof path, dir, "few.yaml");
+  write_text(path, HUGE_SWEEP("outputs: [frequencies_hz]\n"), ISO_SOURCE_DIR);
+  iso_sweep *few = load_sweep(path);
+#undef HUGE_SWEEP
+  iso_sweep_size za, zf;
+  if (all && few) {
+    ASSERT_EQ_INT(iso_sweep_estimate(all, &za), ISO_OK);
+    ASSERT_EQ_INT(iso_sweep_estimate(few, &zf), ISO_OK);
+    ASSERT_EQ_INT(za.cases, 100000000);
+    ASSERT_TRUE(za.total > 10 * (uint64_t)ISO_SWEEP_MAX_BYTES);
+    ASSERT_TRUE(zf.total < za.total && zf.row_bytes < za.row_bytes);
+    /* a row of this sweep is some 600-800 bytes of CSV and JSON */
+    ASSERT_TRUE(za.row_bytes > 500 && za.row_bytes < 1000);
+  }
+  ASSERT_EQ_INT(iso_sweep_estimate(NULL, &za), ISO_EINVAL);
+  iso_sweep_free(all);
+  iso_sweep_free(few);
+  tmp_clean();
+}
+
+/* ---- the journal, streamed ------------------------------------------------------------------ */
+
+/* kB of a field of /proc/self/status ("VmHWM", "VmRSS"), -1 if none. */
+static long status_kb(const char *name)
+{
+  FILE *f = fopen("/proc/self/status", "r");
+  char line[256];
+  long v = -1;
+  size_t n = strlen(name);
+  while (f && fgets(line, sizeof line, f))
+    if (!strncmp(line, name, n) && line[n] == ':')
+      v = atol(line + n + 1);
+  if (f)
+    fclose(f);
+  return v;
+}
+
+/* Resuming a finished sweep of 60,000 cases (a journal of some 60 MB)
+ * reads the journal in chunks: opening it and writing the results from it
+ * raise the peak memory by a few MB, not by the journal's size. */
+static void journal_resume_memory_bounded(void)
+{
+  const char *dir = tmp_dir();
+  iso_sweep *s = avionics_sweep(dir, "s.yaml", 60000, 4);
+  char a[1024], ref[1024], p[1100], q[1100];
+  path_of(a, sizeof a, dir, "run");
+  path_of(ref, sizeof ref, dir, "ref");
+  if (s) {
+    iso_sweep_run_stats st;
+    ASSERT_EQ_INT(run_sweep(s, a, 2, 0, &st), ISO_OK);
+    ASSERT_TRUE(mkdir(ref, 0777) == 0);
+    const char *names[2] = {"results.csv", "results.jsonl"};
+    for (int k = 0; k < 2; k++) { /* the streamed results, to compare with */
+      path_of(p, sizeof p, a, names[k]);
+      path_of(q, sizeof q, ref, names[k]);
+      ASSERT_TRUE(rename(p, q) == 0);
+    }
+    double journal = file_bytes(a, "journal");
+    ASSERT_TRUE(journal > 40e6);
+    /* The peak from here on (Linux: writing 5 to clear_refs resets it). */
+    FILE *f = fopen("/proc/self/clear_refs", "w");
+    int reset = f && fputs("5", f) >= 0;
+    if (f)
+      reset = fclose(f) == 0 && reset;
+    long before = status_kb("VmRSS");
+    iso_journal *j = NULL;
+    char msg[512];
+    ASSERT_EQ_INT(iso__journal_open(a, s, 0, &j, msg, sizeof msg), ISO_OK);
+    if (j) {
+      ASSERT_EQ_INT(iso__journal_count(j), 60000);
+      ASSERT_EQ_INT(iso__journal_finish(j, s), ISO_OK);
+      iso__journal_close(j);
+    }
+    long peak = status_kb("VmHWM");
+    if (reset && before > 0 && peak > 0) {
+      double grew = 1024.0 * (double)(peak - before);
+      if (!(grew < 16e6))
+        FAILF("resuming a %.0f MB journal raised the peak memory by %.1f MB (want < 16)",
+              journal / 1e6, grew / 1e6);
+    } else
+      fprintf(stderr, "note: /proc/self/clear_refs not available: peak memory unchecked\n");
+    same_results(a, ref);
+  }
+  iso_sweep_free(s);
+  tmp_clean();
+}
+
+/* Lines longer than the journal's read buffer (1 MiB: a tolerance study of
+ * 8,000 isolators has 24,000 columns): whole ones are found, one cut short
+ * or changed far from its start ends the journal there, a duplicate counts
+ * once, and the results written from the journal are the streamed ones. */
+static void journal_long_lines(void)
+{
+  const char *dir = tmp_dir();
+  char prob[1024], a[1024], ref[1024], jp[1100];
+  path_of(prob, sizeof prob, dir, "ring.yaml");
+  FILE *f = fopen(prob, "w");
+  ASSERT_TRUE(f != NULL);
+  if (!f) {
+    tmp_clean();
+    return;
+  }
+  fprintf(f, "units: SI\nbody: {mass: 400, inertia: {Jx: 21, Jy: 25, Jz: 32}, "
+             "cg: [0.01, -0.02, 0.05]}\nisolators:\n");
+  for (int i = 0; i < 8000; i++) {
+    double t = 2 * PI * i / 8000;
+    fprintf(f, "  - {name: M%d, position: [%.6f, %.6f, -0.05], stiffness: [%d, %d, %d]}\n", i,
+            0.5 * cos(t), 0.35 * sin(t), 800 + i % 7, 900 + i % 5, 1500 + i % 11);
+  }
+  fclose(f);
+  iso_sweep *s = NULL;
+  iso_diag d;
+  if (iso_sweep_tolerance(prob, 0.1, 0, 6, 3, &s, &d) != ISO_OK) {
+    FAILF("%s:%d:%d: %s", d.file, d.line, d.column, d.message);
+    tmp_clean();
+    return;
+  }
+  path_of(a, sizeof a, dir, "run");
+  path_of(ref, sizeof ref, dir, "ref");
+  path_of(jp, sizeof jp, a, "journal");
+  iso_sweep_run_stats st;
+  ASSERT_EQ_INT(run_sweep(s, ref, 1, 0, &st), ISO_OK);
+  ASSERT_EQ_INT(run_sweep(s, a, 2, 0, &st), ISO_OK);
+  size_t len = 0;
+  char *text = read_all(jp, &len);
+  size_t start[7] = {0}, n = 0; /* where each line starts, and the end */
+  for (size_t k = 0; text && k < len && n < 6; k++)
+    if (k == 0 || text[k - 1] == '\n')
+      start[n++] = k;
+  start[6] = len;
+  ASSERT_EQ_INT(n, 6);
+  for (size_t k = 0; n == 6 && k < 6; k++)
+    if (!(start[k + 1] - start[k] > ((size_t)1 << 20)))
+      FAILF("line %zu is %zu bytes: not longer than the 1 MiB buffer", k,
+            start[k + 1] - start[k]);
+  iso_journal *j = NULL;
+  char msg[512];
+  if (text && n == 6) {
+    /* a duplicate of the first line at the end: counted once, the results
+     * as they were */
+    f = fopen(jp, "ab");
+    ASSERT_TRUE(f && fwrite(text, 1, start[1], f) == start[1]);
+    if (f)
+      fclose(f);
+    ASSERT_EQ_INT(run_sweep(s, a, 2, 0, &st), ISO_OK);
+    ASSERT_EQ_INT(st.resumed, 6);
+    ASSERT_EQ_INT(st.ran, 0);
+    same_results(a, ref);
+    /* the last line cut 100 bytes before its end (its check and a part of
+     * its JSON): 5 cases found, the file truncated to them */
+    f = fopen(jp, "wb");
+    ASSERT_TRUE(f && fwrite(text, 1, len - 100, f) == len - 100);
+    if (f)
+      fclose(f);
+    ASSERT_EQ_INT(iso__journal_open(a, s, 0, &j, msg, sizeof msg), ISO_OK);
+    if (j) {
+      ASSERT_EQ_INT(iso__journal_count(j), 5);
+      iso__journal_close(j);
+    }
+    ASSERT_EQ_INT((long long)file_bytes(a, "journal"), (long long)start[5]);
+    ASSERT_EQ_INT(run_sweep(s, a, 2, 0, &st), ISO_OK);
+    ASSERT_EQ_INT(st.resumed, 5);
+    ASSERT_EQ_INT(st.ran, 1);
+    same_results(a, ref);
+    /* one byte of the third line changed 1.1 MB from its start (past the
+     * first read): lines 1 and 2 are found */
+    size_t at = start[2] + 1100000;
+    ASSERT_TRUE(at < start[3] - 100);
+    text[at] = text[at] == '1' ? '2' : '1';
+    f = fopen(jp, "wb");
+    ASSERT_TRUE(f && fwrite(text, 1, len, f) == len);
+    if (f)
+      fclose(f);
+    ASSERT_EQ_INT(iso__journal_open(a, s, 0, &j, msg, sizeof msg), ISO_OK);
+    if (j) {
+      ASSERT_EQ_INT(iso__journal_count(j), 2);
+      iso__journal_close(j);
+    }
+    ASSERT_EQ_INT(run_sweep(s, a, 2, 0, &st), ISO_OK);
+    ASSERT_EQ_INT(st.resumed, 2);
+    same_results(a, ref);
+  }
+  free(text);
+  iso_sweep_free(s);
+  tmp_clean();
+}
+
 /* A mode the parameters do not move has values within rounding of each
  * other (55.039061062631546 and ...554 Hz): its histogram and scatter axes
  * must still be drawn (PLplot's svg device used to loop forever on them). */
@@ -992,6 +1365,11 @@ static const test_case cases[] = {
     {"corners_scale_frequencies", corners_scale_frequencies},
     {"baseline_lists_changed_cases", baseline_lists_changed_cases},
     {"pictures_of_a_constant_mode", pictures_of_a_constant_mode},
+    {"baseline_check_refuses_and_warns", baseline_check_refuses_and_warns},
+    {"estimate_matches_written_bytes", estimate_matches_written_bytes},
+    {"estimate_of_a_huge_sweep", estimate_of_a_huge_sweep},
+    {"journal_resume_memory_bounded", journal_resume_memory_bounded},
+    {"journal_long_lines", journal_long_lines},
 };
 
 TEST_MAIN(cases)

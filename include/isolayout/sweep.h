@@ -49,7 +49,11 @@ typedef struct iso_sweep iso_sweep;
 ISO_API iso_status iso_sweep_load(const char *path, iso_sweep **out, iso_diag *diag);
 /* The tolerance study of a problem: monte_carlo over every isolator
  * stiffness with the given relative tolerance (normal, sigma = relative /
- * 3 unless uniform), action modes, scoring the problem's goals. */
+ * 3 unless uniform), action modes, scoring the problem's goals.  The path
+ * is used as given (any bytes).  Returns ISO_OK; ISO_EINVAL for an
+ * argument out of range (diag at the problem file's 1:1); ISO_EIO,
+ * ISO_EPARSE (diag at the problem file's own position, 1:1 when it cannot
+ * be read); ISO_ENOMEM. */
 ISO_API iso_status iso_sweep_tolerance(const char *problem_path, double relative,
                                        int uniform, size_t samples, unsigned long seed,
                                        iso_sweep **out, iso_diag *diag);

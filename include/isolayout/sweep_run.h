@@ -141,6 +141,67 @@ typedef struct iso_sweep_corner {
 ISO_API iso_status iso_sweep_corners(const iso_sweep *s, double r,
                                      iso_sweep_corner c[ISO_SWEEP_CORNERS]);
 
+/* ---- the size of a run ------------------------------------------------------ */
+
+/* What a run writes, estimated before it starts, so that a sweep of 10^8
+ * cases (or a tolerance study of a layout with 10^5 isolators) is not
+ * discovered by a full disk.  The CLI refuses a run above
+ * ISO_SWEEP_MAX_BYTES unless told otherwise (--yes, --max-bytes). */
+#define ISO_SWEEP_MAX_BYTES 10000000000ULL /* 10 GB */
+/* Bytes of one number in the rows: %.17g of a typical value is 17
+ * significant digits and the point (the worked sweeps average 17.6 - 17.7
+ * over every value of their rows; an integer or a short value is less, a
+ * negative or a tiny one a few bytes more). */
+#define ISO_SWEEP_VALUE_WIDTH 18
+
+typedef struct iso_sweep_size {
+  size_t cases;           /* cases in the sweep */
+  uint64_t row_bytes;     /* one case's CSV row and JSON object with their newlines */
+  uint64_t journal;       /* bytes of DIR/journal (a line per case: index, outcome, row,
+                             object, check) */
+  uint64_t csv;           /* of DIR/results.csv (header and rows) */
+  uint64_t jsonl;         /* of DIR/results.jsonl */
+  uint64_t total;         /* the three together (summary.md and the pictures, a few MB at
+                             most, are not counted) */
+} iso_sweep_size;
+
+/* Estimates the files a run of s writes, from its columns: every number
+ * ISO_SWEEP_VALUE_WIDTH bytes, the rest of the row (names, keys, the goals'
+ * kinds, punctuation) exactly as a case that misses its first goal writes
+ * it, so the estimate is within about 10 % for real sweeps (above for
+ * sweeps of short integer values).  The outputs: key is honoured.  OUT:
+ * *out.  Returns ISO_OK, ISO_EINVAL, ISO_ENOMEM.  Nothing is run. */
+ISO_API iso_status iso_sweep_estimate(const iso_sweep *s, iso_sweep_size *out);
+
+/* ---- the baseline of a report --------------------------------------------------- */
+
+/* What a --baseline directory holds, against this sweep. */
+typedef struct iso_sweep_baseline {
+  size_t cases;                   /* rows of its results.csv */
+  int same;                       /* 1: its sweep.id names this sweep (fingerprint and
+                                     case count) and it holds as many cases */
+  int has_id;                     /* its sweep.id could be read */
+  unsigned long long fingerprint; /* what its sweep.id says (when has_id) */
+  size_t id_cases;                /* the case count its sweep.id says (when has_id) */
+  char warning[1024];             /* when not same: one sentence starting with the
+                                     directory, how it differs and that it is compared
+                                     all the same */
+} iso_sweep_baseline;
+
+/* Checks a baseline directory before a run, so that a typo or a wrong
+ * directory does not cost the whole sweep: baseline_dir/results.csv must
+ * be a sweep's results (the header and every row read as
+ * iso_sweep_report() reads them).  A baseline of another sweep is not an
+ * error: the outcomes are compared case by case all the same, and
+ * iso_sweep_report() writes out->warning into summary.md.  OUT: *out (may
+ * be NULL); message (may be NULL) says what is wrong.  Returns ISO_OK;
+ * ISO_ENOTFOUND (no such directory or no results.csv in it); ISO_EIO (it
+ * cannot be read); ISO_EPARSE (it is not a sweep's results.csv);
+ * ISO_EINVAL; ISO_ENOMEM. */
+ISO_API iso_status iso_sweep_baseline_check(const iso_sweep *s, const char *baseline_dir,
+                                            iso_sweep_baseline *out, char *message,
+                                            size_t message_size);
+
 #ifdef __cplusplus
 }
 #endif

@@ -57,9 +57,6 @@ void cli_sweep_progress(const iso_sweep_progress *p, int tty);
 int cli_sweep_status(const char *cmd, iso_status rs, size_t done, size_t total,
                      const char *message);
 
-/* --baseline DIR2 (NULL: none) must hold a results.csv; checked before a
- * run, so that a typo does not cost the whole sweep. */
-int cli_sweep_check_baseline(const char *cmd, const char *baseline);
 /* After a complete run: DIR/summary.md (iso_sweep_report(), OUT: *sum).
  * CLI_OK, or with the reason on stderr CLI_BAD_INPUT (another run took
  * DIR meanwhile) or CLI_FAILED. */

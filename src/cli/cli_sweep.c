@@ -1,16 +1,19 @@
 /*
  * cli_sweep.c - what `isolayout sweep` shares between its threaded run
- * (cmd_sweep.c) and its MPI run (cmd_sweep_mpi.c): the stop signals, the
- * progress line, the exit status of a run, the --baseline check and the
- * report printed after a complete run.
+ * (cmd_sweep.c) and its MPI run (cmd_sweep_mpi.c), and with `isolayout
+ * tolerance`: the stop signals, the progress line, the exit status of a
+ * run, the checks before a run (its size, the --baseline directory;
+ * cli_sweep.h) and the report printed after a complete run.
  */
 #include <errno.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_sweep.h"
 
 volatile sig_atomic_t cli_stop_flag;
 
@@ -93,15 +96,101 @@ int cli_sweep_status(const char *cmd, iso_status rs, size_t done, size_t total,
   }
 }
 
-int cli_sweep_check_baseline(const char *cmd, const char *baseline)
+/* ---- before a run: its size ------------------------------------------------ */
+
+int cli_sweep_parse_bytes(const char *s, uint64_t *out)
+{
+  static const char units[] = "kMGTP";
+  char *end;
+  errno = 0;
+  double v = strtod(s, &end);
+  if (end == s || errno || !isfinite(v) || !(v > 0))
+    return -1;
+  if (*end) {
+    const char *u = strchr(units, *end == 'K' ? 'k' : *end);
+    if (!u)
+      return -1;
+    v *= pow(1000.0, (double)(u - units + 1));
+    end++;
+  }
+  if (*end == 'B')
+    end++;
+  if (*end || !(v >= 1) || v >= 1.8e19)
+    return -1;
+  *out = (uint64_t)v;
+  return 0;
+}
+
+/* "812 B", "590 kB", "4.37 MB", "146 GB" (decimal units, 3 digits). */
+static void bytes_text(char *buf, size_t n, uint64_t b)
+{
+  static const char *const units[] = {"kB", "MB", "GB", "TB", "PB", "EB"};
+  if (b < 1000) {
+    snprintf(buf, n, "%u B", (unsigned)b);
+    return;
+  }
+  double v = (double)b / 1000;
+  int u = 0;
+  while (v >= 999.5 && u < 5) {
+    v /= 1000;
+    u++;
+  }
+  snprintf(buf, n, "%.3g %s", v, units[u]);
+}
+
+int cli_sweep_check_size(const char *cmd, const char *label, const iso_sweep *s, int yes,
+                         uint64_t max_bytes, int check, const char *smaller)
+{
+  iso_sweep_size z;
+  if (iso_sweep_estimate(s, &z) != ISO_OK) {
+    fprintf(stderr, "isolayout %s: error: out of memory\n", cmd);
+    return CLI_FAILED;
+  }
+  uint64_t limit = max_bytes ? max_bytes : ISO_SWEEP_MAX_BYTES;
+  char all[32], jn[32], csv[32], jl[32], lim[32];
+  bytes_text(all, sizeof all, z.total);
+  bytes_text(jn, sizeof jn, z.journal);
+  bytes_text(csv, sizeof csv, z.csv);
+  bytes_text(jl, sizeof jl, z.jsonl);
+  bytes_text(lim, sizeof lim, limit);
+  if (z.total > limit && !yes) {
+    fprintf(stderr,
+            "isolayout %s: error: %s: %zu cases would write about %s (%s journal, %s "
+            "results.csv, %s results.jsonl), over the %s limit; run it with --yes to write "
+            "it all the same (or set the limit with --max-bytes SIZE), or make it smaller (%s)\n",
+            cmd, label, z.cases, all, jn, csv, jl, lim, smaller);
+    return CLI_BAD_INPUT;
+  }
+  if (check)
+    printf("%s: ok (%zu case%s; journal and results about %s)\n", label, z.cases,
+           z.cases == 1 ? "" : "s", all);
+  else
+    fprintf(stderr,
+            "isolayout %s: %s: %zu case%s; journal and results about %s (%s journal, %s "
+            "results.csv, %s results.jsonl)\n",
+            cmd, label, z.cases, z.cases == 1 ? "" : "s", all, jn, csv, jl);
+  return CLI_OK;
+}
+
+/* ---- before a run: the baseline ------------------------------------------------ */
+
+int cli_sweep_check_baseline_of(const char *cmd, const iso_sweep *s, const char *baseline)
 {
   if (!baseline)
     return CLI_OK;
-  char path[1200];
-  snprintf(path, sizeof path, "%s/results.csv", baseline);
-  if (access(path, R_OK) != 0)
-    return cli_usage_error(cmd, "--baseline %s: no results.csv there (%s)", baseline,
-                           strerror(errno));
+  iso_sweep_baseline b;
+  char msg[1200];
+  iso_status st = iso_sweep_baseline_check(s, baseline, &b, msg, sizeof msg);
+  if (st == ISO_ENOMEM) {
+    fprintf(stderr, "isolayout %s: error: %s\n", cmd, msg);
+    return CLI_FAILED;
+  }
+  if (st != ISO_OK) {
+    fprintf(stderr, "isolayout %s: error: --baseline %s: %s\n", cmd, baseline, msg);
+    return CLI_BAD_INPUT;
+  }
+  if (!b.same)
+    fprintf(stderr, "isolayout %s: warning: --baseline %s\n", cmd, b.warning);
   return CLI_OK;
 }
 

@@ -9,10 +9,16 @@
  * and the same command continues the run.  So does a kill -9: the journal
  * keeps every line that reached the disk.
  *
+ * Before a run: the number of cases and an estimate of what the run will
+ * write (cli_sweep.h); above ISO_SWEEP_MAX_BYTES (or --max-bytes) a run is
+ * refused unless --yes; a --baseline that is not a sweep's results is
+ * refused, one of another sweep compared with a warning.
+ *
  * Exit status: 0 every case ok, 1 some case unmet or failed (failed cases
  * never stop a sweep), 2 bad input or usage (also a DIR holding another
- * sweep without --restart, or one another run is using), 3 an I/O or memory
- * failure, 130 interrupted.
+ * sweep without --restart, or one another run is using, a run over the
+ * size limit, a bad --baseline), 3 an I/O or memory failure, 130
+ * interrupted.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,6 +26,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_sweep.h"
 #ifdef ISOLAYOUT_HAVE_MPI
 #include "cmd_sweep_mpi.h"
 #endif
@@ -31,6 +38,8 @@ typedef struct sweep_args {
   const char *path, *out, *baseline;
   size_t jobs;
   int restart, force, check;
+  int yes;            /* --yes: run even above the size limit */
+  uint64_t max_bytes; /* --max-bytes: the size limit; 0 = ISO_SWEEP_MAX_BYTES */
   /* tolerance */
   double relative;
   int has_relative, uniform;
@@ -44,11 +53,12 @@ static int common_option(sweep_args *a, int argc, char **argv, int *i, int *rc)
 {
   const char *s = argv[*i], *v = *i + 1 < argc ? argv[*i + 1] : NULL;
   *rc = CLI_OK;
-  if (!strcmp(s, "--restart") || !strcmp(s, "--force")) {
-    *(!strcmp(s, "--force") ? &a->force : &a->restart) = 1;
+  if (!strcmp(s, "--restart") || !strcmp(s, "--force") || !strcmp(s, "--yes")) {
+    *(!strcmp(s, "--force") ? &a->force : !strcmp(s, "--yes") ? &a->yes : &a->restart) = 1;
     return 1;
   }
-  if (strcmp(s, "--out") && strcmp(s, "--jobs") && strcmp(s, "--baseline"))
+  if (strcmp(s, "--out") && strcmp(s, "--jobs") && strcmp(s, "--baseline") &&
+      strcmp(s, "--max-bytes"))
     return 0;
   if (!v) {
     *rc = cli_usage_error(a->cmd, "%s needs a value", s);
@@ -59,7 +69,10 @@ static int common_option(sweep_args *a, int argc, char **argv, int *i, int *rc)
     a->out = v;
   else if (!strcmp(s, "--baseline"))
     a->baseline = v;
-  else if (cli_parse_size(v, &a->jobs) || a->jobs == 0 || a->jobs > 1024)
+  else if (!strcmp(s, "--max-bytes")) {
+    if (cli_sweep_parse_bytes(v, &a->max_bytes))
+      *rc = cli_usage_error(a->cmd, "--max-bytes needs a size in bytes, e.g. 50G or 500M");
+  } else if (cli_parse_size(v, &a->jobs) || a->jobs == 0 || a->jobs > 1024)
     *rc = cli_usage_error(a->cmd, "--jobs needs an integer in [1, 1024]");
   return 1;
 }
@@ -123,8 +136,8 @@ static int parse_tolerance_args(int argc, char **argv, sweep_args *a)
           return cli_usage_error(a->cmd, "--relative needs a number in (0, 1), e.g. 0.1");
         a->has_relative = 1;
       } else if (!strcmp(s, "--samples")) {
-        if (cli_parse_size(v, &a->samples) || a->samples == 0)
-          return cli_usage_error(a->cmd, "--samples needs a positive integer");
+        if (cli_parse_size(v, &a->samples) || a->samples == 0 || a->samples > 100000000)
+          return cli_usage_error(a->cmd, "--samples needs an integer in [1, 10^8]");
       } else {
         if (cli_parse_size(v, &sz) || sz > 4294967295u)
           return cli_usage_error(a->cmd, "--seed needs an integer in [0, 2^32)");
@@ -211,7 +224,8 @@ int cmd_sweep(int argc, char **argv)
   /* Under mpirun / srun with more than one rank the MPI runner is the
    * whole command. */
   if (!a.check) {
-    int mrc = iso_cli_sweep_mpi(a.path, dir, a.restart, a.force, a.jobs, a.baseline);
+    int mrc = iso_cli_sweep_mpi(a.path, dir, a.restart, a.force, a.jobs, a.baseline, a.yes,
+                                a.max_bytes);
     if (mrc >= 0)
       return mrc;
   }
@@ -222,15 +236,11 @@ int cmd_sweep(int argc, char **argv)
     cli_print_diag(&d);
     return CLI_BAD_INPUT;
   }
-  if (a.check) {
-    printf("%s: ok (%zu cases)\n", a.path, iso_sweep_case_count(s));
-    iso_sweep_free(s);
-    return CLI_OK;
-  }
-  if ((rc = cli_sweep_check_baseline(a.cmd, a.baseline))) {
-    iso_sweep_free(s);
-    return rc;
-  }
+  if ((!a.check && (rc = cli_sweep_check_baseline_of(a.cmd, s, a.baseline))) ||
+      (rc = cli_sweep_check_size(a.cmd, a.path, s, a.yes, a.max_bytes, a.check,
+                                 CLI_SWEEP_SMALLER)) ||
+      a.check)
+    goto done;
   iso_sweep_run_stats st;
   iso_sweep_summary sum;
   if ((rc = run(&a, s, dir, &st)) || (rc = cli_sweep_report(a.cmd, s, dir, a.baseline, &sum)))
@@ -274,13 +284,14 @@ int cmd_tolerance(int argc, char **argv)
   if ((rc = iso_cli_mpi_refuse("tolerance")) >= 0)
     return rc;
 #endif
-  if ((rc = cli_sweep_check_baseline(a.cmd, a.baseline)))
-    return rc;
   iso_sweep *s = NULL;
   iso_diag d;
-  if (iso_sweep_tolerance(a.path, a.relative, a.uniform, a.samples, a.seed, &s, &d) != ISO_OK) {
+  iso_status ls = iso_sweep_tolerance(a.path, a.relative, a.uniform, a.samples, a.seed, &s, &d);
+  if (ls == ISO_EINVAL) /* an argument the checks above let through */
+    return cli_usage_error(a.cmd, "%s", d.message);
+  if (ls != ISO_OK) {
     cli_print_diag(&d);
-    return CLI_BAD_INPUT;
+    return ls == ISO_ENOMEM ? CLI_FAILED : CLI_BAD_INPUT;
   }
   char dir[1024];
   if (a.out)
@@ -290,6 +301,10 @@ int cmd_tolerance(int argc, char **argv)
   iso_sweep_run_stats st;
   iso_sweep_summary sum;
   iso_sweep_corner corners[ISO_SWEEP_CORNERS];
+  if ((rc = cli_sweep_check_baseline_of(a.cmd, s, a.baseline)) ||
+      (rc = cli_sweep_check_size(a.cmd, a.path, s, a.yes, a.max_bytes, 0,
+                                 CLI_TOLERANCE_SMALLER)))
+    goto done;
   if ((rc = run(&a, s, dir, &st)) || (rc = cli_sweep_report(a.cmd, s, dir, a.baseline, &sum)))
     goto done;
   if (iso_sweep_corners(s, a.relative, corners) != ISO_OK) {

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_sweep.h"
 #include "cmd_sweep_mpi.h"
 #include "isolayout/sweep.h"
 #include "isolayout/sweep_mpi.h"
@@ -150,7 +151,7 @@ int iso_cli_mpi_refuse(const char *cmd)
 }
 
 int iso_cli_sweep_mpi(const char *path, const char *out, int restart, int force, size_t jobs,
-                      const char *baseline)
+                      const char *baseline, int yes, uint64_t max_bytes)
 {
   long announced = launcher_size();
   if (announced == SRUN_WITHOUT_MPI)
@@ -187,8 +188,10 @@ int iso_cli_sweep_mpi(const char *path, const char *out, int restart, int force,
     rc = CLI_BAD_INPUT;
     goto done;
   }
-  if (rank == 0)
-    rc = cli_sweep_check_baseline("sweep", baseline);
+  /* Rank 0 checks what the threaded command checks before a run: the size
+   * it will write and the baseline; every rank stops on its verdict. */
+  if (rank == 0 && !(rc = cli_sweep_check_baseline_of("sweep", s, baseline)))
+    rc = cli_sweep_check_size("sweep", path, s, yes, max_bytes, 0, CLI_SWEEP_SMALLER);
   MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
   if (rc)
     goto done;

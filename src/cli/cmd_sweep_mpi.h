@@ -6,6 +6,7 @@
 #define ISOLAYOUT_CMD_SWEEP_MPI_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 /* Called by cmd_sweep() once its arguments are parsed (not for --check).
  * When no MPI launcher (mpirun, mpiexec, srun) started the process, or it
@@ -17,9 +18,10 @@
  * coordinates and writes out (iso_sweep_run_mpi), rank 0 alone prints and
  * writes the summary; returns the exit status, the same on every rank.
  * jobs: the --jobs value, 0 when not given (ignored under MPI, with a
- * note); baseline: --baseline DIR2 or NULL. */
+ * note); baseline: --baseline DIR2 or NULL; yes, max_bytes: --yes and
+ * --max-bytes (0: not given), the size limit (cli_sweep_check_size()). */
 int iso_cli_sweep_mpi(const char *path, const char *out, int restart, int force, size_t jobs,
-                      const char *baseline);
+                      const char *baseline, int yes, uint64_t max_bytes);
 
 /* For the commands that do not run on MPI ranks (e.g. `isolayout
  * tolerance`): when started on more than one rank, prints an error (rank 0

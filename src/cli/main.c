@@ -20,15 +20,19 @@ static const command commands[] = {
      "                              acceleration transmissibility for base input"},
     {"optimize", cmd_optimize,
      "optimize FILE [--out DIR] [--json] [--algorithm NAME] [--max-evaluations N]\n"
-     "                  [--seed S] [--max-seconds T]   search the design section"},
+     "                  [--seed S] [--max-seconds T] [--force] [--restart]\n"
+     "                              search the design section"},
     {"response", cmd_response,
      "response FILE [--environment NAME] [--at X,Y,Z]... [--json] [--out DIR]\n"
+     "                  [--force] [--restart]\n"
      "                              responses to the environments, with isolator limits"},
     {"sweep", cmd_sweep,
-     "sweep FILE [--out DIR] [--jobs N] [--restart] [--baseline DIR2] [--check]\n"
+     "sweep FILE [--out DIR] [--jobs N] [--restart] [--force] [--baseline DIR2] [--check]\n"
+     "                  [--yes] [--max-bytes SIZE]\n"
      "                              run every case of a sweep file (resumable)"},
     {"tolerance", cmd_tolerance,
      "tolerance FILE --relative R [--samples N] [--seed S] [--uniform] [--out DIR] [--jobs N]\n"
+     "                  [--restart] [--force] [--baseline DIR2] [--yes] [--max-bytes SIZE]\n"
      "                              yield of a problem under isolator stiffness tolerances"},
     {"bench", cmd_bench, "bench FILE [--evaluations N] [--json]   modal solutions per second"},
 };
