@@ -59,6 +59,7 @@ add_library(isolayout
   src/outdir.c
   src/model.c
   src/modal.c
+  src/modal_update.c
   src/response.c
   src/transient.c
   src/yaml.c

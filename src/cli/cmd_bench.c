@@ -4,8 +4,16 @@
  * Each evaluation moves one isolator (round robin) by a small alternating
  * offset, then assembles, solves and derives everything iso_modes holds,
  * so no evaluation repeats the previous one.  A benchmark, not a test.
+ *
+ * A robust evaluation of the problem's layout (bench_robust) solves 64
+ * samples whose isolator stiffnesses differ from the nominal ones by
+ * normal relative changes (3 sigma = 10 %, each isolator axis, a fixed
+ * seed), with iso_modal_solve_near() in the nominal's modal basis and, for
+ * comparison, with a fresh LAPACK solve each; both are given in units of
+ * one bare LAPACK solve (iso_modal_solve_matrices) of the nominal layout.
  */
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
@@ -17,6 +25,136 @@ static double now_seconds(void)
   struct timespec ts;
   clock_gettime(CLOCK_MONOTONIC, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* splitmix64 and Box-Muller: the bench's fixed-seed normal numbers. */
+static double bench_uniform(uint64_t *s)
+{
+  uint64_t z = (*s += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  z ^= z >> 31;
+  return ((double)(z >> 11) + 0.5) * (1.0 / 9007199254740992.0); /* in (0, 1) */
+}
+
+static double bench_normal(uint64_t *s)
+{
+  double u = bench_uniform(s), v = bench_uniform(s);
+  return sqrt(-2.0 * log(u)) * cos(2.0 * 3.14159265358979323846 * v);
+}
+
+#define ROBUST_SAMPLES 64
+#define ROBUST_BLOCKS 40 /* each timing is the best of this many blocks */
+
+/* The robust evaluation of m (see the file comment): the nominal solve,
+ * iso_modal_basis_set() and ROBUST_SAMPLES near solves, against the same
+ * samples solved by LAPACK, both in units of one bare solve of the nominal.
+ * The samples' K are assembled beforehand (the same for either way). */
+static int bench_robust(const iso_model *m, size_t n, int json)
+{
+  double M[6][6], K[6][6], (*Ks)[6][6] = malloc(ROBUST_SAMPLES * sizeof *Ks);
+  iso_model *sm = iso_model_clone(m);
+  iso_modal_work *w = iso_modal_work_new();
+  int rc = CLI_FAILED;
+  if (!Ks || !sm || !w)
+    goto done;
+  iso_model_mass_matrix(m, M);
+  iso_model_stiffness_matrix(m, K);
+  uint64_t seed = 0x9e37ab1e5eedULL;
+  size_t n_iso = iso_model_isolator_count(m);
+  for (int s = 0; s < ROBUST_SAMPLES; s++) {
+    for (size_t i = 0; i < n_iso; i++)
+      for (int a = 0; a < 3; a++) {
+        iso_field f = (iso_field)(ISO_FIELD_KX + a);
+        double k = iso_model_get_field(m, i, f) * (1 + 0.1 / 3 * bench_normal(&seed));
+        if (iso_model_set_field(sm, i, f, k > 0 ? k : 0) != ISO_OK)
+          goto done;
+      }
+    iso_model_stiffness_matrix(sm, Ks[s]);
+  }
+  double g = iso_model_gravity(m);
+  iso_modes nominal, r;
+  iso_modal_basis b;
+  iso_modal_near_info info;
+  if (iso_modal_solve_matrices(w, M, K, g, &nominal) != ISO_OK ||
+      iso_modal_basis_set(&b, &nominal) != ISO_OK)
+    goto done;
+  /* Short blocks, the four timings interleaved, and the best block of
+   * each: on a shared machine a slow moment then spoils a block, not a
+   * timing.  About n / 2 bare-solve equivalents in all (n / 200 bare
+   * solves and n / 12800 robust evaluations per block). */
+  size_t n_bare = n / 200 + 1, n_rob = n / 12800 + 1;
+  double t_bare = INFINITY, t_setup = INFINITY, t_fast = INFINITY, t_lapack = INFINITY;
+  double checksum = 0;
+  int fallbacks = 0, sweeps = 0;
+  for (int blk = 0; blk < ROBUST_BLOCKS; blk++) {
+    double t0 = now_seconds();
+    for (size_t e = 0; e < n_bare; e++) {
+      if (iso_modal_solve_matrices(w, M, K, g, &r) != ISO_OK)
+        goto done;
+      checksum += r.freq_hz[0];
+    }
+    /* the nominal solve and the basis a robust evaluation starts from */
+    double t1 = now_seconds();
+    for (size_t e = 0; e < n_rob; e++) {
+      if (iso_modal_solve_matrices(w, M, K, g, &nominal) != ISO_OK ||
+          iso_modal_basis_set(&b, &nominal) != ISO_OK)
+        goto done;
+      checksum += nominal.freq_hz[0];
+    }
+    /* the samples on the basis path (or its fallback) */
+    double t2 = now_seconds();
+    for (size_t e = 0; e < n_rob; e++)
+      for (int s = 0; s < ROBUST_SAMPLES; s++) {
+        if (iso_modal_solve_near(w, &b, M, Ks[s], g, &r, &info) != ISO_OK)
+          goto done;
+        checksum += r.freq_hz[0];
+        if (blk == 0 && e == 0) {
+          fallbacks += info.path == ISO_MODAL_PATH_LAPACK;
+          sweeps += info.sweeps;
+        }
+      }
+    /* the same samples, each a LAPACK solve */
+    double t3 = now_seconds();
+    for (size_t e = 0; e < n_rob; e++)
+      for (int s = 0; s < ROBUST_SAMPLES; s++) {
+        if (iso_modal_solve_matrices(w, M, Ks[s], g, &r) != ISO_OK)
+          goto done;
+        checksum += r.freq_hz[0];
+      }
+    double t4 = now_seconds();
+    t_bare = fmin(t_bare, (t1 - t0) / (double)n_bare);
+    t_setup = fmin(t_setup, (t2 - t1) / (double)n_rob);
+    t_fast = fmin(t_fast, (t3 - t2) / (double)n_rob);
+    t_lapack = fmin(t_lapack, (t4 - t3) / (double)n_rob);
+  }
+  double t_total = t_setup + t_fast;
+  if (json)
+    printf(", \"bare_solve_seconds\": %.9f, \"robust_samples\": %d, "
+           "\"robust_samples_seconds\": %.9f, \"robust_samples_bare_solves\": %.2f, "
+           "\"robust_setup_seconds\": %.9f, \"robust_seconds\": %.9f, "
+           "\"robust_bare_solves\": %.2f, \"robust_fallbacks\": %d, "
+           "\"robust_lapack_seconds\": %.9f, \"robust_lapack_bare_solves\": %.2f",
+           t_bare, ROBUST_SAMPLES, t_fast, t_fast / t_bare, t_setup, t_total,
+           t_total / t_bare, fallbacks, t_lapack, t_lapack / t_bare);
+  else
+    printf("robust evaluation, %d stiffness samples (3 sigma 10 %%), best of %d blocks: "
+           "basis path %.1f us = %.2f bare solves (%.1f us = %.2f with the nominal solve and "
+           "basis; %d fell back to LAPACK, %.1f sweeps per sample); LAPACK per sample %.1f us "
+           "= %.2f bare solves; per sample %.2f us against %.2f us (%.1fx); bare solve %.2f us "
+           "(checksum %.6g)\n",
+           ROBUST_SAMPLES, ROBUST_BLOCKS, 1e6 * t_fast, t_fast / t_bare, 1e6 * t_total,
+           t_total / t_bare, fallbacks, (double)sweeps / ROBUST_SAMPLES, 1e6 * t_lapack,
+           t_lapack / t_bare, 1e6 * t_fast / ROBUST_SAMPLES, 1e6 * t_lapack / ROBUST_SAMPLES,
+           t_lapack / t_fast, 1e6 * t_bare, checksum);
+  rc = CLI_OK;
+done:
+  if (rc != CLI_OK)
+    fprintf(stderr, "isolayout bench: error: the robust evaluation failed\n");
+  iso_modal_work_free(w);
+  iso_model_free(sm);
+  free(Ks);
+  return rc;
 }
 
 /* Objective evaluations (modal solve + goals, then + gradients) at points
@@ -203,7 +341,8 @@ int cmd_bench(int argc, char **argv)
     printf("%zu modal solutions of %s (%zu isolators) in %.3f s: %.0f per second "
            "(%.2f us each; checksum %.6g)\n",
            n, path, n_iso, dt, (double)n / dt, 1e6 * dt / (double)n, checksum);
-  if (iso_problem_design(p))
+  rc = bench_robust(iso_problem_model(p), n, json);
+  if (rc == CLI_OK && iso_problem_design(p))
     rc = bench_design(p, n, dt / (double)n, json);
   if (rc == CLI_OK && iso_problem_environment_count(p))
     rc = bench_environments(p, iso_problem_model(p), dt / (double)n, json);
