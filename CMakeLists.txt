@@ -49,7 +49,11 @@ endif()
 set(ISO_FPFLAGS -ffp-contract=off)
 
 if(ISOLAYOUT_SANITIZE)
-  set(ISO_SAN -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  # float-cast-overflow: every float-to-integer conversion is checked
+  # (a count from ceil() that does not fit is a bug, not a big number);
+  # float-divide-by-zero: no division is meant to make an infinity.
+  set(ISO_SAN -fsanitize=address,undefined,float-cast-overflow,float-divide-by-zero
+      -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_compile_options(${ISO_SAN})
   add_link_options(${ISO_SAN})
 endif()

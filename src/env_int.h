@@ -33,6 +33,14 @@ void iso__env_free(iso_env_set *s);
 void iso__modal_transient(const iso_modes *md, const double zeta[6], int axis,
                           const double *t, const double *a, size_t n, double *q, double *qd);
 
+/* The samples a transient environment (half_sine, time_history) takes for
+ * the modes md, as a double (*n_samples; the analysis refuses more than
+ * 5e7).  ISO_OK, or ISO_ERANGE with the reason in why[why_len] ("a
+ * half-sine of 1e+04 s needs 6e+07 time steps ..."): the loader's check of
+ * a problem's start layout and the analysis share this count. */
+iso_status iso__env_transient_size(const iso_modes *md, const iso_environment *env,
+                                   double *n_samples, char *why, size_t why_len);
+
 /* A scalar response for a design goal, computed with a workspace that keeps
  * its buffers between evaluations. */
 typedef enum iso_env_quantity {

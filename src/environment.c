@@ -22,8 +22,21 @@
  * a grid dense around the modes and each output's peak is refined by
  * golden-section search.  static: K u = F with F the body's inertial load
  * m a on the translations.
+ *
+ * No non-finite number leaves this file as a result.  Every analysis checks
+ * its outputs (values, isolator forces and fractions, curves) and returns
+ * ISO_ENONFINITE, with the environment's quantity named in the model's
+ * message (iso_model_errmsg()), when one of them overflowed; the maxima are
+ * taken so that a NaN is seen, not skipped.  Counts of samples are formed
+ * in double and compared with their limits before any conversion to an
+ * integer.  The robust forms used for overflowing intermediates (a complex
+ * reciprocal by Smith's method, a norm scaled by its largest term, log
+ * ratios as differences of logs) run only where the plain form overflows,
+ * so finite results keep their bits.
  */
+#include <float.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -36,6 +49,10 @@
 
 enum { OUT_ACC = 0, OUT_DISP = 1 };
 
+/* What an output is, for messages: a CG DOF, a point's or an isolator's
+ * axis. */
+enum { ROLE_CG = 0, ROLE_POINT = 1, ROLE_ISOLATOR = 2 };
+
 /* One output: c_j, kind, and for acceleration u_d per input axis. */
 typedef struct output {
   double P[6]; /* the output is P . (t, theta): P = (u, r x u) */
@@ -43,6 +60,8 @@ typedef struct output {
   int rotation; /* a CG rotation: per length/s^2 of input, not per G */
   int kind;
   double ud[3]; /* u . e_d for d = x, y, z */
+  int role, comp; /* ROLE_*, and the DOF (CG) or axis 0..2 */
+  size_t index;   /* the point's or the isolator's index */
 } output;
 
 /* The six CG DOFs (acceleration). */
@@ -56,6 +75,9 @@ static void cg_output(const iso_modes *md, int k, output *o)
   o->rotation = k >= 3;
   for (int d = 0; d < 3; d++)
     o->ud[d] = k == d;
+  o->role = ROLE_CG;
+  o->comp = k;
+  o->index = 0;
 }
 
 /* Motion along unit u (body axes) of the body point at offset r. */
@@ -73,6 +95,9 @@ static void along(const iso_modes *md, const double u[3], const double r[3], int
   o->kind = kind;
   for (int d = 0; d < 3; d++)
     o->ud[d] = u[d];
+  o->role = ROLE_POINT;
+  o->comp = 0;
+  o->index = 0;
 }
 
 /* Each isolator's deflection along its three local axes: o[3 i + l]. */
@@ -85,7 +110,11 @@ static void isolator_outputs(const iso_model *m, const iso_modes *md, output *o)
     iso__rotation(mt->rot, R);
     for (int l = 0; l < 3; l++) {
       double u[3] = {R[0][l], R[1][l], R[2][l]};
-      along(md, u, r, OUT_DISP, &o[3 * i + (size_t)l]);
+      output *ol = &o[3 * i + (size_t)l];
+      along(md, u, r, OUT_DISP, ol);
+      ol->role = ROLE_ISOLATOR;
+      ol->comp = l;
+      ol->index = i;
     }
   }
 }
@@ -105,7 +134,10 @@ static output *make_outputs(const iso_model *m, const iso_modes *md, const doubl
     double r[3] = {pts[p][0] - m->cg[0], pts[p][1] - m->cg[1], pts[p][2] - m->cg[2]};
     for (int l = 0; l < 3; l++) {
       double u[3] = {l == 0, l == 1, l == 2};
-      along(md, u, r, OUT_ACC, &o[6 + 3 * p + (size_t)l]);
+      output *ol = &o[6 + 3 * p + (size_t)l];
+      along(md, u, r, OUT_ACC, ol);
+      ol->comp = l;
+      ol->index = p;
     }
   }
   isolator_outputs(m, md, o + 6 + 3 * n_pts);
@@ -139,17 +171,48 @@ static void factors_fast(const modal_consts *mc, double w, modal_factors *mf)
   for (int j = 0; j < 6; j++) {
     double re = mc->lam[j] - w2, im = mc->c2[j] * w;
     double den = re * re + im * im;
-    if (den > 0) {
+    if (den > 0 && den <= DBL_MAX) {
       /* -1/D = -(re - i im)/den */
       double gi = mc->g[j] / den;
       mf->dr[j] = -gi * re;
       mf->di[j] = gi * im;
       mf->ar[j] = -w2 * mf->dr[j];
       mf->ai[j] = -w2 * mf->di[j];
-    } else { /* a rigid mode at w = 0 */
+    } else if (re == 0 && im == 0 && w == 0) { /* a rigid mode at w = 0 */
       mf->dr[j] = mf->di[j] = 0;
       mf->ar[j] = -mc->g[j];
       mf->ai[j] = 0;
+    } else if (mc->lam[j] == 0 && im == 0) {
+      /* A rigid mode below w ~ 1e-77 rad/s, where w^4 underflows: D = -w^2,
+       * so w^2 / D = -1 exactly and -1 / D = 1 / w^2 (infinite when w^2
+       * underflows too: the output checks report it). */
+      mf->dr[j] = w2 > 0 ? mc->g[j] / w2 : mc->g[j] == 0 ? 0.0 : copysign(INFINITY, mc->g[j]);
+      mf->di[j] = 0;
+      mf->ar[j] = -mc->g[j];
+      mf->ai[j] = 0;
+    } else if (re == 0 && im == 0) {
+      /* An undamped mode exactly at w: the response is infinite, and the
+       * output checks report it. */
+      mf->dr[j] = mf->ar[j] = INFINITY;
+      mf->di[j] = mf->ai[j] = 0;
+    } else {
+      /* |D|^2 under- or overflows: -1/D by Smith's method. */
+      double r, t, xr, xi;
+      if (fabs(re) >= fabs(im)) {
+        r = im / re;
+        t = re + im * r;
+        xr = -1.0 / t;
+        xi = r / t;
+      } else {
+        r = re / im;
+        t = im + re * r;
+        xr = -r / t;
+        xi = 1.0 / t;
+      }
+      mf->dr[j] = mc->g[j] * xr;
+      mf->di[j] = mc->g[j] * xi;
+      mf->ar[j] = -w2 * mf->dr[j];
+      mf->ai[j] = -w2 * mf->di[j];
     }
   }
 }
@@ -184,6 +247,15 @@ static void output_at(const output *o, const modal_factors *mf, int d, double *r
 static const double window_u[] = {-24, -12, -6, -3, -2, -1.5, -1, -0.6, -0.3, 0,
                                   0.3, 0.6, 1,  1.5, 2,  3,   6,  12,   24};
 #define N_WINDOW (sizeof window_u / sizeof window_u[0])
+
+/* ln(a / b) for a, b > 0: the log of the ratio, or the difference of the
+ * logs when the ratio over- or underflows (so that the usual case keeps
+ * its bits). */
+static double log_ratio(double a, double b)
+{
+  double r = a / b;
+  return r > 0 && r <= DBL_MAX ? log(r) : log(a) - log(b);
+}
 
 static int cmp_double(const void *a, const void *b)
 {
@@ -223,7 +295,7 @@ static int plan_push(psd_plan *p, double f, double ws)
 }
 
 /* Quadrature nodes and weights (times S) for the PSD environment. */
-static iso_status psd_nodes(const iso_modes *md, const double zeta[6],
+static iso_status psd_nodes(const iso_model *m, const iso_modes *md, const double zeta[6],
                             const iso_environment *env, psd_plan *p)
 {
   const double per_decade = 32;
@@ -232,19 +304,30 @@ static iso_status psd_nodes(const iso_modes *md, const double zeta[6],
   for (size_t s = 0; s + 1 < env->n; s++) {
     double fa = env->f_hz[s], fb = env->f_hz[s + 1];
     double la = log(fa), lb = log(fb);
-    double alpha = log(env->value[s + 1] / env->value[s]) / (lb - la);
+    /* Neighbouring frequencies can share a logarithm: a segment of no
+     * width in ln f, whose weights below are 0 whatever its slope. */
+    double alpha = lb > la ? log_ratio(env->value[s + 1], env->value[s]) / (lb - la) : 0.0;
     size_t nc = 0;
     cuts[nc++] = fa;
     cuts[nc++] = fb;
-    size_t ng = (size_t)ceil((lb - la) / log(10.0) * per_decade);
+    /* At most 32 per decade of the doubles' ~630 decades; the loop keeps
+     * 4000 of them. */
+    double ngd = ceil((lb - la) / log(10.0) * per_decade);
+    if (!(ngd >= 0 && ngd <= 1e6))
+      return iso__model_error(m, ISO_EINVAL, "the PSD's frequencies %g and %g Hz are not usable",
+                              fa, fb);
+    size_t ng = (size_t)ngd;
     for (size_t k = 1; k < ng && nc < 4000; k++)
       cuts[nc++] = exp(la + (lb - la) * (double)k / (double)ng);
     for (int j = 0; j < 6; j++) {
       double fj = md->freq_hz[j];
       if (fj <= 0)
         continue;
-      if (zeta[j] <= 0 && fj >= fa && fj <= fb)
-        return ISO_EINVAL; /* undamped resonance in the band: infinite response */
+      if (zeta[j] <= 0 && fj >= fa && fj <= fb) /* infinite response */
+        return iso__model_error(m, ISO_EINVAL,
+                                "mode %d (%.6g Hz) is undamped and inside the PSD band "
+                                "(%g to %g Hz): its response is infinite",
+                                j + 1, fj, env->f_hz[0], env->f_hz[env->n - 1]);
       for (size_t u = 0; u < N_WINDOW && nc < 4090; u++) {
         double f = fj * (1.0 + zeta[j] * window_u[u]);
         if (f > fa && f < fb)
@@ -272,11 +355,11 @@ static iso_status psd_nodes(const iso_modes *md, const double zeta[6],
 
 /* Mean squares of the outputs (per G^2 of input, i.e. in output units^2
  * when multiplied by G_len^2 for physical outputs). */
-static iso_status psd_mean_squares(const iso_modes *md, const double zeta[6],
-                                   const iso_environment *env, const output *o, size_t n_out,
-                                   double *ms, psd_plan *plan)
+static iso_status psd_mean_squares(const iso_model *m, const iso_modes *md,
+                                   const double zeta[6], const iso_environment *env,
+                                   const output *o, size_t n_out, double *ms, psd_plan *plan)
 {
-  iso_status st = psd_nodes(md, zeta, env, plan);
+  iso_status st = psd_nodes(m, md, zeta, env, plan);
   if (st)
     return st;
   memset(ms, 0, n_out * sizeof *ms);
@@ -349,20 +432,97 @@ static int push_sample(samples *s, double t, double a)
   return 0;
 }
 
-/* The base input of a transient environment as piecewise-linear samples. */
-static iso_status transient_input(const iso_modes *md, const iso_environment *env, double g_len,
-                                  samples *s)
+/* The most samples a transient takes (the modal states alone are 96 bytes
+ * a sample). */
+#define TRANSIENT_MAX_SAMPLES 50000000.0
+
+/* The sampling of a transient for the modes md, in doubles (the counts are
+ * compared with the limit before anything converts them): h the step after
+ * the input (a 100th of the shortest period), h1 the step of a half-sine's
+ * pulse, the steps of the input (pulse or record, every record step
+ * subdivided to at most h) and of the free response after it (1.5 longest
+ * periods). */
+typedef struct transient_plan {
+  double h, h1, tail, step; /* s; step: the tail's step */
+  double n_input, n_tail;   /* steps */
+} transient_plan;
+
+static void plan_transient(const iso_modes *md, const iso_environment *env, transient_plan *tp)
 {
-  double tmin = shortest_period(md), tail = 1.5 * longest_period(md);
-  double h = tmin / 100;
+  double tmin = shortest_period(md);
+  tp->tail = 1.5 * longest_period(md);
+  tp->h = tmin / 100;
   if (env->kind == ISO_ENV_HALF_SINE) {
     double tau = env->duration_s;
-    double h1 = tau / 200 < h ? tau / 200 : h; /* during the pulse */
-    size_t np = (size_t)ceil(tau / h1);
-    h1 = tau / (double)np;
-    size_t nt = (size_t)ceil(tail / h); /* after it: h, the period's 100th */
-    if (np + nt > 50000000)
-      return ISO_ERANGE;
+    tp->h1 = tau / 200 < tp->h ? tau / 200 : tp->h; /* during the pulse */
+    tp->n_input = tp->h1 > 0 ? ceil(tau / tp->h1) : INFINITY;
+    tp->step = tp->h;
+    tp->n_tail = ceil(tp->tail / tp->h); /* after it: h, the period's 100th */
+    return;
+  }
+  /* time_history: each step of the record in ceil(dt / h) (h infinite when
+   * there are no elastic modes: the record's own steps). */
+  tp->h1 = tp->h;
+  double n = 0;
+  for (size_t k = 1; k < env->n && n <= TRANSIENT_MAX_SAMPLES; k++) {
+    double sub = ceil((env->t_s[k] - env->t_s[k - 1]) / tp->h);
+    n += sub > 1 ? sub : 1.0;
+    if (!(sub == sub))
+      n = NAN;
+  }
+  tp->n_input = n;
+  double t0 = env->t_s[0], t_end = env->t_s[env->n - 1];
+  tp->step = isfinite(tp->h) ? tp->h : (t_end - t0) / (double)(env->n - 1);
+  tp->n_tail = ceil(tp->tail / tp->step) + 1.0;
+}
+
+/* ISO_OK when the plan is within the limit, else ISO_ERANGE with why it
+ * is not in why. */
+static iso_status plan_within_limit(const transient_plan *tp, const iso_environment *env,
+                                    char *why, size_t why_len)
+{
+  double n = tp->n_input + tp->n_tail;
+  if (n <= TRANSIENT_MAX_SAMPLES)
+    return ISO_OK;
+  if (env->kind == ISO_ENV_HALF_SINE)
+    snprintf(why, why_len,
+             "a half-sine of %.4g s needs %.3g time steps (steps of %.3g s: a 200th of the "
+             "pulse or a 100th of the layout's shortest period, whichever is shorter; then "
+             "%.3g s of free response), more than the %.0f a transient may take",
+             env->duration_s, n, tp->h1, tp->tail, TRANSIENT_MAX_SAMPLES);
+  else
+    snprintf(why, why_len,
+             "the record of %.4g s (%.6g to %.6g s) needs %.3g time steps of at most %.3g s "
+             "(a 100th of the layout's shortest period; then %.3g s of free response), more "
+             "than the %.0f a transient may take",
+             env->t_s[env->n - 1] - env->t_s[0], env->t_s[0], env->t_s[env->n - 1], n, tp->h,
+             tp->tail, TRANSIENT_MAX_SAMPLES);
+  return ISO_ERANGE;
+}
+
+iso_status iso__env_transient_size(const iso_modes *md, const iso_environment *env,
+                                   double *n_samples, char *why, size_t why_len)
+{
+  transient_plan tp;
+  plan_transient(md, env, &tp);
+  *n_samples = tp.n_input + tp.n_tail;
+  return plan_within_limit(&tp, env, why, why_len);
+}
+
+/* The base input of a transient environment as piecewise-linear samples. */
+static iso_status transient_input(const iso_model *m, const iso_modes *md,
+                                  const iso_environment *env, double g_len, samples *s)
+{
+  char why[400];
+  transient_plan tp;
+  plan_transient(md, env, &tp);
+  if (plan_within_limit(&tp, env, why, sizeof why))
+    return iso__model_error(m, ISO_ERANGE, "%s", why);
+  double h = tp.h;
+  if (env->kind == ISO_ENV_HALF_SINE) {
+    double tau = env->duration_s;
+    size_t np = (size_t)tp.n_input, nt = (size_t)tp.n_tail; /* both within the limit */
+    double h1 = tau / (double)np;
     /* t accumulated, not k h: equal steps stay bitwise equal, and the
      * integrator reuses its step coefficients (transient.c). */
     double t = 0;
@@ -383,10 +543,9 @@ static iso_status transient_input(const iso_modes *md, const iso_environment *en
   for (size_t k = 0; k < env->n; k++) {
     if (k > 0) {
       double t0 = env->t_s[k - 1], t1 = env->t_s[k];
-      size_t sub = (size_t)ceil((t1 - t0) / h);
-      if (sub > 1000000)
-        return ISO_ERANGE;
-      double step = (t1 - t0) / (double)sub, t = t0;
+      double subd = ceil((t1 - t0) / h); /* within the limit: counted above */
+      size_t sub = subd > 1 ? (size_t)subd : 1;
+      double step = sub > 1 ? (t1 - t0) / (double)sub : 0.0, t = t0;
       for (size_t q = 1; q < sub; q++) {
         double u = (double)q / (double)sub;
         t += step;
@@ -399,10 +558,8 @@ static iso_status transient_input(const iso_modes *md, const iso_environment *en
       return ISO_ENOMEM;
   }
   double t_end = env->t_s[env->n - 1];
-  double step = isfinite(h) ? h : (t_end - env->t_s[0]) / (double)(env->n - 1);
-  size_t nt = (size_t)ceil(tail / step);
-  if (s->n + nt > 50000000)
-    return ISO_ERANGE;
+  double step = tp.step;
+  size_t nt = (size_t)(tp.n_tail - 1.0);
   double t = t_end;
   for (size_t k = 1; k <= nt + 1; k++)
     if (push_sample(s, t += step, 0.0))
@@ -441,15 +598,24 @@ static iso_status static_deflection(const iso_model *m, const iso_modes *md,
                                     const iso_environment *env, double g_len, double u[6])
 {
   if (md->n_rigid > 0)
-    return ISO_ERANGE;
+    return iso__model_error(m, ISO_ERANGE,
+                            "the layout is unrestrained (%d rigid-body mode%s at 0 Hz): "
+                            "no static equilibrium",
+                            md->n_rigid, md->n_rigid > 1 ? "s" : "");
   double K[36], F[6] = {0, 0, 0, 0, 0, 0};
   memcpy(K, md->stiffness, sizeof K);
-  for (int a = 0; a < 3; a++)
+  for (int a = 0; a < 3; a++) {
     F[a] = md->mass[a][a] * env->load_g[a] * g_len;
+    if (!isfinite(F[a]))
+      return iso__model_error(m, ISO_ENONFINITE,
+                              "the load m a along %c (%g G on the body's mass) overflows",
+                              "xyz"[a], env->load_g[a]);
+  }
   lapack_int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'U', 6, 1, K, 6, F, 6); /* K symmetric */
-  (void)m;
   if (info != 0)
-    return ISO_ERANGE;
+    return iso__model_error(m, ISO_ERANGE,
+                            "the stiffness matrix is not positive definite: no static "
+                            "equilibrium");
   memcpy(u, F, sizeof F);
   return ISO_OK;
 }
@@ -474,9 +640,11 @@ static size_t sine_grid(const iso_modes *md, const double zeta[6], double fa, do
 {
   size_t n = 0;
   double la = log(fa), lb = log(fb);
-  size_t ng = (size_t)ceil((lb - la) / log(10.0) * 200);
-  if (ng + 1 > cap / 2)
-    ng = cap / 2 - 1;
+  /* At most 200 per decade of the doubles' ~630 decades, at least one step
+   * (neighbouring frequencies can share a logarithm); compared before the
+   * conversion. */
+  double ngd = ceil((lb - la) / log(10.0) * 200);
+  size_t ng = ngd >= 1 && ngd < (double)(cap / 2) ? (size_t)ngd : ngd >= 1 ? cap / 2 - 1 : 1;
   for (size_t k = 0; k <= ng; k++)
     g[n++] = exp(la + (lb - la) * (double)k / (double)ng);
   g[0] = fa;
@@ -500,12 +668,14 @@ static double sweep_peak(const iso_modes *md, const double zeta[6], int d, const
   double top = -1;
   for (size_t k = 0; k < n; k++) {
     double v = amplitude_at(md, zeta, d, o, g[k]);
+    if (isnan(v))
+      return v; /* seen, not skipped: the caller's check reports it */
     if (v > top) {
       top = v;
       best = k;
     }
   }
-  if (best == 0 || best + 1 >= n)
+  if (best == 0 || best + 1 >= n || !isfinite(top))
     return top;
   double a = g[best - 1], b = g[best + 1];
   const double r = 0.6180339887498949;
@@ -526,6 +696,8 @@ static double sweep_peak(const iso_modes *md, const double zeta[6], int d, const
       f2 = amplitude_at(md, zeta, d, o, x2);
     }
   }
+  if (isnan(f1) || isnan(f2))
+    return NAN;
   double v = f1 > f2 ? f1 : f2;
   return v > top ? v : top;
 }
@@ -589,6 +761,76 @@ static int series_buffer(iso_env_ws *ws, size_t n)
 
 #define SINE_GRID_CAP 8192
 
+/* "the CG's peak acceleration in x", "the deflection of isolator I2 along
+ * its local y axis", ... for messages about output o under env. */
+static void output_name(const iso_model *m, const iso_environment *env, const output *o,
+                        char *buf, size_t len)
+{
+  static const char *const what[ISO_ENV_KIND_COUNT][2] = {
+      {"RMS acceleration", "RMS deflection"},
+      {"peak acceleration", "peak deflection"},
+      {"peak acceleration", "peak deflection"},
+      {"acceleration amplitude", "deflection amplitude"},
+      {"deflection", "deflection"}};
+  int k = env->kind >= 0 && env->kind < ISO_ENV_KIND_COUNT ? (int)env->kind : 0;
+  const char *q = what[k][o->kind == OUT_DISP];
+  if (o->role == ROLE_CG)
+    snprintf(buf, len, "the CG's %s in %s", what[k][env->kind == ISO_ENV_STATIC],
+             iso_dof_name(o->comp));
+  else if (o->role == ROLE_POINT)
+    snprintf(buf, len, "the %s of point %zu along %c", q, o->index + 1, "xyz"[o->comp]);
+  else
+    snprintf(buf, len, "the %s of isolator %s along its local %c axis", q,
+             o->index < m->n_iso ? m->iso[o->index].name : "?", "xyz"[o->comp]);
+}
+
+/* ISO_OK when every value is finite, else ISO_ENONFINITE with the first
+ * bad output named in the model's message. */
+static iso_status check_values(const iso_model *m, const iso_environment *env, const output *o,
+                               size_t n_out, const double *val)
+{
+  for (size_t i = 0; i < n_out; i++)
+    if (!isfinite(val[i])) {
+      char name[160];
+      output_name(m, env, &o[i], name, sizeof name);
+      return iso__model_error(m, ISO_ENONFINITE, "%s is not finite (%s): the response "
+                              "overflows double precision",
+                              name, isnan(val[i]) ? "NaN" : "infinite");
+    }
+  return ISO_OK;
+}
+
+/* The largest |y[k]| and where it is; a NaN is returned, not skipped. */
+static double series_peak(const double *y, size_t n, size_t *at)
+{
+  double peak = 0;
+  *at = 0;
+  for (size_t k = 0; k < n; k++) {
+    double a = fabs(y[k]);
+    if (!(a <= peak)) { /* larger, or NaN */
+      if (isnan(a))
+        return a;
+      peak = a;
+      *at = k;
+    }
+  }
+  return peak;
+}
+
+/* sqrt(f0^2 + f1^2 + f2^2) as the analyses write it, with a norm scaled by
+ * the largest term when the squares overflow. */
+static double force_norm(const double f[3])
+{
+  double fsq = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
+  if (fsq <= DBL_MAX)
+    return sqrt(fsq);
+  double big = fmax(fabs(f[0]), fmax(fabs(f[1]), fabs(f[2])));
+  if (!(big <= DBL_MAX))
+    return big + fabs(f[0]) + fabs(f[1]) + fabs(f[2]); /* inf or NaN: reported */
+  double a = f[0] / big, b = f[1] / big, c = f[2] / big;
+  return big * sqrt(a * a + b * b + c * c);
+}
+
 /* Physical values of n_out outputs under env (see the header comment for
  * their meaning per kind).  Buffers in ws grow as needed and are kept. */
 static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
@@ -600,17 +842,17 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
   iso_status st;
   switch (env->kind) {
   case ISO_ENV_PSD:
-    if ((st = psd_mean_squares(md, zeta, env, o, n_out, val, &ws->plan)))
+    if ((st = psd_mean_squares(m, md, zeta, env, o, n_out, val, &ws->plan)))
       return st;
     for (size_t i = 0; i < n_out; i++)
       val[i] = sqrt(val[i]) * output_scale(&o[i], g_len);
-    return ISO_OK;
+    return check_values(m, env, o, n_out, val);
   case ISO_ENV_HALF_SINE:
   case ISO_ENV_TIME_HISTORY: {
     if (ws->q_env != env || ws->q_stamp != ws->stamp) {
       ws->q_env = NULL;
       ws->in.n = 0;
-      if ((st = transient_input(md, env, g_len, &ws->in)))
+      if ((st = transient_input(m, md, env, g_len, &ws->in)))
         return st;
     }
     size_t n = ws->in.n;
@@ -633,22 +875,19 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
     for (size_t i = 0; i < n_out; i++) {
       transient_series(md, zeta, &o[i], ws->q, ws->qd, n, ws->y);
       const double *y = ws->y;
-      double peak = 0;
-      size_t at = 0;
-      for (size_t k = 0; k < n; k++)
-        if (fabs(y[k]) > peak) {
-          peak = fabs(y[k]);
-          at = k;
-        }
+      size_t at;
+      double peak = series_peak(y, n, &at);
       /* Between samples: the vertex of the parabola through the largest
        * sample and its neighbours (uniform steps around it), so the peak
        * is not cut by the sampling. */
-      if (at > 0 && at + 1 < n) {
+      if (at > 0 && at + 1 < n && isfinite(peak)) {
         double h0 = ws->in.t[at] - ws->in.t[at - 1], h1 = ws->in.t[at + 1] - ws->in.t[at];
         double curv = y[at - 1] - 2 * y[at] + y[at + 1];
         if (fabs(h0 - h1) <= 1e-9 * h1 && curv != 0) {
           double dy = y[at + 1] - y[at - 1];
           double v = y[at] - dy * dy / (8 * curv);
+          if (!isfinite(v)) /* dy^2 overflows: the same vertex, divided first */
+            v = y[at] - dy / (8 * curv) * dy;
           if (fabs(v) > peak && fabs(v) < 2 * peak)
             peak = fabs(v);
         }
@@ -656,11 +895,17 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
       /* translational accelerations in G; rotations rad/s^2; displacements */
       val[i] = o[i].kind == OUT_ACC && !o[i].rotation ? peak / g_len : peak;
     }
-    return ISO_OK;
+    return check_values(m, env, o, n_out, val);
   }
   case ISO_ENV_SINE: {
     double A = env->amplitude_g;
     if (env->sweep) {
+      for (int j = 0; j < 6; j++)
+        if (zeta[j] <= 0 && md->freq_hz[j] >= env->f_hz[0] && md->freq_hz[j] <= env->f_hz[1])
+          return iso__model_error(m, ISO_EINVAL,
+                                  "mode %d (%.6g Hz) is undamped and inside the sweep "
+                                  "(%g to %g Hz): its response is infinite",
+                                  j + 1, md->freq_hz[j], env->f_hz[0], env->f_hz[1]);
       if (!ws->grid && !(ws->grid = malloc(SINE_GRID_CAP * sizeof *ws->grid)))
         return ISO_ENOMEM;
       size_t ng = sine_grid(md, zeta, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
@@ -671,15 +916,17 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
         double top = 0;
         for (size_t k = 0; k < env->n; k++) {
           double v = amplitude_at(md, zeta, d, &o[i], env->f_hz[k]);
-          top = v > top ? v : top;
+          top = v > top || isnan(v) ? v : top;
+          if (isnan(top))
+            break;
         }
         val[i] = A * top * output_scale(&o[i], g_len);
       }
     }
-    return ISO_OK;
+    return check_values(m, env, o, n_out, val);
   }
   case ISO_ENV_STATIC: {
-    double u[6];
+    double u[6] = {0, 0, 0, 0, 0, 0};
     if ((st = static_deflection(m, md, env, g_len, u)))
       return st;
     /* Every output is the static value of its displacement P . u: CG DOFs
@@ -690,12 +937,12 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
         y += o[i].P[a] * u[a];
       val[i] = y;
     }
-    return ISO_OK;
+    return check_values(m, env, o, n_out, val);
   }
   case ISO_ENV_KIND_COUNT:
     break;
   }
-  return ISO_EINVAL;
+  return iso__model_error(m, ISO_EINVAL, "unknown environment kind");
 }
 
 /* Makes room for n outputs in ws. */
@@ -728,6 +975,7 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
     for (int l = 0; l < 3; l++) {
       double u[3] = {l == 0, l == 1, l == 2};
       along(md, u, r, OUT_ACC, &o[l]);
+      o[l].comp = l;
     }
   } else if (qr->what != ISO_EQ_CG) {
     isolator_outputs(m, md, o);
@@ -751,15 +999,23 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
     double sigma = env->kind == ISO_ENV_PSD ? 3.0 : 1.0;
     for (size_t i = 0; i < m->n_iso; i++) {
       const iso_mount *mt = &m->iso[i];
-      double dmax = 0, fsq = 0;
+      double dmax = 0, f[3];
       for (int l = 0; l < 3; l++) {
         double dl = v[3 * i + (size_t)l];
         dmax = fabs(dl) > dmax ? fabs(dl) : dmax;
-        fsq += (mt->k[l] * dl) * (mt->k[l] * dl);
+        f[l] = mt->k[l] * dl;
       }
       double q = qr->what == ISO_EQ_DEFLECTION ? dmax
                  : qr->what == ISO_EQ_SWAY     ? (mt->sway_space > 0 ? sigma * dmax / mt->sway_space : 0)
-                                               : (mt->rated_load > 0 ? sigma * sqrt(fsq) / mt->rated_load : 0);
+                                               : (mt->rated_load > 0 ? sigma * force_norm(f) / mt->rated_load : 0);
+      if (!isfinite(q))
+        return iso__model_error(m, ISO_ENONFINITE,
+                                "the %s of isolator %s is not finite: it overflows double "
+                                "precision",
+                                qr->what == ISO_EQ_SWAY   ? "sway fraction"
+                                : qr->what == ISO_EQ_LOAD ? "load fraction"
+                                                          : "deflection",
+                                mt->name);
       best = q > best ? q : best;
     }
     break;
@@ -784,9 +1040,10 @@ void iso_env_result_free(iso_env_result *res)
   memset(res, 0, sizeof *res);
 }
 
-/* Per-output values (physical units) into the result. */
-static void fill_result(const iso_model *m, const iso_environment *env, const double *val,
-                        size_t n_pts, iso_env_result *res)
+/* Per-output values (physical units) into the result; ISO_ENONFINITE
+ * when a force or a fraction overflows (the values were checked). */
+static iso_status fill_result(const iso_model *m, const iso_environment *env, const double *val,
+                              size_t n_pts, iso_env_result *res)
 {
   for (int k = 0; k < 6; k++)
     res->cg[k] = val[k];
@@ -798,16 +1055,31 @@ static void fill_result(const iso_model *m, const iso_environment *env, const do
   for (size_t i = 0; i < m->n_iso; i++) {
     const iso_mount *mt = &m->iso[i];
     iso_env_isolator *r = &res->iso[i];
-    double fsq = 0, dmax = 0;
+    double dmax = 0;
     for (int l = 0; l < 3; l++) {
       r->deflection[l] = val[6 + 3 * n_pts + 3 * i + (size_t)l];
       r->force[l] = mt->k[l] * r->deflection[l];
-      fsq += r->force[l] * r->force[l];
+      if (!isfinite(r->force[l]))
+        return iso__model_error(m, ISO_ENONFINITE,
+                                "the force of isolator %s along its local %c axis is not "
+                                "finite: it overflows double precision",
+                                mt->name, "xyz"[l]);
       if (fabs(r->deflection[l]) > dmax)
         dmax = fabs(r->deflection[l]);
     }
     r->sway_fraction = mt->sway_space > 0 ? sigma * dmax / mt->sway_space : NAN;
-    r->load_fraction = mt->rated_load > 0 ? sigma * sqrt(fsq) / mt->rated_load : NAN;
+    r->load_fraction = mt->rated_load > 0 ? sigma * force_norm(r->force) / mt->rated_load : NAN;
+    /* NaN means "no limit" here; a limit's fraction must be a number. */
+    if (mt->sway_space > 0 && !isfinite(r->sway_fraction))
+      return iso__model_error(m, ISO_ENONFINITE,
+                              "the sway fraction of isolator %s (deflection %g over a sway "
+                              "space of %g) overflows double precision",
+                              mt->name, sigma * dmax, mt->sway_space);
+    if (mt->rated_load > 0 && !isfinite(r->load_fraction))
+      return iso__model_error(m, ISO_ENONFINITE,
+                              "the load fraction of isolator %s (a load of %g over a rated "
+                              "load of %g) overflows double precision",
+                              mt->name, sigma * force_norm(r->force), mt->rated_load);
     if (!isnan(r->sway_fraction) &&
         (isnan(res->max_sway_fraction) || r->sway_fraction > res->max_sway_fraction))
       res->max_sway_fraction = r->sway_fraction;
@@ -815,6 +1087,7 @@ static void fill_result(const iso_model *m, const iso_environment *env, const do
         (isnan(res->max_load_fraction) || r->load_fraction > res->max_load_fraction))
       res->max_load_fraction = r->load_fraction;
   }
+  return ISO_OK;
 }
 
 static iso_status alloc_curves(iso_env_result *res, size_t n)
@@ -849,9 +1122,12 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
                              : exp(la + (lb - la) * (double)k / (double)(nc - 1));
       while (s + 2 < env->n && f > env->f_hz[s + 1])
         s++;
-      double alpha =
-          log(env->value[s + 1] / env->value[s]) / log(env->f_hz[s + 1] / env->f_hz[s]);
-      double S = env->value[s] * pow(f / env->f_hz[s], alpha);
+      double lw = log_ratio(env->f_hz[s + 1], env->f_hz[s]);
+      double alpha = lw > 0 ? log_ratio(env->value[s + 1], env->value[s]) / lw : 0.0;
+      double fr = f / env->f_hz[s];
+      double S = env->value[s] * pow(fr, alpha);
+      if (!(S <= DBL_MAX)) /* (f/f_s)^alpha alone overflows: in logs */
+        S = exp(log(env->value[s]) + alpha * log_ratio(f, env->f_hz[s]));
       modal_factors mf;
       factors_at(md, zeta, d, 2 * PI * f, &mf);
       res->curve_x[k] = f;
@@ -867,9 +1143,12 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
     if ((st = alloc_curves(res, nc)))
       return st;
     for (size_t k = 0; k < nc; k++) {
-      double f = env->sweep ? env->f_hz[0] * pow(env->f_hz[1] / env->f_hz[0],
-                                                 (double)k / (double)(nc - 1))
-                            : env->f_hz[k];
+      double f = env->f_hz[k < env->n ? k : 0];
+      if (env->sweep) { /* f_hz[0] to f_hz[1] (a ratio past DBL_MAX in logs) */
+        double fr = env->f_hz[1] / env->f_hz[0], t = (double)k / (double)(nc - 1);
+        f = fr <= DBL_MAX ? env->f_hz[0] * pow(fr, t)
+                          : exp(log(env->f_hz[0]) + log_ratio(env->f_hz[1], env->f_hz[0]) * t);
+      }
       res->curve_x[k] = f;
       res->curve_input[k] = env->amplitude_g;
       for (int c = 0; c < 6; c++)
@@ -895,6 +1174,19 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
         res->curve[dof][c] = dof < 3 ? ws->y[k] / g_len : ws->y[k];
     }
   }
+  /* The curves are results too (CSV, pictures). */
+  for (size_t k = 0; k < res->n_curve; k++) {
+    int bad = !isfinite(res->curve_x[k]) || !isfinite(res->curve_input[k]);
+    for (int c = 0; c < 6 && !bad; c++)
+      bad = !isfinite(res->curve[c][k]);
+    if (bad)
+      return iso__model_error(m, ISO_ENONFINITE,
+                              "the response curve is not finite at %s %g: the response "
+                              "overflows double precision",
+                              env->kind == ISO_ENV_PSD || env->kind == ISO_ENV_SINE ? "f ="
+                                                                                    : "t =",
+                              res->curve_x[k]);
+  }
   return ISO_OK;
 }
 
@@ -904,9 +1196,9 @@ iso_status iso_env_analyze(const iso_model *m, const iso_modes *md, const double
 {
   memset(res, 0, sizeof *res);
   if (!env || env->kind < 0 || env->kind >= ISO_ENV_KIND_COUNT)
-    return ISO_EINVAL;
+    return iso__model_error(m, ISO_EINVAL, "not an environment");
   if (env->kind != ISO_ENV_STATIC && (env->axis < 0 || env->axis > 2))
-    return ISO_EINVAL;
+    return iso__model_error(m, ISO_EINVAL, "the environment has no base input axis");
   res->kind = env->kind;
   res->n_points = n_points;
   res->n_iso = m->n_iso;
@@ -920,10 +1212,12 @@ iso_status iso_env_analyze(const iso_model *m, const iso_modes *md, const double
   if (ws && o && val && res->point && res->iso &&
       (st = env_values(ws, m, md, zeta, env, o, n_out, val)) == ISO_OK &&
       (st = env_curves(ws, m, md, zeta, env, o, res)) == ISO_OK)
-    fill_result(m, env, val, n_points, res);
+    st = fill_result(m, env, val, n_points, res);
   free(o);
   free(val);
   iso__env_ws_free(ws);
+  if (st == ISO_ENOMEM)
+    iso__model_error(m, st, "out of memory");
   if (st)
     iso_env_result_free(res);
   return st;

@@ -13,9 +13,18 @@
  *
  * Like the rest of the loader, the first error stops the read with a
  * positioned diagnostic and everything built so far is freed.
+ *
+ * Besides each number's own range, the reader refuses the products the
+ * analyses form from the input alone when they overflow a double: a
+ * static load times the body's mass, an acceleration times G, a PSD's
+ * mean square, (2 pi f)^2 of a frequency, a time step or a record's span.
+ * What depends on the layout too (the samples a transient needs at a
+ * 100th of the shortest period) is checked on the file's layout by the
+ * problem loader (problem.c), and on every other layout by the analysis.
  */
 #include <errno.h>
 #include <fcntl.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,6 +36,28 @@
 #include "isolayout/report.h"
 
 #define MAX_SAMPLES ((size_t)10000000) /* per time history */
+#define PI 3.14159265358979323846
+
+/* (2 pi f)^2, which every frequency response forms, is a double. */
+static int frequency_usable(double f)
+{
+  double w = 2 * PI * f;
+  return w * w <= DBL_MAX;
+}
+
+/* The time-history checks shared by the CSV and inline samples: an
+ * acceleration times G, and the step from the previous sample and the span
+ * from the first, must be doubles.  0, or 1..3 naming the failure. */
+static int sample_usable(double g_len, double t0, double t_prev, double t, double a, size_t i)
+{
+  if (!isfinite(a * g_len))
+    return 1;
+  if (i > 0 && !isfinite(t - t_prev))
+    return 2;
+  if (i > 0 && !isfinite(t - t0))
+    return 3;
+  return 0;
+}
 
 static const char *const kind_names[ISO_ENV_KIND_COUNT] = {"psd", "half_sine", "time_history",
                                                            "sine", "static"};
@@ -222,7 +253,7 @@ static int grow(iso_pctx *c, const ynode *at, const char *shown, size_t *cap, do
 
 /* Parses buf[0..size) (buf[size] == '\0') into env's samples. */
 static int parse_csv(iso_pctx *c, const ynode *at, const char *shown, const char *buf,
-                     size_t size, iso_environment *env)
+                     size_t size, double g_len, iso_environment *env)
 {
   const char *p = buf, *end = buf + size;
   if (size >= 3 && memcmp(p, "\xef\xbb\xbf", 3) == 0) /* a UTF-8 byte-order mark */
@@ -314,6 +345,24 @@ static int parse_csv(iso_pctx *c, const ynode *at, const char *shown, const char
                  line, MAX_SAMPLES);
       goto done;
     }
+    int bad = sample_usable(g_len, n ? t[0] : v[0], n ? t[n - 1] : v[0], v[0], v[1], n);
+    if (bad == 1) {
+      int alen = (int)(f[1][1] - f[1][0]);
+      iso__pfail(c, at, "%s line %d: acceleration %.*s G overflows when multiplied by G (%g)",
+                 shown, line, alen > 40 ? 40 : alen, f[1][0], g_len);
+      goto done;
+    }
+    if (bad == 2) {
+      iso__pfail(c, at, "%s line %d: the time step from %.*s to %.*s s overflows", shown, line,
+                 prev_len, prev, tlen, f[0][0]);
+      goto done;
+    }
+    if (bad) {
+      iso__pfail(c, at, "%s line %d: the record's span from its first time, %g s, to %.*s s "
+                        "overflows",
+                 shown, line, t[0], tlen, f[0][0]);
+      goto done;
+    }
     if (n == cap && grow(c, at, shown, &cap, &t, &a))
       goto done;
     t[n] = v[0];
@@ -340,7 +389,7 @@ done:
 
 /* Reads the CSV at path (shown as written in the problem file). */
 static int read_csv(iso_pctx *c, const ynode *at, const char *shown, const char *path,
-                    iso_environment *env)
+                    double g_len, iso_environment *env)
 {
   char where[1200] = "";
   if (strcmp(shown, path) != 0)
@@ -397,7 +446,7 @@ static int read_csv(iso_pctx *c, const ynode *at, const char *shown, const char 
                       shown, where);
   }
   buf[size] = '\0';
-  int rc = parse_csv(c, at, shown, buf, size, env);
+  int rc = parse_csv(c, at, shown, buf, size, g_len, env);
   free(buf);
   return rc;
 }
@@ -423,16 +472,51 @@ static int read_psd(iso_pctx *c, const ynode *map, const char *what, iso_environ
     return -1;
   static const pair_names pn = {"psd",       "a psd", "point", "a psd point",
                                 "frequency", "value", "above", 1, 1};
-  return read_pairs(c, v, &pn, &e->n, &e->f_hz, &e->value);
+  if (read_pairs(c, v, &pn, &e->n, &e->f_hz, &e->value))
+    return -1;
+  /* The analysis forms (2 pi f)^2, S f at the nodes and the mean square,
+   * the integral of S df.  On a segment S = S_a (f/f_a)^alpha, so with
+   * L = ln(f_b/f_a), beta = alpha + 1 and P the larger of S f at its ends
+   * the integral is P (1 - e^(-|beta| L)) / |beta| (P L for beta = 0):
+   * formed so, it overflows only when the integral does. */
+  double bound = 0;
+  for (size_t i = 0; i < e->n; i++) {
+    const ynode *it = v->item[i];
+    if (!frequency_usable(e->f_hz[i]))
+      return iso__pfail(c, it->item[0],
+                        "psd: frequency %s Hz is too high to compute with ((2 pi f)^2 "
+                        "overflows)",
+                        it->item[0]->text);
+    if (!isfinite(e->f_hz[i] * e->value[i]))
+      return iso__pfail(c, it->item[1],
+                        "psd: value %s G^2/Hz at %s Hz is too large to compute with (S f "
+                        "overflows)",
+                        it->item[1]->text, it->item[0]->text);
+    if (i > 0) {
+      double L = log(e->f_hz[i]) - log(e->f_hz[i - 1]);
+      double P = fmax(e->value[i - 1] * e->f_hz[i - 1], e->value[i] * e->f_hz[i]);
+      double beta = L > 0 ? fabs((log(e->value[i]) - log(e->value[i - 1])) / L + 1.0) : 0.0;
+      bound += beta * L > 1e-8 ? P * -expm1(-beta * L) / beta : P * L;
+    }
+  }
+  if (!isfinite(bound))
+    return iso__pfail(c, v,
+                      "psd: the mean square of this PSD (its integral over the band, in "
+                      "G^2) overflows");
+  return 0;
 }
 
-static int read_half_sine(iso_pctx *c, const ynode *map, const char *what, iso_environment *e)
+static int read_half_sine(iso_pctx *c, const ynode *map, const char *what, const iso_model *m,
+                          iso_environment *e)
 {
   const ynode *v = iso__prequire(c, map, what, "peak_g");
   if (!v || iso__pnumber(c, v, "peak_g", &e->peak_g))
     return -1;
   if (e->peak_g == 0)
     return iso__pfail(c, v, "peak_g must not be 0 (it may be negative)");
+  if (!isfinite(e->peak_g * iso_model_g(m)))
+    return iso__pfail(c, v, "peak_g %s G overflows when multiplied by G (%g %s/s^2)", v->text,
+                      iso_model_g(m), iso_units_length(iso_model_units(m)));
   const ynode *ms = iso__pget(map, "duration_ms"), *s = iso__pget(map, "duration_s");
   if (ms && s)
     return iso__pfail(c, map, "%s takes exactly one of duration_ms or duration_s", what);
@@ -448,6 +532,10 @@ static int read_half_sine(iso_pctx *c, const ynode *map, const char *what, iso_e
   e->duration_s = ms ? d / 1000.0 : d;
   if (!(e->duration_s > 0))
     return iso__pfail(c, v, "duration_ms %s is too small", v->text);
+  /* The pulse is sampled at (at least) 200 steps. */
+  if (!(e->duration_s / 200 >= DBL_MIN))
+    return iso__pfail(c, v, "%s %s is too small to sample (a 200th of it underflows)",
+                      ms ? "duration_ms" : "duration_s", v->text);
   return 0;
 }
 
@@ -467,8 +555,9 @@ static char *join_path(const char *base_dir, const char *file)
 }
 
 static int read_time_history(iso_pctx *c, const ynode *map, const char *what,
-                             const char *base_dir, iso_environment *e)
+                             const char *base_dir, const iso_model *m, iso_environment *e)
 {
+  const double g_len = iso_model_g(m);
   const ynode *file = iso__pget(map, "file"), *samples = iso__pget(map, "samples");
   if (file && samples)
     return iso__pfail(c, map, "%s takes exactly one of file (a CSV) or samples", what);
@@ -478,8 +567,27 @@ static int read_time_history(iso_pctx *c, const ynode *map, const char *what,
                       what);
   static const pair_names pn = {"samples", "a time history", "sample", "a sample",
                                 "time",    "acceleration",   "after",  0, 0};
-  if (samples)
-    return read_pairs(c, samples, &pn, &e->n, &e->t_s, &e->value);
+  if (samples) {
+    if (read_pairs(c, samples, &pn, &e->n, &e->t_s, &e->value))
+      return -1;
+    for (size_t i = 0; i < e->n; i++) {
+      const ynode *it = samples->item[i];
+      int bad = sample_usable(g_len, e->t_s[0], i ? e->t_s[i - 1] : 0, e->t_s[i], e->value[i], i);
+      if (bad == 1)
+        return iso__pfail(c, it->item[1],
+                          "samples: acceleration %s G overflows when multiplied by G (%g)",
+                          it->item[1]->text, g_len);
+      if (bad == 2)
+        return iso__pfail(c, it->item[0], "samples: the time step from %s to %s s overflows",
+                          samples->item[i - 1]->item[0]->text, it->item[0]->text);
+      if (bad)
+        return iso__pfail(c, it->item[0],
+                          "samples: the record's span from its first time, %s s, to %s s "
+                          "overflows",
+                          samples->item[0]->item[0]->text, it->item[0]->text);
+    }
+    return 0;
+  }
   const char *s;
   if (iso__pstring(c, file, "file", &s))
     return -1;
@@ -488,18 +596,22 @@ static int read_time_history(iso_pctx *c, const ynode *map, const char *what,
   char *path = join_path(base_dir ? base_dir : "", s);
   if (!path)
     return iso__pfail(c, file, "out of memory");
-  int rc = read_csv(c, file, s, path, e);
+  int rc = read_csv(c, file, s, path, g_len, e);
   free(path);
   return rc;
 }
 
-static int read_sine(iso_pctx *c, const ynode *map, const char *what, iso_environment *e)
+static int read_sine(iso_pctx *c, const ynode *map, const char *what, const iso_model *m,
+                     iso_environment *e)
 {
   const ynode *v = iso__prequire(c, map, what, "amplitude_g");
   if (!v || iso__pnumber(c, v, "amplitude_g", &e->amplitude_g))
     return -1;
   if (!(e->amplitude_g > 0))
     return iso__pfail(c, v, "amplitude_g must be > 0, got %s", v->text);
+  if (!isfinite(e->amplitude_g * iso_model_g(m)))
+    return iso__pfail(c, v, "amplitude_g %s G overflows when multiplied by G (%g %s/s^2)",
+                      v->text, iso_model_g(m), iso_units_length(iso_model_units(m)));
   if (!(v = iso__prequire(c, map, what, "frequency_hz")))
     return -1;
   size_t n = v->kind == YN_SEQ ? v->n : 1;
@@ -517,6 +629,11 @@ static int read_sine(iso_pctx *c, const ynode *map, const char *what, iso_enviro
       return -1;
     if (!(f[i] > 0))
       return iso__pfail(c, it, "sine frequencies must be > 0, got %s", it->text);
+    if (!frequency_usable(f[i]))
+      return iso__pfail(c, it,
+                        "sine frequency %s Hz is too high to compute with ((2 pi f)^2 "
+                        "overflows)",
+                        it->text);
     if (i > 0 && !(f[i] > f[i - 1]))
       return iso__pfail(c, it,
                         "sine frequencies must be strictly ascending: %s is not above the "
@@ -535,18 +652,28 @@ static int read_sine(iso_pctx *c, const ynode *map, const char *what, iso_enviro
   return 0;
 }
 
-static int read_static(iso_pctx *c, const ynode *map, const char *what, iso_environment *e)
+static int read_static(iso_pctx *c, const ynode *map, const char *what, const iso_model *m,
+                       iso_environment *e)
 {
   const ynode *v = iso__prequire(c, map, what, "g");
   if (!v || iso__pvector(c, v, "g", 3, e->load_g))
     return -1;
   if (e->load_g[0] == 0 && e->load_g[1] == 0 && e->load_g[2] == 0)
     return iso__pfail(c, v, "g must not be all zero: a static load needs a direction");
+  /* The load on the body, m a, as the analysis forms it (mass in consistent
+   * units, times the factor, times G). */
+  const double mc = iso_model_mass(m) / iso_model_gravity(m), g_len = iso_model_g(m);
+  for (int a = 0; a < 3; a++)
+    if (!isfinite(mc * e->load_g[a] * g_len))
+      return iso__pfail(c, v->item[a],
+                        "g: the load m a of %s G along %c on the body's %g %s overflows",
+                        v->item[a]->text, "xyz"[a], iso_model_mass(m),
+                        iso_units_mass(iso_model_units(m)));
   return 0;
 }
 
 static int read_env(iso_pctx *c, const ynode *n, size_t i, const char *base_dir,
-                    iso_environment *e, const ynode **name_node)
+                    const iso_model *m, iso_environment *e, const ynode **name_node)
 {
   char what[96];
   snprintf(what, sizeof what, "environment %zu", i + 1);
@@ -589,16 +716,16 @@ static int read_env(iso_pctx *c, const ynode *n, size_t i, const char *base_dir,
   case ISO_ENV_PSD:
     return read_psd(c, n, what, e);
   case ISO_ENV_HALF_SINE:
-    return read_half_sine(c, n, what, e);
+    return read_half_sine(c, n, what, m, e);
   case ISO_ENV_TIME_HISTORY:
-    return read_time_history(c, n, what, base_dir, e);
+    return read_time_history(c, n, what, base_dir, m, e);
   case ISO_ENV_SINE:
-    return read_sine(c, n, what, e);
+    return read_sine(c, n, what, m, e);
   case ISO_ENV_STATIC:
   case ISO_ENV_KIND_COUNT:
     break;
   }
-  return read_static(c, n, what, e);
+  return read_static(c, n, what, m, e);
 }
 
 /* ---- the section --------------------------------------------------------- */
@@ -606,7 +733,6 @@ static int read_env(iso_pctx *c, const ynode *n, size_t i, const char *base_dir,
 int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_model *m,
                   iso_env_set **out)
 {
-  (void)m;
   *out = NULL;
   if (iso__pexpect_seq(c, n, "environments"))
     return -1;
@@ -625,7 +751,7 @@ int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_m
   for (size_t i = 0; i < n->n; i++) {
     s->n = i + 1;
     const ynode *name_node = NULL;
-    if (read_env(c, n->item[i], i, base_dir, &s->env[i], &name_node))
+    if (read_env(c, n->item[i], i, base_dir, m, &s->env[i], &name_node))
       goto fail;
     refs[i] = (iso_name_ref){s->env[i].name, name_node, i};
   }

@@ -19,7 +19,24 @@
  * Rigid-body roots: an unrestrained DOF gives an eigenvalue that is zero up
  * to rounding (either sign).  Roots below 64 n eps times the largest are
  * reported as 0 Hz and counted in n_rigid; that bound is the size of the
- * rounding of the eigensolver, not a physical threshold.
+ * rounding of the eigensolver, not a physical threshold.  Such a root is
+ * either a DOF the isolators leave free or a mode the solve cannot resolve
+ * next to the largest (a body whose mass and inertia are out of scale with
+ * each other, say a mass of 1e-50 beside an inertia of 804: the roots span
+ * more than the 1/eps that double precision holds).  K alone tells the two
+ * apart: its null space does not depend on M, and its eigenvalues after the
+ * scaling D^-1/2 K D^-1/2 (D = diag K) do not depend on the units of
+ * translations and rotations.  When the solve finds more such roots than K
+ * has null directions, the modes are not resolved and the solve returns
+ * ISO_ERANGE instead of calling them rigid.  The check runs only when some
+ * root is below the bound, so a restrained layout costs nothing for it.
+ *
+ * Every output is checked finite, at the cost of a dozen comparisons: C
+ * before the eigensolver (then lambda and y are finite), and per mode the
+ * sum phi^T M phi of the kinetic-energy products and the effective masses'
+ * totals (sums of squares: finite only when every participation, effective
+ * mass, shape entry and share is).  A body so light or so stiff that K/M
+ * overflows gives ISO_ENONFINITE, never NaN frequencies.
  */
 #include <dlfcn.h>
 #include <float.h>
@@ -65,7 +82,9 @@ iso_modal_work *iso_modal_work_new(void)
   for (int i = 0; i < 6; i++)
     w->c[7 * i] = 1;
   lapack_int info = LAPACKE_dsyev_work(LAPACK_COL_MAJOR, 'V', 'U', 6, w->c, 6, w->w, &q, -1);
-  w->lwork = (info == 0 && q >= 17) ? (lapack_int)q : 17; /* 17 = 3n - 1 */
+  /* q is a small count from LAPACK; the bound keeps the conversion defined
+   * whatever a LAPACK build answers. */
+  w->lwork = (info == 0 && q >= 17 && q <= 65536) ? (lapack_int)q : 17; /* 17 = 3n - 1 */
   w->work = malloc((size_t)w->lwork * sizeof *w->work);
   if (!w->work) {
     free(w);
@@ -107,13 +126,37 @@ void iso_modal_work_free(iso_modal_work *w)
   free(w);
 }
 
-static int finite36(const double A[6][6])
+static int all_finite(const double *v, size_t n)
 {
+  for (size_t i = 0; i < n; i++)
+    if (!isfinite(v[i]))
+      return 0;
+  return 1;
+}
+
+static int finite36(const double A[6][6]) { return all_finite(&A[0][0], 36); }
+
+/* How many directions K leaves unrestrained, judged on K alone: the
+ * eigenvalues of D^-1/2 K D^-1/2 (D = diag K; a zero diagonal means a zero
+ * row, K being positive semi-definite) at or below the solver's rounding
+ * bound, 64 n eps times the largest.  -1 when LAPACK fails. */
+static int stiffness_nullity(iso_modal_work *w, const double K[6][6])
+{
+  double s[6], a[36], ev[6];
+  for (int i = 0; i < 6; i++)
+    s[i] = K[i][i] > 0 ? 1.0 / sqrt(K[i][i]) : 0.0;
   for (int i = 0; i < 6; i++)
     for (int j = 0; j < 6; j++)
-      if (!isfinite(A[i][j]))
-        return 0;
-  return 1;
+      a[6 * i + j] = s[i] * K[i][j] * s[j];
+  lapack_int info = LAPACKE_dsyev_work(LAPACK_COL_MAJOR, 'N', 'U', 6, a, 6, ev, w->work,
+                                       w->lwork);
+  if (info != 0)
+    return -1;
+  double emax = fabs(ev[5]) > fabs(ev[0]) ? fabs(ev[5]) : fabs(ev[0]);
+  int n = 0;
+  for (int j = 0; j < 6; j++)
+    n += ev[j] <= 64.0 * 6.0 * DBL_EPSILON * emax;
+  return n;
 }
 
 iso_status iso_modal_solve_matrices(iso_modal_work *w, const double M[6][6],
@@ -148,6 +191,10 @@ iso_status iso_modal_solve_matrices(iso_modal_work *w, const double M[6][6],
         s += T[r][l] * Li[6 * c + l];
       w->c[6 * r + c] = w->c[6 * c + r] = s;
     }
+  /* K / M overflows for a body too light (or too stiffly held) for double
+   * precision: there are no finite modes to find. */
+  if (!all_finite(w->c, 36))
+    return ISO_ENONFINITE;
   lapack_int info = LAPACKE_dsyev_work(LAPACK_COL_MAJOR, 'V', 'U', 6, w->c, 6, w->w,
                                        w->work, w->lwork);
   if (info < 0)
@@ -167,6 +214,15 @@ iso_status iso_modal_solve_matrices(iso_modal_work *w, const double M[6][6],
     }
     out->lambda[j] = l;
     out->freq_hz[j] = sqrt(l) / (2.0 * 3.14159265358979323846);
+  }
+  /* Roots at the rounding bound that K does not account for are modes the
+   * solve cannot resolve, not rigid-body modes (see the file comment). */
+  if (out->n_rigid > 0) {
+    int free_dirs = stiffness_nullity(w, K);
+    if (free_dirs < 0)
+      return ISO_ECONVERGE;
+    if (out->n_rigid > free_dirs)
+      return ISO_ERANGE;
   }
 
   out->gravity = gravity;
@@ -203,6 +259,10 @@ iso_status iso_modal_solve_matrices(iso_modal_work *w, const double M[6][6],
       out->ked[j][k] = phi[k] * mp;
       ked_sum += phi[k] * mp;
     }
+    /* A shape, participation or product past the doubles shows here and in
+     * the totals below (phi^T M phi is 1 up to rounding). */
+    if (!(ked_sum > 0 && ked_sum <= DBL_MAX))
+      return ISO_ENONFINITE;
     /* phi^T M phi = 1 up to rounding; normalizing makes rows sum to 1. */
     int dom = 0;
     for (int k = 0; k < 6; k++) {
@@ -212,7 +272,7 @@ iso_status iso_modal_solve_matrices(iso_modal_work *w, const double M[6][6],
     }
     out->dominant_dof[j] = dom;
   }
-  return ISO_OK;
+  return all_finite(out->effective_mass_total, 6) ? ISO_OK : ISO_ENONFINITE;
 }
 
 iso_status iso_modal_solve(iso_modal_work *w, const iso_model *m, iso_modes *out)

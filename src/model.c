@@ -188,25 +188,42 @@ iso_status iso_model_set_inertia(iso_model *m, const double J[3][3])
 {
   if (!all_finite(&J[0][0], 9))
     return iso__model_error(m, ISO_ERANGE, "inertia must be finite");
-  double scale = fabs(J[0][0]) + fabs(J[1][1]) + fabs(J[2][2]);
+  /* The checks run on A = J 2^-e, e the exponent of J's largest entry: an
+   * exact scaling (a power of two), so that they do not depend on the units
+   * and no product of entries over- or underflows (an inertia of 1e-170 is
+   * as positive definite as one of 1, and one of 1e300 as symmetric). */
+  double big = 0;
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      big = fabs(J[i][j]) > big ? fabs(J[i][j]) : big;
+  int e = 0;
+  if (big > 0)
+    frexp(big, &e);
+  double A[3][3];
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      A[i][j] = ldexp(J[i][j], -e);
+  double scale = fabs(A[0][0]) + fabs(A[1][1]) + fabs(A[2][2]);
   for (int i = 0; i < 3; i++)
     for (int j = i + 1; j < 3; j++)
-      if (fabs(J[i][j] - J[j][i]) > 1e-12 * scale)
+      if (fabs(A[i][j] - A[j][i]) > 1e-12 * scale)
         return iso__model_error(m, ISO_ERANGE,
                                 "inertia tensor is not symmetric (entry %d,%d is %g, "
                                 "entry %d,%d is %g)",
                                 i + 1, j + 1, J[i][j], j + 1, i + 1, J[j][i]);
   /* Positive definite iff the leading principal minors are > 0 (Sylvester). */
-  double d1 = J[0][0];
-  double d2 = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-  double d3 = J[0][0] * (J[1][1] * J[2][2] - J[1][2] * J[2][1]) -
-              J[0][1] * (J[1][0] * J[2][2] - J[1][2] * J[2][0]) +
-              J[0][2] * (J[1][0] * J[2][1] - J[1][1] * J[2][0]);
+  double d1 = A[0][0];
+  double d2 = A[0][0] * A[1][1] - A[0][1] * A[1][0];
+  double d3 = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+              A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+              A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
   if (!(d1 > 0 && d2 > 0 && d3 > 0))
     return iso__model_error(m, ISO_ERANGE, "inertia tensor is not positive definite");
+  /* The mean of J and J^T, halved before the sum so that entries near
+   * DBL_MAX do not overflow (the same bits otherwise: halving is exact). */
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++)
-      m->inertia[i][j] = 0.5 * (J[i][j] + J[j][i]);
+      m->inertia[i][j] = i == j ? J[i][i] : 0.5 * J[i][j] + 0.5 * J[j][i];
   return ISO_OK;
 }
 

@@ -328,6 +328,14 @@ typedef struct scorer {
 static void item(scorer *s, double g)
 {
   size_t n = s->o->n;
+  if (!isfinite(g)) {
+    /* A value that is not a number never meets a goal (a NaN compares
+     * false with everything and would slip past "g > 0" below): it scores
+     * like a rejected layout, with no slope to follow. */
+    g = sqrt(ISO_DEGENERATE_PENALTY);
+    if (s->want_grad)
+      memset(s->dg, 0, n * sizeof *s->dg);
+  }
   if (g > 0) {
     s->pen += g * g;
     if (s->want_grad)
@@ -452,8 +460,12 @@ static iso_status env_goal_value(iso_objective *o, const iso_goal *g, const iso_
     iso_point_motion(im, r, pi);
     *v = 0;
     for (int l = 0; l < 3; l++)
-      if (g->axis < 0 || g->axis == l)
-        *v = fmax(*v, hypot(pr[l], pi[l]));
+      if (g->axis < 0 || g->axis == l) {
+        double t = hypot(pr[l], pi[l]);
+        if (!isfinite(t)) /* fmax would drop a NaN */
+          return ISO_ENONFINITE;
+        *v = fmax(*v, t);
+      }
     return ISO_OK;
   }
   iso_env_query q = {ISO_EQ_CG, g->dof, {g->at[0], g->at[1], g->at[2]}};
@@ -524,9 +536,12 @@ static void score_env(scorer *s, const iso_goal *g, const iso_evaluation *ev, is
   iso_objective *o = s->o;
   double v = NAN;
   iso_status st = env_goal_value(o, g, o->m, &ev->modes, &v);
+  if (st == ISO_OK && !isfinite(v))
+    st = ISO_ENONFINITE; /* the analyses check their outputs; this is the last guard */
   if (s->want_grad)
     env_goal_gradient(o, g, s->dg);
   item(s, env_violation(st, v, g->max));
+  /* No value (NaN) when there is no response: never a 0 that reads as met. */
   r->value = st == ISO_OK ? v : NAN;
   r->margin = st == ISO_OK ? g->max - v : -INFINITY;
 }

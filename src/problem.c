@@ -6,6 +6,7 @@
  * failure stops at the first error, fills the diagnostic with the node's
  * line and column, and frees everything built so far.
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +14,7 @@
 
 #include "design_int.h"
 #include "env_int.h"
+#include "isolayout/modal.h"
 #include "isolayout/problem.h"
 #include "model_int.h"
 #include "problem_int.h"
@@ -84,9 +86,28 @@ static int read_body(iso_pctx *c, const ynode *body, iso_model *m)
     return -1;
   if (!(mass > 0))
     return iso__pfail(c, n, "body.mass must be > 0, got %g", mass);
+  /* The solve works on mass / gravity (consistent units): it must be a
+   * normal double, or its Cholesky factor and K / M lose every digit. */
+  double mc = mass / m->gravity;
+  if (!(mc >= DBL_MIN && mc <= DBL_MAX))
+    return iso__pfail(c, n,
+                      "body.mass %g is too %s to compute with: %s is %g, outside the normal "
+                      "doubles (%g to %g)",
+                      mass, mc > 1 ? "large" : "small",
+                      m->units == ISO_UNITS_SI ? "it" : "mass / gravity (lbf s^2/in)", mc,
+                      DBL_MIN, DBL_MAX);
   iso_model_set_mass(m, mass);
   if (!(n = iso__prequire(c, body, "body", "inertia")) || read_inertia(c, n, J))
     return -1;
+  for (int i = 0; i < 3; i++) {
+    double jc = J[i][i] / m->gravity;
+    if (J[i][i] > 0 && !(jc >= DBL_MIN && jc <= DBL_MAX))
+      return iso__pfail(c, n,
+                        "body.inertia: J%c %g is too %s to compute with: %s is %g, outside "
+                        "the normal doubles (%g to %g)",
+                        "xyz"[i], J[i][i], jc > 1 ? "large" : "small",
+                        m->units == ISO_UNITS_SI ? "it" : "J / gravity", jc, DBL_MIN, DBL_MAX);
+  }
   if (iso_model_set_inertia(m, J))
     return iso__pfail(c, n, "body.inertia: %s", iso_model_errmsg(m));
   if ((n = iso__pget(body, "cg"))) {
@@ -269,6 +290,104 @@ static int read_damping(iso_pctx *c, const ynode *n, iso_model *m)
   return 0;
 }
 
+/* Where a failed solve of the file's layout is reported: body.mass when
+ * the DOF with the largest K_ii / M_ii is a translation, body.inertia when
+ * it is a rotation (the usual culprit: a mass or an inertia in the wrong
+ * units), the isolators when both ends of the spread are translations (the
+ * same mass: the stiffnesses differ); *hi and *lo the largest and smallest
+ * K_ii / M_ii over restrained DOFs, in (rad/s)^2, with their DOFs. */
+static const ynode *solve_blame(const ynode *root, const iso_model *m, double *hi, int *dhi,
+                                double *lo, int *dlo)
+{
+  double M[6][6], K[6][6];
+  iso_model_mass_matrix(m, M);
+  iso_model_stiffness_matrix(m, K);
+  *hi = 0;
+  *lo = INFINITY;
+  *dhi = *dlo = 0;
+  for (int i = 0; i < 6; i++) {
+    if (!(K[i][i] > 0))
+      continue;
+    double r = K[i][i] / M[i][i];
+    if (r > *hi || isnan(r)) {
+      *hi = r;
+      *dhi = i;
+    }
+    if (r < *lo) {
+      *lo = r;
+      *dlo = i;
+    }
+  }
+  const ynode *body = iso__pget(root, "body");
+  if (*dhi < 3 && *dlo < 3 && *hi / *lo > 1)
+    return iso__pget(root, "isolators");
+  const ynode *at = iso__pget(body, *dhi < 3 ? "mass" : "inertia");
+  return at ? at : body;
+}
+
+/* The file's layout is solved once: a body whose modes cannot be computed
+ * in double precision, or a transient environment that would take more
+ * samples than an analysis may, is bad input, reported here at its line
+ * rather than as a failed analysis.  A file with a design section is not
+ * judged on its start point (the search may leave it, and scores the
+ * layouts it cannot solve as rejected); its analyses refuse such a layout
+ * with the same messages. */
+static int check_layout(iso_pctx *c, const ynode *root, const iso_model *m,
+                        const iso_env_set *envs)
+{
+  iso_modal_work *w = iso_modal_work_new();
+  if (!w)
+    return iso__pfail(c, root, "out of memory");
+  iso_modes md;
+  iso_status st = iso_modal_solve(w, m, &md);
+  iso_modal_work_free(w);
+  if (st) {
+    double hi, lo;
+    int dhi, dlo;
+    const ynode *at = solve_blame(root, m, &hi, &dhi, &lo, &dlo);
+    if (st == ISO_ENONFINITE)
+      return iso__pfail(c, at,
+                        "the modes of this body on these isolators are not finite in double "
+                        "precision (stiffness over mass, K/M, is %g (rad/s)^2 along %s); "
+                        "check the units of body.mass, body.inertia and the stiffnesses",
+                        hi, iso_dof_name(dhi));
+    if (st == ISO_ERANGE)
+      return iso__pfail(c, at,
+                        "the modes of this body on these isolators span more than double "
+                        "precision resolves: stiffness over mass, K/M, is %.3g (rad/s)^2 along "
+                        "%s but %.3g along %s (a ratio of %.2g), and modes below 1e-13 of the "
+                        "highest cannot be told from 0 Hz; check the units of body.mass and "
+                        "body.inertia against each other and the stiffnesses",
+                        hi, iso_dof_name(dhi), lo, iso_dof_name(dlo), hi / lo);
+    if (st == ISO_EMASS)
+      return iso__pfail(c, iso__pget(root, "body"),
+                        "the mass matrix (body.mass and body.inertia%s) is not positive "
+                        "definite in double precision",
+                        m->units == ISO_UNITS_SI ? "" : " over the gravity divisor");
+    return iso__pfail(c, iso__pget(root, "isolators"), "the modal solution of this layout "
+                      "failed: %s", iso_strerror(st));
+  }
+  const ynode *list = iso__pget(root, "environments");
+  for (size_t i = 0; envs && list && i < envs->n && i < list->n; i++) {
+    const iso_environment *e = &envs->env[i];
+    if (e->kind != ISO_ENV_HALF_SINE && e->kind != ISO_ENV_TIME_HISTORY)
+      continue;
+    char why[400];
+    double n;
+    if (iso__env_transient_size(&md, e, &n, why, sizeof why) == ISO_OK)
+      continue;
+    const ynode *map = list->item[i], *at = NULL;
+    static const char *const keys[] = {"duration_ms", "duration_s", "samples", "file"};
+    for (size_t k = 0; k < 4 && !at; k++)
+      at = iso__pget(map, keys[k]);
+    const ynode *file = iso__pget(map, "file");
+    if (file && at == file) /* name the CSV, as every error about it does */
+      return iso__pfail(c, at, "environment '%s': %.200s: %s", e->name, file->text, why);
+    return iso__pfail(c, at ? at : map, "environment '%s': %s", e->name, why);
+  }
+  return 0;
+}
+
 static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, iso_model **out,
                         iso_design **dout, iso_env_set **eout)
 {
@@ -349,6 +468,8 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
       goto fail;
     }
   }
+  if (!*dout && check_layout(c, root, m, *eout))
+    goto fail;
   *out = m;
   return 0;
 fail:

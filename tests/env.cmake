@@ -1,3 +1,5 @@
 iso_add_test_program(test_env SOURCES test_env.c CASES
   psd_miles_and_exact psd_cross_terms_direct_solve half_sine_sdof_closed_form
-  sine_peak_closed_form static_symmetric static_unrestrained)
+  sine_peak_closed_form static_symmetric static_unrestrained
+  static_overflow_is_an_error half_sine_overflow_is_an_error transient_sample_limit
+  time_history_long_gap sine_undamped_sweep_is_an_error results_finite_fuzz)

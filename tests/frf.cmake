@@ -15,4 +15,7 @@ iso_add_test_program(test_frf
     frf_rigid_zero_frequency_is_limit
     frf_point_motion_kinematics
     frf_bad_arguments
+    frf_tiny_frequency_is_static_limit
+    frf_any_frequency_finite
+    frf_undamped_resonance_is_an_error
 )

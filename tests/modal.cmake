@@ -36,4 +36,9 @@ iso_add_test_program(test_modal
     solve_matrices_nonfinite
     setters_refuse_bad_mass
     workspace_reuse_bit_identical
+    scaled_units_no_rigid_modes
+    out_of_scale_is_erange_not_rigid
+    denormal_and_overflow_refused
+    outputs_finite_fuzz
+    inertia_checks_scale_free
 )

@@ -19,6 +19,7 @@ set(ISO_OBJECTIVE_CASES
   repeated_points
   degenerate_zero_stiffness
   degenerate_rejected_layout
+  env_goal_nonfinite_never_satisfied
 )
 iso_add_test_program(test_objective SOURCES test_objective.c CASES ${ISO_OBJECTIVE_CASES})
 foreach(c ${ISO_OBJECTIVE_CASES})

@@ -614,8 +614,10 @@ static void expect_same_problem(const iso_problem *a, const iso_problem *b)
   }
 }
 
-/* Awkward doubles as %.17g text: thirds, tenths, subnormals, huge. */
-static void put_awkward(FILE *f, uint64_t *rng, int positive)
+/* Awkward doubles as %.17g text: thirds, tenths, subnormals, huge, at most
+ * cap in magnitude (the reader refuses the products that overflow: an
+ * acceleration times G, a load times the mass, S f; cap keeps below them). */
+static void put_awkward(FILE *f, uint64_t *rng, int positive, double cap)
 {
   double v;
   switch (test_rng_next(rng) % 6) {
@@ -629,7 +631,7 @@ static void put_awkward(FILE *f, uint64_t *rng, int positive)
     v = 4.9406564584124654e-324 * (double)(1 + test_rng_next(rng) % 1000);
     break;
   case 3:
-    v = 1.7976931348623157e308 / (double)(1 + test_rng_next(rng) % 1000);
+    v = cap / (double)(1 + test_rng_next(rng) % 1000);
     break;
   case 4:
     v = exp(test_uniform(rng, -600, 600));
@@ -733,27 +735,31 @@ static void test_round_trip_random(void)
     case ISO_ENV_TIME_HISTORY:
       fprintf(f, ", kind: %s, %s: [", kind ? "time_history" : "psd", kind ? "samples" : "psd");
       for (size_t i = 0; i < n; i++) {
-        x = x * (1 + test_uniform(&rng, 1e-15, 1)) + 1e-300;
+        /* a record under ~2500 s: this layout's transient takes 8000 s */
+        x = x * (1 + test_uniform(&rng, 1e-15, kind ? 0.3 : 1)) + 1e-300;
         fprintf(f, "%s[%.17g, ", i ? ", " : "", kind ? x - 5 : x);
-        put_awkward(f, &rng, kind == ISO_ENV_PSD);
+        /* G = 386.089 times an acceleration; S f with f < 1e8 Hz here */
+        put_awkward(f, &rng, kind == ISO_ENV_PSD, kind == ISO_ENV_PSD ? 1e298 : 1e305);
         fputc(']', f);
       }
       fputc(']', f);
       break;
     case ISO_ENV_HALF_SINE:
       fprintf(f, ", kind: half_sine, peak_g: ");
-      put_awkward(f, &rng, 0);
+      put_awkward(f, &rng, 0, 1e305);
+      /* Durations whose 200th stays a normal number, and short enough for
+       * this layout's transient to stay within its 5e7 samples (< 8000 s
+       * at a 100th of the 60 Hz mode's period). */
       if (test_rng_next(&rng) & 1) {
         /* milliseconds that stay normal numbers once divided by 1000 */
-        fprintf(f, ", duration_ms: %.17g", exp(test_uniform(&rng, -690, 700)));
+        fprintf(f, ", duration_ms: %.17g", exp(test_uniform(&rng, -690, 15)));
       } else {
-        fprintf(f, ", duration_s: ");
-        put_awkward(f, &rng, 1);
+        fprintf(f, ", duration_s: %.17g", exp(test_uniform(&rng, -700, 8.5)));
       }
       break;
     case ISO_ENV_SINE:
       fprintf(f, ", kind: sine, amplitude_g: ");
-      put_awkward(f, &rng, 1);
+      put_awkward(f, &rng, 1, 1e305);
       n = 1 + test_rng_next(&rng) % 4;
       fprintf(f, ", frequency_hz: [");
       for (size_t i = 0; i < n; i++) {
@@ -766,9 +772,9 @@ static void test_round_trip_random(void)
       break;
     default:
       fprintf(f, ", kind: static, g: [");
-      put_awkward(f, &rng, 0);
+      put_awkward(f, &rng, 0, 1e306); /* times the 35 lbm body */
       fputs(", ", f);
-      put_awkward(f, &rng, 0);
+      put_awkward(f, &rng, 0, 1e306);
       fputs(", -0.0]", f);
       break;
     }
@@ -800,7 +806,10 @@ static void test_round_trip_durations(void)
     return;
   fprintf(f, "%s", HEAD "environments:\n");
   for (int e = 0; e < 3000; e++) {
-    double s = e < 1000 ? test_uniform(&rng, 1e-4, 0.1) : exp(test_uniform(&rng, -700, 700));
+    /* Short enough for this layout's transient (5e7 samples at a 100th of
+     * its 60 Hz mode's period: about 8000 s), long enough for a 200th to
+     * be a normal number. */
+    double s = e < 1000 ? test_uniform(&rng, 1e-4, 0.1) : exp(test_uniform(&rng, -700, 8.5));
     fprintf(f, "  - {name: d%d, kind: half_sine, axis: x, peak_g: 1, duration_s: %.17g}\n", e,
             s);
   }
@@ -976,6 +985,89 @@ static void test_csv_mutations(void)
   rmdir(dir);
 }
 
+/* ---- products that overflow ---------------------------------------------- */
+
+/* Near the edge of the doubles, for random bodies (masses from 1 to 1e200
+ * with inertias in proportion, in-lbf and SI, gravities from 1e-2 to 1e5):
+ * an environment loads exactly when the product the analysis forms (m a
+ * for a static load, the acceleration times G for the others) is a double;
+ * otherwise the load fails at the number that makes it overflow. */
+static void products_refused_at_the_boundary(void)
+{
+  uint64_t rng = 0xb0b0a001ULL;
+  int loaded = 0, refused = 0;
+  for (int t = 0; t < 400; t++) {
+    int si = t & 1, kind = (t >> 1) % 4;
+    double mass = pow(10.0, test_uniform(&rng, 0, 200));
+    double gravity = si ? 1.0 : pow(10.0, test_uniform(&rng, -2, 5));
+    double G = si ? ISO_GRAVITY_SI : gravity, mc = mass / gravity;
+    double edge = kind == 0 ? DBL_MAX / (mc * G) : DBL_MAX / G;
+    double v = edge * (1 + test_uniform(&rng, -1e-3, 1e-3));
+    if (!(v <= DBL_MAX)) /* G < 1: the edge is past the doubles */
+      v = DBL_MAX / (1 + test_uniform(&rng, 0, 1e-3));
+    char text[2048], line[400];
+    const char *prefix;
+    switch (kind) {
+    case 0:
+      prefix = "  - {name: e, kind: static, g: [0, 0, ";
+      break;
+    case 1:
+      prefix = "  - {name: e, kind: half_sine, axis: z, duration_ms: 11, peak_g: ";
+      break;
+    case 2:
+      prefix = "  - {name: e, kind: sine, axis: z, frequency_hz: [10, 100], amplitude_g: ";
+      break;
+    default:
+      prefix = "  - {name: e, kind: time_history, axis: z, samples: [[0, 0], [0.001, ";
+      break;
+    }
+    snprintf(line, sizeof line, "%s%.17g%s\n", prefix, v,
+             kind == 0 ? "]}" : kind == 3 ? "], [0.002, 0]]}" : "}");
+    snprintf(text, sizeof text,
+             "units: %s\n%s"
+             "body: {mass: %.17g, inertia: [%.17g, %.17g, %.17g]}\n"
+             "defaults: {stiffness: [1200, 1600, 1200]}\n"
+             "isolators:\n"
+             "  - {name: I1, position: [5, -3.9, -5.3]}\n"
+             "  - {name: I2, position: [5, -3.9, 5.3]}\n"
+             "  - {name: I3, position: [-5, -3.9, 5.3]}\n"
+             "  - {name: I4, position: [-5, -3.9, -5.3]}\n"
+             "environments:\n%s",
+             si ? "SI" : "in-lbf", si ? "" : "gravity: ", mass, 23 * mass, 34.6 * mass,
+             29.6 * mass, line);
+    if (!si) { /* the gravity line */
+      char g[64];
+      snprintf(g, sizeof g, "%.17g\n", gravity);
+      char *at = strstr(text, "gravity: ") + strlen("gravity: ");
+      memmove(at + strlen(g), at, strlen(at) + 1);
+      memcpy(at, g, strlen(g));
+    }
+    /* what the analysis forms, the same way */
+    double prod = kind == 0 ? mc * v * G : v * G;
+    iso_problem *p = NULL;
+    iso_diag d;
+    memset(&d, 0, sizeof d);
+    iso_status st = iso_problem_load_string("edge.yaml", text, strlen(text), &p, &d);
+    if (isfinite(prod)) {
+      loaded += st == ISO_OK;
+      if (st != ISO_OK)
+        FAILF("case %d: %.17g (product %g) refused: %d:%d: %s", t, v, prod, d.line, d.column,
+              d.message);
+    } else {
+      refused += st != ISO_OK;
+      int line_no = si ? 10 : 11, col = (int)strlen(prefix) + 1;
+      if (st == ISO_OK)
+        FAILF("case %d: %.17g (product %g) loaded", t, v, prod);
+      else if (d.line != line_no || d.column != col || !strstr(d.message, "overflows"))
+        FAILF("case %d: %d:%d (expected %d:%d): %s", t, d.line, d.column, line_no, col,
+              d.message);
+    }
+    iso_problem_free(p);
+  }
+  printf("at the edge: %d loaded, %d refused\n", loaded, refused);
+  ASSERT_TRUE(loaded > 50 && refused > 50);
+}
+
 static const test_case cases[] = {
     {"kinds", test_kinds},
     {"lookup", test_lookup},
@@ -990,6 +1082,7 @@ static const test_case cases[] = {
     {"round_trip_durations", test_round_trip_durations},
     {"write_none", test_write_none},
     {"mutations", test_mutations},
+    {"products_refused_at_the_boundary", products_refused_at_the_boundary},
 };
 
 TEST_MAIN(cases)

@@ -753,6 +753,109 @@ static void frf_bad_arguments(void)
   iso_modal_work_free(w);
 }
 
+/* ---- numbers that lie ------------------------------------------------------ */
+
+/* Far below every mode, T is the static limit e_d (|T| = 1 along the input
+ * axis, 0 elsewhere) at any frequency down to the smallest subnormal: the
+ * squares (wj/w)^2 that overflow below ~1e-160 Hz are not formed. */
+static void frf_tiny_frequency_is_static_limit(void)
+{
+  uint64_t s = 0xf0f0a01ULL;
+  iso_modal_work *w = iso_modal_work_new();
+  for (int t = 0; t < 20; t++) {
+    layout L;
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF, LAYOUT_J_EULER, &L);
+    iso_modes md;
+    ASSERT_EQ_INT(solve_layout(w, &L, &md), ISO_OK);
+    double zeta[6];
+    random_zeta(&s, zeta, 0, 0.4);
+    static const double f[] = {4.9406564584124654e-324, 1e-320, 1e-310, 1e-300, 1e-250,
+                               1e-200, 1e-170, 1e-160,  1e-150, 1e-100, 1e-50, 1e-20};
+    for (size_t i = 0; i < sizeof f / sizeof f[0]; i++)
+      for (int d = 0; d < 3; d++) {
+        double re[6], im[6];
+        ASSERT_EQ_INT(iso_transmissibility(&md, zeta, d, f[i], re, im), ISO_OK);
+        for (int k = 0; k < 6; k++) {
+          ASSERT_TRUE(isfinite(re[k]) && isfinite(im[k]));
+          ASSERT_NEAR(re[k], k == d ? 1.0 : 0.0, 1e-9);
+          ASSERT_NEAR(im[k], 0.0, 1e-9);
+        }
+      }
+  }
+  iso_modal_work_free(w);
+}
+
+/* Every frequency from the smallest subnormal to the largest double gives a
+ * finite T (with damping): no NaN, no infinity, no null in a report. */
+static void frf_any_frequency_finite(void)
+{
+  uint64_t s = 0xf0f0a02ULL;
+  iso_modal_work *w = iso_modal_work_new();
+  for (int t = 0; t < 20; t++) {
+    layout L;
+    random_layout(&s, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF,
+                  t & 2 ? LAYOUT_J_ROTATED : LAYOUT_J_DIAGONAL, &L);
+    if (t % 5 == 4)
+      L.n = 1; /* rigid-body modes too */
+    iso_modes md;
+    ASSERT_EQ_INT(solve_layout(w, &L, &md), ISO_OK);
+    double zeta[6];
+    random_zeta(&s, zeta, 1e-6, 0.5);
+    for (int i = 0; i < 500; i++) {
+      double f = pow(10.0, test_uniform(&s, -323, 308.25));
+      if (i == 0)
+        f = DBL_MAX;
+      for (int d = 0; d < 3; d++) {
+        double re[6], im[6];
+        iso_status st = iso_transmissibility(&md, zeta, d, f, re, im);
+        ASSERT_EQ_INT(st, ISO_OK);
+        for (int k = 0; k < 6; k++)
+          if (!isfinite(re[k]) || !isfinite(im[k])) {
+            FAILF("layout %d, f = %g, input %d: T_%d = %g%+gi", t, f, d, k, re[k], im[k]);
+            k = 6;
+          }
+      }
+    }
+  }
+  iso_modal_work_free(w);
+}
+
+/* An undamped mode hit exactly (q = wj / w = 1, zeta = 0): the response is
+ * infinite, and the answer is ISO_ENONFINITE, not NaN with ISO_OK. */
+static void frf_undamped_resonance_is_an_error(void)
+{
+  uint64_t s = 0xf0f0a03ULL;
+  layout L;
+  random_layout(&s, ISO_UNITS_SI, LAYOUT_J_DIAGONAL, &L);
+  iso_modal_work *w = iso_modal_work_new();
+  iso_modes md;
+  ASSERT_EQ_INT(solve_layout(w, &L, &md), ISO_OK);
+  /* A frequency whose 2 pi f is exactly 2, and a mode with lambda = 4. */
+  double f = 2.0 / (2.0 * PI);
+  while (2.0 * PI * f > 2.0)
+    f = nextafter(f, 0);
+  while (2.0 * PI * f < 2.0)
+    f = nextafter(f, 1);
+  if (2.0 * PI * f != 2.0) {
+    printf("no f with 2 pi f == 2 exactly; skipped\n");
+    iso_modal_work_free(w);
+    return;
+  }
+  md.lambda[0] = 4.0;
+  double zeta[6] = {0, 0.05, 0.05, 0.05, 0.05, 0.05}, re[6], im[6];
+  int excited = 0;
+  for (int d = 0; d < 3; d++)
+    if (md.participation[0][d] != 0) {
+      excited = 1;
+      ASSERT_EQ_INT(iso_transmissibility(&md, zeta, d, f, re, im), ISO_ENONFINITE);
+    }
+  ASSERT_TRUE(excited);
+  zeta[0] = 0.01;
+  for (int d = 0; d < 3; d++)
+    ASSERT_EQ_INT(iso_transmissibility(&md, zeta, d, f, re, im), ISO_OK);
+  iso_modal_work_free(w);
+}
+
 static const test_case cases[] = {
     {"frf_sdof_closed_form", frf_sdof_closed_form},
     {"frf_resonance_peak", frf_resonance_peak},
@@ -765,6 +868,9 @@ static const test_case cases[] = {
     {"frf_rigid_zero_frequency_is_limit", frf_rigid_zero_frequency_is_limit},
     {"frf_point_motion_kinematics", frf_point_motion_kinematics},
     {"frf_bad_arguments", frf_bad_arguments},
+    {"frf_tiny_frequency_is_static_limit", frf_tiny_frequency_is_static_limit},
+    {"frf_any_frequency_finite", frf_any_frequency_finite},
+    {"frf_undamped_resonance_is_an_error", frf_undamped_resonance_is_an_error},
 };
 
 TEST_MAIN(cases)

@@ -713,6 +713,77 @@ static void test_diag_one_line(void)
   }
 }
 
+/* ---- the body's scale ---------------------------------------------------- */
+
+/* A body in any consistent units (mass, inertia and stiffness scaled
+ * together) loads and solves with no rigid-body roots; a mass or an inertia
+ * that is not a normal double once divided by the gravity divisor, or one
+ * out of scale with the other by more than double precision resolves, is
+ * refused at its value, never solved into NaN or "rigid" modes. */
+static void test_body_scale(void)
+{
+  static const char fmt[] =
+      "units: %s\n"
+      "body:\n"
+      "  mass: %.17g\n"
+      "  inertia: [%.17g, %.17g, %.17g]\n"
+      "defaults: {stiffness: [%.17g, %.17g, %.17g]}\n"
+      "isolators:\n"
+      "  - {name: I1, position: [5, -3.9, -5.3]}\n"
+      "  - {name: I2, position: [5, -3.9, 5.3]}\n"
+      "  - {name: I3, position: [-5, -3.9, 5.3]}\n"
+      "  - {name: I4, position: [-5, -3.9, -5.3]}\n";
+  char text[1024];
+  uint64_t rng = 0x10ad0a01ULL;
+  iso_modal_work *w = iso_modal_work_new();
+  for (int t = 0; t < 200; t++) {
+    int si = t & 1;
+    double s = pow(10.0, test_uniform(&rng, -290, 290)), k = pow(10.0, test_uniform(&rng, -5, 5));
+    double ks = s * k; /* lambda = k: the frequencies stay where they are */
+    if (!(ks < 1e300 && ks > 1e-300))
+      continue;
+    snprintf(text, sizeof text, fmt, si ? "SI" : "in-lbf", 35 * s, 804 * s, 1213 * s,
+             1035 * s, 1200 * ks, 1600 * ks, 1200 * ks);
+    iso_problem *p = load_ok("scaled.yaml", text);
+    if (!p)
+      continue;
+    iso_modes md;
+    ASSERT_EQ_INT(iso_modal_solve(w, iso_problem_model(p), &md), ISO_OK);
+    ASSERT_EQ_INT(md.n_rigid, 0);
+    for (int j = 0; j < 6; j++)
+      ASSERT_TRUE(isfinite(md.freq_hz[j]) && md.freq_hz[j] > 0);
+    iso_problem_free(p);
+  }
+  iso_modal_work_free(w);
+  /* Too small (not normal once divided by the gravity divisor), for mass
+   * and for each principal inertia; and out of scale with each other. */
+  struct {
+    const char *units;
+    double mass, J[3];
+    int line, col;
+    const char *msg;
+  } bad[] = {
+      {"SI", 4.9406564584124654e-324, {804, 1213, 1035}, 3, 9, "too small to compute with"},
+      {"SI", 2e-308, {804, 1213, 1035}, 3, 9, "too small to compute with"},
+      {"in-lbf", 1e-306, {804, 1213, 1035}, 3, 9, "too small to compute with"},
+      {"in-lbf", 35, {804, 1213, 1e-310}, 4, 12, "Jz"},
+      {"SI", 35, {1e-320, 1213, 1035}, 4, 12, "Jx"},
+      {"in-lbf", 1e-50, {804, 1213, 1035}, 3, 9, "span more than double precision resolves"},
+      {"SI", 1e-20, {804, 1213, 1035}, 3, 9, "span more than double precision resolves"},
+      {"in-lbf", 35, {804, 1213, 1e-20}, 4, 12, "span more than double precision resolves"},
+      {"SI", 1e30, {804, 1213, 1035}, 4, 12, "span more than double precision resolves"},
+  };
+  for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+    snprintf(text, sizeof text, fmt, bad[i].units, bad[i].mass, bad[i].J[0], bad[i].J[1],
+             bad[i].J[2], 1200.0, 1600.0, 1200.0);
+    iso_diag d;
+    ASSERT_EQ_INT(load_bad("bad.yaml", text, strlen(text), &d), ISO_EPARSE);
+    if (d.line != bad[i].line || d.column != bad[i].col || !strstr(d.message, bad[i].msg))
+      FAILF("case %zu: %d:%d: %s (expected %d:%d and '%s')", i, d.line, d.column, d.message,
+            bad[i].line, bad[i].col, bad[i].msg);
+  }
+}
+
 static const test_case cases[] = {
     {"yaml_json_same", test_yaml_json_same},
     {"inertia_list", test_inertia_list},
@@ -727,6 +798,7 @@ static const test_case cases[] = {
     {"diag_positions", test_diag_positions},
     {"diag_files", test_diag_files},
     {"diag_one_line", test_diag_one_line},
+    {"body_scale", test_body_scale},
 };
 
 TEST_MAIN(cases)

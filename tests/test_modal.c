@@ -22,6 +22,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <lapacke.h>
+
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
 #include "isolayout/problem.h"
@@ -1461,6 +1463,255 @@ static void workspace_reuse_bit_identical(void)
   iso_modal_work_free(w);
 }
 
+/* ---- numbers that lie: scale, denormals, overflow ------------------------ */
+
+/* A layout in units scaled by s for masses and inertias and t for
+ * stiffnesses (a consistent change of units: lambda scales by t / s) is
+ * solved to the same modes and shapes, with no rigid-body roots, whatever
+ * the scale: the rounding bound is relative to the problem's own scale. */
+static void scaled_units_no_rigid_modes(void)
+{
+  static const double st[][2] = {{1e-280, 1e-280}, {1e-280, 1e-200}, {1e-150, 1e-50},
+                                 {1e-20, 1},       {1, 1e-20},       {2.385e-9, 7.1e-3},
+                                 {1e20, 1},        {1e150, 1e50},    {1e280, 1e280},
+                                 {1e280, 1e200},   {1e-100, 1e100},  {1e100, 1e-100}};
+  uint64_t seed = 0x5eed0a01ULL;
+  iso_modal_work *w = iso_modal_work_new();
+  for (int t = 0; t < 40; t++) {
+    layout L, S;
+    random_layout(&seed, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF,
+                  t & 2 ? LAYOUT_J_ROTATED : LAYOUT_J_DIAGONAL, &L);
+    iso_modes r0, r;
+    ASSERT_EQ_INT(solve_layout(w, &L, &r0), ISO_OK);
+    ASSERT_EQ_INT(r0.n_rigid, 0);
+    for (size_t k = 0; k < sizeof st / sizeof st[0]; k++) {
+      S = L;
+      S.mass *= st[k][0];
+      for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+          S.J[i][j] *= st[k][0];
+      for (int n = 0; n < S.n; n++)
+        for (int i = 0; i < 3; i++)
+          S.k[n][i] *= st[k][1];
+      iso_status status = solve_layout(w, &S, &r);
+      ASSERT_EQ_INT(status, ISO_OK);
+      if (status != ISO_OK)
+        continue;
+      ASSERT_EQ_INT(r.n_rigid, 0);
+      ASSERT_TRUE(modes_all_finite(&r));
+      double ratio = st[k][1] / st[k][0];
+      for (int j = 0; j < 6; j++) {
+        ASSERT_REL(r.lambda[j], r0.lambda[j] * ratio, 1e-9);
+        /* shapes scale by 1/sqrt(s); compare the KED shares, unitless */
+        for (int d = 0; d < 6; d++)
+          ASSERT_NEAR(r.ked[j][d], r0.ked[j][d], 1e-8);
+      }
+    }
+  }
+  iso_modal_work_free(w);
+}
+
+/* The eigenvalues of D^-1/2 K D^-1/2 (D = diag K) at or below 64 n eps of
+ * the largest: the directions K leaves free, judged on K alone. */
+static int equilibrated_nullity(const double K[6][6])
+{
+  double a[36], ev[6], d[6];
+  for (int i = 0; i < 6; i++)
+    d[i] = K[i][i] > 0 ? 1 / sqrt(K[i][i]) : 0;
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 6; j++)
+      a[6 * i + j] = d[i] * K[i][j] * d[j];
+  if (LAPACKE_dsyev(LAPACK_ROW_MAJOR, 'N', 'U', 6, a, 6, ev) != 0)
+    return -1;
+  int n = 0;
+  for (int j = 0; j < 6; j++)
+    n += ev[j] <= 64 * 6 * DBL_EPSILON * fmax(fabs(ev[0]), fabs(ev[5]));
+  return n;
+}
+
+/* A body whose modes span more than double precision resolves (a mass of
+ * 1e-50 beside an inertia of 804, Jz = 1e-20, stiffnesses 1e30 apart) is
+ * refused with ISO_ERANGE: its small roots are not rigid-body modes. */
+static void out_of_scale_is_erange_not_rigid(void)
+{
+  uint64_t seed = 0x5eed0a02ULL;
+  iso_modal_work *w = iso_modal_work_new();
+  int refused = 0, solved = 0;
+  for (int t = 0; t < 300; t++) {
+    layout L;
+    random_layout(&seed, t & 1 ? ISO_UNITS_SI : ISO_UNITS_IN_LBF,
+                  t & 2 ? LAYOUT_J_ROTATED : LAYOUT_J_DIAGONAL, &L);
+    /* one of: the mass, one principal inertia, one stiffness direction
+     * scaled by 10^(+-[0, 60]) */
+    double f = pow(10.0, test_uniform(&seed, -60, 60));
+    switch (t % 3) {
+    case 0:
+      L.mass *= f;
+      break;
+    case 1: {
+      double d[3] = {L.Jeig[0], L.Jeig[1], L.Jeig[2] * f};
+      double E3[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+      spd_tensor(E3, d, L.J);
+      break;
+    }
+    default:
+      for (int n = 0; n < L.n; n++)
+        L.k[n][1] *= f;
+      break;
+    }
+    iso_modes r;
+    iso_status st = solve_layout(w, &L, &r);
+    if (st == ISO_OK) {
+      solved++;
+      /* A root is called rigid only where K itself, on its own scale, is
+       * singular to double precision (a soft direction that no DOF's
+       * units can separate); never for a mass out of scale. */
+      double K[6][6];
+      own_stiffness(&L, K);
+      if (r.n_rigid > equilibrated_nullity(K) || (t % 3 != 2 && r.n_rigid != 0))
+        FAILF("layout %d (factor %g): %d rigid roots, K's own nullity %d", t, f, r.n_rigid,
+              equilibrated_nullity(K));
+      ASSERT_TRUE(modes_all_finite(&r));
+    } else {
+      refused++;
+      if (st != ISO_ERANGE && st != ISO_ENONFINITE)
+        FAILF("layout %d (factor %g): status %s", t, f, iso_status_name(st));
+    }
+  }
+  printf("out of scale: %d solved, %d refused\n", solved, refused);
+  ASSERT_TRUE(solved > 0 && refused > 0);
+  /* The attack's cases, exactly. */
+  iso_model *m = iso_model_new(ISO_UNITS_IN_LBF);
+  double J[3][3] = {{804, 0, 0}, {0, 1213, 0}, {0, 0, 1035}};
+  iso_model_set_mass(m, 1e-50);
+  iso_model_set_inertia(m, J);
+  const double pos[4][3] = {{5, -3.9, -5.3}, {5, -3.9, 5.3}, {-5, -3.9, 5.3}, {-5, -3.9, -5.3}};
+  for (int i = 0; i < 4; i++) {
+    iso_isolator iso = {NULL, {pos[i][0], pos[i][1], pos[i][2]}, {1200, 1600, 1200}, {0, 0, 0}};
+    iso_model_add_isolator(m, &iso);
+  }
+  iso_modes r;
+  ASSERT_EQ_INT(iso_modal_solve(w, m, &r), ISO_ERANGE);
+  iso_model_set_mass(m, 35);
+  J[2][2] = 1e-20;
+  iso_model_set_inertia(m, J);
+  ASSERT_EQ_INT(iso_modal_solve(w, m, &r), ISO_ERANGE);
+  J[2][2] = 1035;
+  iso_model_set_inertia(m, J);
+  ASSERT_EQ_INT(iso_modal_solve(w, m, &r), ISO_OK);
+  ASSERT_EQ_INT(r.n_rigid, 0);
+  iso_model_free(m);
+  iso_modal_work_free(w);
+}
+
+/* Masses that are not normal doubles, and K/M that overflows: an error,
+ * never NaN frequencies with ISO_OK. */
+static void denormal_and_overflow_refused(void)
+{
+  double M[6][6], K[6][6], X[6][6];
+  base_matrices(M, K);
+  iso_modal_work *w = iso_modal_work_new();
+  iso_modes r;
+  static const double tiny[] = {4.9406564584124654e-324, 1e-320, 2.5e-311, 1e-308};
+  for (size_t t = 0; t < sizeof tiny / sizeof tiny[0]; t++)
+    for (int d = 0; d < 6; d++) {
+      memcpy(X, M, sizeof X);
+      for (int j = 0; j < 6; j++)
+        X[d][j] = X[j][d] = j == d ? tiny[t] : 0.0;
+      iso_status st = iso_modal_solve_matrices(w, X, K, 1.0, &r);
+      if (st == ISO_OK && !modes_all_finite(&r))
+        FAILF("M[%d][%d] = %g: ISO_OK with non-finite modes", d, d, tiny[t]);
+      ASSERT_TRUE(st != ISO_OK);
+    }
+  /* K / M overflows: a light body on stiff springs. */
+  memcpy(X, M, sizeof X);
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 6; j++)
+      X[i][j] *= 1e-300;
+  double Y[6][6];
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 6; j++)
+      Y[i][j] = K[i][j] * 1e10;
+  ASSERT_EQ_INT(iso_modal_solve_matrices(w, X, Y, 1.0, &r), ISO_ENONFINITE);
+  iso_modal_work_free(w);
+}
+
+/* Random M and K over the whole exponent range: whatever the status, an
+ * ISO_OK solution is finite throughout and its rigid count is K's. */
+static void outputs_finite_fuzz(void)
+{
+  uint64_t seed = 0x5eed0a03ULL;
+  iso_modal_work *w = iso_modal_work_new();
+  int ok = 0, refused = 0;
+  for (int t = 0; t < 2000; t++) {
+    layout L;
+    random_layout(&seed, ISO_UNITS_SI, t & 1 ? LAYOUT_J_ROTATED : LAYOUT_J_DIAGONAL, &L);
+    double M[6][6], K[6][6];
+    own_mass(&L, M, NULL);
+    own_stiffness(&L, K);
+    double sm = pow(10.0, test_uniform(&seed, -320, 308));
+    double sk = pow(10.0, test_uniform(&seed, -320, 308));
+    for (int i = 0; i < 6; i++)
+      for (int j = 0; j < 6; j++) {
+        M[i][j] *= sm;
+        K[i][j] *= sk;
+      }
+    iso_modes r;
+    iso_status st = iso_modal_solve_matrices(w, M, K, 1.0, &r);
+    if (st == ISO_OK) {
+      ok++;
+      if (!modes_all_finite(&r))
+        FAILF("case %d (mass x %g, stiffness x %g): ISO_OK with non-finite modes", t, sm, sk);
+      if (r.n_rigid != 0)
+        FAILF("case %d (mass x %g, stiffness x %g): %d rigid modes of a restrained layout", t,
+              sm, sk, r.n_rigid);
+    } else {
+      refused++;
+      if (st != ISO_ENONFINITE && st != ISO_ERANGE && st != ISO_EMASS)
+        FAILF("case %d: status %s", t, iso_status_name(st));
+    }
+  }
+  printf("fuzz: %d solved, %d refused\n", ok, refused);
+  ASSERT_TRUE(ok > 100 && refused > 100);
+  iso_modal_work_free(w);
+}
+
+/* The inertia checks (symmetry, positive definiteness) do not depend on
+ * the units: J s is accepted or refused as J is, for s over the whole
+ * exponent range. */
+static void inertia_checks_scale_free(void)
+{
+  const double good[3][3] = {{2.385, -0.31, 0.17}, {-0.31, 3.17, 0.05}, {0.17, 0.05, 2.71}};
+  const double indefinite[3][3] = {{1, 2, 0}, {2, 1, 0}, {0, 0, 1}};
+  const double asym[3][3] = {{2, 0.5, 0}, {0.4, 2, 0}, {0, 0, 2}};
+  iso_model *m = iso_model_new(ISO_UNITS_SI);
+  for (int e = -1000; e <= 1000; e += 37) {
+    double s = ldexp(1.0, e), A[3][3];
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++)
+        A[i][j] = good[i][j] * s;
+    ASSERT_EQ_INT(iso_model_set_inertia(m, A), ISO_OK);
+    double B[3][3];
+    iso_model_get_inertia(m, B);
+    ASSERT_TRUE(memcmp(A, B, sizeof A) == 0);
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++)
+        A[i][j] = indefinite[i][j] * s;
+    ASSERT_EQ_INT(iso_model_set_inertia(m, A), ISO_ERANGE);
+    for (int i = 0; i < 3; i++)
+      for (int j = 0; j < 3; j++)
+        A[i][j] = asym[i][j] * s;
+    ASSERT_EQ_INT(iso_model_set_inertia(m, A), ISO_ERANGE);
+  }
+  /* Near DBL_MAX the mean of J and J^T does not overflow. */
+  double H[3][3] = {{1.7e308, 1e307, 0}, {1e307, 1.7e308, 0}, {0, 0, 1.7e308}};
+  ASSERT_EQ_INT(iso_model_set_inertia(m, H), ISO_OK);
+  double B[3][3];
+  iso_model_get_inertia(m, B);
+  ASSERT_TRUE(memcmp(H, B, sizeof H) == 0);
+  iso_model_free(m);
+}
+
 static const test_case cases[] = {
     {"seed_example1_printed_tables_consistent", seed_example1_printed_tables_consistent},
     {"seed_example2_printed_tables_consistent", seed_example2_printed_tables_consistent},
@@ -1494,6 +1745,11 @@ static const test_case cases[] = {
     {"solve_matrices_nonfinite", solve_matrices_nonfinite},
     {"setters_refuse_bad_mass", setters_refuse_bad_mass},
     {"workspace_reuse_bit_identical", workspace_reuse_bit_identical},
+    {"scaled_units_no_rigid_modes", scaled_units_no_rigid_modes},
+    {"out_of_scale_is_erange_not_rigid", out_of_scale_is_erange_not_rigid},
+    {"denormal_and_overflow_refused", denormal_and_overflow_refused},
+    {"outputs_finite_fuzz", outputs_finite_fuzz},
+    {"inertia_checks_scale_free", inertia_checks_scale_free},
 };
 
 TEST_MAIN(cases)

@@ -1370,6 +1370,115 @@ static void test_degenerate_rejected_layout(void)
   iso_problem_free(p);
 }
 
+/* ---- numbers that lie ------------------------------------------------------ */
+
+/* Scores every goal of p at its start point, with and without gradients,
+ * both ways of treating hard goals; for each goal listed in unmet, checks
+ * it is violated with no value (NaN, never a 0 that reads as met) and an
+ * infinite negative margin, and that n_satisfied does not count it. */
+static void expect_unmet_without_value(iso_problem *p, const int *unmet, size_t n_unmet)
+{
+  const iso_design *d = iso_problem_design(p);
+  size_t n = iso_design_variable_count(d);
+  double x[16], grad[16];
+  start_point(d, x);
+  for (int hac = 0; hac < 2; hac++)
+    for (int g = 0; g < 2; g++) {
+      iso_objective *o = iso_objective_new(iso_problem_model(p), d, hac);
+      iso_evaluation ev;
+      double f = iso_objective_eval(o, x, g ? grad : NULL, &ev);
+      ASSERT_EQ_INT(ev.status, ISO_OK); /* the modes are fine: the responses are not */
+      ASSERT_TRUE(isfinite(f) && f > 0);
+      size_t sat = 0;
+      for (size_t i = 0; i < ev.n_goals; i++)
+        sat += (size_t)ev.goal[i].satisfied;
+      ASSERT_EQ_INT(ev.n_satisfied, sat);
+      for (size_t k = 0; k < n_unmet; k++) {
+        const iso_goal_result *r = &ev.goal[unmet[k]];
+        if (r->satisfied || !isnan(r->value) || !(r->violation > 0) || r->margin != -INFINITY)
+          FAILF("goal %d (hard as constraints %d, gradient %d): satisfied %d, value %g, "
+                "violation %g, margin %g",
+                unmet[k], hac, g, r->satisfied, r->value, r->violation, r->margin);
+        double c = iso_objective_constraint(o, (size_t)unmet[k], x, g ? grad : NULL);
+        ASSERT_TRUE(isfinite(c) && c > 0);
+      }
+      for (size_t i = 0; g && i < n; i++)
+        ASSERT_TRUE(isfinite(grad[i]));
+      iso_objective_free(o);
+    }
+}
+
+/* The attack's case: a static load whose deflections overflow on the
+ * layout (the load itself, 1e300 G on 35 lbm, is a double) and a shock
+ * whose response overflows.  A hard isolator_load goal and the
+ * static_deflection and peak_acceleration goals must come out violated,
+ * never "satisfied" with value 0. */
+static void env_goal_nonfinite_never_satisfied(void)
+{
+  static const char head[] =
+      "units: in-lbf\n"
+      "body: {mass: 35, inertia: [804, 1213, 1035]}\n"
+      "defaults: {stiffness: [1200, %s, 1200], rated_load: 80, sway_space: 0.3}\n"
+      "isolators:\n"
+      "  - {name: I1, position: [5, -3.9, -5.3]}\n"
+      "  - {name: I2, position: [5, -3.9, 5.3]}\n"
+      "  - {name: I3, position: [-5, -3.9, 5.3]}\n"
+      "  - {name: I4, position: [-5, -3.9, -5.3]}\n"
+      "damping: {ratio: 0.05}\n";
+  sbuf b = {0};
+  /* y held by 1e-8 lbf/in: 3.5e301 lbf moves it 9e308 in */
+  sb_printf(&b, head, "1e-8");
+  sb_printf(&b, "environments:\n"
+                "  - {name: crush, kind: static, g: [0, 1e300, 0]}\n"
+                "design:\n"
+                "  variables:\n"
+                "    - {name: ky, set: [\"*.ky\"], bounds: [5e-9, 2e-8], start: 1e-8}\n"
+                "  goals:\n"
+                "    - static_deflection: {environment: crush, max: 1}\n"
+                "    - isolator_load: {environment: crush, max_fraction: 1.0, hard: true}\n"
+                "    - sway: {environment: crush, max_fraction: 0.7}\n"
+                "    - static_deflection: {environment: crush, dof: y, max: 1}\n");
+  iso_problem *p = load_text(b.s);
+  sb_free(&b);
+  if (p) {
+    const int unmet[] = {0, 1, 2, 3};
+    expect_unmet_without_value(p, unmet, 4);
+    iso_problem_free(p);
+  }
+  /* 3.9e305 G: the input, 1.5e308 in/s^2, is a double; its amplified
+   * response is not. */
+  b = (sbuf){0};
+  sb_printf(&b, head, "1600");
+  sb_printf(&b, "environments:\n"
+                "  - {name: bang, kind: half_sine, axis: y, peak_g: 3.9e305, duration_ms: 11}\n"
+                "design:\n"
+                "  variables:\n"
+                "    - {name: ky, set: [\"*.ky\"], bounds: [1000, 3000], start: 1600}\n"
+                "  goals:\n"
+                "    - band: {modes: all, min_hz: 1, max_hz: 1000}\n"
+                "    - peak_acceleration: {environment: bang, dof: y, max_g: 30}\n"
+                "    - peak_acceleration: {environment: bang, at: [5, 1, 1], max_g: 30, "
+                "hard: true}\n"
+                "    - sway: {environment: bang, max_fraction: 0.7, hard: true}\n");
+  p = load_text(b.s);
+  sb_free(&b);
+  if (p) {
+    const int unmet[] = {1, 2};
+    expect_unmet_without_value(p, unmet, 2);
+    iso_objective *o = iso_objective_new(iso_problem_model(p), iso_problem_design(p), 0);
+    double x[1] = {1600};
+    iso_evaluation ev;
+    iso_objective_eval(o, x, NULL, &ev);
+    ASSERT_EQ_INT(ev.goal[0].satisfied, 1); /* the band is met: counted */
+    /* the sway fraction, a deflection over 0.3 in, is a (huge) double:
+     * violated, with its value */
+    ASSERT_TRUE(!ev.goal[3].satisfied && isfinite(ev.goal[3].value) && ev.goal[3].value > 1);
+    ASSERT_EQ_INT(ev.n_satisfied, 1);
+    iso_objective_free(o);
+    iso_problem_free(p);
+  }
+}
+
 static const test_case cases[] = {
     {"assign_brute_force", test_assign_brute_force},
     {"assign_shared_dominant", test_assign_shared_dominant},
@@ -1388,6 +1497,7 @@ static const test_case cases[] = {
     {"repeated_points", test_repeated_points},
     {"degenerate_zero_stiffness", test_degenerate_zero_stiffness},
     {"degenerate_rejected_layout", test_degenerate_rejected_layout},
+    {"env_goal_nonfinite_never_satisfied", env_goal_nonfinite_never_satisfied},
 };
 
 TEST_MAIN(cases)

@@ -107,8 +107,14 @@ typedef struct iso_env_result {
 
 /* Analyzes one environment for a solved layout.  points: n_points offsets
  * in the model frame (may be NULL).  zeta: modal damping (ignored for
- * static).  OUT: *res.  Returns ISO_OK, ISO_EINVAL (bad environment),
- * ISO_ERANGE (static load on an unrestrained layout), ISO_ENOMEM. */
+ * static).  OUT: *res, every number in it finite (a fraction is NaN only
+ * for an isolator without that limit).  Returns ISO_OK, ISO_EINVAL (bad
+ * environment, an undamped mode inside a PSD or sweep band), ISO_ERANGE
+ * (static load on an unrestrained layout, more time steps than a transient
+ * may take), ISO_ENONFINITE (a response that overflows double precision),
+ * ISO_ENOMEM; on failure *res holds nothing and iso_model_errmsg(m) says
+ * why, naming the quantity (docs/environments.md, "Numbers that are
+ * reported"). */
 ISO_API iso_status iso_env_analyze(const iso_model *m, const iso_modes *modes,
                                    const double zeta[6], const iso_environment *env,
                                    const double (*points)[3], size_t n_points,

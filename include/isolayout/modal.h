@@ -63,7 +63,11 @@ ISO_API void iso_modal_work_free(iso_modal_work *w);
 /* Assemble M and K from the model and solve.  OUT: *out.
  * Returns ISO_OK; ISO_EMASS when the mass matrix is not positive definite;
  * ISO_ECONVERGE when LAPACK did not converge; ISO_ENONFINITE when the model
- * holds a non-finite number. */
+ * holds a non-finite number or the solution overflows (K/M beyond the
+ * doubles); ISO_ERANGE when roots fall below the solver's rounding bound
+ * that the stiffness matrix does not leave free (modes spread wider than
+ * double precision resolves: they are not rigid-body modes).  An ISO_OK
+ * solution is finite throughout. */
 ISO_API iso_status iso_modal_solve(iso_modal_work *w, const iso_model *m,
                                    iso_modes *out);
 

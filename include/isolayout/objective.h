@@ -16,7 +16,8 @@
  *               static_deflection, transmissibility): g = ln(value / max),
  *               the value from environment.h's analyses (sqrt of the
  *               degenerate penalty when the response does not exist, e.g. a
- *               static load on an unrestrained layout)
+ *               static load on an unrestrained layout, or is not finite;
+ *               such a goal is never satisfied and its value is NaN)
  * So the objective is 0 exactly when every goal is met.  As a constraint a
  * hard goal is c(x) = max over its items of g <= 0.  Frequencies below
  * ISO_FREQ_FLOOR_HZ are taken as that floor in the logarithms, so a

@@ -26,7 +26,9 @@ extern "C" {
 #endif
 
 /* T of the six CG DOFs at f_hz for base input along axis input (0..2).
- * zeta: modal damping ratios by ascending mode.  OUT: re[6], im[6]. */
+ * zeta: modal damping ratios by ascending mode.  OUT: re[6], im[6].
+ * ISO_EINVAL for a bad axis or frequency (< 0 or not finite);
+ * ISO_ENONFINITE when T is not finite (an undamped mode exactly at f_hz). */
 ISO_API iso_status iso_transmissibility(const iso_modes *modes,
                                         const double zeta[6], int input,
                                         double f_hz, double re[6],

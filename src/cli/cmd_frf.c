@@ -2,6 +2,7 @@
  * cmd_frf.c - `isolayout frf`: acceleration transmissibility for base
  * excitation along one axis, at the CG and at points on the body.
  */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -92,6 +93,11 @@ static void data_free(frf_data *d)
   free(d->ph);
 }
 
+static void chan_name(size_t c, char *buf, size_t n);
+
+/* The grid and every channel; CLI_OK, or the exit status after the message
+ * (out of memory, or a value that is not finite: never printed as a
+ * result). */
 static int compute(const frf_opts *o, const iso_model *m, const iso_modes *r,
                    const double zeta[6], frf_data *d)
 {
@@ -100,18 +106,33 @@ static int compute(const frf_opts *o, const iso_model *m, const iso_modes *r,
   d->f = malloc(d->n_freq * sizeof *d->f);
   d->mag = malloc(d->n_freq * d->n_chan * sizeof *d->mag);
   d->ph = malloc(d->n_freq * d->n_chan * sizeof *d->ph);
-  if (!d->f || !d->mag || !d->ph)
-    return -1;
+  if (!d->f || !d->mag || !d->ph) {
+    fprintf(stderr, "isolayout frf: error: out of memory\n");
+    return CLI_FAILED;
+  }
   double cg[3];
   iso_model_get_cg(m, cg);
-  double lr = log(o->fmax / o->fmin);
+  /* A range wider than DBL_MAX (1e-3 to 1e306 Hz) is stepped in ln f. */
+  double ratio = o->fmax / o->fmin;
+  int wide = !(ratio <= DBL_MAX);
+  double lr = wide ? log(o->fmax) - log(o->fmin) : log(ratio), lf0 = log(o->fmin);
   for (size_t i = 0; i < d->n_freq; i++) {
-    double f = o->fmin * exp(lr * (double)i / (double)(d->n_freq - 1));
-    if (i == d->n_freq - 1)
+    double t = (double)i / (double)(d->n_freq - 1);
+    double f = wide ? exp(lf0 + lr * t) : o->fmin * exp(lr * t);
+    if (i == 0)
+      f = o->fmin;
+    if (i == d->n_freq - 1 || !(f <= o->fmax))
       f = o->fmax;
     d->f[i] = f;
     double re[6], im[6];
-    iso_transmissibility(r, zeta, o->input, f, re, im);
+    iso_status st = iso_transmissibility(r, zeta, o->input, f, re, im);
+    if (st) {
+      fprintf(stderr, "%s:1:1: error: the transmissibility at %g Hz: %s%s\n", o->path, f,
+              iso_strerror(st),
+              st == ISO_ENONFINITE ? " (an undamped mode at that frequency, or an overflow)"
+                                   : "");
+      return CLI_FAILED;
+    }
     for (size_t c = 0; c < 6; c++) {
       d->mag[c * d->n_freq + i] = hypot(re[c], im[c]);
       d->ph[c * d->n_freq + i] = atan2(im[c], re[c]) * 180.0 / 3.14159265358979323846;
@@ -127,8 +148,18 @@ static int compute(const frf_opts *o, const iso_model *m, const iso_modes *r,
         d->ph[c * d->n_freq + i] = atan2(pi[k], pr[k]) * 180.0 / 3.14159265358979323846;
       }
     }
+    for (size_t c = 0; c < d->n_chan; c++)
+      if (!isfinite(d->mag[c * d->n_freq + i]) || !isfinite(d->ph[c * d->n_freq + i])) {
+        char name[32];
+        chan_name(c, name, sizeof name);
+        fprintf(stderr,
+                "%s:1:1: error: |T| of %s at %g Hz is not finite: it overflows double "
+                "precision%s\n",
+                o->path, name, f, c >= 6 ? " (is the --at point that far from the CG?)" : "");
+        return CLI_FAILED;
+      }
   }
-  return 0;
+  return CLI_OK;
 }
 
 static void chan_name(size_t c, char *buf, size_t n)
@@ -154,8 +185,13 @@ static void print_peaks(const frf_data *d)
     char name[32];
     chan_name(c, name, sizeof name);
     for (size_t i = 1; i + 1 < d->n_freq; i++)
-      if (m[i] > m[i - 1] && m[i] >= m[i + 1] && m[i] > 1e-6 * top)
-        printf("%10s %12.4f %14.6g\n", name, d->f[i], m[i]);
+      if (m[i] > m[i - 1] && m[i] >= m[i + 1] && m[i] > 1e-6 * top) {
+        /* 4 decimals, or %g once that would pass the column (f > 1e6 Hz). */
+        if (d->f[i] < 1e6)
+          printf("%10s %12.4f %14.6g\n", name, d->f[i], m[i]);
+        else
+          printf("%10s %12.7g %14.6g\n", name, d->f[i], m[i]);
+      }
   }
 }
 
@@ -262,15 +298,12 @@ int cmd_frf(int argc, char **argv)
   iso_status st = iso_modal_solve(w, m, &r);
   if (st) {
     fprintf(stderr, "%s:1:1: error: modal solution failed: %s\n", o.path, iso_strerror(st));
-    rc = CLI_FAILED;
+    rc = st == ISO_EMASS || st == ISO_ERANGE ? CLI_BAD_INPUT : CLI_FAILED;
     goto done;
   }
   cli_warn_rigid(o.path, &r);
-  if (compute(&o, m, &r, zeta, &d)) {
-    fprintf(stderr, "isolayout frf: error: out of memory\n");
-    rc = CLI_FAILED;
+  if ((rc = compute(&o, m, &r, zeta, &d)) != CLI_OK)
     goto done;
-  }
   if (o.csv)
     print_csv(&d);
   else if (o.json)

@@ -7,6 +7,18 @@
 
 #include "cli.h"
 
+/* v with prec decimals in width columns, or in %g form (width - 5
+ * significant digits) once the fixed form would not fit: a frequency of
+ * 1e27 Hz is not printed as 28 digits.  The solve's results are finite. */
+static const char *fixed(char *buf, size_t n, double v, int width, int prec)
+{
+  if (fabs(v) < pow(10.0, width - prec - 2))
+    snprintf(buf, n, "%*.*f", width, prec, v);
+  else
+    snprintf(buf, n, "%*.*g", width, width - 5, v);
+  return buf;
+}
+
 /* One row, with entries below 1e-12 of the row's largest shown as 0: they
  * are rounding of an exact zero, and printing them hides the pattern. */
 static void printf_row(const double *v, int prec)
@@ -70,8 +82,9 @@ static void print_listing(const iso_model *m, const iso_modes *r)
 
   printf("Eigenvalues (rad/s)^2 and natural frequencies\n");
   printf("%6s %14s %12s\n", "mode", "lambda", "f (Hz)");
+  char b[40];
   for (int j = 0; j < 6; j++)
-    printf("%6d %14.6g %12.4f\n", j + 1, r->lambda[j], r->freq_hz[j]);
+    printf("%6d %14.6g %s\n", j + 1, r->lambda[j], fixed(b, sizeof b, r->freq_hz[j], 12, 4));
   printf("\n");
   print_rows("Mode shapes (rows are modes; mass-normalized, largest entry positive;\n"
              "entries below 1e-12 of a row's largest are printed as 0)",
@@ -98,9 +111,10 @@ static void print_listing(const iso_model *m, const iso_modes *r)
     printf(" %8s", iso_dof_name(k));
   printf(" %9s\n", "dominant");
   for (int j = 0; j < 6; j++) {
-    printf("%6d %10.4f", j + 1, r->freq_hz[j]);
+    printf("%6d %s", j + 1, fixed(b, sizeof b, r->freq_hz[j], 10, 4));
     for (int k = 0; k < 6; k++)
-      printf(" %8.2f", fabs(r->ked[j][k]) < 5e-5 ? 0.0 : 100.0 * r->ked[j][k]);
+      printf(" %s", fixed(b, sizeof b, fabs(r->ked[j][k]) < 5e-5 ? 0.0 : 100.0 * r->ked[j][k],
+                          8, 2));
     printf(" %9s\n", iso_dof_name(r->dominant_dof[j]));
   }
   printf("\nCheck: max |K phi - lambda M phi| / scale = %.2e\n", iso_modes_residual(r));
@@ -163,8 +177,10 @@ static int solve(const char *path, const iso_model *m, iso_modes *r)
   iso_status st = iso_modal_solve(w, m, r);
   iso_modal_work_free(w);
   if (st) {
+    /* The loader solved the file's layout already (a body out of scale is
+     * refused there, at its line); this is the library's own verdict. */
     fprintf(stderr, "%s:1:1: error: modal solution failed: %s\n", path, iso_strerror(st));
-    return st == ISO_EMASS ? CLI_BAD_INPUT : CLI_FAILED;
+    return st == ISO_EMASS || st == ISO_ERANGE ? CLI_BAD_INPUT : CLI_FAILED;
   }
   cli_warn_rigid(path, r);
   return CLI_OK;

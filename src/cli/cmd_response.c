@@ -90,6 +90,36 @@ static const char *value_unit(iso_env_kind k, int rotation, iso_units u, char *b
   return buf;
 }
 
+/* 100 x with one decimal, or in %g form once that would pass the column
+ * (a fraction of 1e6 is not 100000000.0, nor 1e307 an "inf"). */
+static const char *percent(double x, char *buf, size_t n)
+{
+  double p = 100 * x;
+  if (!isfinite(x))
+    snprintf(buf, n, "?"); /* the library never reports one (environment.h) */
+  else if (fabs(p) < 99999.95)
+    snprintf(buf, n, "%.1f", p);
+  else if (isfinite(p))
+    snprintf(buf, n, "%.3g", p);
+  else /* 100 x overflows: the mantissa of x, its exponent + 2 */
+    snprintf(buf, n, "%.2fe+%d", x / pow(10.0, floor(log10(fabs(x)))),
+             (int)floor(log10(fabs(x))) + 2);
+  return buf;
+}
+
+/* An analysis that failed: FILE:LINE:1 at the environment, its message
+ * (what overflowed, why there is no equilibrium, ...).  Returns the exit
+ * status: 3 for a numerical failure or no memory, 2 when the environment
+ * cannot be analysed on this layout. */
+static int env_error(const char *path, const iso_model *m, const iso_environment *env,
+                     iso_status st)
+{
+  const char *why = iso_model_errmsg(m);
+  fprintf(stderr, "%s:%d:1: error: environment '%s': %s\n", path, env->line, env->name,
+          why[0] ? why : iso_strerror(st));
+  return st == ISO_ENOMEM || st == ISO_ENONFINITE ? CLI_FAILED : CLI_BAD_INPUT;
+}
+
 static const char *defl_kind(iso_env_kind k)
 {
   return k == ISO_ENV_PSD ? "RMS" : k == ISO_ENV_STATIC ? "static" : "peak";
@@ -99,7 +129,7 @@ static void print_text(const iso_model *m, const iso_environment *e, const resp_
                        const iso_env_result *r)
 {
   iso_units u = iso_model_units(m);
-  char b1[32], b2[32];
+  char b1[32], b2[32], p1[32], p2[32];
   printf("Environment %s (%s", e->name, iso_env_kind_name(e->kind));
   if (e->axis >= 0)
     printf(", base input along %s", iso_dof_name(e->axis));
@@ -133,11 +163,11 @@ static void print_text(const iso_model *m, const iso_environment *e, const resp_
     if (isnan(q->sway_fraction))
       printf(" %8s", "-");
     else
-      printf(" %7.1f%%", 100 * q->sway_fraction);
+      printf(" %7s%%", percent(q->sway_fraction, p1, sizeof p1));
     if (isnan(q->load_fraction))
       printf(" %8s", "-");
     else
-      printf(" %7.1f%%", 100 * q->load_fraction);
+      printf(" %7s%%", percent(q->load_fraction, p1, sizeof p1));
     if (q->sway_fraction > 1 || q->load_fraction > 1)
       printf("  OVER LIMIT");
     printf("\n");
@@ -145,13 +175,15 @@ static void print_text(const iso_model *m, const iso_environment *e, const resp_
   if (!isnan(r->max_sway_fraction) || !isnan(r->max_load_fraction)) {
     printf("  limits: ");
     if (!isnan(r->max_sway_fraction))
-      printf("sway %s (largest %.1f %% of the sway space, margin %.1f %%)  ",
-             r->max_sway_fraction <= 1 ? "ok" : "EXCEEDED", 100 * r->max_sway_fraction,
-             100 * (1 - r->max_sway_fraction));
+      printf("sway %s (largest %s %% of the sway space, margin %s %%)  ",
+             r->max_sway_fraction <= 1 ? "ok" : "EXCEEDED",
+             percent(r->max_sway_fraction, p1, sizeof p1),
+             percent(1 - r->max_sway_fraction, p2, sizeof p2));
     if (!isnan(r->max_load_fraction))
-      printf("load %s (largest %.1f %% of the rated load, margin %.1f %%)",
-             r->max_load_fraction <= 1 ? "ok" : "EXCEEDED", 100 * r->max_load_fraction,
-             100 * (1 - r->max_load_fraction));
+      printf("load %s (largest %s %% of the rated load, margin %s %%)",
+             r->max_load_fraction <= 1 ? "ok" : "EXCEEDED",
+             percent(r->max_load_fraction, p1, sizeof p1),
+             percent(1 - r->max_load_fraction, p2, sizeof p2));
     printf("\n");
   }
   printf("\n");
@@ -339,16 +371,22 @@ int cmd_response(int argc, char **argv)
     const iso_environment *env = iso_problem_environment(p, e);
     st = iso_env_analyze(m, &md, zeta, env, (const double(*)[3])a.at, a.n_at, &res[e]);
     if (st) {
-      fprintf(stderr, "%s:%d:1: error: environment '%s': %s\n", a.path, env->line, env->name,
-              st == ISO_ERANGE ? "the layout is unrestrained: no static equilibrium"
-              : st == ISO_EINVAL ? "an undamped mode inside the PSD band (infinite response)"
-                                 : iso_strerror(st));
-      rc = st == ISO_ENOMEM ? CLI_FAILED : CLI_BAD_INPUT;
+      rc = env_error(a.path, m, env, st);
       goto done;
     }
   }
-  if (a.out && (rc = write_out(&a, p, only, res)) != CLI_OK)
-    goto done;
+  if (a.out) {
+    /* Ctrl-C or SIGTERM while the files are written: they are finished
+     * (no temporary file left), then the command ends as interrupted. */
+    cli_stop_saved saved;
+    cli_catch_stop(&saved);
+    rc = write_out(&a, p, only, res);
+    cli_release_stop(&saved);
+    if (rc == CLI_OK && cli_stop_flag)
+      rc = CLI_INTERRUPTED;
+    if (rc != CLI_OK)
+      goto done;
+  }
   if (a.json) {
     printf("{\"environments\": [");
     for (size_t e = 0, k = 0; e < n_env; e++)
