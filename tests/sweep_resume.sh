@@ -124,7 +124,9 @@ power_loss_resume)
   [ "$l" -gt 1 ] && [ "$l" -lt "$n" ] || fail "the kill left $l of $n lines: cannot simulate a cut line"
   # The power loss: the last line loses its last 5 bytes (its check and
   # newline), as if the disk kept only part of the last write.
-  size=$(wc -c <run/journal | tr -d ' ')
+  # (A kill that landed inside a write may have left a part line after
+  # the l whole ones: the cut is made in the last whole line.)
+  size=$(head -n "$l" run/journal | wc -c | tr -d ' ')
   head -c $((size - 5)) run/journal >cut && mv cut run/journal
   [ "$(lines run)" -eq $((l - 1)) ] || fail "the journal was not cut"
   "$bin" sweep kill.yaml --out run >run.out 2>run.err
