@@ -238,11 +238,13 @@ static double measure_value(search *s, const double *x, const iso_evaluation *ev
   }
 }
 
-/* Smaller is better; +inf for a value that could not be measured. */
-static double score_of(const search *s, double value, const iso_evaluation *ev)
+/* Smaller is better; +inf for a value that could not be measured.
+ * inside: the evaluation's shifted penalty, the score without an
+ * objective. */
+static double score_of(const search *s, double value, double inside)
 {
   if (!s->spec)
-    return shifted_penalty(s, ev);
+    return inside;
   if (!isfinite(value))
     return value == -INFINITY && !s->spec->maximize ? -INFINITY : INFINITY;
   return s->spec->maximize ? -value : value;
@@ -283,8 +285,8 @@ static double evaluate(search *s, const double *xin, double *grad)
   double full = full_objective(s->d, ev);
   double hard = hard_violation(s->d, ev);
   double value = s->spec ? measure_value(s, x, ev) : NAN;
-  double score = score_of(s, value, ev);
   double inside = shifted_penalty(s, ev);
+  double score = score_of(s, value, inside);
   if (grad && s->unit)
     for (size_t i = 0; i < s->n; i++)
       grad[i] *= s->hi[i] - s->lo[i];
@@ -316,10 +318,10 @@ static double evaluate(search *s, const double *xin, double *grad)
       nlopt_force_stop(s->running);
   }
   if (s->mode == MODE_SHIFTED)
-    return shifted_penalty(s, ev);
+    return inside;
   if (s->mode == MODE_SCORE) {
     double sc = isfinite(score) ? score : 1e300;
-    return s->constrained ? sc : sc + 1e4 * shifted_penalty(s, ev);
+    return s->constrained ? sc : sc + 1e4 * inside;
   }
   return f;
 }
