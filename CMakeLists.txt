@@ -58,35 +58,50 @@ if(ISOLAYOUT_SANITIZE)
   add_link_options(${ISO_SAN})
 endif()
 
+# The library's layers, each calling only the ones above it in this list
+# (README "Layout"; scripts/check-layers.sh fails on an include that
+# reaches upward):
+#   util    status codes, output directories, clocks and hashing
+#   core    the model, the modal solve, responses, environment analyses
+#   search  design variables, goals and objectives, the optimizer
+#   io      YAML tree, the problem/design/environment readers, the writer
+#   sweep   sweep files, cases, the journal, threaded and MPI runners
+#   report  reports, summaries and pictures
+set(ISO_LAYERS util core search io sweep report)
+set(ISO_PRIVATE_INCLUDES)
+foreach(layer IN LISTS ISO_LAYERS)
+  list(APPEND ISO_PRIVATE_INCLUDES ${CMAKE_CURRENT_SOURCE_DIR}/src/${layer})
+endforeach()
+
 add_library(isolayout
-  src/status.c
-  src/outdir.c
-  src/model.c
-  src/modal.c
-  src/modal_update.c
-  src/response.c
-  src/transient.c
-  src/yaml.c
-  src/problem_read.c
-  src/problem.c
-  src/environment_read.c
-  src/design.c
-  src/design_read.c
-  src/objective.c
-  src/optimize.c
-  src/problem_write.c
-  src/plot.c
-  src/plot_env.c
-  src/environment.c
-  src/sweep.c
-  src/sweep_journal.c
-  src/sweep_run.c
-  src/sweep_report.c
-  src/plot_sweep.c
+  src/util/status.c
+  src/util/outdir.c
+  src/core/model.c
+  src/core/modal.c
+  src/core/modal_update.c
+  src/core/response.c
+  src/core/transient.c
+  src/core/environment.c
+  src/search/design.c
+  src/search/objective.c
+  src/search/optimize.c
+  src/io/yaml.c
+  src/io/problem_read.c
+  src/io/problem.c
+  src/io/environment_read.c
+  src/io/design_read.c
+  src/io/problem_write.c
+  src/sweep/sweep.c
+  src/sweep/sweep_journal.c
+  src/sweep/sweep_run.c
+  src/report/plot.c
+  src/report/plot_env.c
+  src/report/sweep_report.c
+  src/report/plot_sweep.c
 )
 target_include_directories(isolayout
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PRIVATE ${ISO_PRIVATE_INCLUDES})
 target_link_libraries(isolayout PUBLIC PkgConfig::LAPACKE PRIVATE PkgConfig::FYAML PkgConfig::PLPLOT NLopt::nlopt Threads::Threads m ${CMAKE_DL_LIBS})
 target_compile_options(isolayout PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
 set_target_properties(isolayout PROPERTIES C_VISIBILITY_PRESET hidden VERSION ${PROJECT_VERSION})
@@ -120,7 +135,7 @@ set_target_properties(isolayout_cli PROPERTIES OUTPUT_NAME isolayout)
 # runs `isolayout sweep` on every rank when started by mpirun or srun.
 if(ISOLAYOUT_MPI)
   find_package(MPI REQUIRED COMPONENTS C)
-  target_sources(isolayout PRIVATE src/sweep_mpi.c)
+  target_sources(isolayout PRIVATE src/sweep/sweep_mpi.c)
   target_link_libraries(isolayout PRIVATE MPI::MPI_C)
   target_sources(isolayout_cli PRIVATE src/cli/cmd_sweep_mpi.c)
   target_link_libraries(isolayout_cli PRIVATE MPI::MPI_C)

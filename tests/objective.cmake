@@ -1,4 +1,4 @@
-# The objective layer (src/objective.c): goal penalties against the
+# The objective layer (src/search/objective.c): goal penalties against the
 # documented formulas, the mode -> DOF assignment against brute force, and
 # the analytic gradients against central finite differences.
 set(ISO_OBJECTIVE_CASES

@@ -1,4 +1,4 @@
-# The design search (src/optimize.c): known analytic optima, determinism,
+# The design search (src/search/optimize.c): known analytic optima, determinism,
 # the stop flag, degenerate layouts and the NLopt algorithms by name.
 set(ISO_OPTIMIZE_CASES
   known_bounce_target

@@ -1,4 +1,4 @@
-# Output directories (src/outdir.c, isolayout/outdir.h): safe names,
+# Output directories (src/util/outdir.c, isolayout/outdir.h): safe names,
 # planted symlinks, the lock, foreign directories, --force/--restart,
 # pruning; and the same attacks on the commands that write directories
 # (tests/outdir_attack.sh).

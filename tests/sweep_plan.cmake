@@ -1,4 +1,4 @@
-# Sweep files and their cases (src/sweep.c): grid order, log ranges, latin
+# Sweep files and their cases (src/sweep/sweep.c): grid order, log ranges, latin
 # hypercube strata, case independence, tolerance statistics, fingerprints,
 # design copies and bounds.  The same program checks the bad sweep files of
 # tests/sweep_inputs/ (tests/sweep_inputs.cmake).

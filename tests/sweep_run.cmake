@@ -1,5 +1,5 @@
-# The threaded sweep runner, its journal and report (src/sweep_run.c,
-# src/sweep_report.c), and `isolayout sweep` / `isolayout tolerance` from
+# The threaded sweep runner, its journal and report (src/sweep/sweep_run.c,
+# src/report/sweep_report.c), and `isolayout sweep` / `isolayout tolerance` from
 # the command line (tests/sweep_resume.sh: kill -9, power loss, Ctrl-C,
 # --restart, a changed sweep, --check, --baseline, --jobs, the size limit,
 # tolerance diagnostics, a bad baseline, a results write failure).  The resume

@@ -1,6 +1,6 @@
 /*
  * test_objective.c - the goal penalties, the mode -> DOF assignment and the
- * analytic gradients of src/objective.c (formulas in
+ * analytic gradients of src/search/objective.c (formulas in
  * include/isolayout/objective.h).
  *
  * Every expected value here is computed independently in the test from the

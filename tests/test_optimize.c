@@ -1,5 +1,5 @@
 /*
- * test_optimize.c - the design search (src/optimize.c): problems whose
+ * test_optimize.c - the design search (src/search/optimize.c): problems whose
  * optimum is known analytically, determinism, the stop flag, degenerate
  * layouts, and the NLopt algorithms by name.
  *

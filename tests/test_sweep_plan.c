@@ -1,5 +1,5 @@
 /*
- * test_sweep_plan.c - sweep files (src/sweep.c): grid order and values, log
+ * test_sweep_plan.c - sweep files (src/sweep/sweep.c): grid order and values, log
  * ranges, latin hypercube strata, case independence, tolerance statistics,
  * fingerprints, design bounds and the order in which a case is applied.
  *

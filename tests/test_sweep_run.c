@@ -1,6 +1,6 @@
 /*
- * test_sweep_run.c - the threaded sweep runner (src/sweep_run.c), its
- * journal and its report (src/sweep_report.c): rows identical whatever the
+ * test_sweep_run.c - the threaded sweep runner (src/sweep/sweep_run.c), its
+ * journal and its report (src/report/sweep_report.c): rows identical whatever the
  * thread count, resuming after a stop or a torn journal line, refusing a
  * changed sweep, failed cases recorded without stopping the run, the
  * number format against printf, a yield with a known answer, the Wilson

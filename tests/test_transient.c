@@ -1,6 +1,6 @@
 /*
  * test_transient.c - tests of the modal transient integrator
- * (iso__modal_transient, src/transient.c).
+ * (iso__modal_transient, src/core/transient.c).
  *
  * Known answers come from outside the integrator:
  *   - the analytic response of x'' + 2 zeta w x' + w^2 x = -Gamma u(t) to a

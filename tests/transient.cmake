@@ -1,4 +1,4 @@
-# Modal transient integrator (src/transient.c): SDOF closed forms for ramps
+# Modal transient integrator (src/core/transient.c): SDOF closed forms for ramps
 # and steep ramps (uniform, random, tiny and huge steps), every step length
 # on its own, half-sine pulse peaks and O(h^2) convergence, exactness for
 # piecewise-linear input, rigid modes, several modes, free decay, edges.

@@ -5,7 +5,7 @@
 # (default fuzzer,address,undefined), ISO_ROOT (a tree with src/ and
 # include/ to build instead of this checkout, e.g. a snapshot).
 # The library sources are compiled directly into the fuzzer with the
-# sanitizers (src/plot.c needs PLplot and is left out; the CLI too).
+# sanitizers (the report layer needs PLplot and is left out; the CLI too).
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "${ISO_ROOT:-$here/../..}" && pwd)
@@ -15,9 +15,10 @@ SANITIZERS=${SANITIZERS:-fuzzer,address,undefined}
 mkdir -p "$(dirname "$out")"
 
 srcs=""
-for f in "$root"/src/*.c; do
+for f in "$root"/src/util/*.c "$root"/src/core/*.c "$root"/src/search/*.c \
+         "$root"/src/io/*.c "$root"/src/sweep/*.c; do
   case "$(basename "$f")" in
-    plot.c) ;;
+    sweep_mpi.c) ;;
     *) srcs="$srcs $f" ;;
   esac
 done
@@ -27,7 +28,8 @@ done
 # shellcheck disable=SC2086
 $CC -std=gnu11 -g -O1 -fno-omit-frame-pointer -ffp-contract=off \
   -fsanitize="$SANITIZERS" -fno-sanitize-recover=all \
-  -I"$root/include" -I"$root/src" \
+  -I"$root/include" \
+  -I"$root/src/util" -I"$root/src/core" -I"$root/src/search" -I"$root/src/io" -I"$root/src/sweep" \
   $(pkg-config --cflags lapacke libfyaml nlopt) \
   ${EXTRA_CFLAGS:-} \
   $srcs "$here/fuzz_problem.c" \
