@@ -76,6 +76,8 @@ endforeach()
 add_library(isolayout
   src/util/status.c
   src/util/outdir.c
+  src/util/sort.c
+  src/util/text.c
   src/core/model.c
   src/core/modal.c
   src/core/modal_update.c
@@ -92,6 +94,7 @@ add_library(isolayout
   src/io/design_read.c
   src/io/problem_write.c
   src/sweep/sweep.c
+  src/sweep/sweep_columns.c
   src/sweep/sweep_journal.c
   src/sweep/sweep_run.c
   src/report/plot.c

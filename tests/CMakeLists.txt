@@ -4,7 +4,8 @@ function(iso_add_test_program prog)
   cmake_parse_arguments(T "" "" "CASES;SOURCES" ${ARGN})
   add_executable(${prog} ${T_SOURCES})
   target_link_libraries(${prog} PRIVATE isolayout m)
-  target_include_directories(${prog} PRIVATE ${ISO_PRIVATE_INCLUDES} ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${prog} PRIVATE ${ISO_PRIVATE_INCLUDES} ${CMAKE_CURRENT_SOURCE_DIR}
+                             ${PLPLOT_INCLUDE_DIRS}) # plot_int.h
   target_compile_options(${prog} PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
   target_compile_definitions(${prog} PRIVATE ISO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   foreach(c ${T_CASES})
@@ -48,3 +49,9 @@ list(SORT ISO_TEST_FRAGMENTS)
 foreach(f ${ISO_TEST_FRAGMENTS})
   include(${f})
 endforeach()
+
+# The layers of src/ call only downward and no two files call each other
+# (scripts/check-layers.sh: the includes, and the symbols the library's
+# object files define and use).
+add_test(NAME layers COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh $<TARGET_OBJECTS:isolayout>
+         COMMAND_EXPAND_LISTS)

@@ -131,10 +131,12 @@ static void expect_same_model(const iso_model *a, const iso_model *b)
   ASSERT_TRUE(memcmp(Ma, Mb, sizeof Ma) == 0);
 }
 
+/* This thread's CPU time: the linear-cost check below compares work done,
+ * which other processes on a busy machine do not change (wall time does). */
 static double now_seconds(void)
 {
   struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 

@@ -23,7 +23,8 @@
 #include "isolayout/sweep.h"
 #include "isolayout/sweep_run.h"
 #include "sweep_int.h"
-#include "sweep_run_int.h"
+#include "plot_int.h"
+#include "text_int.h"
 #include "test.h"
 
 #define PI 3.14159265358979323846
@@ -205,7 +206,7 @@ static void check_format(double v, int *bad)
 {
   char want[64], got[40];
   snprintf(want, sizeof want, "%.17g", v);
-  size_t n = iso__sweep_format_double(got, v);
+  size_t n = iso__format_double(got, v);
   got[n] = '\0';
   if (strcmp(want, got) != 0 && (*bad)++ < 10)
     FAILF("%%.17g of %a: printf '%s', ours '%s'", v, want, got);
@@ -253,8 +254,8 @@ static void number_format_matches_printf(void)
     check_format(-special[k], &bad);
   }
   char t[40];
-  ASSERT_EQ_INT(iso__sweep_format_double(t, NAN), 0);
-  ASSERT_EQ_INT(iso__sweep_format_double(t, INFINITY), 0);
+  ASSERT_EQ_INT(iso__format_double(t, NAN), 0);
+  ASSERT_EQ_INT(iso__format_double(t, INFINITY), 0);
   ASSERT_EQ_INT(bad, 0);
 }
 

@@ -15,11 +15,13 @@
 #define ISOLAYOUT_PROBLEM_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "isolayout/design.h"
 #include "isolayout/environment.h"
 #include "isolayout/export.h"
 #include "isolayout/model.h"
+#include "isolayout/outdir.h"
 #include "isolayout/status.h"
 
 #ifdef __cplusplus
@@ -64,6 +66,31 @@ ISO_API size_t iso_problem_environment_count(const iso_problem *p);
 ISO_API const iso_environment *iso_problem_environment(const iso_problem *p, size_t i);
 ISO_API iso_status iso_problem_find_environment(const iso_problem *p, const char *name,
                                                 size_t *index);
+
+/* ---- writing problem files ------------------------------------------------ */
+
+/* Writes m (and d, with each variable's start set to x[i]; x may be NULL
+ * for the design's own starts) as a complete problem file that
+ * iso_problem_load() reads back to the same model.  Numbers are written
+ * with 17 significant digits.  Returns ISO_OK or ISO_EIO. */
+ISO_API iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d,
+                                     const double *x);
+
+/* Appends the problem's `environments:` section (if any) in a form
+ * iso_problem_load() reads back to the same values: after
+ * iso_problem_write(), this makes best.yaml complete. */
+ISO_API iso_status iso_problem_write_environments(FILE *f, const iso_problem *p);
+
+/* Writes DIR/name (isolayout/outdir.h) as iso_problem_write() and
+ * iso_problem_write_environments() together would (p may be NULL: no
+ * environments), except that a time history of more than 4096 samples is
+ * written beside it as DIR/history_<stem>.csv and named by `file:`, so
+ * that the file loads back whatever the record's length.  ISO_OK; ISO_EIO
+ * (iso_outdir_message() says why); ISO_ERANGE when a record's CSV would
+ * pass the reader's 64 MiB limit (nothing is written). */
+ISO_API iso_status iso_problem_write_file(iso_outdir *od, const char *name,
+                                          const iso_model *m, const iso_design *d,
+                                          const double *x, const iso_problem *p);
 
 #ifdef __cplusplus
 }

@@ -1,6 +1,6 @@
 /*
- * isolayout/report.h - files that describe a layout: the problem file
- * writer (best.yaml) and the pictures (PLplot, SVG device).
+ * isolayout/report.h - files that describe a layout: the pictures (PLplot,
+ * SVG device).  The problem file writer (best.yaml) is in problem.h.
  *
  * Pictures are written to a temporary name beside path and renamed into
  * place only when complete, so a failure leaves no partial file.  PLplot
@@ -18,34 +18,11 @@
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
 #include "isolayout/outdir.h"
+#include "isolayout/problem.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* Writes m (and d, with each variable's start set to x[i]; x may be NULL
- * for the design's own starts) as a complete problem file that
- * iso_problem_load() reads back to the same model.  Numbers are written
- * with 17 significant digits.  Returns ISO_OK or ISO_EIO. */
-ISO_API iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d,
-                                     const double *x);
-
-/* Appends the problem's `environments:` section (if any) in a form
- * iso_problem_load() reads back to the same values: after
- * iso_problem_write(), this makes best.yaml complete. */
-struct iso_problem;
-ISO_API iso_status iso_problem_write_environments(FILE *f, const struct iso_problem *p);
-
-/* Writes DIR/name (isolayout/outdir.h) as iso_problem_write() and
- * iso_problem_write_environments() together would (p may be NULL: no
- * environments), except that a time history of more than 4096 samples is
- * written beside it as DIR/history_<stem>.csv and named by `file:`, so
- * that the file loads back whatever the record's length.  ISO_OK; ISO_EIO
- * (iso_outdir_message() says why); ISO_ERANGE when a record's CSV would
- * pass the reader's 64 MiB limit (nothing is written). */
-ISO_API iso_status iso_problem_write_file(iso_outdir *od, const char *name,
-                                          const iso_model *m, const iso_design *d,
-                                          const double *x, const struct iso_problem *p);
 
 /* Three views (X-Y, X-Z, Y-Z) of the isolators with their names, the CG,
  * and for every isolator whose position a variable drives, the box its

@@ -1,6 +1,7 @@
 /*
  * env_int.h - environments inside the library: the parsed set a problem
- * owns, its reader and writer, and the modal transient integrator.
+ * owns, the modal transient integrator, and the goal queries.  The reader
+ * is in the io layer (env_read_int.h).
  */
 #ifndef ISOLAYOUT_ENV_INT_H
 #define ISOLAYOUT_ENV_INT_H
@@ -8,19 +9,12 @@
 #include <stdio.h>
 
 #include "isolayout/environment.h"
-#include "problem_int.h"
 
 typedef struct iso_env_set {
   size_t n;
   iso_environment *env; /* [n]; names and arrays owned (freed by iso__env_free) */
 } iso_env_set;
 
-/* Reads `environments:` (a sequence).  base_dir: directory that relative
- * time_history `file:` paths are resolved against ("" = working dir).
- * 0, or -1 after a positioned diagnostic (CSV errors name the CSV file and
- * its line in the message, at the position of the `file:` value). */
-int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_model *m,
-                  iso_env_set **out);
 void iso__env_free(iso_env_set *s);
 
 /* Modal transient response to a base acceleration along axis (0..2) that is

@@ -16,8 +16,8 @@
 
 #include <nlopt.h>
 
-#include "design_int.h"
-#include "env_int.h"
+#include "design_read_int.h"
+#include "env_read_int.h"
 #include "model_int.h"
 
 /* ---- variables ----------------------------------------------------------- */

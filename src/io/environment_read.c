@@ -32,8 +32,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "env_int.h"
-#include "isolayout/report.h"
+#include "env_read_int.h"
 
 #define MAX_SAMPLES ((size_t)10000000) /* per time history */
 #define PI 3.14159265358979323846

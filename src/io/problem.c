@@ -12,8 +12,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "design_int.h"
-#include "env_int.h"
+#include "design_read_int.h"
+#include "env_read_int.h"
 #include "isolayout/modal.h"
 #include "isolayout/problem.h"
 #include "model_int.h"

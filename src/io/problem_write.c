@@ -19,7 +19,6 @@
 #include "design_int.h"
 #include "isolayout/outdir.h"
 #include "isolayout/problem.h"
-#include "isolayout/report.h"
 #include "model_int.h"
 
 #define INLINE_SAMPLES 4096

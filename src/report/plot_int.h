@@ -84,4 +84,17 @@ void iso__freq_labels(double wlo, double whi);
  * symbols are font glyphs on the svg device). */
 void iso__disc(PLFLT x, PLFLT y, double r);
 
+/* ---- sweep pictures (plot_sweep.c) ---- */
+
+/* Six panels, a histogram of f[j][0..n) (Hz) for each mode j; non-finite
+ * entries (failed cases) are left out and counted in the panel's title. */
+iso_status iso__plot_sweep_histograms(const char *path, const double *const f[6], size_t n,
+                                      const char *title);
+
+/* The six frequencies f[j][k] (Hz) against x[k], one colour per mode, at
+ * most max_points cases (evenly spaced by index) drawn.  xlabel is raw
+ * text. */
+iso_status iso__plot_sweep_scatter(const char *path, const double *x, const double *const f[6],
+                                   size_t n, const char *xlabel, size_t max_points);
+
 #endif

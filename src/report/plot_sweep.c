@@ -21,7 +21,7 @@
 #include <plplot.h>
 
 #include "plot_int.h"
-#include "sweep_run_int.h"
+#include "util_int.h"
 
 _Static_assert(sizeof(PLFLT) == sizeof(double), "PLplot built with double precision");
 

@@ -10,7 +10,7 @@
 
 #include "design_int.h"
 #include "env_int.h"
-#include "isolayout/sweep.h"
+#include "isolayout/design.h"
 #include "model_int.h"
 
 static const char *const goal_names[ISO_GOAL_KIND_COUNT] = {

@@ -1,11 +1,11 @@
 /*
- * design_int.h - the design's private layout and its reader.
+ * design_int.h - the design's private layout.  Its reader is in the io
+ * layer (design_read_int.h).
  */
 #ifndef ISOLAYOUT_DESIGN_INT_H
 #define ISOLAYOUT_DESIGN_INT_H
 
 #include "isolayout/design.h"
-#include "problem_int.h"
 
 typedef struct iso_var_int {
   char *name;
@@ -25,17 +25,8 @@ struct iso_design {
   iso_objective_spec objective;
   size_t n_refresh;
   size_t *refresh; /* isolators whose stiffness or rotation a variable drives */
-
 };
 
-/* Reads `design:` against the model (isolator names).  0 or -1. */
-int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design **out);
 void iso__design_free(iso_design *d);
-/* Ties environment goals to the environments they name and checks what
- * they need (kind, isolator limits, damping).  at: where to report a
- * missing damping section.  0 or -1. */
-struct iso_env_set;
-int iso__design_bind(iso_pctx *c, iso_design *d, const struct iso_env_set *envs,
-                     const iso_model *m, const ynode *at);
 
 #endif

@@ -61,304 +61,14 @@
 #include "isolayout/optimize.h"
 #include "isolayout/sweep_run.h"
 #include "sweep_int.h"
-#include "sweep_run_int.h"
+#include "text_int.h"
 #include "util_int.h"
 #include "outdir_int.h"
 
 #define JOURNAL_SYNC_SECONDS 0.5         /* the journal's sync period (sweep_journal.c) */
 #define MAX_JOBS 1024
 
-/* ---- text buffers ---------------------------------------------------------- */
-
-typedef struct sbuf {
-  char *p;
-  size_t len, cap;
-  int oom; /* a growth failed: the text is incomplete */
-} sbuf;
-
-static int sb_grow(sbuf *b, size_t need)
-{
-  if (b->oom)
-    return -1;
-  size_t cap = b->cap ? b->cap : 1024;
-  while (cap < need)
-    cap *= 2;
-  char *q = realloc(b->p, cap);
-  if (!q) {
-    b->oom = 1;
-    return -1;
-  }
-  b->p = q;
-  b->cap = cap;
-  return 0;
-}
-
-static inline void sb_put(sbuf *b, const char *s, size_t n)
-{
-  if (b->len + n + 1 > b->cap && sb_grow(b, b->len + n + 1))
-    return;
-  memcpy(b->p + b->len, s, n);
-  b->len += n;
-  b->p[b->len] = '\0';
-}
-
-static inline void sb_puts(sbuf *b, const char *s) { sb_put(b, s, strlen(s)); }
-static inline void sb_putc(sbuf *b, char c) { sb_put(b, &c, 1); }
-
-static void sb_free(sbuf *b)
-{
-  free(b->p);
-  *b = (sbuf){0};
-}
-
-/* Decimal digits of v into out (no terminator); returns the length. */
-static size_t fmt_size(char *out, size_t v)
-{
-  char tmp[24];
-  size_t n = 0;
-  do {
-    tmp[n++] = (char)('0' + v % 10);
-    v /= 10;
-  } while (v);
-  for (size_t k = 0; k < n; k++)
-    out[k] = tmp[n - 1 - k];
-  return n;
-}
-
-/* The 17 significant digits of |v| = m 2^e (m < 2^53, e <= 0) correctly
- * rounded, exactly: D = round(m 10^k / 2^-e) in 128-bit integers, with k
- * chosen so that 10^16 <= D < 10^17, i.e. |v| ~ D 10^-k.  Ties go to even
- * (what printf does in the default rounding mode).  Covers 1e-6 <= |v| <
- * 2^53 (k <= 22 keeps m 10^k below 2^127); returns 0 outside, where the
- * caller uses snprintf.  OUT: digits[17], *x10 the decimal exponent X of
- * the first digit (|v| = d.ddd 10^X). */
-static int digits17(double a, char digits[17], int *x10)
-{
-  static const uint64_t p10[23] = {1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 100000ULL,
-                                   1000000ULL, 10000000ULL, 100000000ULL, 1000000000ULL,
-                                   10000000000ULL, 100000000000ULL, 1000000000000ULL,
-                                   10000000000000ULL, 100000000000000ULL,
-                                   1000000000000000ULL, 10000000000000000ULL,
-                                   100000000000000000ULL, 1000000000000000000ULL,
-                                   10000000000000000000ULL, 0, 0, 0};
-  if (!(a >= 1e-6 && a < 9007199254740992.0))
-    return 0;
-  int ex;
-  double fr = frexp(a, &ex);
-  uint64_t m = (uint64_t)ldexp(fr, 53);
-  int shift = 53 - ex; /* a = m / 2^shift */
-  if (shift <= 0 || shift >= 127)
-    return 0;
-  int X = (int)floor(log10(a));
-  const unsigned __int128 lo17 = (unsigned __int128)p10[16], hi17 = lo17 * 10;
-  for (int tries = 0; tries < 3; tries++) {
-    int k = 16 - X;
-    if (k < 0 || k > 22)
-      return 0;
-    unsigned __int128 pk = k <= 19 ? (unsigned __int128)p10[k]
-                                   : (unsigned __int128)p10[19] * p10[k - 19];
-    unsigned __int128 N = (unsigned __int128)m * pk;
-    unsigned __int128 D = N >> shift, R = N - (D << shift), half = (unsigned __int128)1
-                                                                     << (shift - 1);
-    if (D < lo17) {
-      X--;
-      continue;
-    }
-    if (D >= hi17) {
-      X++;
-      continue;
-    }
-    if (R > half || (R == half && (D & 1)))
-      D++;
-    if (D == hi17) {
-      D = lo17;
-      X++;
-    }
-    uint64_t d = (uint64_t)D;
-    for (int i = 16; i >= 0; i--) {
-      digits[i] = (char)('0' + d % 10);
-      d /= 10;
-    }
-    *x10 = X;
-    return 1;
-  }
-  return 0;
-}
-
-/* v as %.17g into out[32]; 0 (nothing) when v is not finite.  Byte for
- * byte what printf("%.17g") writes (the test suite compares the two on
- * many values), without its cost: exact integers below 2^53 print their
- * digits, most other values go through digits17(), the rest (tiny and huge
- * magnitudes) through snprintf. */
-size_t iso__sweep_format_double(char *out, double v)
-{
-  if (!isfinite(v))
-    return 0;
-  double a = fabs(v);
-  size_t n = 0;
-  if (a < 9007199254740992.0 && a == floor(a) && (v != 0 || !signbit(v))) {
-    if (v < 0)
-      out[n++] = '-';
-    return n + fmt_size(out + n, (size_t)a);
-  }
-  char dg[17];
-  int X;
-  if (!digits17(a, dg, &X)) {
-    int w = snprintf(out, 32, "%.17g", v);
-    return w > 0 && w < 32 ? (size_t)w : 0;
-  }
-  int last = 16; /* the last digit kept: trailing zeros go */
-  while (last > 0 && dg[last] == '0')
-    last--;
-  if (v < 0)
-    out[n++] = '-';
-  if (X >= -4 && X < 17) {
-    /* %f style with 16 - X decimals */
-    if (X < 0) {
-      out[n++] = '0';
-      out[n++] = '.';
-      for (int z = 0; z < -X - 1; z++)
-        out[n++] = '0';
-      for (int i = 0; i <= last; i++)
-        out[n++] = dg[i];
-    } else {
-      for (int i = 0; i <= X; i++)
-        out[n++] = dg[i];
-      if (last > X) {
-        out[n++] = '.';
-        for (int i = X + 1; i <= last; i++)
-          out[n++] = dg[i];
-      }
-    }
-    return n;
-  }
-  /* %e style: d.ddde-XX (two exponent digits at least) */
-  out[n++] = dg[0];
-  if (last > 0) {
-    out[n++] = '.';
-    for (int i = 1; i <= last; i++)
-      out[n++] = dg[i];
-  }
-  out[n++] = 'e';
-  out[n++] = X < 0 ? '-' : '+';
-  int ax = X < 0 ? -X : X;
-  if (ax >= 100)
-    out[n++] = (char)('0' + ax / 100);
-  out[n++] = (char)('0' + ax / 10 % 10);
-  out[n++] = (char)('0' + ax % 10);
-  return n;
-}
-
-/* Text for a journal line: tabs, newlines and other control bytes become
- * spaces, so a field never breaks the line's structure. */
-static void clean_text(char *s)
-{
-  for (unsigned char *p = (unsigned char *)s; *p; p++)
-    if (*p < 0x20 || *p == 0x7f)
-      *p = ' ';
-}
-
-/* A CSV cell: quoted (RFC 4180) when it holds a comma, quote or space at
- * either end. */
-static void sb_csv_text(sbuf *b, const char *s)
-{
-  size_t n = strlen(s);
-  int quote = strpbrk(s, ",\"") != NULL || (n && (s[0] == ' ' || s[n - 1] == ' '));
-  if (!quote) {
-    sb_put(b, s, n);
-    return;
-  }
-  sb_putc(b, '"');
-  for (const char *p = s; *p; p++) {
-    if (*p == '"')
-      sb_putc(b, '"');
-    sb_putc(b, *p);
-  }
-  sb_putc(b, '"');
-}
-
-/* A JSON string literal (control bytes were cleaned already). */
-static void sb_json_text(sbuf *b, const char *s)
-{
-  sb_putc(b, '"');
-  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-    if (*p == '"' || *p == '\\')
-      sb_putc(b, '\\');
-    if (*p < 0x20)
-      sb_putc(b, ' ');
-    else
-      sb_putc(b, (char)*p);
-  }
-  sb_putc(b, '"');
-}
-
-static void hex16(char out[16], uint64_t h)
-{
-  static const char digits[] = "0123456789abcdef";
-  for (int k = 15; k >= 0; k--) {
-    out[k] = digits[h & 15];
-    h >>= 4;
-  }
-}
-
-/* ---- column names ------------------------------------------------------------ */
-
 static const char *const outcome_names[3] = {"ok", "unmet", "failed"};
-static const char *const cg_names[6] = {"cg_x", "cg_y", "cg_z", "cg_rx", "cg_ry", "cg_rz"};
-
-/* The header row into b (see the column list at the top). */
-static void build_header(const iso_sweep *s, sbuf *b)
-{
-  const iso_problem *p = iso_sweep_base(s);
-  const iso_design *d = iso_problem_design(p);
-  iso_sweep_action act = iso_sweep_get_action(s);
-  char name[512];
-  sb_puts(b, "case,outcome,reason");
-  for (size_t c = 0; c < iso_sweep_column_count(s); c++) {
-    snprintf(name, sizeof name, "%s", iso_sweep_column_name(s, c));
-    clean_text(name);
-    sb_putc(b, ',');
-    sb_csv_text(b, name);
-  }
-  unsigned out = iso__sweep_outputs(s);
-  if (out & ISO__SWEEP_OUT_FREQUENCIES)
-    sb_puts(b, ",f1,f2,f3,f4,f5,f6");
-  if (out & ISO__SWEEP_OUT_OBJECTIVE)
-    sb_puts(b, ",objective");
-  if (out & ISO__SWEEP_OUT_GOALS)
-    sb_puts(b, ",goals_met,goals");
-  if (act == ISO_SWEEP_OPTIMIZE && d && (out & ISO__SWEEP_OUT_VARIABLES)) {
-    sb_puts(b, ",evaluations");
-    for (size_t v = 0; v < iso_design_variable_count(d); v++) {
-      snprintf(name, sizeof name, "best.%s", iso_design_variable(d, v)->name);
-      clean_text(name);
-      sb_putc(b, ',');
-      sb_csv_text(b, name);
-    }
-  }
-  if (act == ISO_SWEEP_RESPONSE)
-    for (size_t e = 0; e < iso_problem_environment_count(p); e++) {
-      const char *en = iso_problem_environment(p, e)->name;
-      static const char *const what[2] = {"max_sway", "max_load"};
-      for (int k = 0; k < 8; k++) {
-        snprintf(name, sizeof name, "%s.%s", en, k < 2 ? what[k] : cg_names[k - 2]);
-        clean_text(name);
-        sb_putc(b, ',');
-        sb_csv_text(b, name);
-      }
-    }
-}
-
-char *iso__sweep_csv_header(const iso_sweep *s)
-{
-  sbuf b = {0};
-  build_header(s, &b);
-  if (b.oom) {
-    sb_free(&b);
-    return NULL;
-  }
-  return b.p;
-}
 
 /* ---- worker ------------------------------------------------------------------ */
 
@@ -410,7 +120,7 @@ struct iso_sweep_worker {
   char **json_var;     /* [n_var] */
   char **json_env;     /* [n_env] */
   case_result r;
-  sbuf line, json;
+  iso_sbuf line, json;
   char msg[512];
   /* Set by the threaded runner: a long optimize case stops with the run,
    * and is then not recorded (it runs again when the run continues). */
@@ -421,17 +131,17 @@ struct iso_sweep_worker {
 /* ", \"name\": " (the first of a list is used from its third byte). */
 static char *json_key(const char *name)
 {
-  sbuf b = {0};
+  iso_sbuf b = {0};
   char *t = strdup(name ? name : "");
   if (!t)
     return NULL;
-  clean_text(t);
-  sb_puts(&b, ", ");
-  sb_json_text(&b, t);
-  sb_puts(&b, ": ");
+  iso__clean_text(t);
+  iso__sb_puts(&b, ", ");
+  iso__sb_json_text(&b, t);
+  iso__sb_puts(&b, ": ");
   free(t);
   if (b.oom) {
-    sb_free(&b);
+    iso__sb_free(&b);
     return NULL;
   }
   return b.p;
@@ -555,8 +265,8 @@ void iso__sweep_worker_free(iso_sweep_worker *w)
   free_keys(w->json_env, w->n_env);
   free(w->r.x);
   free(w->r.env);
-  sb_free(&w->line);
-  sb_free(&w->json);
+  iso__sb_free(&w->line);
+  iso__sb_free(&w->json);
   free(w);
 }
 
@@ -598,7 +308,7 @@ iso_sweep_worker *iso__sweep_worker_new(const iso_sweep *s)
       goto fail;
   if (d && iso_design_goal_count(d) > 0 && scoring_design(w, d) != 0)
     goto fail;
-  if (sb_grow(&w->line, 4096) || sb_grow(&w->json, 4096))
+  if (iso__sb_grow(&w->line, 4096) || iso__sb_grow(&w->json, 4096))
     goto fail;
   return w;
 fail:
@@ -788,25 +498,25 @@ static const action_fn actions[] = {
 static void put_number(iso_sweep_worker *w, double v, const char *json_prefix)
 {
   char t[32];
-  size_t n = iso__sweep_format_double(t, v);
-  sb_putc(&w->line, ',');
-  sb_put(&w->line, t, n);
+  size_t n = iso__format_double(t, v);
+  iso__sb_putc(&w->line, ',');
+  iso__sb_put(&w->line, t, n);
   if (json_prefix)
-    sb_puts(&w->json, json_prefix);
+    iso__sb_puts(&w->json, json_prefix);
   if (n)
-    sb_put(&w->json, t, n);
+    iso__sb_put(&w->json, t, n);
   else
-    sb_put(&w->json, "null", 4);
+    iso__sb_put(&w->json, "null", 4);
 }
 
 static void put_count(iso_sweep_worker *w, size_t v, const char *json_key_text)
 {
   char t[24];
-  size_t n = fmt_size(t, v);
-  sb_putc(&w->line, ',');
-  sb_put(&w->line, t, n);
-  sb_puts(&w->json, json_key_text);
-  sb_put(&w->json, t, n);
+  size_t n = iso__fmt_size(t, v);
+  iso__sb_putc(&w->line, ',');
+  iso__sb_put(&w->line, t, n);
+  iso__sb_puts(&w->json, json_key_text);
+  iso__sb_put(&w->json, t, n);
 }
 
 /* goals_met, goals (CSV) and each goal's kind, satisfied, value, margin
@@ -814,25 +524,25 @@ static void put_count(iso_sweep_worker *w, size_t v, const char *json_key_text)
 static void format_goals(iso_sweep_worker *w)
 {
   const case_result *r = &w->r;
-  sbuf *L = &w->line, *J = &w->json;
+  iso_sbuf *L = &w->line, *J = &w->json;
   char t[32];
   put_count(w, r->goals_met, ", \"goals_met\": ");
-  sb_putc(L, ',');
-  sb_put(L, t, fmt_size(t, r->n_goals));
-  sb_puts(J, ", \"goals\": [");
+  iso__sb_putc(L, ',');
+  iso__sb_put(L, t, iso__fmt_size(t, r->n_goals));
+  iso__sb_puts(J, ", \"goals\": [");
   for (size_t g = 0; g < r->n_goals; g++) {
-    sb_puts(J, g ? ", {\"kind\": \"" : "{\"kind\": \"");
-    sb_puts(J, iso_goal_kind_name(w->goals.goal[g].kind));
-    sb_puts(J, r->goal[g].satisfied ? "\", \"satisfied\": true, \"value\": "
+    iso__sb_puts(J, g ? ", {\"kind\": \"" : "{\"kind\": \"");
+    iso__sb_puts(J, iso_goal_kind_name(w->goals.goal[g].kind));
+    iso__sb_puts(J, r->goal[g].satisfied ? "\", \"satisfied\": true, \"value\": "
                                     : "\", \"satisfied\": false, \"value\": ");
-    size_t n = iso__sweep_format_double(t, r->goal[g].value);
-    sb_put(J, n ? t : "null", n ? n : 4);
-    sb_puts(J, ", \"margin\": ");
-    n = iso__sweep_format_double(t, r->goal[g].margin);
-    sb_put(J, n ? t : "null", n ? n : 4);
-    sb_putc(J, '}');
+    size_t n = iso__format_double(t, r->goal[g].value);
+    iso__sb_put(J, n ? t : "null", n ? n : 4);
+    iso__sb_puts(J, ", \"margin\": ");
+    n = iso__format_double(t, r->goal[g].margin);
+    iso__sb_put(J, n ? t : "null", n ? n : 4);
+    iso__sb_putc(J, '}');
   }
-  sb_putc(J, ']');
+  iso__sb_putc(J, ']');
 }
 
 /* optimize: evaluations and the best point. */
@@ -842,13 +552,13 @@ static void format_variables(iso_sweep_worker *w)
   if (r->have_x)
     put_count(w, r->evaluations, ", \"evaluations\": ");
   else {
-    sb_putc(&w->line, ',');
-    sb_puts(&w->json, ", \"evaluations\": null");
+    iso__sb_putc(&w->line, ',');
+    iso__sb_puts(&w->json, ", \"evaluations\": null");
   }
-  sb_puts(&w->json, ", \"variables\": {");
+  iso__sb_puts(&w->json, ", \"variables\": {");
   for (size_t v = 0; v < w->n_var; v++)
     put_number(w, r->have_x ? r->x[v] : NAN, w->json_var[v] + (v ? 0 : 2));
-  sb_putc(&w->json, '}');
+  iso__sb_putc(&w->json, '}');
 }
 
 /* response: per environment the largest sway and load fractions and the
@@ -856,56 +566,56 @@ static void format_variables(iso_sweep_worker *w)
 static void format_environments(iso_sweep_worker *w)
 {
   const case_result *r = &w->r;
-  sb_puts(&w->json, ", \"environments\": {");
+  iso__sb_puts(&w->json, ", \"environments\": {");
   for (size_t e = 0; e < w->n_env; e++) {
     const double *v = r->env[e];
     int ok = r->have_env;
-    sb_puts(&w->json, w->json_env[e] + (e ? 0 : 2));
+    iso__sb_puts(&w->json, w->json_env[e] + (e ? 0 : 2));
     put_number(w, ok ? v[0] : NAN, "{\"max_sway\": ");
     put_number(w, ok ? v[1] : NAN, ", \"max_load\": ");
     for (int k = 0; k < 6; k++)
       put_number(w, ok ? v[2 + k] : NAN, k ? ", " : ", \"cg\": [");
-    sb_puts(&w->json, "]}");
+    iso__sb_puts(&w->json, "]}");
   }
-  sb_putc(&w->json, '}');
+  iso__sb_putc(&w->json, '}');
 }
 
 /* "<i>\t<outcome>\t<csv>\t<json>\t<check>\n" into w->line. */
 static void format_line(iso_sweep_worker *w, size_t i)
 {
   const case_result *r = &w->r;
-  sbuf *L = &w->line, *J = &w->json;
+  iso_sbuf *L = &w->line, *J = &w->json;
   L->len = J->len = 0;
   L->oom = J->oom = 0;
   char t[24];
-  size_t ni = fmt_size(t, i);
-  sb_put(L, t, ni);
-  sb_putc(L, '\t');
-  sb_putc(L, (char)('0' + r->outcome));
-  sb_putc(L, '\t');
+  size_t ni = iso__fmt_size(t, i);
+  iso__sb_put(L, t, ni);
+  iso__sb_putc(L, '\t');
+  iso__sb_putc(L, (char)('0' + r->outcome));
+  iso__sb_putc(L, '\t');
   /* case, outcome, reason */
-  sb_put(L, t, ni);
-  sb_putc(L, ',');
-  sb_puts(L, outcome_names[r->outcome]);
-  sb_putc(L, ',');
-  sb_csv_text(L, r->reason);
-  sb_puts(J, "{\"case\": ");
-  sb_put(J, t, ni);
-  sb_puts(J, ", \"outcome\": \"");
-  sb_puts(J, outcome_names[r->outcome]);
-  sb_puts(J, "\", \"reason\": ");
-  sb_json_text(J, r->reason);
+  iso__sb_put(L, t, ni);
+  iso__sb_putc(L, ',');
+  iso__sb_puts(L, outcome_names[r->outcome]);
+  iso__sb_putc(L, ',');
+  iso__sb_csv_text(L, r->reason);
+  iso__sb_puts(J, "{\"case\": ");
+  iso__sb_put(J, t, ni);
+  iso__sb_puts(J, ", \"outcome\": \"");
+  iso__sb_puts(J, outcome_names[r->outcome]);
+  iso__sb_puts(J, "\", \"reason\": ");
+  iso__sb_json_text(J, r->reason);
   /* parameters */
-  sb_puts(J, ", \"parameters\": {");
+  iso__sb_puts(J, ", \"parameters\": {");
   for (size_t c = 0; c < w->n_col; c++)
     put_number(w, w->values[c], w->json_col[c] + (c ? 0 : 2));
-  sb_putc(J, '}');
+  iso__sb_putc(J, '}');
   /* frequencies, objective, goals */
   if (w->outputs & ISO__SWEEP_OUT_FREQUENCIES) {
-    sb_puts(J, ", \"frequencies_hz\": [");
+    iso__sb_puts(J, ", \"frequencies_hz\": [");
     for (int j = 0; j < 6; j++)
       put_number(w, r->have_modes ? r->freq[j] : NAN, j ? ", " : NULL);
-    sb_puts(J, "]");
+    iso__sb_puts(J, "]");
   }
   if (w->outputs & ISO__SWEEP_OUT_OBJECTIVE)
     put_number(w, r->objective, ", \"objective\": ");
@@ -915,15 +625,15 @@ static void format_line(iso_sweep_worker *w, size_t i)
     format_variables(w);
   if (w->action == ISO_SWEEP_RESPONSE)
     format_environments(w);
-  sb_putc(J, '}');
+  iso__sb_putc(J, '}');
   /* json, check */
-  sb_putc(L, '\t');
-  sb_put(L, J->p, J->len);
+  iso__sb_putc(L, '\t');
+  iso__sb_put(L, J->p, J->len);
   char h[17];
-  hex16(h, iso__fnv1a(L->p, L->len));
+  iso__hex16(h, iso__fnv1a(L->p, L->len));
   h[16] = '\n';
-  sb_putc(L, '\t');
-  sb_put(L, h, 17);
+  iso__sb_putc(L, '\t');
+  iso__sb_put(L, h, 17);
 }
 
 int iso__sweep_run_case(iso_sweep_worker *w, size_t i, const char **line, size_t *len)
@@ -946,7 +656,7 @@ int iso__sweep_run_case(iso_sweep_worker *w, size_t i, const char **line, size_t
     actions[w->action](w);
   else
     fail_case(r, "unknown action");
-  clean_text(r->reason);
+  iso__clean_text(r->reason);
   format_line(w, i);
   if (w->line.oom || w->json.oom) {
     /* A row that does not fit in memory: record the failure, short. */
@@ -1031,7 +741,7 @@ typedef struct out_batch {
   size_t first, n;
   size_t idx[THREAD_BATCH];
   int out[THREAD_BATCH];
-  sbuf text;
+  iso_sbuf text;
   double since;        /* when its first case started */
 } out_batch;
 
@@ -1080,7 +790,7 @@ static void batch_free(out_batch *b)
 {
   while (b) {
     out_batch *next = b->next;
-    sb_free(&b->text);
+    iso__sb_free(&b->text);
     free(b);
     b = next;
   }
@@ -1250,7 +960,7 @@ static out_batch *ordered_put(run_ctx *c, out_batch *b)
   pthread_mutex_unlock(&o->mu);
   if (!b) {
     b = calloc(1, sizeof *b);
-    if (b && sb_grow(&b->text, THREAD_BATCH * 2048)) {
+    if (b && iso__sb_grow(&b->text, THREAD_BATCH * 2048)) {
       free(b);
       b = NULL;
     }
@@ -1292,7 +1002,7 @@ static void *run_thread(void *arg)
   run_ctx *c = arg;
   out_batch *b = calloc(1, sizeof *b);
   iso_sweep_worker *w = iso__sweep_worker_new(c->s);
-  if (!w || !b || sb_grow(&b->text, THREAD_BATCH * 2048))
+  if (!w || !b || iso__sb_grow(&b->text, THREAD_BATCH * 2048))
     fail_run(c, ISO_ENOMEM);
   if (w)
     iso__sweep_worker_stop_on(w, c->stop);
@@ -1320,7 +1030,7 @@ static void *run_thread(void *arg)
         break; /* stopped: not recorded, the case runs again next time */
       if (b->n == 0)
         b->first = i;
-      sb_put(&b->text, line, len);
+      iso__sb_put(&b->text, line, len);
       if (b->text.oom) {
         fail_run(c, ISO_ENOMEM);
         break;

@@ -1,6 +1,6 @@
 /*
- * util_int.h - the small helpers every module may use: the monotonic clock
- * and the FNV-1a hash.  Header-only (static inline), no state.
+ * util_int.h - the small helpers every module may use: the monotonic clock,
+ * the FNV-1a hash, messages, and the linear-time sort of doubles (sort.c).
  */
 #ifndef ISOLAYOUT_UTIL_INT_H
 #define ISOLAYOUT_UTIL_INT_H
@@ -48,5 +48,11 @@ static inline iso_status iso__set_message(char *msg, size_t n, iso_status st, co
   }
   return st;
 }
+
+/* Sorts v[n] ascending (no NaN) in O(n): a least-significant-digit radix
+ * sort of the values' bit patterns turned into ordered unsigned keys.
+ * With rows (may be NULL), rows[] is permuted along, and equal values keep
+ * their order (the sort is stable).  Falls back to qsort without memory. */
+void iso__sort_doubles(double *v, size_t *rows, size_t n);
 
 #endif
