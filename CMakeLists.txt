@@ -96,6 +96,7 @@ add_library(isolayout
   src/sweep/sweep.c
   src/sweep/sweep_columns.c
   src/sweep/sweep_journal.c
+  src/sweep/sweep_worker.c
   src/sweep/sweep_run.c
   src/report/plot.c
   src/report/plot_env.c
