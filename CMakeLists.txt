@@ -94,6 +94,7 @@ add_library(isolayout
   src/io/design_read.c
   src/io/problem_write.c
   src/sweep/sweep.c
+  src/sweep/sweep_read.c
   src/sweep/sweep_columns.c
   src/sweep/sweep_journal.c
   src/sweep/sweep_worker.c
