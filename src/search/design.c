@@ -154,19 +154,30 @@ void iso_design_free(iso_design *d) { iso__design_free(d); }
 /* New bounds for one variable: finite, lo < hi, and no negative stiffness
  * for the fields it drives (as the design reader requires); the start is
  * clamped into [lo, hi]. */
+int iso__design_bounds_check(const iso_design *d, size_t j, double lo, double hi, size_t *link)
+{
+  if (!isfinite(lo) || !isfinite(hi) || !(lo < hi))
+    return 1;
+  const iso_var_int *v = &d->var[j];
+  for (size_t l = 0; l < v->n_links; l++) {
+    const iso_link *k = &v->links[l];
+    double lowest = k->sign > 0 ? lo : -hi;
+    if (k->field >= ISO_FIELD_KX && k->field <= ISO_FIELD_KZ && lowest < 0) {
+      if (link)
+        *link = l;
+      return 2;
+    }
+  }
+  return 0;
+}
+
 iso_status iso_design_set_bounds(iso_design *d, size_t variable, double lo, double hi)
 {
   if (!d || variable >= d->n_var)
     return ISO_EINVAL;
-  if (!isfinite(lo) || !isfinite(hi) || !(lo < hi))
+  if (iso__design_bounds_check(d, variable, lo, hi, NULL))
     return ISO_ERANGE;
   iso_var_int *v = &d->var[variable];
-  for (size_t l = 0; l < v->n_links; l++) {
-    const iso_link *k = &v->links[l];
-    double lowest = k->sign > 0 ? lo : -hi;
-    if (k->field >= ISO_FIELD_KX && k->field <= ISO_FIELD_KZ && lowest < 0)
-      return ISO_ERANGE;
-  }
   v->lo = lo;
   v->hi = hi;
   if (v->start < lo)

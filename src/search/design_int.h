@@ -28,5 +28,9 @@ struct iso_design {
 };
 
 void iso__design_free(iso_design *d);
+/* Whether [lo, hi] can be variable j's bounds (iso_design_set_bounds()'s
+ * rule): 0; 1 when they are not finite or empty; 2 when a stiffness the
+ * variable drives could go negative, *link (may be NULL) that link. */
+int iso__design_bounds_check(const iso_design *d, size_t j, double lo, double hi, size_t *link);
 
 #endif

@@ -117,39 +117,10 @@ typedef struct case_err {
     }                                                                                          \
   } while (0)
 
-iso_status iso_sweep_case(const iso_sweep *s, size_t i, double *values, iso_model *m,
-                          iso_design *d, char *message, size_t message_size)
+/* 1. The draws of case i, in file order: values and ranges give their
+ * value, tolerances a factor per target (turned into the value later). */
+static void case_draws(const iso_sweep *s, size_t i, double *v)
 {
-  if (message && message_size)
-    message[0] = '\0';
-  if (!s || !m) {
-    set_msg(message, message_size, "no sweep or no model");
-    return ISO_EINVAL;
-  }
-  if (i >= s->n_case) {
-    set_msg(message, message_size, "case %zu is out of range: the sweep has %zu cases", i,
-            s->n_case);
-    return ISO_EINVAL;
-  }
-  const iso_model *bm = iso_problem_model(s->base);
-  const iso_design *bd = iso_problem_design(s->base);
-  if (m->n_iso != bm->n_iso || m->units != bm->units) {
-    set_msg(message, message_size, "the model is not a clone of the sweep's base model");
-    return ISO_EINVAL;
-  }
-  if (d && (!bd || d->n_var != bd->n_var))
-    d = NULL; /* not a clone of the base design: left alone */
-  double *v = values, *scratch = NULL, *lo = NULL, *hi = NULL, *x = NULL;
-  size_t nv = bd ? bd->n_var : 0;
-  if (!v && !(v = scratch = malloc((s->n_col + 1) * sizeof *v)))
-    goto nomem;
-  if (nv && !(lo = malloc(3 * nv * sizeof *lo)))
-    goto nomem;
-  hi = lo + nv;
-  x = hi + nv;
-
-  /* 1. The draws, in file order: values and ranges give their value,
-   * tolerances a factor per target (turned into the value below). */
   iso_rng r = iso__rng_stream(s->seed, 0, (uint64_t)i);
   for (size_t k = 0; k < s->n_param; k++) {
     const param *p = &s->p[k];
@@ -185,11 +156,16 @@ iso_status iso_sweep_case(const iso_sweep *s, size_t i, double *values, iso_mode
       break;
     }
   }
+}
 
-  case_err e = {ISO_OK, message, message_size};
-
-  /* 2. Design bounds (file order), then each start clamped into its
-   * bounds. */
+/* 2. The design's bounds lo[], hi[] (file order; a bound that breaks
+ * iso_design_set_bounds()'s rule fails the case and keeps the base's),
+ * and each start x[] clamped into them; d, when given, takes all three. */
+static void case_bounds(const iso_sweep *s, const iso_design *bd, double *v, double *lo,
+                        double *hi, double *x, iso_design *d, case_err *e)
+{
+  const iso_model *bm = iso_problem_model(s->base);
+  size_t nv = bd->n_var;
   for (size_t j = 0; j < nv; j++) {
     lo[j] = bd->var[j].lo;
     hi[j] = bd->var[j].hi;
@@ -209,25 +185,19 @@ iso_status iso_sweep_case(const iso_sweep *s, size_t i, double *values, iso_mode
   }
   for (size_t j = 0; j < nv; j++) {
     const iso_var_int *var = &bd->var[j];
-    if (s->has_bounds) {
-      if (!(isfinite(lo[j]) && isfinite(hi[j]) && lo[j] < hi[j])) {
-        CASE_FAIL(&e, "design.%s: bounds [%g, %g] are empty (the lower must be below the upper)",
-                  var->name, lo[j], hi[j]);
-        lo[j] = var->lo;
-        hi[j] = var->hi;
-      }
-      for (size_t l = 0; l < var->n_links; l++) {
-        const iso_link *k = &var->links[l];
-        double lowest = k->sign > 0 ? lo[j] : -hi[j];
-        if (k->field >= ISO_FIELD_KX && k->field <= ISO_FIELD_KZ && lowest < 0) {
-          CASE_FAIL(&e, "design.%s: bounds [%g, %g] allow a negative stiffness (%s.%s = %g)",
-                    var->name, lo[j], hi[j], bm->iso[k->isolator].name,
-                    iso_field_name(k->field), lowest);
-          lo[j] = var->lo;
-          hi[j] = var->hi;
-          break;
-        }
-      }
+    size_t l = 0;
+    int bad = s->has_bounds ? iso__design_bounds_check(bd, j, lo[j], hi[j], &l) : 0;
+    if (bad == 1)
+      CASE_FAIL(e, "design.%s: bounds [%g, %g] are empty (the lower must be below the upper)",
+                var->name, lo[j], hi[j]);
+    else if (bad == 2)
+      CASE_FAIL(e, "design.%s: bounds [%g, %g] allow a negative stiffness (%s.%s = %g)",
+                var->name, lo[j], hi[j], bm->iso[var->links[l].isolator].name,
+                iso_field_name(var->links[l].field),
+                var->links[l].sign > 0 ? lo[j] : -hi[j]);
+    if (bad) {
+      lo[j] = var->lo;
+      hi[j] = var->hi;
     }
     x[j] = var->start < lo[j] ? lo[j] : var->start > hi[j] ? hi[j] : var->start;
   }
@@ -237,9 +207,13 @@ iso_status iso_sweep_case(const iso_sweep *s, size_t i, double *values, iso_mode
       d->var[j].hi = d->pub[j].hi = hi[j];
       d->var[j].start = d->pub[j].start = x[j];
     }
+}
 
-  /* 3. The isolator fields the sweep sets go back to the base's values
-   * (the caller may reuse m), then the design start drives its fields. */
+/* 3. The isolator fields the sweep sets go back to the base's values (the
+ * caller may reuse m). */
+static void case_reset(const iso_sweep *s, iso_model *m)
+{
+  const iso_model *bm = iso_problem_model(s->base);
   for (size_t k = 0; k < s->n_param; k++) {
     const param *p = &s->p[k];
     for (size_t t = 0; t < p->n_target; t++) {
@@ -253,92 +227,145 @@ iso_status iso_sweep_case(const iso_sweep *s, size_t i, double *values, iso_mode
       }
     }
   }
-  if (bd && iso_design_apply(bd, x, m) != ISO_OK)
-    CASE_FAIL(&e, "design start: %s", iso_model_errmsg(m));
+}
 
-  /* 4. Body, isolator and damping fields in file order; a tolerance
-   * multiplies the value the field has at that point. */
-  double mass = bm->mass, cg[3], J[3][3], zeta[6];
-  memcpy(cg, bm->cg, sizeof cg);
-  memcpy(J, bm->inertia, sizeof J);
+/* The body and damping values a case builds before setting them. */
+typedef struct case_body {
+  double mass, cg[3], J[3][3], zeta[6];
+} case_body;
+
+/* Where target tg writes (sign: -1 for the inertia products, which enter
+ * the tensor negated); NULL for design bounds (step 2). */
+static double *target_slot(const target *tg, iso_model *m, case_body *b, double *sign)
+{
+  *sign = 1;
+  switch (tg->kind) {
+  case T_MASS:
+    return &b->mass;
+  case T_CG:
+    return &b->cg[tg->sub];
+  case T_INERTIA:
+    *sign = tg->sub >= 3 ? -1 : 1;
+    return &b->J[inertia_row[tg->sub]][inertia_colm[tg->sub]];
+  case T_ISO:
+    return iso__field_slot(&m->iso[tg->index], (iso_field)tg->sub);
+  case T_LIMIT:
+    return tg->sub ? &m->iso[tg->index].sway_space : &m->iso[tg->index].rated_load;
+  case T_DAMPING:
+    return &b->zeta[0];
+  case T_LO:
+  case T_HI:
+    break;
+  }
+  return NULL;
+}
+
+/* Whether val may go into target tg: 1, or 0 after failing the case. */
+static int target_value_ok(const target *tg, const iso_model *m, double val, case_err *e)
+{
+  if (tg->kind == T_ISO) {
+    const char *fn = iso_field_name((iso_field)tg->sub), *in = m->iso[tg->index].name;
+    if (!isfinite(val)) {
+      CASE_FAIL(e, "%s of %s must be finite", fn, in);
+      return 0;
+    }
+    if (tg->sub >= ISO_FIELD_KX && tg->sub <= ISO_FIELD_KZ && val < 0) {
+      CASE_FAIL(e, "%s of %s must be >= 0, got %g", fn, in, val);
+      return 0;
+    }
+  } else if (tg->kind == T_LIMIT && !(isfinite(val) && val >= 0)) {
+    CASE_FAIL(e, "%s of %s must be finite and >= 0 (0 = no limit), got %g",
+              tg->sub ? "sway_space" : "rated_load", m->iso[tg->index].name, val);
+    return 0;
+  }
+  return 1;
+}
+
+/* 4. Body, isolator and damping fields in file order; a tolerance
+ * multiplies the value the field has at that point. */
+static void case_fields(const iso_sweep *s, double *v, iso_model *m, case_err *e)
+{
+  const iso_model *bm = iso_problem_model(s->base);
+  case_body b = {.mass = bm->mass};
+  memcpy(b.cg, bm->cg, sizeof b.cg);
+  memcpy(b.J, bm->inertia, sizeof b.J);
   if (bm->has_damping)
-    memcpy(zeta, bm->zeta, sizeof zeta);
-  else
-    memset(zeta, 0, sizeof zeta);
+    memcpy(b.zeta, bm->zeta, sizeof b.zeta);
   for (size_t k = 0; k < s->n_param; k++) {
     const param *p = &s->p[k];
     int tol = p->kind == P_TOLERANCE;
     for (size_t t = 0; t < p->n_target; t++) {
       const target *tg = &p->t[t];
-      double *slot = NULL, sign = 1;
-      switch (tg->kind) {
-      case T_MASS:
-        slot = &mass;
-        break;
-      case T_CG:
-        slot = &cg[tg->sub];
-        break;
-      case T_INERTIA:
-        slot = &J[inertia_row[tg->sub]][inertia_colm[tg->sub]];
-        sign = tg->sub >= 3 ? -1 : 1; /* products enter the tensor negated */
-        break;
-      case T_ISO:
-        slot = iso__field_slot(&m->iso[tg->index], (iso_field)tg->sub);
-        break;
-      case T_LIMIT:
-        slot = tg->sub ? &m->iso[tg->index].sway_space : &m->iso[tg->index].rated_load;
-        break;
-      case T_DAMPING:
-        slot = &zeta[0];
-        break;
-      case T_LO:
-      case T_HI:
+      double sign, *slot = target_slot(tg, m, &b, &sign);
+      if (!slot)
         continue;
-      }
       double val = tol ? sign * *slot * v[p->col + t] : v[p->col];
       if (tol)
         v[p->col + t] = val;
-      if (tg->kind == T_ISO) {
-        const char *fn = iso_field_name((iso_field)tg->sub), *in = m->iso[tg->index].name;
-        if (!isfinite(val)) {
-          CASE_FAIL(&e, "%s of %s must be finite", fn, in);
-          continue;
-        }
-        if (tg->sub >= ISO_FIELD_KX && tg->sub <= ISO_FIELD_KZ && val < 0) {
-          CASE_FAIL(&e, "%s of %s must be >= 0, got %g", fn, in, val);
-          continue;
-        }
-      } else if (tg->kind == T_LIMIT && !(isfinite(val) && val >= 0)) {
-        CASE_FAIL(&e, "%s of %s must be finite and >= 0 (0 = no limit), got %g",
-                  tg->sub ? "sway_space" : "rated_load", m->iso[tg->index].name, val);
+      if (!target_value_ok(tg, m, val, e))
         continue;
-      }
       *slot = sign * val;
       if (tg->kind == T_INERTIA)
-        J[inertia_colm[tg->sub]][inertia_row[tg->sub]] = sign * val;
+        b.J[inertia_colm[tg->sub]][inertia_row[tg->sub]] = sign * val;
       if (tg->kind == T_DAMPING)
         for (int j = 1; j < 6; j++)
-          zeta[j] = val;
+          b.zeta[j] = val;
     }
   }
   for (size_t k = 0; k < s->n_refresh; k++)
     iso__mount_refresh(&m->iso[s->refresh[k]]);
   if (s->has_body) {
-    if (iso_model_set_mass(m, mass) != ISO_OK)
-      CASE_FAIL(&e, "body.mass: %s", iso_model_errmsg(m));
-    if (iso_model_set_cg(m, cg) != ISO_OK)
-      CASE_FAIL(&e, "body.cg: %s", iso_model_errmsg(m));
-    if (iso_model_set_inertia(m, (const double(*)[3])J) != ISO_OK)
-      CASE_FAIL(&e, "body.inertia: %s", iso_model_errmsg(m));
+    if (iso_model_set_mass(m, b.mass) != ISO_OK)
+      CASE_FAIL(e, "body.mass: %s", iso_model_errmsg(m));
+    if (iso_model_set_cg(m, b.cg) != ISO_OK)
+      CASE_FAIL(e, "body.cg: %s", iso_model_errmsg(m));
+    if (iso_model_set_inertia(m, (const double(*)[3])b.J) != ISO_OK)
+      CASE_FAIL(e, "body.inertia: %s", iso_model_errmsg(m));
   }
-  if (s->has_damping && iso_model_set_damping(m, zeta) != ISO_OK)
-    CASE_FAIL(&e, "damping.ratio: %s", iso_model_errmsg(m));
+  if (s->has_damping && iso_model_set_damping(m, b.zeta) != ISO_OK)
+    CASE_FAIL(e, "damping.ratio: %s", iso_model_errmsg(m));
+}
+
+iso_status iso_sweep_case(const iso_sweep *s, size_t i, double *values, iso_model *m,
+                          iso_design *d, char *message, size_t message_size)
+{
+  if (message && message_size)
+    message[0] = '\0';
+  if (!s || !m) {
+    set_msg(message, message_size, "no sweep or no model");
+    return ISO_EINVAL;
+  }
+  if (i >= s->n_case) {
+    set_msg(message, message_size, "case %zu is out of range: the sweep has %zu cases", i,
+            s->n_case);
+    return ISO_EINVAL;
+  }
+  const iso_model *bm = iso_problem_model(s->base);
+  const iso_design *bd = iso_problem_design(s->base);
+  if (m->n_iso != bm->n_iso || m->units != bm->units) {
+    set_msg(message, message_size, "the model is not a clone of the sweep's base model");
+    return ISO_EINVAL;
+  }
+  if (d && (!bd || d->n_var != bd->n_var))
+    d = NULL; /* not a clone of the base design: left alone */
+  double *v = values, *scratch = NULL, *lo = NULL;
+  size_t nv = bd ? bd->n_var : 0;
+  if ((!v && !(v = scratch = malloc((s->n_col + 1) * sizeof *v))) ||
+      (nv && !(lo = malloc(3 * nv * sizeof *lo)))) {
+    free(scratch);
+    set_msg(message, message_size, "out of memory");
+    return ISO_ENOMEM;
+  }
+  case_err e = {ISO_OK, message, message_size};
+  case_draws(s, i, v);
+  if (bd)
+    case_bounds(s, bd, v, lo, lo + nv, lo + 2 * nv, d, &e);
+  case_reset(s, m);
+  /* the design's start drives its fields, then the sweep's fields go on */
+  if (bd && iso_design_apply(bd, lo + 2 * nv, m) != ISO_OK)
+    CASE_FAIL(&e, "design start: %s", iso_model_errmsg(m));
+  case_fields(s, v, m, &e);
   free(scratch);
   free(lo);
   return e.st;
-nomem:
-  free(scratch);
-  free(lo);
-  set_msg(message, message_size, "out of memory");
-  return ISO_ENOMEM;
 }
