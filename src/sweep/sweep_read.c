@@ -632,6 +632,149 @@ static iso_status load_base(iso_pctx *c, const ynode *at, const char *path, int 
  * error inside it at its own position, anything else (the generated text
  * has no position the user could look up) at 1:1.  h: the fingerprint so
  * far, which the base problem's bytes complete. */
+/* One of a NULL-terminated list of names (what names the key): *k its
+ * index, or -1 after "unknown ..." with a did-you-mean or the list. */
+static int read_choice(iso_pctx *c, const ynode *n, const char *what,
+                       const char *const *names, const char *list, int *k)
+{
+  const char *str;
+  if (iso__pstring(c, n, what, &str))
+    return -1;
+  for (*k = 0; names[*k]; (*k)++)
+    if (strcmp(str, names[*k]) == 0)
+      return 0;
+  const char *hint = nearest(str, names);
+  if (hint)
+    return iso__pfail(c, n, "unknown %s '%.40s'; did you mean '%s'?", what, str, hint);
+  return iso__pfail(c, n, "unknown %s '%.40s'; %ss are %s", what, str, what, list);
+}
+
+/* action, plan, samples and seed. */
+static int read_settings(iso_pctx *c, const ynode *root, iso_sweep *s)
+{
+  static const char *const actions[] = {"modes", "optimize", "response", NULL};
+  static const char *const plans[] = {"grid", "latin_hypercube", "monte_carlo", NULL};
+  const ynode *n;
+  int k;
+  double v;
+  s->seed = 1;
+  if ((n = iso__pget(root, "action"))) {
+    if (read_choice(c, n, "action", actions, "modes, optimize, response", &k))
+      return -1;
+    s->action = (iso_sweep_action)k;
+  }
+  if ((n = iso__pget(root, "plan"))) {
+    if (read_choice(c, n, "plan", plans, "grid, latin_hypercube, monte_carlo", &k))
+      return -1;
+    s->plan = (iso_sweep_plan)k;
+  }
+  if ((n = iso__pget(root, "samples"))) {
+    if (s->plan == ISO_PLAN_GRID)
+      return iso__pfail(c, n, "samples applies to plans latin_hypercube and monte_carlo; a "
+                              "grid has one case per combination of values");
+    if (read_count(c, n, "samples", 1, MAX_SAMPLES, &v))
+      return -1;
+    s->samples = (size_t)v;
+  } else if (s->plan != ISO_PLAN_GRID) {
+    return iso__pfail(c, root, "plan %s needs samples (the number of cases)",
+                      s->plan == ISO_PLAN_MONTE_CARLO ? "monte_carlo" : "latin_hypercube");
+  }
+  if ((n = iso__pget(root, "seed"))) {
+    if (read_count(c, n, "seed", 0, MAX_SEED, &v))
+      return -1;
+    s->seed = (uint64_t)v;
+  }
+  return 0;
+}
+
+/* The base problem (for a tolerance study, the file name itself), and what
+ * the action needs of it.  ISO_OK; ISO_EPARSE or ISO_ENOMEM with the
+ * diagnostic; *in_base when the diagnostic is the base problem's own. */
+static iso_status read_base(iso_pctx *c, const char *name, const ynode *root, int tol,
+                            iso_sweep *s, uint64_t *h, int *in_base)
+{
+  const ynode *n = NULL;
+  const char *str;
+  if (tol)
+    str = name;
+  else if (!(n = iso__prequire(c, root, "the sweep file", "base")) ||
+           iso__pstring(c, n, "base", &str))
+    return ISO_EPARSE;
+  if (!str[0])
+    return iso__pfail(c, n, "base must name the base problem file"), ISO_EPARSE;
+  char *base_path = resolve_base(name, str, tol);
+  if (!base_path)
+    return iso__pfail(c, tol ? root : n, "out of memory"), ISO_ENOMEM;
+  iso_status st = load_base(c, tol ? root : n, base_path, tol, s, h);
+  free(base_path);
+  if (st != ISO_OK) {
+    *in_base = 1; /* an error inside the base keeps the base's FILE:LINE:COL */
+    return st;
+  }
+  snprintf(c->diag->file, sizeof c->diag->file, "%s", name);
+  n = iso__pget(root, "action");
+  if (s->action == ISO_SWEEP_OPTIMIZE && !iso_problem_design(s->base))
+    return iso__pfail(c, n, "action optimize needs a base problem with a design section"),
+           ISO_EPARSE;
+  if (s->action == ISO_SWEEP_RESPONSE && iso_problem_environment_count(s->base) == 0)
+    return iso__pfail(c, n, "action response needs a base problem with an environments section"),
+           ISO_EPARSE;
+  return ISO_OK;
+}
+
+/* `parameters:`, the columns, the plan and the outputs. */
+static iso_status read_parameters(iso_pctx *c, const ynode *root, iso_sweep *s)
+{
+  const iso_model *m = iso_problem_model(s->base);
+  const ynode *params = iso__prequire(c, root, "the sweep file", "parameters");
+  if (!params || iso__pexpect_seq(c, params, "parameters"))
+    return ISO_EPARSE;
+  if (params->n == 0)
+    return iso__pfail(c, params, "parameters must list at least one parameter"), ISO_EPARSE;
+  size_t *driven = NULL;
+  if (!(s->p = calloc(params->n, sizeof *s->p)) ||
+      !(driven = driven_map(iso_problem_design(s->base), m->n_iso)))
+    return iso__pfail(c, params, "out of memory"), ISO_ENOMEM;
+  iso_status st = ISO_OK;
+  for (size_t i = 0; i < params->n && st == ISO_OK; i++) {
+    s->n_param = i + 1;
+    if (read_parameter(c, params->item[i], i, s, driven))
+      st = ISO_EPARSE;
+    s->tolerance |= s->p[i].kind == P_TOLERANCE;
+  }
+  free(driven);
+  if (st == ISO_OK && (make_columns(c, params, s) || make_plan(c, root, params, s) ||
+                       read_outputs(c, iso__pget(root, "outputs"), s)))
+    st = ISO_EPARSE;
+  return st;
+}
+
+/* The isolators whose body-axis stiffness a case must recompute: 0, or -1
+ * out of memory. */
+static int make_refresh(iso_sweep *s)
+{
+  size_t n_iso = iso_problem_model(s->base)->n_iso;
+  unsigned char *mark = calloc(n_iso + 1, 1);
+  if (!mark)
+    return -1;
+  size_t count = 0;
+  for (size_t i = 0; i < s->n_param; i++)
+    for (size_t k = 0; k < s->p[i].n_target; k++) {
+      const target *t = &s->p[i].t[k];
+      if (t->kind == T_ISO && t->sub >= ISO_FIELD_KX && !mark[t->index]) {
+        mark[t->index] = 1;
+        count++;
+      }
+    }
+  s->refresh = malloc((count + 1) * sizeof *s->refresh);
+  if (s->refresh)
+    for (size_t i = 0; i < n_iso; i++)
+      if (mark[i])
+        s->refresh[s->n_refresh++] = i;
+  free(mark);
+  return s->refresh ? 0 : -1;
+}
+
 static iso_status load_text(const char *name, const char *text, size_t len, int tol,
                             uint64_t h, iso_sweep **out, iso_diag *diag)
 {
@@ -648,164 +791,24 @@ static iso_status load_text(const char *name, const char *text, size_t len, int 
   static const char *const keys[] = {"base",       "action",  "plan", "samples", "seed",
                                      "parameters", "outputs", NULL};
   iso_pctx c = {diag};
-  const ynode *root = iso__ytree_root(tree), *n, *params = NULL;
-  char *base_path = NULL;
-  size_t *driven = NULL;
+  const ynode *root = iso__ytree_root(tree);
   int in_base = 0; /* the diagnostic is the base problem's own */
   iso_sweep *s = calloc(1, sizeof *s);
-  st = ISO_EPARSE;
   if (!s) {
     iso__pfail(&c, root, "out of memory");
     st = ISO_ENOMEM;
-    goto done;
-  }
-  s->seed = 1;
-  if (iso__pexpect_map(&c, root, "the sweep file") ||
-      iso__pcheck_keys(&c, root, "the sweep file", keys))
-    goto done;
-  const char *str;
-  if ((n = iso__pget(root, "action"))) {
-    if (iso__pstring(&c, n, "action", &str))
-      goto done;
-    static const char *const actions[] = {"modes", "optimize", "response", NULL};
-    int k;
-    for (k = 0; actions[k] && strcmp(str, actions[k]) != 0; k++)
-      ;
-    if (!actions[k]) {
-      const char *hint = nearest(str, actions);
-      if (hint)
-        iso__pfail(&c, n, "unknown action '%.40s'; did you mean '%s'?", str, hint);
-      else
-        iso__pfail(&c, n, "unknown action '%.40s'; actions are modes, optimize, response", str);
-      goto done;
-    }
-    s->action = (iso_sweep_action)k;
-  }
-  if ((n = iso__pget(root, "plan"))) {
-    if (iso__pstring(&c, n, "plan", &str))
-      goto done;
-    static const char *const plans[] = {"grid", "latin_hypercube", "monte_carlo", NULL};
-    int k;
-    for (k = 0; plans[k] && strcmp(str, plans[k]) != 0; k++)
-      ;
-    if (!plans[k]) {
-      const char *hint = nearest(str, plans);
-      if (hint)
-        iso__pfail(&c, n, "unknown plan '%.40s'; did you mean '%s'?", str, hint);
-      else
-        iso__pfail(&c, n, "unknown plan '%.40s'; plans are grid, latin_hypercube, monte_carlo",
-                   str);
-      goto done;
-    }
-    s->plan = (iso_sweep_plan)k;
-  }
-  double v;
-  if ((n = iso__pget(root, "samples"))) {
-    if (s->plan == ISO_PLAN_GRID) {
-      iso__pfail(&c, n, "samples applies to plans latin_hypercube and monte_carlo; a grid "
-                        "has one case per combination of values");
-      goto done;
-    }
-    if (read_count(&c, n, "samples", 1, MAX_SAMPLES, &v))
-      goto done;
-    s->samples = (size_t)v;
-  } else if (s->plan != ISO_PLAN_GRID) {
-    iso__pfail(&c, root, "plan %s needs samples (the number of cases)",
-               s->plan == ISO_PLAN_MONTE_CARLO ? "monte_carlo" : "latin_hypercube");
-    goto done;
-  }
-  if ((n = iso__pget(root, "seed"))) {
-    if (read_count(&c, n, "seed", 0, MAX_SEED, &v))
-      goto done;
-    s->seed = (uint64_t)v;
-  }
-  /* The base problem. */
-  if (tol)
-    str = name;
-  else if (!(n = iso__prequire(&c, root, "the sweep file", "base")) ||
-           iso__pstring(&c, n, "base", &str))
-    goto done;
-  if (!str[0]) {
-    iso__pfail(&c, n, "base must name the base problem file");
-    goto done;
-  }
-  if (!(base_path = resolve_base(name, str, tol))) {
-    iso__pfail(&c, tol ? root : n, "out of memory");
+  } else if (iso__pexpect_map(&c, root, "the sweep file") ||
+             iso__pcheck_keys(&c, root, "the sweep file", keys) ||
+             read_settings(&c, root, s)) {
+    st = ISO_EPARSE;
+  } else if ((st = read_base(&c, name, root, tol, s, &h, &in_base)) == ISO_OK &&
+             (st = read_parameters(&c, root, s)) == ISO_OK && make_refresh(s) != 0) {
+    iso__pfail(&c, iso__pget(root, "parameters"), "out of memory");
     st = ISO_ENOMEM;
-    goto done;
   }
-  if ((st = load_base(&c, tol ? root : n, base_path, tol, s, &h)) != ISO_OK) {
-    in_base = 1;
-    goto done; /* an error inside the base keeps the base's FILE:LINE:COL */
-  }
-  snprintf(diag->file, sizeof diag->file, "%s", name);
-  st = ISO_EPARSE;
-  const iso_model *m = iso_problem_model(s->base);
-  const iso_design *d = iso_problem_design(s->base);
-  n = iso__pget(root, "action");
-  if (s->action == ISO_SWEEP_OPTIMIZE && !d) {
-    iso__pfail(&c, n, "action optimize needs a base problem with a design section");
-    goto done;
-  }
-  if (s->action == ISO_SWEEP_RESPONSE && iso_problem_environment_count(s->base) == 0) {
-    iso__pfail(&c, n, "action response needs a base problem with an environments section");
-    goto done;
-  }
-  /* Parameters. */
-  if (!(params = iso__prequire(&c, root, "the sweep file", "parameters")) ||
-      iso__pexpect_seq(&c, params, "parameters"))
-    goto done;
-  if (params->n == 0) {
-    iso__pfail(&c, params, "parameters must list at least one parameter");
-    goto done;
-  }
-  if (!(s->p = calloc(params->n, sizeof *s->p)) || !(driven = driven_map(d, m->n_iso))) {
-    iso__pfail(&c, params, "out of memory");
-    st = ISO_ENOMEM;
-    goto done;
-  }
-  for (size_t i = 0; i < params->n; i++) {
-    s->n_param = i + 1;
-    if (read_parameter(&c, params->item[i], i, s, driven))
-      goto done;
-    s->tolerance |= s->p[i].kind == P_TOLERANCE;
-  }
-  if (make_columns(&c, params, s) || make_plan(&c, root, params, s) ||
-      read_outputs(&c, iso__pget(root, "outputs"), s))
-    goto done;
-  /* The isolators whose body-axis stiffness a case must recompute. */
-  {
-    unsigned char *mark = calloc(m->n_iso + 1, 1);
-    if (!mark) {
-      iso__pfail(&c, params, "out of memory");
-      st = ISO_ENOMEM;
-      goto done;
-    }
-    size_t count = 0;
-    for (size_t i = 0; i < s->n_param; i++)
-      for (size_t k = 0; k < s->p[i].n_target; k++) {
-        const target *t = &s->p[i].t[k];
-        if (t->kind == T_ISO && t->sub >= ISO_FIELD_KX && !mark[t->index]) {
-          mark[t->index] = 1;
-          count++;
-        }
-      }
-    s->refresh = malloc((count + 1) * sizeof *s->refresh);
-    if (!s->refresh) {
-      free(mark);
-      iso__pfail(&c, params, "out of memory");
-      st = ISO_ENOMEM;
-      goto done;
-    }
-    for (size_t i = 0; i < m->n_iso; i++)
-      if (mark[i])
-        s->refresh[s->n_refresh++] = i;
-    free(mark);
-  }
-  s->fingerprint = h;
-  st = ISO_OK;
-done:
-  if (st != ISO_OK) {
+  if (st == ISO_OK) {
+    s->fingerprint = h;
+  } else {
     if (tol && !in_base) {
       snprintf(diag->file, sizeof diag->file, "%s", name);
       diag->line = diag->column = 1;
@@ -814,8 +817,6 @@ done:
     iso_sweep_free(s);
     s = NULL;
   }
-  free(driven);
-  free(base_path);
   iso__ytree_free(tree);
   *out = s;
   return st;
