@@ -46,6 +46,7 @@
 #include "isolayout/outdir.h"
 #include "isolayout/sweep_run.h"
 #include "outdir_int.h"
+#include "rng_int.h"
 #include "sweep_int.h"
 #include "util_int.h"
 
@@ -89,15 +90,6 @@ struct iso_journal {
 #define JOURNAL_READ ((size_t)1 << 20)
 #define LINE_TAIL 18 /* "\t", 16 hex digits, "\n" */
 
-static uint64_t fnv_more(uint64_t h, const char *p, size_t n)
-{
-  for (size_t i = 0; i < n; i++) {
-    h ^= (unsigned char)p[i];
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
 /* The checks of one journal line "<i>\t<outcome>\t<csv>\t<json>\t<check>\n",
  * fed its body (everything before the last tab) in pieces, then given its
  * tail.  A line is good when its body starts with decimal digits (no
@@ -123,13 +115,13 @@ static void check_begin(jcheck *c, int hash)
   memset(c, 0, sizeof *c);
   c->state = J_FIRST;
   c->hash = hash;
-  c->h = 0xcbf29ce484222325ULL;
+  c->h = ISO__FNV_OFFSET;
 }
 
 static void check_body(jcheck *c, const char *p, size_t n)
 {
   if (c->hash)
-    c->h = fnv_more(c->h, p, n);
+    c->h = iso__fnv1a_more(c->h, p, n);
   c->len += n;
   size_t k = 0;
   while (k < n && c->state < J_CSV) { /* the head, a byte at a time */
@@ -917,140 +909,4 @@ void iso__journal_sync_elsewhere(iso_journal *j, int on)
   pthread_mutex_lock(&j->mu);
   j->sync_elsewhere = on;
   pthread_mutex_unlock(&j->mu);
-}
-
-/* ---- the size of a run (iso_sweep_estimate(), isolayout/sweep_run.h) ------------ */
-
-/* Every number is taken to be ISO_SWEEP_VALUE_WIDTH bytes wide; the text
- * around the numbers (names, keys, punctuation) is counted exactly as
- * sweep_run.c writes it, for a case that misses its first goal (the
- * reason "goals not met: 1 KIND"), or an ok one without goals. */
-#define LIT(s) (sizeof(s) - 1)
-
-/* Bytes of a JSON string of s as the rows write it: quoted, '"' and '\\'
- * escaped, control bytes turned into spaces. */
-static uint64_t json_text_len(const char *s)
-{
-  uint64_t n = 2;
-  for (; *s; s++)
-    n += 1 + (*s == '"' || *s == '\\');
-  return n;
-}
-
-/* ", \"name\": " */
-static uint64_t json_key_len(const char *s) { return LIT(", ") + json_text_len(s) + LIT(": "); }
-
-static uint64_t digits(uint64_t v)
-{
-  uint64_t n = 1;
-  while (v >= 10) {
-    v /= 10;
-    n++;
-  }
-  return n;
-}
-
-/* The digits of 0, 1, ..., n - 1 together. */
-static uint64_t index_digits(uint64_t n)
-{
-  uint64_t total = 0, lo = 0, hi = 10, d = 1;
-  while (lo < n) {
-    uint64_t top = hi < n ? hi : n;
-    total += (top - lo) * d;
-    if (hi > UINT64_MAX / 10)
-      break;
-    lo = hi;
-    hi *= 10;
-    d++;
-  }
-  return total;
-}
-
-static uint64_t add_sat(uint64_t a, uint64_t b) { return a > UINT64_MAX - b ? UINT64_MAX : a + b; }
-static uint64_t mul_sat(uint64_t a, uint64_t b)
-{
-  return a && b > UINT64_MAX / a ? UINT64_MAX : a * b;
-}
-
-iso_status iso_sweep_estimate(const iso_sweep *s, iso_sweep_size *out)
-{
-  if (!s || !out)
-    return ISO_EINVAL;
-  memset(out, 0, sizeof *out);
-  const uint64_t W = ISO_SWEEP_VALUE_WIDTH;
-  const iso_problem *p = iso_sweep_base(s);
-  const iso_design *d = iso_problem_design(p);
-  iso_sweep_action act = iso_sweep_get_action(s);
-  unsigned outputs = iso__sweep_outputs(s);
-  size_t n_col = iso_sweep_column_count(s);
-  size_t n_goals = d ? iso_design_goal_count(d) : 0;
-  /* case (digits counted below), outcome, reason */
-  const char *outcome = n_goals ? "unmet" : "ok";
-  char reason[64] = "";
-  if (n_goals)
-    snprintf(reason, sizeof reason, "goals not met: 1 %s",
-             iso_goal_kind_name(iso_design_goal(d, 0)->kind));
-  uint64_t csv = LIT(",") + strlen(outcome) + LIT(",") + strlen(reason);
-  uint64_t json = LIT("{\"case\": ") + LIT(", \"outcome\": \"") + strlen(outcome) +
-                  LIT("\", \"reason\": ") + json_text_len(reason);
-  /* parameters */
-  csv += n_col * (1 + W);
-  json += LIT(", \"parameters\": {") + n_col * W + LIT("}");
-  for (size_t c = 0; c < n_col; c++)
-    json += json_key_len(iso_sweep_column_name(s, c)) - (c ? 0 : LIT(", "));
-  /* frequencies, objective, goals */
-  if (outputs & ISO__SWEEP_OUT_FREQUENCIES) {
-    csv += 6 * (1 + W);
-    json += LIT(", \"frequencies_hz\": [") + 6 * W + 5 * LIT(", ") + LIT("]");
-  }
-  if (outputs & ISO__SWEEP_OUT_OBJECTIVE) {
-    csv += 1 + W;
-    json += LIT(", \"objective\": ") + W;
-  }
-  if (outputs & ISO__SWEEP_OUT_GOALS) {
-    csv += 2 * (1 + digits(n_goals));
-    json += LIT(", \"goals_met\": ") + digits(n_goals) + LIT(", \"goals\": [") + LIT("]");
-    for (size_t g = 0; g < n_goals; g++)
-      json += (g ? LIT(", ") : 0) + LIT("{\"kind\": \"") +
-              strlen(iso_goal_kind_name(iso_design_goal(d, g)->kind)) +
-              LIT("\", \"satisfied\": true, \"value\": ") + W + LIT(", \"margin\": ") + W +
-              LIT("}");
-  }
-  /* optimize: evaluations and the best point */
-  if (act == ISO_SWEEP_OPTIMIZE && d && (outputs & ISO__SWEEP_OUT_VARIABLES)) {
-    size_t n_var = iso_design_variable_count(d);
-    uint64_t ev = digits(iso_design_settings(d)->max_evaluations);
-    csv += 1 + ev + n_var * (1 + W);
-    json += LIT(", \"evaluations\": ") + ev + LIT(", \"variables\": {") + n_var * W + LIT("}");
-    for (size_t v = 0; v < n_var; v++)
-      json += json_key_len(iso_design_variable(d, v)->name) - (v ? 0 : LIT(", "));
-  }
-  /* response: per environment max sway, max load and the CG's six values */
-  if (act == ISO_SWEEP_RESPONSE) {
-    size_t n_env = iso_problem_environment_count(p);
-    json += LIT(", \"environments\": {") + LIT("}");
-    for (size_t e = 0; e < n_env; e++) {
-      csv += 8 * (1 + W);
-      json += json_key_len(iso_problem_environment(p, e)->name) - (e ? 0 : LIT(", ")) +
-              LIT("{\"max_sway\": ") + W + LIT(", \"max_load\": ") + W + LIT(", \"cg\": [") +
-              6 * W + 5 * LIT(", ") + LIT("]}");
-    }
-  }
-  json += LIT("}");
-  /* The files: a journal line is "<i>\t<o>\t<csv>\t<json>\t<16 hex>\n"; the
-   * results hold the row and the object with a newline each, and the
-   * CSV its header.  The case index is in the line three times. */
-  uint64_t n = iso_sweep_case_count(s), dg = index_digits(n);
-  char *head = iso__sweep_csv_header(s);
-  if (!head)
-    return ISO_ENOMEM;
-  uint64_t head_len = strlen(head) + 1;
-  free(head);
-  out->cases = (size_t)n;
-  out->row_bytes = csv + 1 + json + 1;
-  out->journal = add_sat(mul_sat(n, csv + json + LIT("\t0\t\t\t") + 16 + 1), mul_sat(3, dg));
-  out->csv = add_sat(add_sat(head_len, mul_sat(n, csv + 1)), dg);
-  out->jsonl = add_sat(mul_sat(n, json + 1), dg);
-  out->total = add_sat(add_sat(out->journal, out->csv), out->jsonl);
-  return ISO_OK;
 }
