@@ -379,21 +379,105 @@ static size_t online_cores(void)
   return n > 0 ? (size_t)n : 1;
 }
 
+/* The progress interval the options ask for (0.25 s by default). */
+static double progress_every(const iso_sweep_run_options *o)
+{
+  return o && o->progress_interval > 0 ? o->progress_interval : 0.25;
+}
+
+/* Starts up to jobs threads and, on this otherwise idle thread, keeps the
+ * run moving until they end: progress, the journal's fdatasync, and an
+ * early start of the results' writeback so that their fsync at the end has
+ * little left to do.  Returns how many threads ran. */
+static size_t run_threads(run_ctx *c, pthread_t *tid, size_t jobs,
+                          const iso_sweep_run_options *o, double t0)
+{
+  size_t started = 0;
+  pthread_mutex_lock(&c->mu);
+  for (; started < jobs; started++) {
+    c->running++;
+    if (pthread_create(&tid[started], NULL, run_thread, c) != 0) {
+      c->running--;
+      break;
+    }
+  }
+  double every = progress_every(o);
+  if (every > JOURNAL_SYNC_SECONDS / 2)
+    every = JOURNAL_SYNC_SECONDS / 2;
+  double next_report = iso__now_seconds() + progress_every(o);
+  while (c->running > 0) {
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    double t = (double)ts.tv_nsec * 1e-9 + every;
+    ts.tv_sec += (time_t)t;
+    ts.tv_nsec = (long)((t - floor(t)) * 1e9);
+    pthread_cond_timedwait(&c->cv, &c->mu, &ts);
+    if (c->running == 0)
+      break;
+    pthread_mutex_unlock(&c->mu);
+    iso__journal_tick(c->j);
+    ordered_writeback(c);
+    if (iso__now_seconds() >= next_report) {
+      report_progress(o, c, t0);
+      next_report += progress_every(o);
+    }
+    pthread_mutex_lock(&c->mu);
+  }
+  pthread_mutex_unlock(&c->mu);
+  for (size_t k = 0; k < started; k++)
+    pthread_join(tid[k], NULL);
+  return started;
+}
+
+/* The run's end: the statistics, and the results (already written in
+ * order while the cases ran in a fresh run, else from the journal). */
+static iso_status run_end(run_ctx *c, iso_status status, iso_sweep_run_stats *st,
+                          const iso_sweep_run_options *o, double t0)
+{
+  iso_journal *j = c->j;
+  iso_status fl = iso__journal_flush(j);
+  if (status == ISO_OK)
+    status = fl;
+  st->ran = atomic_load(&c->ran);
+  st->done = iso__journal_count(j);
+  st->failed = iso__journal_failures(j);
+  st->unmet = iso__journal_unmet(j);
+  st->ok = st->done - st->failed - st->unmet;
+  report_progress(o, c, t0);
+  if (status == ISO_OK && st->done < c->n) {
+    st->interrupted = 1;
+    status = iso__set_message(st->message, sizeof st->message, ISO_EINTERRUPTED,
+                              "interrupted: %zu of %zu cases done", st->done, c->n);
+  }
+  int streamed = ordered_end(c, status == ISO_OK) == 0;
+  if (status == ISO_OK && !streamed) {
+    status = iso__journal_finish(j, c->s);
+    if (status != ISO_OK) /* "cannot write DIR/results.csv: No space left on device" */
+      iso__journal_error_message(j, st->message, sizeof st->message);
+  } else if (!st->message[0] && status == ISO_EIO) {
+    iso__journal_error_message(j, st->message, sizeof st->message);
+  } else if (!st->message[0]) {
+    iso__set_message(st->message, sizeof st->message, status, "%s", iso_strerror(status));
+  }
+  return status;
+}
+
 iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_run_options *o,
                          iso_sweep_run_stats *st_out)
 {
   iso_sweep_run_stats st_local, *st = st_out ? st_out : &st_local;
   memset(st, 0, sizeof *st);
   if (!s || !dir || !*dir)
-    return iso__set_message(st->message, sizeof st->message, ISO_EINVAL, "no sweep or no directory");
+    return iso__set_message(st->message, sizeof st->message, ISO_EINVAL,
+                            "no sweep or no directory");
   if (o && (o->jobs > MAX_JOBS || o->progress_interval < 0))
     return iso__set_message(st->message, sizeof st->message, ISO_EINVAL,
-                   "jobs must be at most %d and the progress interval >= 0", MAX_JOBS);
+                            "jobs must be at most %d and the progress interval >= 0", MAX_JOBS);
   double t0 = iso__now_seconds();
   iso_journal *j = NULL;
-  unsigned flags = (o && o->restart ? ISO_OUTDIR_RESTART : 0) | (o && o->force ? ISO_OUTDIR_FORCE : 0);
-  iso_status status = iso__journal_open(dir, s, flags, &j, st->message,
-                                        sizeof st->message);
+  unsigned flags = (o && o->restart ? ISO_OUTDIR_RESTART : 0) |
+                   (o && o->force ? ISO_OUTDIR_FORCE : 0);
+  iso_status status = iso__journal_open(dir, s, flags, &j, st->message, sizeof st->message);
   if (status != ISO_OK)
     return status;
   size_t n = iso_sweep_case_count(s);
@@ -418,93 +502,23 @@ iso_status iso_sweep_run(const iso_sweep *s, const char *dir, const iso_sweep_ru
   atomic_init(&c.ran, 0);
   atomic_init(&c.error, 0);
   pthread_t *tid = calloc(jobs, sizeof *tid);
-  if (!tid || pthread_mutex_init(&c.mu, NULL) != 0) {
+  int have_mu = tid && pthread_mutex_init(&c.mu, NULL) == 0;
+  if (!have_mu || pthread_cond_init(&c.cv, NULL) != 0) {
+    if (have_mu)
+      pthread_mutex_destroy(&c.mu);
     free(tid);
     ordered_end(&c, 0);
     iso__journal_close(j);
     return ISO_ENOMEM;
   }
-  if (pthread_cond_init(&c.cv, NULL) != 0) {
-    pthread_mutex_destroy(&c.mu);
-    free(tid);
-    ordered_end(&c, 0);
-    iso__journal_close(j);
-    return ISO_ENOMEM;
-  }
-  size_t started = 0;
-  if (left > 0) {
-    pthread_mutex_lock(&c.mu);
-    for (; started < jobs; started++) {
-      c.running++;
-      if (pthread_create(&tid[started], NULL, run_thread, &c) != 0) {
-        c.running--;
-        break;
-      }
-    }
-    /* This thread, otherwise idle while the workers run: progress, the
-     * journal's fdatasync, and an early start of the results' writeback so
-     * that their fsync at the end has little left to do. */
-    double every = o && o->progress_interval > 0 ? o->progress_interval : 0.25;
-    if (every > JOURNAL_SYNC_SECONDS / 2)
-      every = JOURNAL_SYNC_SECONDS / 2;
-    double next_report = iso__now_seconds() + (o && o->progress_interval > 0 ? o->progress_interval
-                                                                          : 0.25);
-    while (c.running > 0) {
-      struct timespec ts;
-      clock_gettime(CLOCK_REALTIME, &ts);
-      double t = (double)ts.tv_nsec * 1e-9 + every;
-      ts.tv_sec += (time_t)t;
-      ts.tv_nsec = (long)((t - floor(t)) * 1e9);
-      pthread_cond_timedwait(&c.cv, &c.mu, &ts);
-      if (c.running == 0)
-        break;
-      pthread_mutex_unlock(&c.mu);
-      iso__journal_tick(j);
-      ordered_writeback(&c);
-      if (iso__now_seconds() >= next_report) {
-        report_progress(o, &c, t0);
-        next_report += o && o->progress_interval > 0 ? o->progress_interval : 0.25;
-      }
-      pthread_mutex_lock(&c.mu);
-    }
-    pthread_mutex_unlock(&c.mu);
-    for (size_t k = 0; k < started; k++)
-      pthread_join(tid[k], NULL);
-  }
+  size_t started = left > 0 ? run_threads(&c, tid, jobs, o, t0) : 0;
   free(tid);
   pthread_cond_destroy(&c.cv);
   pthread_mutex_destroy(&c.mu);
   if (left > 0 && started == 0)
     atomic_store(&c.error, (int)ISO_ENOMEM);
-
-  status = (iso_status)atomic_load(&c.error);
-  iso_status fl = iso__journal_flush(j);
-  if (status == ISO_OK)
-    status = fl;
   st->jobs = started;
-  st->ran = atomic_load(&c.ran);
-  st->done = iso__journal_count(j);
-  st->failed = iso__journal_failures(j);
-  st->unmet = iso__journal_unmet(j);
-  st->ok = st->done - st->failed - st->unmet;
-  report_progress(o, &c, t0);
-  if (status == ISO_OK && st->done < n) {
-    st->interrupted = 1;
-    status = iso__set_message(st->message, sizeof st->message, ISO_EINTERRUPTED,
-                     "interrupted: %zu of %zu cases done", st->done, n);
-  }
-  /* The results: already written in order while the cases ran (a fresh
-   * run), else from the journal. */
-  int streamed = ordered_end(&c, status == ISO_OK) == 0;
-  if (status == ISO_OK && !streamed) {
-    status = iso__journal_finish(j, s);
-    if (status != ISO_OK) /* "cannot write DIR/results.csv: No space left on device" */
-      iso__journal_error_message(j, st->message, sizeof st->message);
-  } else if (!st->message[0] && status == ISO_EIO) {
-    iso__journal_error_message(j, st->message, sizeof st->message);
-  } else if (!st->message[0]) {
-    iso__set_message(st->message, sizeof st->message, status, "%s", iso_strerror(status));
-  }
+  status = run_end(&c, (iso_status)atomic_load(&c.error), st, o, t0);
   iso__journal_close(j);
   st->wall_seconds = iso__now_seconds() - t0;
   st->cases_per_second = st->wall_seconds > 0 ? (double)st->ran / st->wall_seconds : 0;
