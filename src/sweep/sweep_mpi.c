@@ -39,6 +39,7 @@
 
 #include "isolayout/sweep_mpi.h"
 #include "sweep_int.h"
+#include "util_int.h"
 
 enum { TAG_REPORT = 1, TAG_WORK = 2, TAG_STOP = 3 };
 enum { STOP_SIGNAL = 1, STOP_NOMEM = 2 }; /* report_head.stopped */
@@ -88,17 +89,6 @@ static int bytes_put(bytes *b, const void *data, size_t n)
   memcpy(b->p + b->len, data, n);
   b->len += n;
   return 0;
-}
-
-static void set_message(char *message, size_t size, const char *fmt, ...) ISO_PRINTF(3, 4);
-static void set_message(char *message, size_t size, const char *fmt, ...)
-{
-  if (!message || !size)
-    return;
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(message, size, fmt, ap);
-  va_end(ap);
 }
 
 static void nap(long usec)
@@ -472,6 +462,86 @@ static void run_here(coordinator *c, iso_sweep_worker *w, const volatile sig_ato
 
 /* ---- entry ---------------------------------------------------------------- */
 
+/* Every rank checks that it holds rank 0's sweep and can set up (k, or
+ * rank 0's c->held): ISO_OK on every rank, or the same failure on all with
+ * the first failing rank's reason in c->message. */
+static int32_t check_ranks(coordinator *c, worker *k, const iso_sweep *s, const char *dir,
+                           int rank, int size)
+{
+  uint64_t fp = s ? iso_sweep_fingerprint(s) : 0;
+  uint64_t info[2] = {fp, (uint64_t)c->count};
+  MPI_Bcast(info, 2, MPI_UINT64_T, 0, c->comm);
+  int bad = 0; /* 1 a different sweep, 2 out of memory, 3 no sweep or no dir */
+  if (!s || (rank == 0 && !dir))
+    bad = 3;
+  else if (info[0] != fp || info[1] != (uint64_t)c->count)
+    bad = 1;
+  else if ((rank != 0 || size == 1) ? worker_init(k, s) != 0
+                                    : !(c->held = calloc((size_t)size, sizeof *c->held)))
+    bad = 2;
+  int mine = bad ? rank * 4 + bad : INT_MAX, first = INT_MAX;
+  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, c->comm);
+  if (first == INT_MAX)
+    return ISO_OK;
+  char *message = c->message;
+  size_t message_size = c->message_size;
+  if (first % 4 == 1) {
+    c->stats->bad_rank = first / 4;
+    iso__set_message(message, message_size, ISO_OK,
+                     "MPI rank %d loaded a different sweep than rank 0 (does every rank "
+                     "read the same files?)",
+                     first / 4);
+  } else if (first % 4 == 2) {
+    iso__set_message(message, message_size, ISO_OK, "MPI rank %d is out of memory", first / 4);
+  } else {
+    iso__set_message(message, message_size, ISO_OK,
+                     "MPI rank %d has no sweep or no output directory", first / 4);
+  }
+  return first % 4 == 2 ? ISO_ENOMEM : ISO_EINVAL;
+}
+
+/* Rank 0 opens the journal, before any case runs, and tells every rank
+ * how that went. */
+static int32_t open_journal(coordinator *c, const iso_sweep *s, const char *dir,
+                            const iso_sweep_run_options *o, int rank)
+{
+  int32_t st = ISO_OK;
+  if (rank == 0) {
+    unsigned flags = (o->restart ? ISO_OUTDIR_RESTART : 0) | (o->force ? ISO_OUTDIR_FORCE : 0);
+    st = iso__journal_open(dir, s, flags, &c->j, c->message, c->message_size);
+    if (st == ISO_OK) {
+      iso_sweep_mpi_stats *stats = c->stats;
+      stats->resumed = stats->done = iso__journal_count(c->j);
+      stats->failed = iso__journal_failures(c->j);
+      stats->unmet = iso__journal_unmet(c->j);
+      stats->ok = stats->done - stats->failed - stats->unmet;
+      c->left = c->count - stats->resumed;
+    }
+  }
+  MPI_Request req;
+  MPI_Ibcast(&st, 1, MPI_INT32_T, 0, c->comm, &req); /* rank 0 may read a long journal */
+  wait_politely(&req);
+  return st;
+}
+
+/* Rank 0's end of a run that started: the results from the journal when
+ * every case is done, else ISO_EINTERRUPTED. */
+static int32_t finish(coordinator *c, const iso_sweep *s)
+{
+  iso_sweep_mpi_stats *stats = c->stats;
+  int32_t st = c->err;
+  if (st == ISO_OK && stats->done == c->count) {
+    stats->interrupted = 0; /* a stop that came after the last case */
+    st = iso__journal_finish(c->j, s);
+    if (st != ISO_OK) /* "cannot write DIR/results.csv: No space left on device" */
+      iso__journal_error_message(c->j, c->message, c->message_size);
+  } else if (st == ISO_OK) {
+    st = ISO_EINTERRUPTED;
+    stats->interrupted = 1;
+  }
+  return st;
+}
+
 iso_status iso_sweep_run_mpi(const iso_sweep *s, const char *dir,
                              const iso_sweep_run_options *o, iso_sweep_mpi_stats *stats)
 {
@@ -487,15 +557,11 @@ iso_status iso_sweep_run_mpi(const iso_sweep *s, const char *dir,
   size_t message_size = sizeof stats->message;
   int initialized = 0;
   MPI_Initialized(&initialized);
-  if (!initialized) {
-    set_message(message, message_size, "%s", "MPI is not initialized");
-    return ISO_EINVAL;
-  }
+  if (!initialized)
+    return iso__set_message(message, message_size, ISO_EINVAL, "%s", "MPI is not initialized");
   MPI_Comm comm;
-  if (MPI_Comm_dup(MPI_COMM_WORLD, &comm) != MPI_SUCCESS) {
-    set_message(message, message_size, "%s", "MPI_Comm_dup failed");
-    return ISO_EBUG;
-  }
+  if (MPI_Comm_dup(MPI_COMM_WORLD, &comm) != MPI_SUCCESS)
+    return iso__set_message(message, message_size, ISO_EBUG, "%s", "MPI_Comm_dup failed");
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -516,57 +582,11 @@ iso_status iso_sweep_run_mpi(const iso_sweep *s, const char *dir,
   stats->ranks = size;
   stats->total = c.count;
 
-  /* Every rank checks that it holds rank 0's sweep and can set up; then
-   * rank 0 opens the journal, before any case runs. */
-  uint64_t fp = s ? iso_sweep_fingerprint(s) : 0;
-  uint64_t info[2] = {fp, (uint64_t)c.count};
-  MPI_Bcast(info, 2, MPI_UINT64_T, 0, comm);
   worker k;
   memset(&k, 0, sizeof k);
-  int bad = 0; /* 1 a different sweep, 2 out of memory, 3 no sweep or no dir */
-  if (!s || (rank == 0 && !dir))
-    bad = 3;
-  else if (info[0] != fp || info[1] != (uint64_t)c.count)
-    bad = 1;
-  else if ((rank != 0 || size == 1) ? worker_init(&k, s) != 0
-                                    : !(c.held = calloc((size_t)size, sizeof *c.held)))
-    bad = 2;
-  int mine = bad ? rank * 4 + bad : INT_MAX, first = INT_MAX;
-  MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, comm);
-  int32_t st = ISO_OK;
-  if (first != INT_MAX) {
-    st = first % 4 == 2 ? ISO_ENOMEM : ISO_EINVAL;
-    if (first % 4 == 1) {
-      stats->bad_rank = first / 4;
-      set_message(message, message_size,
-                  "MPI rank %d loaded a different sweep than rank 0 (does every rank "
-                  "read the same files?)",
-                  first / 4);
-    } else if (first % 4 == 2) {
-      set_message(message, message_size, "MPI rank %d is out of memory", first / 4);
-    } else {
-      set_message(message, message_size, "MPI rank %d has no sweep or no output directory",
-                  first / 4);
-    }
-  } else {
-    if (rank == 0) {
-      st = iso__journal_open(dir, s,
-                             (o->restart ? ISO_OUTDIR_RESTART : 0) |
-                                 (o->force ? ISO_OUTDIR_FORCE : 0),
-                             &c.j, message, message_size);
-      if (st == ISO_OK) {
-        stats->resumed = stats->done = iso__journal_count(c.j);
-        stats->failed = iso__journal_failures(c.j);
-        stats->unmet = iso__journal_unmet(c.j);
-        stats->ok = stats->done - stats->failed - stats->unmet;
-        c.left = c.count - stats->resumed;
-      }
-    }
-    MPI_Request req;
-    MPI_Ibcast(&st, 1, MPI_INT32_T, 0, comm, &req); /* rank 0 may read a long journal */
-    wait_politely(&req);
-  }
-
+  int32_t st = check_ranks(&c, &k, s, dir, rank, size);
+  if (st == ISO_OK)
+    st = open_journal(&c, s, dir, o, rank);
   if (st == ISO_OK) {
     if (rank != 0)
       worker_loop(comm, &k, o->stop);
@@ -575,18 +595,8 @@ iso_status iso_sweep_run_mpi(const iso_sweep *s, const char *dir,
     else
       coordinate(&c, o->stop);
   }
-  if (rank == 0 && st == ISO_OK) {
-    st = c.err;
-    if (st == ISO_OK && stats->done == c.count) {
-      stats->interrupted = 0; /* a stop that came after the last case */
-      st = iso__journal_finish(c.j, s);
-      if (st != ISO_OK) /* "cannot write DIR/results.csv: No space left on device" */
-        iso__journal_error_message(c.j, message, message_size);
-    } else if (st == ISO_OK) {
-      st = ISO_EINTERRUPTED;
-      stats->interrupted = 1;
-    }
-  }
+  if (rank == 0 && st == ISO_OK)
+    st = finish(&c, s);
   if (c.j)
     iso__journal_close(c.j);
   if (c.held)
