@@ -315,6 +315,69 @@ static void count_line(void *ctx, uint64_t off, size_t len, size_t index, int ou
   oc->unmet += outcome == 1;
 }
 
+/* The directory, checked to hold this sweep's cases or none (sweep.id
+ * written when the journal starts empty).  ISO_OK with *od and *fresh. */
+static iso_status open_dir(const char *dir, const iso_sweep *s, unsigned flags, iso_outdir **od,
+                           int *fresh, char *message, size_t message_size)
+{
+  int restart = (flags & ISO_OUTDIR_RESTART) != 0;
+  iso_status refused = iso_outdir_open(dir, flags, od, message, message_size);
+  if (refused != ISO_OK)
+    return refused;
+  size_t n = iso_sweep_case_count(s);
+  uint64_t fp = iso_sweep_fingerprint(s);
+  unsigned long long found = 0;
+  int id = check_id(*od, fp, n, &found);
+  if (!restart && id == 0)
+    refused = iso__set_message(message, message_size, ISO_EINVAL,
+                               "%s holds the cases of a different sweep (fingerprint %016llx, "
+                               "this sweep %016llx); run with --restart to discard them, or "
+                               "give another --out",
+                               dir, found, (unsigned long long)fp);
+  else if (!restart && id < 0 && iso_outdir_exists(*od, "journal"))
+    refused = iso__set_message(message, message_size, ISO_EINVAL,
+                               "%s holds a journal but no sweep.id: not this sweep's; run with "
+                               "--restart to discard it, or give another --out",
+                               dir);
+  *fresh = restart || id != 1; /* the journal starts empty */
+  if (!refused && *fresh && write_id(*od, fp, n) != ISO_OK)
+    refused = iso__set_message(message, message_size, ISO_EIO, "%s", iso_outdir_message(*od));
+  if (refused) {
+    iso_outdir_close(*od, 0, NULL, 0);
+    *od = NULL;
+  }
+  return refused;
+}
+
+/* The finished cases: every whole, checked line up to the first that is
+ * not (cut short by a power loss), where the file is truncated.  Two runs
+ * that both ran a case (after DIR/.lock was removed under the first) leave
+ * two lines for it: the first counts, the second is kept in the file and
+ * skipped. */
+static iso_status read_finished(iso_journal *j, char *message, size_t message_size)
+{
+  struct stat sb;
+  if (fstat(j->fd, &sb) != 0)
+    return iso__set_message(message, message_size, ISO_EIO, "cannot read %s: %s", j->path,
+                            strerror(errno));
+  if (sb.st_size > 0 && locate_alloc(j) != 0)
+    return iso__set_message(message, message_size, ISO_ENOMEM, "out of memory");
+  uint64_t good_end = 0;
+  open_counts oc = {j, 0, 0};
+  int scanned = sb.st_size > 0 ? scan_lines(j->fd, 0, j->n, 1, count_line, &oc, &good_end) : 0;
+  if (scanned < 0)
+    return iso__set_message(message, message_size, errno == ENOMEM ? ISO_ENOMEM : ISO_EIO,
+                            "cannot read %s: %s", j->path, strerror(errno));
+  if (scanned > 0 && (ftruncate(j->fd, (off_t)good_end) != 0 || fsync(j->fd) != 0))
+    return iso__set_message(message, message_size, ISO_EIO, "cannot truncate %s: %s", j->path,
+                            strerror(errno));
+  atomic_store(&j->count, j->located);
+  atomic_store(&j->failures, oc.failures);
+  atomic_store(&j->unmet, oc.unmet);
+  j->located_end = good_end;
+  return ISO_OK;
+}
+
 iso_status iso__journal_open(const char *dir, const iso_sweep *s, unsigned flags,
                              iso_journal **out, char *message, size_t message_size)
 {
@@ -323,34 +386,11 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, unsigned flags
   if (!dir || !*dir || !s || !out)
     return iso__set_message(message, message_size, ISO_EINVAL, "no output directory");
   *out = NULL;
-  int restart = (flags & ISO_OUTDIR_RESTART) != 0;
   iso_outdir *od = NULL;
-  iso_status refused = iso_outdir_open(dir, flags, &od, message, message_size);
-  if (refused != ISO_OK)
-    return refused;
-  size_t n = iso_sweep_case_count(s);
-  uint64_t fp = iso_sweep_fingerprint(s);
-  unsigned long long found = 0;
-  int id = check_id(od, fp, n, &found);
-  if (!restart && id == 0)
-    refused = iso__set_message(message, message_size, ISO_EINVAL,
-                      "%s holds the cases of a different sweep (fingerprint %016llx, this "
-                      "sweep %016llx); run with --restart to discard them, or give another "
-                      "--out",
-                      dir, found, (unsigned long long)fp);
-  else if (!restart && id < 0 && iso_outdir_exists(od, "journal"))
-    refused = iso__set_message(message, message_size, ISO_EINVAL,
-                      "%s holds a journal but no sweep.id: not this sweep's; run with "
-                      "--restart to discard it, or give another --out",
-                      dir);
-  int fresh = restart || id != 1; /* the journal starts empty */
-  if (!refused && fresh && write_id(od, fp, n) != ISO_OK)
-    refused = iso__set_message(message, message_size, ISO_EIO, "%s", iso_outdir_message(od));
-  if (refused) {
-    iso_outdir_close(od, 0, NULL, 0);
-    return refused;
-  }
-
+  int fresh = 0;
+  iso_status st = open_dir(dir, s, flags, &od, &fresh, message, message_size);
+  if (st != ISO_OK)
+    return st;
   iso_journal *j = calloc(1, sizeof *j);
   if (!j) {
     iso_outdir_close(od, 0, NULL, 0);
@@ -359,55 +399,22 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, unsigned flags
   j->od = od;
   j->fd = -1;
   snprintf(j->path, sizeof j->path, "%s/journal", dir);
-  j->n = n;
-  j->state = calloc(n ? n : 1, 1);
+  j->n = iso_sweep_case_count(s);
+  j->state = calloc(j->n ? j->n : 1, 1);
   if (!j->state || pthread_mutex_init(&j->mu, NULL) != 0) {
     iso__journal_close(j);
     return ISO_ENOMEM;
   }
   j->have_mu = 1;
-  iso_status opened = iso_outdir_append(od, "journal", fresh, &j->fd);
-  if (opened != ISO_OK) {
-    iso__set_message(message, message_size, opened, "%s", iso_outdir_message(od));
-    iso__journal_close(j);
-    return opened;
-  }
-
-  /* The finished cases: every whole, checked line up to the first that is
-   * not (cut short by a power loss), where the file is truncated.  Two
-   * runs that both ran a case (after DIR/.lock was removed under the
-   * first) leave two lines for it: the first counts, the second is kept
-   * in the file and skipped. */
-  struct stat sb;
-  if (fstat(j->fd, &sb) != 0) {
-    iso_status st = iso__set_message(message, message_size, ISO_EIO, "cannot read %s: %s",
-                                     j->path, strerror(errno));
+  st = iso_outdir_append(od, "journal", fresh, &j->fd);
+  if (st != ISO_OK)
+    iso__set_message(message, message_size, st, "%s", iso_outdir_message(od));
+  else
+    st = read_finished(j, message, message_size);
+  if (st != ISO_OK) {
     iso__journal_close(j);
     return st;
   }
-  if (sb.st_size > 0 && locate_alloc(j) != 0) {
-    iso__journal_close(j);
-    return iso__set_message(message, message_size, ISO_ENOMEM, "out of memory");
-  }
-  uint64_t good_end = 0;
-  open_counts oc = {j, 0, 0};
-  int scanned = sb.st_size > 0 ? scan_lines(j->fd, 0, n, 1, count_line, &oc, &good_end) : 0;
-  if (scanned < 0) {
-    iso_status st = iso__set_message(message, message_size, errno == ENOMEM ? ISO_ENOMEM : ISO_EIO,
-                            "cannot read %s: %s", j->path, strerror(errno));
-    iso__journal_close(j);
-    return st;
-  }
-  if (scanned > 0 && (ftruncate(j->fd, (off_t)good_end) != 0 || fsync(j->fd) != 0)) {
-    iso_status st = iso__set_message(message, message_size, ISO_EIO, "cannot truncate %s: %s",
-                            j->path, strerror(errno));
-    iso__journal_close(j);
-    return st;
-  }
-  atomic_store(&j->count, j->located);
-  atomic_store(&j->failures, oc.failures);
-  atomic_store(&j->unmet, oc.unmet);
-  j->located_end = good_end;
   j->last_sync = iso__now_seconds();
   *out = j;
   return ISO_OK;
