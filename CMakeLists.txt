@@ -97,6 +97,7 @@ add_library(isolayout
   src/sweep/sweep_read.c
   src/sweep/sweep_columns.c
   src/sweep/sweep_journal.c
+  src/sweep/sweep_results.c
   src/sweep/sweep_worker.c
   src/sweep/sweep_run.c
   src/report/plot.c
