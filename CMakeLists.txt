@@ -95,6 +95,7 @@ add_library(isolayout
   src/io/problem_write.c
   src/sweep/sweep.c
   src/sweep/sweep_read.c
+  src/sweep/sweep_fields.c
   src/sweep/sweep_columns.c
   src/sweep/sweep_journal.c
   src/sweep/sweep_results.c

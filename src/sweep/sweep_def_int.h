@@ -9,6 +9,7 @@
 #include <stdint.h>
 
 #include "isolayout/sweep.h"
+#include "problem_int.h"
 
 #define MAX_SAMPLES 100000000.0      /* 10^8 cases for the random plans */
 #define MAX_LHS_ENTRIES 100000000.0  /* samples x range parameters (permutations) */
@@ -74,5 +75,16 @@ struct iso_sweep {
 };
 
 #define PERM_TAG 0x4c48535f5045524dULL /* "LHS_PERM": the latin hypercube permutations' stream */
+
+/* ---- field paths (sweep_fields.c) ---- */
+
+/* The closest of a NULL-terminated list, or NULL when none is close. */
+const char *iso__sweep_nearest(const char *word, const char *const *cands);
+/* Resolves the field path at `at` into p's targets against the base
+ * problem.  0, or -1 after a positioned diagnostic. */
+int iso__sweep_read_path(iso_pctx *c, const ynode *at, const char *path,
+                         const iso_problem *base, param *p);
+/* The column name of target t (malloc'd), or NULL out of memory. */
+char *iso__sweep_target_name(const iso_sweep *s, const target *t);
 
 #endif
