@@ -77,6 +77,7 @@ add_library(isolayout
   src/util/status.c
   src/util/outdir.c
   src/core/model.c
+  src/core/mount.c
   src/core/modal.c
   src/core/modal_update.c
   src/core/response.c
@@ -88,6 +89,7 @@ add_library(isolayout
   src/io/yaml.c
   src/io/problem_read.c
   src/io/problem.c
+  src/io/mount_read.c
   src/io/environment_read.c
   src/io/design_read.c
   src/io/problem_write.c

@@ -47,12 +47,19 @@ typedef enum iso_dof {
   ISO_DOF_RZ
 } iso_dof;
 
-typedef enum iso_units { ISO_UNITS_IN_LBF = 0, ISO_UNITS_SI } iso_units;
+/* mm-N-kg: lengths mm, forces N, masses kg, inertias kg mm^2, stiffness
+ * N/mm.  It is solved, like in-lbf, in the consistent system its lengths
+ * and forces make: masses over a divisor of 1000 (kg -> N s^2/mm), G =
+ * 9806.65 mm/s^2; frequencies are those of the same problem in SI. */
+typedef enum iso_units { ISO_UNITS_IN_LBF = 0, ISO_UNITS_SI, ISO_UNITS_MM_N_KG } iso_units;
 
 /* The gravity divisor used for in-lbf when the file gives none. */
 #define ISO_GRAVITY_IN_LBF_DEFAULT 386.089
 /* Standard gravity in m/s^2 (the "G" of SI environments). */
 #define ISO_GRAVITY_SI 9.80665
+/* mm-N-kg: the kg -> N s^2/mm divisor and G in mm/s^2. */
+#define ISO_MASS_DIVISOR_MM 1000.0
+#define ISO_GRAVITY_MM 9806.65
 
 /* A scalar field of an isolator, as design variables and sweeps name them. */
 typedef enum iso_field {
@@ -125,6 +132,67 @@ ISO_API iso_status iso_model_set_field(iso_model *m, size_t i, iso_field f,
 ISO_API const char *iso_field_name(iso_field f);
 ISO_API iso_field iso_field_from_name(const char *name);
 
+/* ---- mount models (isolayout/model.h, src/core/mount.c) -------------------
+ * Orientation: R maps local to body axes.  By default R = Rz(rz) Ry(ry)
+ * Rx(rx) of the rotation angles; a rotation order names the three factors
+ * left to right ("xyz": R = Rx Ry Rz), the angles staying per axis.  Axes
+ * (direction cosines of the local x, y, z in the model frame, as the rows
+ * of a matrix A) give R = A^T R(angles) (angles 0 unless a design turns
+ * the isolator further).  Static stiffness: static analyses use ks, given
+ * or k / dynamic_factor; everything else uses k.  Loss factor eta: the
+ * frequency-domain analyses use k (1 + i eta). */
+typedef enum iso_rotation_order {
+  ISO_ROT_ZYX = 0, /* R = Rz Ry Rx, the default */
+  ISO_ROT_ZXY,
+  ISO_ROT_YXZ,
+  ISO_ROT_YZX,
+  ISO_ROT_XZY,
+  ISO_ROT_XYZ,
+  ISO_ROT_ORDER_COUNT
+} iso_rotation_order;
+
+/* The largest deviation |A A^T - I| (entrywise) of axes that are
+ * orthonormalized rather than refused. */
+#define ISO_AXES_TOLERANCE 1e-3
+
+/* "zyx", ...; "?" for an unknown order. */
+ISO_API const char *iso_rotation_order_name(iso_rotation_order o);
+/* Case-insensitive; ISO_ROT_ORDER_COUNT for an unknown name. */
+ISO_API iso_rotation_order iso_rotation_order_from_name(const char *name);
+ISO_API iso_status iso_model_set_rotation_order(iso_model *m, size_t i,
+                                                iso_rotation_order order);
+ISO_API iso_rotation_order iso_model_rotation_order(const iso_model *m, size_t i);
+/* Sets isolator i's axes (rows: local x, y, z in the model frame).  A
+ * within tol of orthonormal (max |A A^T - I| <= tol) is replaced by the
+ * nearest orthonormal matrix; beyond it, or left-handed (det A < 0), the
+ * call fails with ISO_ERANGE.  OUT: *deviation (may be NULL), the
+ * max |A A^T - I| found.  NULL axes clears them. */
+ISO_API iso_status iso_model_set_isolator_axes(iso_model *m, size_t i, const double axes[3][3],
+                                               double tol, double *deviation);
+/* 1 and OUT: axes when isolator i has axes, else 0. */
+ISO_API int iso_model_get_isolator_axes(const iso_model *m, size_t i, double axes[3][3]);
+/* The local->body rotation R of isolator i (its columns are the local axes). */
+ISO_API void iso_model_isolator_rotation(const iso_model *m, size_t i, double R[3][3]);
+/* Static stiffness of isolator i: ks (along local axes, >= 0) or, with ks
+ * NULL, dynamic_factor >= 1 (ks = k / factor); ks NULL and factor 0 clear it. */
+ISO_API iso_status iso_model_set_isolator_static(iso_model *m, size_t i, const double ks[3],
+                                                 double dynamic_factor);
+/* OUT: ks[3] (the static stiffness in use), *has_ks, *dynamic_factor (0 if
+ * none); pointers may be NULL. */
+ISO_API void iso_model_get_isolator_static(const iso_model *m, size_t i, double ks[3],
+                                           int *has_ks, double *dynamic_factor);
+/* Hysteretic loss factor eta >= 0 of isolator i (0: none). */
+ISO_API iso_status iso_model_set_isolator_loss_factor(iso_model *m, size_t i, double eta);
+ISO_API double iso_model_isolator_loss_factor(const iso_model *m, size_t i);
+/* 1 when any isolator has a loss factor > 0. */
+ISO_API int iso_model_has_loss(const iso_model *m);
+/* 1 when any isolator has a static stiffness of its own. */
+ISO_API int iso_model_has_static(const iso_model *m);
+/* Static stiffness matrix (K of the ks); K itself when no isolator has one. */
+ISO_API void iso_model_static_stiffness_matrix(const iso_model *m, double K[6][6]);
+/* The hysteretic matrix sum_i eta_i K_i (K_i isolator i's share of K). */
+ISO_API void iso_model_loss_matrix(const iso_model *m, double K[6][6]);
+
 /* ---- damping ------------------------------------------------------------- */
 /* Modal damping ratios, one per mode in ascending frequency, in [0, 1). */
 ISO_API iso_status iso_model_set_damping(iso_model *m, const double zeta[6]);
@@ -139,11 +207,14 @@ ISO_API void iso_model_stiffness_matrix(const iso_model *m, double K[6][6]);
 ISO_API const char *iso_dof_name(int dof); /* "x" ... "rz" */
 /* ISO_NDOF for an unknown name. */
 ISO_API int iso_dof_from_name(const char *name);
-ISO_API const char *iso_units_name(iso_units u);          /* "in-lbf" | "SI" */
-ISO_API const char *iso_units_length(iso_units u);        /* "in" | "m" */
-ISO_API const char *iso_units_force(iso_units u);         /* "lbf" | "N" */
-ISO_API const char *iso_units_mass(iso_units u);          /* "lbm" | "kg" */
-ISO_API const char *iso_units_mass_consistent(iso_units u); /* "lbf s^2/in" | "kg" */
+ISO_API const char *iso_units_name(iso_units u);          /* "in-lbf" | "SI" | "mm-N-kg" */
+ISO_API const char *iso_units_length(iso_units u);        /* "in" | "m" | "mm" */
+ISO_API const char *iso_units_force(iso_units u);         /* "lbf" | "N" | "N" */
+ISO_API const char *iso_units_mass(iso_units u);          /* "lbm" | "kg" | "kg" */
+/* "lbf s^2/in" | "kg" | "N s^2/mm" */
+ISO_API const char *iso_units_mass_consistent(iso_units u);
+/* The units named name (case-insensitive), or -1 when none is. */
+ISO_API int iso_units_from_name(const char *name);
 
 #ifdef __cplusplus
 }

@@ -21,13 +21,30 @@ typedef struct frf_opts {
   int csv, json;
 } frf_opts;
 
+/* A refined peak of one channel. */
+typedef struct frf_peak {
+  size_t chan;
+  double f_hz, mag; /* golden-section maximum of |T| */
+} frf_peak;
+
 /* Output channel c: 0..5 CG DOFs, then 3 translations per point. */
 typedef struct frf_data {
   size_t n_freq, n_chan;
   double *f;   /* [n_freq] */
   double *mag; /* [n_chan][n_freq] */
   double *ph;  /* [n_chan][n_freq], degrees */
+  size_t n_peak;
+  frf_peak *peak; /* [n_peak] */
 } frf_data;
+
+/* What T needs: the modes, zeta and, with loss factors, the hysteretic H. */
+typedef struct frf_ctx {
+  const frf_opts *o;
+  const iso_modes *r;
+  const double *zeta;
+  const double (*H)[6]; /* NULL without loss factors */
+  double cg[3];
+} frf_ctx;
 
 static int parse_opts(int argc, char **argv, frf_opts *o)
 {
@@ -91,6 +108,88 @@ static void data_free(frf_data *d)
   free(d->f);
   free(d->mag);
   free(d->ph);
+  free(d->peak);
+}
+
+/* T of the six CG DOFs and of the points at f; OUT re[n_chan], im[n_chan]. */
+static iso_status channels_at(const frf_ctx *x, double f, double *re, double *im)
+{
+  iso_status st = x->H ? iso_transmissibility_loss(x->r, x->zeta, x->H, x->o->input, f, re, im)
+                       : iso_transmissibility(x->r, x->zeta, x->o->input, f, re, im);
+  if (st)
+    return st;
+  for (size_t p = 0; p < x->o->n_at; p++) {
+    double off[3] = {x->o->at[p][0] - x->cg[0], x->o->at[p][1] - x->cg[1],
+                     x->o->at[p][2] - x->cg[2]};
+    iso_point_motion(re, off, re + 6 + 3 * p);
+    iso_point_motion(im, off, im + 6 + 3 * p);
+  }
+  return ISO_OK;
+}
+
+static double chan_mag(const frf_ctx *x, size_t c, double f)
+{
+  double re[6 + 3 * MAX_POINTS], im[6 + 3 * MAX_POINTS];
+  if (channels_at(x, f, re, im))
+    return NAN;
+  return hypot(re[c], im[c]);
+}
+
+/* The maximum of |T_c| in [a, b] by golden-section search, starting from
+ * the grid's best value top at ft. */
+static void refine_peak(const frf_ctx *x, size_t c, double a, double b, double ft, double top,
+                        frf_peak *pk)
+{
+  const double g = 0.6180339887498949;
+  double x1 = b - g * (b - a), x2 = a + g * (b - a);
+  double f1 = chan_mag(x, c, x1), f2 = chan_mag(x, c, x2);
+  for (int it = 0; it < 200 && b - a > 1e-12 * b && isfinite(f1) && isfinite(f2); it++) {
+    if (f1 > f2) {
+      b = x2, x2 = x1, f2 = f1, x1 = b - g * (b - a);
+      f1 = chan_mag(x, c, x1);
+    } else {
+      a = x1, x1 = x2, f1 = f2, x2 = a + g * (b - a);
+      f2 = chan_mag(x, c, x2);
+    }
+  }
+  pk->chan = c;
+  pk->f_hz = ft;
+  pk->mag = top;
+  if (isfinite(f1) && isfinite(f2) && (f1 > top || f2 > top)) {
+    pk->f_hz = f1 > f2 ? x1 : x2;
+    pk->mag = f1 > f2 ? f1 : f2;
+  }
+}
+
+/* Peaks: interior local maxima of the sampled magnitude, above 1e-6 of the
+ * channel's largest value (smaller ones are rounding noise), each refined
+ * between its grid neighbours.  CLI_OK or CLI_FAILED (out of memory). */
+static int find_peaks(const frf_ctx *x, frf_data *d)
+{
+  size_t cap = 0;
+  for (size_t c = 0; c < d->n_chan; c++) {
+    const double *m = d->mag + c * d->n_freq;
+    double top = 0;
+    for (size_t i = 0; i < d->n_freq; i++)
+      if (m[i] > top)
+        top = m[i];
+    for (size_t i = 1; i + 1 < d->n_freq; i++) {
+      if (!(m[i] > m[i - 1] && m[i] >= m[i + 1] && m[i] > 1e-6 * top))
+        continue;
+      if (d->n_peak == cap) {
+        size_t nc = cap ? 2 * cap : 16;
+        frf_peak *np = realloc(d->peak, nc * sizeof *np);
+        if (!np) {
+          fprintf(stderr, "isolayout frf: error: out of memory\n");
+          return CLI_FAILED;
+        }
+        d->peak = np;
+        cap = nc;
+      }
+      refine_peak(x, c, d->f[i - 1], d->f[i + 1], d->f[i], m[i], &d->peak[d->n_peak++]);
+    }
+  }
+  return CLI_OK;
 }
 
 static void chan_name(size_t c, char *buf, size_t n);
@@ -98,8 +197,7 @@ static void chan_name(size_t c, char *buf, size_t n);
 /* The grid and every channel; CLI_OK, or the exit status after the message
  * (out of memory, or a value that is not finite: never printed as a
  * result). */
-static int compute(const frf_opts *o, const iso_model *m, const iso_modes *r,
-                   const double zeta[6], frf_data *d)
+static int compute(const frf_opts *o, const frf_ctx *x, frf_data *d)
 {
   d->n_freq = o->points;
   d->n_chan = 6 + 3 * o->n_at;
@@ -110,8 +208,6 @@ static int compute(const frf_opts *o, const iso_model *m, const iso_modes *r,
     fprintf(stderr, "isolayout frf: error: out of memory\n");
     return CLI_FAILED;
   }
-  double cg[3];
-  iso_model_get_cg(m, cg);
   /* A range wider than DBL_MAX (1e-3 to 1e306 Hz) is stepped in ln f. */
   double ratio = o->fmax / o->fmin;
   int wide = !(ratio <= DBL_MAX);
@@ -124,8 +220,8 @@ static int compute(const frf_opts *o, const iso_model *m, const iso_modes *r,
     if (i == d->n_freq - 1 || !(f <= o->fmax))
       f = o->fmax;
     d->f[i] = f;
-    double re[6], im[6];
-    iso_status st = iso_transmissibility(r, zeta, o->input, f, re, im);
+    double re[6 + 3 * MAX_POINTS], im[6 + 3 * MAX_POINTS];
+    iso_status st = channels_at(x, f, re, im);
     if (st) {
       fprintf(stderr, "%s:1:1: error: the transmissibility at %g Hz: %s%s\n", o->path, f,
               iso_strerror(st),
@@ -133,20 +229,9 @@ static int compute(const frf_opts *o, const iso_model *m, const iso_modes *r,
                                    : "");
       return CLI_FAILED;
     }
-    for (size_t c = 0; c < 6; c++) {
+    for (size_t c = 0; c < d->n_chan; c++) {
       d->mag[c * d->n_freq + i] = hypot(re[c], im[c]);
       d->ph[c * d->n_freq + i] = atan2(im[c], re[c]) * 180.0 / 3.14159265358979323846;
-    }
-    for (size_t p = 0; p < o->n_at; p++) {
-      double off[3] = {o->at[p][0] - cg[0], o->at[p][1] - cg[1], o->at[p][2] - cg[2]};
-      double pr[3], pi[3];
-      iso_point_motion(re, off, pr);
-      iso_point_motion(im, off, pi);
-      for (size_t k = 0; k < 3; k++) {
-        size_t c = 6 + 3 * p + k;
-        d->mag[c * d->n_freq + i] = hypot(pr[k], pi[k]);
-        d->ph[c * d->n_freq + i] = atan2(pi[k], pr[k]) * 180.0 / 3.14159265358979323846;
-      }
     }
     for (size_t c = 0; c < d->n_chan; c++)
       if (!isfinite(d->mag[c * d->n_freq + i]) || !isfinite(d->ph[c * d->n_freq + i])) {
@@ -159,7 +244,7 @@ static int compute(const frf_opts *o, const iso_model *m, const iso_modes *r,
         return CLI_FAILED;
       }
   }
-  return CLI_OK;
+  return find_peaks(x, d);
 }
 
 static void chan_name(size_t c, char *buf, size_t n)
@@ -170,28 +255,15 @@ static void chan_name(size_t c, char *buf, size_t n)
     snprintf(buf, n, "p%zu_%s", (c - 6) / 3 + 1, iso_dof_name((int)((c - 6) % 3)));
 }
 
-/* Peaks: interior local maxima of the sampled magnitude, above 1e-6 of the
- * channel's largest value (smaller ones are rounding noise). */
+/* The refined peaks, 5 significant digits. */
 static void print_peaks(const frf_data *d)
 {
-  printf("\nPeaks (local maxima of |T| on the frequency grid)\n");
+  printf("\nPeaks (local maxima of |T|, refined by golden-section search)\n");
   printf("%10s %12s %14s\n", "output", "f (Hz)", "|T|");
-  for (size_t c = 0; c < d->n_chan; c++) {
-    const double *m = d->mag + c * d->n_freq;
-    double top = 0;
-    for (size_t i = 0; i < d->n_freq; i++)
-      if (m[i] > top)
-        top = m[i];
+  for (size_t k = 0; k < d->n_peak; k++) {
     char name[32];
-    chan_name(c, name, sizeof name);
-    for (size_t i = 1; i + 1 < d->n_freq; i++)
-      if (m[i] > m[i - 1] && m[i] >= m[i + 1] && m[i] > 1e-6 * top) {
-        /* 4 decimals, or %g once that would pass the column (f > 1e6 Hz). */
-        if (d->f[i] < 1e6)
-          printf("%10s %12.4f %14.6g\n", name, d->f[i], m[i]);
-        else
-          printf("%10s %12.7g %14.6g\n", name, d->f[i], m[i]);
-      }
+    chan_name(d->peak[k].chan, name, sizeof name);
+    printf("%10s %12.5g %14.5g\n", name, d->peak[k].f_hz, d->peak[k].mag);
   }
 }
 
@@ -268,6 +340,15 @@ static void print_json(const frf_opts *o, const iso_model *m, const frf_data *d)
     }
     printf("}");
   }
+  printf("], \"peaks\": [");
+  for (size_t k = 0; k < d->n_peak; k++) {
+    char name[32];
+    chan_name(d->peak[k].chan, name, sizeof name);
+    printf("%s{\"output\": ", k ? ", " : "");
+    cli_json_string(stdout, name);
+    printf(", \"frequency_hz\": %.17g, \"transmissibility\": %.17g}", d->peak[k].f_hz,
+           d->peak[k].mag);
+  }
   printf("]}\n");
 }
 
@@ -282,7 +363,8 @@ int cmd_frf(int argc, char **argv)
     return CLI_BAD_INPUT;
   const iso_model *m = iso_problem_model(p);
   double zeta[6];
-  frf_data d = {0, 0, NULL, NULL, NULL};
+  frf_data d = {0, 0, NULL, NULL, NULL, 0, NULL};
+  double H[6][6];
   iso_modal_work *w = NULL;
   iso_modes r;
   if (iso_model_get_damping(m, zeta) != ISO_OK) {
@@ -302,7 +384,11 @@ int cmd_frf(int argc, char **argv)
     goto done;
   }
   cli_warn_rigid(o.path, &r);
-  if ((rc = compute(&o, m, &r, zeta, &d)) != CLI_OK)
+  frf_ctx x = {&o, &r, zeta, NULL, {0, 0, 0}};
+  iso_model_get_cg(m, x.cg);
+  if (iso_modes_loss_matrix(m, &r, H))
+    x.H = (const double(*)[6])H;
+  if ((rc = compute(&o, &x, &d)) != CLI_OK)
     goto done;
   if (o.csv)
     print_csv(&d);

@@ -43,6 +43,7 @@
 #include <lapacke.h>
 
 #include "env_int.h"
+#include "isolayout/response.h"
 #include "model_int.h"
 
 #define PI 3.14159265358979323846
@@ -107,7 +108,7 @@ static void isolator_outputs(const iso_model *m, const iso_modes *md, output *o)
     const iso_mount *mt = &m->iso[i];
     double r[3] = {mt->pos[0] - m->cg[0], mt->pos[1] - m->cg[1], mt->pos[2] - m->cg[2]};
     double R[3][3];
-    iso__rotation(mt->rot, R);
+    iso__mount_rotation(mt, R);
     for (int l = 0; l < 3; l++) {
       double u[3] = {R[0][l], R[1][l], R[2][l]};
       output *ol = &o[3 * i + (size_t)l];
@@ -145,6 +146,32 @@ static output *make_outputs(const iso_model *m, const iso_modes *md, const doubl
   return o;
 }
 
+/* The damping of an analysis: the modal viscous ratios, and with loss
+ * factors the hysteretic H = Phi^T K_eta Phi (response.h).  grid[] are
+ * the ratios the frequency grids, windows and undamped-mode checks use:
+ * zeta_j plus the mode's equivalent H_jj / (2 lambda_j) (eta / 2 of an
+ * SDOF); zeta itself without loss factors. */
+typedef struct damp {
+  double zeta[6], grid[6];
+  int has_loss;
+  double H[6][6];
+} damp;
+
+static void damp_of(const iso_model *m, const iso_modes *md, const double zeta[6], damp *z)
+{
+  static const double none[6] = {0, 0, 0, 0, 0, 0};
+  if (!zeta) /* static analyses need no damping */
+    zeta = none;
+  memcpy(z->zeta, zeta, sizeof z->zeta);
+  memcpy(z->grid, zeta, sizeof z->grid);
+  z->has_loss = iso_modes_loss_matrix(m, md, z->H);
+  if (!z->has_loss)
+    return;
+  for (int j = 0; j < 6; j++)
+    if (md->lambda[j] > 0 && z->H[j][j] > 0)
+      z->grid[j] = zeta[j] + z->H[j][j] / (2 * md->lambda[j]);
+}
+
 /* Gamma_jd H_j at w for every mode: the acceleration factor w^2 / D_j
  * (ha) and the displacement factor -1 / D_j (hd), both times Gamma_jd. */
 typedef struct modal_factors {
@@ -154,18 +181,38 @@ typedef struct modal_factors {
 /* What the factors need of the modes, computed once per solution. */
 typedef struct modal_consts {
   double lam[6], c2[6], g[6]; /* w_j^2, 2 zeta_j w_j, Gamma_jd */
+  const double (*H)[6];       /* hysteretic H, or NULL */
 } modal_consts;
 
-static void modal_consts_of(const iso_modes *md, const double zeta[6], int d, modal_consts *mc)
+static void modal_consts_of(const iso_modes *md, const damp *z, int d, modal_consts *mc)
 {
   for (int j = 0; j < 6; j++) {
     mc->lam[j] = md->lambda[j];
-    mc->c2[j] = 2.0 * zeta[j] * sqrt(md->lambda[j]);
+    mc->c2[j] = 2.0 * z->zeta[j] * sqrt(md->lambda[j]);
     mc->g[j] = md->participation[j][d];
   }
+  mc->H = z->has_loss ? (const double(*)[6])z->H : NULL;
 }
 
+static void factors_modal(const modal_consts *mc, double w, modal_factors *mf);
+
+/* With loss factors: the exact complex solve of the modal equations
+ * (response.h), q = -A^-1 Gamma_d; the modal formula where A is singular
+ * (a rigid-body mode at w = 0). */
 static void factors_fast(const modal_consts *mc, double w, modal_factors *mf)
+{
+  if (mc->H && w > 0 && iso_modal_loss_solve(mc->lam, mc->c2, mc->H, mc->g, w, mf->dr, mf->di) == 0) {
+    double w2 = w * w;
+    for (int j = 0; j < 6; j++) {
+      mf->ar[j] = -w2 * mf->dr[j];
+      mf->ai[j] = -w2 * mf->di[j];
+    }
+    return;
+  }
+  factors_modal(mc, w, mf);
+}
+
+static void factors_modal(const modal_consts *mc, double w, modal_factors *mf)
 {
   double w2 = w * w;
   for (int j = 0; j < 6; j++) {
@@ -217,11 +264,11 @@ static void factors_fast(const modal_consts *mc, double w, modal_factors *mf)
   }
 }
 
-static void factors_at(const iso_modes *md, const double zeta[6], int d, double w,
+static void factors_at(const iso_modes *md, const damp *z, int d, double w,
                        modal_factors *mf)
 {
   modal_consts mc;
-  modal_consts_of(md, zeta, d, &mc);
+  modal_consts_of(md, z, d, &mc);
   factors_fast(&mc, w, mf);
 }
 
@@ -356,15 +403,15 @@ static iso_status psd_nodes(const iso_model *m, const iso_modes *md, const doubl
 /* Mean squares of the outputs (per G^2 of input, i.e. in output units^2
  * when multiplied by G_len^2 for physical outputs). */
 static iso_status psd_mean_squares(const iso_model *m, const iso_modes *md,
-                                   const double zeta[6], const iso_environment *env,
+                                   const damp *z, const iso_environment *env,
                                    const output *o, size_t n_out, double *ms, psd_plan *plan)
 {
-  iso_status st = psd_nodes(m, md, zeta, env, plan);
+  iso_status st = psd_nodes(m, md, z->grid, env, plan);
   if (st)
     return st;
   memset(ms, 0, n_out * sizeof *ms);
   modal_consts mc;
-  modal_consts_of(md, zeta, env->axis, &mc);
+  modal_consts_of(md, z, env->axis, &mc);
   for (size_t k = 0; k < plan->n_nodes; k++) {
     modal_factors mf;
     factors_fast(&mc, 2 * PI * plan->f[k], &mf);
@@ -603,7 +650,12 @@ static iso_status static_deflection(const iso_model *m, const iso_modes *md,
                             "no static equilibrium",
                             md->n_rigid, md->n_rigid > 1 ? "s" : "");
   double K[36], F[6] = {0, 0, 0, 0, 0, 0};
-  memcpy(K, md->stiffness, sizeof K);
+  /* The static stiffness (static_stiffness, dynamic_factor) where the
+   * isolators give one; the modes' K otherwise (the same bits as before). */
+  if (iso_model_has_static(m))
+    iso_model_static_stiffness_matrix(m, (double(*)[6])K);
+  else
+    memcpy(K, md->stiffness, sizeof K);
   for (int a = 0; a < 3; a++) {
     F[a] = md->mass[a][a] * env->load_g[a] * g_len;
     if (!isfinite(F[a]))
@@ -623,11 +675,11 @@ static iso_status static_deflection(const iso_model *m, const iso_modes *md,
 /* ---- sine ---------------------------------------------------------------- */
 
 /* |Y| of output o at f_hz (per unit base acceleration). */
-static double amplitude_at(const iso_modes *md, const double zeta[6], int d, const output *o,
+static double amplitude_at(const iso_modes *md, const damp *z, int d, const output *o,
                            double f_hz)
 {
   modal_factors mf;
-  factors_at(md, zeta, d, 2 * PI * f_hz, &mf);
+  factors_at(md, z, d, 2 * PI * f_hz, &mf);
   double re, im;
   output_at(o, &mf, d, &re, &im);
   return hypot(re, im);
@@ -661,13 +713,13 @@ static size_t sine_grid(const iso_modes *md, const double zeta[6], double fa, do
 
 /* Largest |Y| over [fa, fb]: grid maximum, then golden-section search on
  * the bracket around it. */
-static double sweep_peak(const iso_modes *md, const double zeta[6], int d, const output *o,
+static double sweep_peak(const iso_modes *md, const damp *z, int d, const output *o,
                          const double *g, size_t n)
 {
   size_t best = 0;
   double top = -1;
   for (size_t k = 0; k < n; k++) {
-    double v = amplitude_at(md, zeta, d, o, g[k]);
+    double v = amplitude_at(md, z, d, o, g[k]);
     if (isnan(v))
       return v; /* seen, not skipped: the caller's check reports it */
     if (v > top) {
@@ -680,20 +732,20 @@ static double sweep_peak(const iso_modes *md, const double zeta[6], int d, const
   double a = g[best - 1], b = g[best + 1];
   const double r = 0.6180339887498949;
   double x1 = b - r * (b - a), x2 = a + r * (b - a);
-  double f1 = amplitude_at(md, zeta, d, o, x1), f2 = amplitude_at(md, zeta, d, o, x2);
+  double f1 = amplitude_at(md, z, d, o, x1), f2 = amplitude_at(md, z, d, o, x2);
   for (int it = 0; it < 60 && b - a > 1e-13 * b; it++) {
     if (f1 > f2) {
       b = x2;
       x2 = x1;
       f2 = f1;
       x1 = b - r * (b - a);
-      f1 = amplitude_at(md, zeta, d, o, x1);
+      f1 = amplitude_at(md, z, d, o, x1);
     } else {
       a = x1;
       x1 = x2;
       f1 = f2;
       x2 = a + r * (b - a);
-      f2 = amplitude_at(md, zeta, d, o, x2);
+      f2 = amplitude_at(md, z, d, o, x2);
     }
   }
   if (isnan(f1) || isnan(f2))
@@ -819,6 +871,17 @@ static double series_peak(const double *y, size_t n, size_t *at)
 
 /* sqrt(f0^2 + f1^2 + f2^2) as the analyses write it, with a norm scaled by
  * the largest term when the squares overflow. */
+/* The stiffness that turns a deflection into a load: the static one for a
+ * static environment, k otherwise. */
+static double spring_rate(const iso_mount *mt, const iso_environment *env, int l)
+{
+  if (env->kind != ISO_ENV_STATIC)
+    return mt->k[l];
+  double ks[3];
+  iso__mount_static_k(mt, ks);
+  return ks[l];
+}
+
 static double force_norm(const double f[3])
 {
   double fsq = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
@@ -834,7 +897,7 @@ static double force_norm(const double f[3])
 /* Physical values of n_out outputs under env (see the header comment for
  * their meaning per kind).  Buffers in ws grow as needed and are kept. */
 static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
-                             const double zeta[6], const iso_environment *env, const output *o,
+                             const damp *z, const iso_environment *env, const output *o,
                              size_t n_out, double *val)
 {
   const double g_len = iso_model_g(m);
@@ -842,7 +905,7 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
   iso_status st;
   switch (env->kind) {
   case ISO_ENV_PSD:
-    if ((st = psd_mean_squares(m, md, zeta, env, o, n_out, val, &ws->plan)))
+    if ((st = psd_mean_squares(m, md, z, env, o, n_out, val, &ws->plan)))
       return st;
     for (size_t i = 0; i < n_out; i++)
       val[i] = sqrt(val[i]) * output_scale(&o[i], g_len);
@@ -866,14 +929,14 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
         return ISO_ENOMEM;
     }
     if (ws->q_env != env || ws->q_stamp != ws->stamp) {
-      iso__modal_transient(md, zeta, d, ws->in.t, ws->in.a, n, ws->q, ws->qd);
+      iso__modal_transient(md, z->zeta, d, ws->in.t, ws->in.a, n, ws->q, ws->qd);
       ws->q_env = env;
       ws->q_stamp = ws->stamp;
     }
     if (series_buffer(ws, n))
       return ISO_ENOMEM;
     for (size_t i = 0; i < n_out; i++) {
-      transient_series(md, zeta, &o[i], ws->q, ws->qd, n, ws->y);
+      transient_series(md, z->zeta, &o[i], ws->q, ws->qd, n, ws->y);
       const double *y = ws->y;
       size_t at;
       double peak = series_peak(y, n, &at);
@@ -901,21 +964,21 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
     double A = env->amplitude_g;
     if (env->sweep) {
       for (int j = 0; j < 6; j++)
-        if (zeta[j] <= 0 && md->freq_hz[j] >= env->f_hz[0] && md->freq_hz[j] <= env->f_hz[1])
+        if (z->grid[j] <= 0 && md->freq_hz[j] >= env->f_hz[0] && md->freq_hz[j] <= env->f_hz[1])
           return iso__model_error(m, ISO_EINVAL,
                                   "mode %d (%.6g Hz) is undamped and inside the sweep "
                                   "(%g to %g Hz): its response is infinite",
                                   j + 1, md->freq_hz[j], env->f_hz[0], env->f_hz[1]);
       if (!ws->grid && !(ws->grid = malloc(SINE_GRID_CAP * sizeof *ws->grid)))
         return ISO_ENOMEM;
-      size_t ng = sine_grid(md, zeta, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
+      size_t ng = sine_grid(md, z->grid, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
       for (size_t i = 0; i < n_out; i++)
-        val[i] = A * sweep_peak(md, zeta, d, &o[i], ws->grid, ng) * output_scale(&o[i], g_len);
+        val[i] = A * sweep_peak(md, z, d, &o[i], ws->grid, ng) * output_scale(&o[i], g_len);
     } else {
       for (size_t i = 0; i < n_out; i++) {
         double top = 0;
         for (size_t k = 0; k < env->n; k++) {
-          double v = amplitude_at(md, zeta, d, &o[i], env->f_hz[k]);
+          double v = amplitude_at(md, z, d, &o[i], env->f_hz[k]);
           top = v > top || isnan(v) ? v : top;
           if (isnan(top))
             break;
@@ -980,7 +1043,9 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
   } else if (qr->what != ISO_EQ_CG) {
     isolator_outputs(m, md, o);
   }
-  if ((st = env_values(ws, m, md, zeta, env, o, n, ws->val)))
+  damp z;
+  damp_of(m, md, zeta, &z);
+  if ((st = env_values(ws, m, md, &z, env, o, n, ws->val)))
     return st;
   const double *v = ws->val;
   double best = 0;
@@ -1003,7 +1068,7 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
       for (int l = 0; l < 3; l++) {
         double dl = v[3 * i + (size_t)l];
         dmax = fabs(dl) > dmax ? fabs(dl) : dmax;
-        f[l] = mt->k[l] * dl;
+        f[l] = spring_rate(mt, env, l) * dl;
       }
       double q = qr->what == ISO_EQ_DEFLECTION ? dmax
                  : qr->what == ISO_EQ_SWAY     ? (mt->sway_space > 0 ? sigma * dmax / mt->sway_space : 0)
@@ -1058,7 +1123,7 @@ static iso_status fill_result(const iso_model *m, const iso_environment *env, co
     double dmax = 0;
     for (int l = 0; l < 3; l++) {
       r->deflection[l] = val[6 + 3 * n_pts + 3 * i + (size_t)l];
-      r->force[l] = mt->k[l] * r->deflection[l];
+      r->force[l] = spring_rate(mt, env, l) * r->deflection[l];
       if (!isfinite(r->force[l]))
         return iso__model_error(m, ISO_ENONFINITE,
                                 "the force of isolator %s along its local %c axis is not "
@@ -1105,7 +1170,7 @@ static iso_status alloc_curves(iso_env_result *res, size_t n)
 
 /* The curves of the CG outputs o[0..5] (see environment.h). */
 static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
-                             const double zeta[6], const iso_environment *env, const output *o,
+                             const damp *z, const iso_environment *env, const output *o,
                              iso_env_result *res)
 {
   const double g_len = iso_model_g(m);
@@ -1129,7 +1194,7 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
       if (!(S <= DBL_MAX)) /* (f/f_s)^alpha alone overflows: in logs */
         S = exp(log(env->value[s]) + alpha * log_ratio(f, env->f_hz[s]));
       modal_factors mf;
-      factors_at(md, zeta, d, 2 * PI * f, &mf);
+      factors_at(md, z, d, 2 * PI * f, &mf);
       res->curve_x[k] = f;
       res->curve_input[k] = S;
       for (int c = 0; c < 6; c++) {
@@ -1152,7 +1217,7 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
       res->curve_x[k] = f;
       res->curve_input[k] = env->amplitude_g;
       for (int c = 0; c < 6; c++)
-        res->curve[c][k] = env->amplitude_g * amplitude_at(md, zeta, d, &o[c], f) *
+        res->curve[c][k] = env->amplitude_g * amplitude_at(md, z, d, &o[c], f) *
                            output_scale(&o[c], g_len);
     }
   } else if (env->kind == ISO_ENV_HALF_SINE || env->kind == ISO_ENV_TIME_HISTORY) {
@@ -1169,7 +1234,7 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
       res->curve_input[c] = ws->in.a[k] / g_len;
     }
     for (int dof = 0; dof < 6; dof++) {
-      transient_series(md, zeta, &o[dof], ws->q, ws->qd, n, ws->y);
+      transient_series(md, z->zeta, &o[dof], ws->q, ws->qd, n, ws->y);
       for (size_t k = 0, c = 0; k < n; k += stride, c++)
         res->curve[dof][c] = dof < 3 ? ws->y[k] / g_len : ws->y[k];
     }
@@ -1209,9 +1274,11 @@ iso_status iso_env_analyze(const iso_model *m, const iso_modes *md, const double
   res->point = calloc(n_points ? n_points : 1, sizeof *res->point);
   res->iso = calloc(m->n_iso ? m->n_iso : 1, sizeof *res->iso);
   iso_status st = ISO_ENOMEM;
+  damp z;
+  damp_of(m, md, zeta, &z);
   if (ws && o && val && res->point && res->iso &&
-      (st = env_values(ws, m, md, zeta, env, o, n_out, val)) == ISO_OK &&
-      (st = env_curves(ws, m, md, zeta, env, o, res)) == ISO_OK)
+      (st = env_values(ws, m, md, &z, env, o, n_out, val)) == ISO_OK &&
+      (st = env_curves(ws, m, md, &z, env, o, res)) == ISO_OK)
     st = fill_result(m, env, val, n_points, res);
   free(o);
   free(val);

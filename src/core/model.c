@@ -8,6 +8,7 @@
  * u = x + c ry - b rz, v = y + a rz - c rx, w = z + b rx - a ry) and
  * kb = R diag(k) R^T its stiffness in body axes.
  */
+#include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -72,14 +73,14 @@ void iso__rotation(const double deg[3], double R[3][3])
  * unrotated isolator carries no rounding from cos(0) and sin(0). */
 void iso__mount_refresh(iso_mount *mt)
 {
-  if (mt->rot[0] == 0 && mt->rot[1] == 0 && mt->rot[2] == 0) {
+  if (!mt->has_axes && mt->rot[0] == 0 && mt->rot[1] == 0 && mt->rot[2] == 0) {
     memset(mt->kb, 0, sizeof mt->kb);
     for (int i = 0; i < 3; i++)
       mt->kb[i][i] = mt->k[i];
     return;
   }
   double R[3][3];
-  iso__rotation(mt->rot, R);
+  iso__mount_rotation(mt, R);
   for (int i = 0; i < 3; i++)
     for (int j = 0; j < 3; j++) {
       double s = 0;
@@ -95,7 +96,9 @@ iso_model *iso_model_new(iso_units units)
   if (!m)
     return NULL;
   m->units = units;
-  m->gravity = units == ISO_UNITS_SI ? 1.0 : ISO_GRAVITY_IN_LBF_DEFAULT;
+  m->gravity = units == ISO_UNITS_SI        ? 1.0
+               : units == ISO_UNITS_MM_N_KG ? ISO_MASS_DIVISOR_MM
+                                            : ISO_GRAVITY_IN_LBF_DEFAULT;
   return m;
 }
 
@@ -159,7 +162,7 @@ const char *iso_model_name(const iso_model *m) { return m->name ? m->name : ""; 
 
 iso_status iso_model_set_gravity(iso_model *m, double g)
 {
-  if (m->units == ISO_UNITS_SI)
+  if (m->units != ISO_UNITS_IN_LBF)
     return iso__model_error(m, ISO_EINVAL, "gravity applies to in-lbf units only");
   if (!isfinite(g) || g <= 0)
     return iso__model_error(m, ISO_ERANGE, "gravity must be finite and > 0, got %g", g);
@@ -171,6 +174,8 @@ double iso_model_gravity(const iso_model *m) { return m->gravity; }
 
 double iso_model_g(const iso_model *m)
 {
+  if (m->units == ISO_UNITS_MM_N_KG)
+    return ISO_GRAVITY_MM;
   return m->units == ISO_UNITS_SI ? ISO_GRAVITY_SI : m->gravity;
 }
 
@@ -284,6 +289,11 @@ iso_status iso_model_add_isolator(iso_model *m, const iso_isolator *iso)
   memcpy(mt->k, iso->stiffness, sizeof mt->k);
   memcpy(mt->rot, iso->rotation_deg, sizeof mt->rot);
   mt->rated_load = mt->sway_space = 0;
+  mt->rot_order = ISO_ROT_ZYX;
+  mt->has_axes = mt->has_ks = 0;
+  memset(mt->axes, 0, sizeof mt->axes);
+  memset(mt->ks, 0, sizeof mt->ks);
+  mt->dyn_factor = mt->loss = 0;
   iso__mount_refresh(mt);
   m->n_iso++;
   return ISO_OK;
@@ -464,11 +474,30 @@ int iso_dof_from_name(const char *name)
   return ISO_NDOF;
 }
 
-const char *iso_units_name(iso_units u) { return u == ISO_UNITS_SI ? "SI" : "in-lbf"; }
-const char *iso_units_length(iso_units u) { return u == ISO_UNITS_SI ? "m" : "in"; }
-const char *iso_units_force(iso_units u) { return u == ISO_UNITS_SI ? "N" : "lbf"; }
-const char *iso_units_mass(iso_units u) { return u == ISO_UNITS_SI ? "kg" : "lbm"; }
-const char *iso_units_mass_consistent(iso_units u)
+static const char *const unit_names[3][5] = {
+    {"in-lbf", "in", "lbf", "lbm", "lbf s^2/in"},
+    {"SI", "m", "N", "kg", "kg"},
+    {"mm-N-kg", "mm", "N", "kg", "N s^2/mm"}};
+
+static const char *unit_word(iso_units u, int w)
 {
-  return u == ISO_UNITS_SI ? "kg" : "lbf s^2/in";
+  return unit_names[u == ISO_UNITS_SI ? 1 : u == ISO_UNITS_MM_N_KG ? 2 : 0][w];
+}
+
+const char *iso_units_name(iso_units u) { return unit_word(u, 0); }
+const char *iso_units_length(iso_units u) { return unit_word(u, 1); }
+const char *iso_units_force(iso_units u) { return unit_word(u, 2); }
+const char *iso_units_mass(iso_units u) { return unit_word(u, 3); }
+const char *iso_units_mass_consistent(iso_units u) { return unit_word(u, 4); }
+
+int iso_units_from_name(const char *name)
+{
+  for (int u = 0; u < 3; u++) {
+    const char *a = unit_names[u][0], *b = name;
+    while (*a && *b && tolower((unsigned char)*a) == tolower((unsigned char)*b))
+      a++, b++;
+    if (!*a && !*b)
+      return u == 0 ? ISO_UNITS_IN_LBF : u == 1 ? ISO_UNITS_SI : ISO_UNITS_MM_N_KG;
+  }
+  return -1;
 }

@@ -12,7 +12,14 @@ typedef struct iso_mount {
   double pos[3];   /* model frame */
   double k[3];     /* local axes */
   double rot[3];   /* degrees */
+  int rot_order;   /* iso_rotation_order of rot */
+  int has_axes;    /* axes[][] given: R = axes^T R(rot) */
+  double axes[3][3]; /* rows: local x, y, z in the model frame, orthonormal */
   double kb[3][3]; /* R diag(k) R^T, body axes; kept current by setters */
+  double ks[3];    /* static stiffness along local axes, if has_ks */
+  int has_ks;      /* ks given explicitly */
+  double dyn_factor; /* k / k_static, >= 1; 0 = not given */
+  double loss;     /* hysteretic loss factor eta, >= 0 */
   double rated_load; /* force units; 0 = no limit */
   double sway_space; /* length; 0 = no limit */
 } iso_mount;
@@ -42,6 +49,10 @@ double *iso__field_slot(iso_mount *mt, iso_field f);
 
 /* R = Rz(rz) Ry(ry) Rx(rx) for angles in degrees. */
 void iso__rotation(const double deg[3], double R[3][3]);
+/* The local->body rotation of a mount: its axes, order and angles. */
+void iso__mount_rotation(const iso_mount *mt, double R[3][3]);
+/* The mount's static stiffness along its local axes. */
+void iso__mount_static_k(const iso_mount *mt, double ks[3]);
 
 /* Adds the isolator's T^T kb T, at offset r from the CG, to K. */
 void iso__add_mount_stiffness(const double kb[3][3], const double r[3],

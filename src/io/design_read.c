@@ -39,6 +39,11 @@ static int add_link(iso_pctx *c, const ynode *at, iso_var_int *v, size_t vi, cla
     return iso__pfail(c, at, "%s.%s is already driven by variable '%s'; a field can have "
                              "only one variable",
                       m->iso[iso].name, iso_field_name(f), cl->vars[cl->owner[slot] - 1].name);
+  const iso_mount *mt = &m->iso[iso];
+  if (f >= ISO_FIELD_RX && (mt->has_axes || mt->rot_order != ISO_ROT_ZYX))
+    return iso__pfail(c, at, "%s.%s: a design can turn only isolators given by rotation "
+                             "angles in the default order zyx (this one has %s)",
+                      mt->name, iso_field_name(f), mt->has_axes ? "axes" : "a rotation_order");
   cl->owner[slot] = vi + 1;
   /* links and set_text grow together, so that they always have n_links
    * entries (set_text NULL but for the first link of each entry). */

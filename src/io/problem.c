@@ -6,6 +6,7 @@
  * failure stops at the first error, fills the diagnostic with the node's
  * line and column, and frees everything built so far.
  */
+#include <ctype.h>
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
@@ -94,7 +95,7 @@ static int read_body(iso_pctx *c, const ynode *body, iso_model *m)
                       "body.mass %g is too %s to compute with: %s is %g, outside the normal "
                       "doubles (%g to %g)",
                       mass, mc > 1 ? "large" : "small",
-                      m->units == ISO_UNITS_SI ? "it" : "mass / gravity (lbf s^2/in)", mc,
+                      m->units == ISO_UNITS_SI ? "it" : m->units == ISO_UNITS_MM_N_KG ? "mass / 1000 (N s^2/mm)" : "mass / gravity (lbf s^2/in)", mc,
                       DBL_MIN, DBL_MAX);
   iso_model_set_mass(m, mass);
   if (!(n = iso__prequire(c, body, "body", "inertia")) || read_inertia(c, n, J))
@@ -122,6 +123,7 @@ typedef struct defaults {
   int has_k, has_rot, has_rated, has_sway;
   double k[3], rot[3];
   double rated_load, sway_space;
+  iso_mount_keys mount; /* axes, rotation_order, static stiffness, loss */
 } defaults;
 
 /* rated_load, sway_space: numbers >= 0 (0 = no limit). */
@@ -145,8 +147,10 @@ static int check_stiffness(iso_pctx *c, const ynode *n, const char *what, const 
 
 static int read_defaults(iso_pctx *c, const ynode *n, defaults *d)
 {
-  static const char *const keys[] = {"stiffness", "rotation", "rated_load", "sway_space", NULL};
-  if (iso__pexpect_map(c, n, "defaults") || iso__pcheck_keys(c, n, "defaults", keys))
+  static const char *const keys[] = {"stiffness",  "rotation", "rated_load",
+                                     "sway_space", ISO_MOUNT_KEYS, NULL};
+  if (iso__pexpect_map(c, n, "defaults") || iso__pcheck_keys(c, n, "defaults", keys) ||
+      iso__mount_keys_read(c, n, "defaults", &d->mount))
     return -1;
   const ynode *v;
   if ((v = iso__pget(n, "stiffness"))) {
@@ -175,8 +179,8 @@ static int read_defaults(iso_pctx *c, const ynode *n, defaults *d)
 
 static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso_model *m)
 {
-  static const char *const keys[] = {"name",       "position",   "stiffness", "rotation",
-                                     "rated_load", "sway_space", NULL};
+  static const char *const keys[] = {"name",       "position",   "stiffness",    "rotation",
+                                     "rated_load", "sway_space", ISO_MOUNT_KEYS, NULL};
   if (iso__pexpect_seq(c, list, "isolators"))
     return -1;
   if (list->n == 0)
@@ -189,7 +193,9 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
     const ynode *e = list->item[i], *v;
     char what[64];
     snprintf(what, sizeof what, "isolator %zu", i + 1);
-    if (iso__pexpect_map(c, e, what) || iso__pcheck_keys(c, e, what, keys))
+    iso_mount_keys own;
+    if (iso__pexpect_map(c, e, what) || iso__pcheck_keys(c, e, what, keys) ||
+        iso__mount_keys_read(c, e, what, &own))
       goto done;
     iso_isolator iso = {NULL, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     char name[32];
@@ -223,7 +229,7 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
     if ((v = iso__pget(e, "rotation"))) {
       if (iso__pvector(c, v, "rotation", 3, iso.rotation_deg))
         goto done;
-    } else if (d->has_rot) {
+    } else if (d->has_rot && !own.axes_node) {
       memcpy(iso.rotation_deg, d->rot, sizeof iso.rotation_deg);
     }
     double rated = d->has_rated ? d->rated_load : 0, sway = d->has_sway ? d->sway_space : 0;
@@ -239,6 +245,8 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
       iso__pfail(c, e, "%s: %s", what, iso_model_errmsg(m));
       goto done;
     }
+    if (iso__mount_keys_apply(c, &own, &d->mount, iso__pget(e, "rotation") != NULL, m, i))
+      goto done;
     refs[i].name = m->iso[i].name;
     refs[i].index = i;
   }
@@ -388,6 +396,31 @@ static int check_layout(iso_pctx *c, const ynode *root, const iso_model *m,
   return 0;
 }
 
+/* An unknown units name, with the closest known one when it is near. */
+static int unknown_units(iso_pctx *c, const ynode *n, const char *s)
+{
+  static const char *const names[] = {"in-lbf", "SI", "mm-N-kg"};
+  size_t best = 0, bd = (size_t)-1;
+  for (size_t i = 0; i < 3; i++) {
+    char low[16], in[64];
+    size_t j;
+    for (j = 0; names[i][j]; j++)
+      low[j] = (char)tolower((unsigned char)names[i][j]);
+    low[j] = '\0';
+    for (j = 0; s[j] && j < sizeof in - 1; j++)
+      in[j] = (char)tolower((unsigned char)s[j]);
+    in[j] = '\0';
+    size_t dd = iso__edit_distance(in, low);
+    if (dd < bd)
+      bd = dd, best = i;
+  }
+  if (iso__pnear(s, bd))
+    return iso__pfail(c, n, "unknown units '%.40s'; did you mean '%s'? (units are in-lbf, SI "
+                            "or mm-N-kg, in any case)", s, names[best]);
+  return iso__pfail(c, n, "units must be 'in-lbf', 'SI' or 'mm-N-kg' (in any case), got '%.40s'",
+                    s);
+}
+
 static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, iso_model **out,
                         iso_design **dout, iso_env_set **eout)
 {
@@ -405,12 +438,10 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
   if (!(n = iso__prequire(c, root, "the problem file", "units")) ||
       iso__pstring(c, n, "units", &s))
     return -1;
-  if (strcmp(s, "in-lbf") == 0)
-    units = ISO_UNITS_IN_LBF;
-  else if (strcmp(s, "SI") == 0)
-    units = ISO_UNITS_SI;
-  else
-    return iso__pfail(c, n, "units must be 'in-lbf' or 'SI', got '%.40s'", s);
+  int u = iso_units_from_name(s);
+  if (u < 0)
+    return unknown_units(c, n, s);
+  units = (iso_units)u;
 
   iso_model *m = iso_model_new(units);
   if (!m)
@@ -427,8 +458,9 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
     double g;
     if (iso__pnumber(c, n, "gravity", &g))
       goto fail;
-    if (units == ISO_UNITS_SI) {
-      iso__pfail(c, n, "gravity applies to in-lbf units only (SI masses are in kg)");
+    if (units != ISO_UNITS_IN_LBF) {
+      iso__pfail(c, n, "gravity applies to in-lbf units only (%s masses are in kg)",
+                 iso_units_name(units));
       goto fail;
     }
     if (!(g > 0)) {
@@ -439,7 +471,8 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
   }
   if (!(n = iso__prequire(c, root, "the problem file", "body")) || read_body(c, n, m))
     goto fail;
-  defaults d = {0, 0, 0, 0, {0, 0, 0}, {0, 0, 0}, 0, 0};
+  defaults d;
+  memset(&d, 0, sizeof d);
   if ((n = iso__pget(root, "defaults")) && read_defaults(c, n, &d))
     goto fail;
   if (!(n = iso__prequire(c, root, "the problem file", "isolators")) ||

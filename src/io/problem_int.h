@@ -52,6 +52,27 @@ iso_status iso__check_text(const char *text, size_t len, iso_diag *diag);
  * diagnostics). */
 void iso__diag_sanitize(iso_diag *diag);
 
+/* ---- mount-model keys (mount_read.c) ------------------------------------- */
+/* What a mapping (an isolator or defaults) says of the mount model; a NULL
+ * node means the key is absent. */
+typedef struct iso_mount_keys {
+  const ynode *at; /* the mapping */
+  const ynode *axes_node, *order_node, *ks_node, *df_node, *loss_node;
+  double axes[3][3]; /* rows: local x, y, z in the model frame */
+  int order;         /* iso_rotation_order */
+  double ks[3], df, loss;
+} iso_mount_keys;
+
+/* The keys allowed besides an isolator's other keys. */
+#define ISO_MOUNT_KEYS "axes", "rotation_order", "static_stiffness", "dynamic_factor", \
+                       "loss_factor"
+/* Reads the mount keys of map (what names it) and their conflicts. */
+int iso__mount_keys_read(iso_pctx *c, const ynode *map, const char *what, iso_mount_keys *k);
+/* Applies own over dflt to isolator i (own_rotation: the isolator gives
+ * its own rotation angles, so the default axes do not apply). */
+int iso__mount_keys_apply(iso_pctx *c, const iso_mount_keys *own, const iso_mount_keys *dflt,
+                          int own_rotation, iso_model *m, size_t i);
+
 /* Where a name was given, for the uniqueness checks of isolators and
  * environments. */
 typedef struct iso_name_ref {

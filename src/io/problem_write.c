@@ -195,6 +195,40 @@ static void write_design(FILE *f, const iso_design *d, const double *x)
           o->max_evaluations, o->max_seconds, o->seed, o->margin);
 }
 
+/* rotation (and rotation_order unless zyx), or axes: the rows of R^T, R
+ * the whole local->body rotation (axes composed with any angles). */
+static void write_orientation(FILE *f, const iso_mount *mt)
+{
+  if (!mt->has_axes) {
+    fprintf(f, ", rotation: ");
+    vec(f, mt->rot, 3);
+    if (mt->rot_order != ISO_ROT_ZYX)
+      fprintf(f, ", rotation_order: %s", iso_rotation_order_name(mt->rot_order));
+    return;
+  }
+  double R[3][3];
+  iso__mount_rotation(mt, R);
+  fprintf(f, ", axes: [");
+  for (int l = 0; l < 3; l++) {
+    double row[3] = {R[0][l], R[1][l], R[2][l]};
+    fputs(l ? ", " : "", f);
+    vec(f, row, 3);
+  }
+  fputc(']', f);
+}
+
+static void write_mount_model(FILE *f, const iso_mount *mt)
+{
+  if (mt->has_ks) {
+    fprintf(f, ", static_stiffness: ");
+    vec(f, mt->ks, 3);
+  } else if (mt->dyn_factor > 0) {
+    fprintf(f, ", dynamic_factor: %.17g", mt->dyn_factor);
+  }
+  if (mt->loss > 0)
+    fprintf(f, ", loss_factor: %.17g", mt->loss);
+}
+
 iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d, const double *x)
 {
   fprintf(f, "# Written by isolayout.\n");
@@ -222,8 +256,8 @@ iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d, c
     vec(f, mt->pos, 3);
     fprintf(f, ", stiffness: ");
     vec(f, mt->k, 3);
-    fprintf(f, ", rotation: ");
-    vec(f, mt->rot, 3);
+    write_orientation(f, mt);
+    write_mount_model(f, mt);
     if (mt->rated_load > 0)
       fprintf(f, ", rated_load: %.17g", mt->rated_load);
     if (mt->sway_space > 0)
