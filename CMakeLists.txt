@@ -78,6 +78,7 @@ add_library(isolayout
   src/util/outdir.c
   src/core/model.c
   src/core/mount.c
+  src/core/sanity.c
   src/core/modal.c
   src/core/modal_update.c
   src/core/response.c

@@ -40,6 +40,11 @@ int cli_open_outdir(const char *cmd, const char *dir, unsigned flags, iso_outdir
  * writes failed, else CLI_OK. */
 int cli_close_outdir(const char *cmd, iso_outdir *od, int ok);
 /* Warns on stderr about rigid-body (0 Hz) modes. */
+/* The plausibility warnings (iso_sanity_check) on stderr, "PATH: warning:
+ * ...", one a line; OUT: *s for the JSON "warnings" array. */
+void cli_warn_sanity(const char *path, const iso_model *m, const iso_modes *r, iso_sanity *s);
+/* , "warnings": [...] */
+void cli_json_warnings(FILE *f, const iso_sanity *s);
 void cli_warn_rigid(const char *path, const iso_modes *r);
 
 /* Sweeps (cli_sweep.c), threaded or under MPI.  SIGINT and SIGTERM set

@@ -108,6 +108,23 @@ void cli_json_array(FILE *f, const double *v, size_t n)
   fputc(']', f);
 }
 
+void cli_warn_sanity(const char *path, const iso_model *m, const iso_modes *r, iso_sanity *s)
+{
+  iso_sanity_check(m, r, s);
+  for (int i = 0; i < s->n; i++)
+    fprintf(stderr, "%s: warning: %s\n", path, s->text[i]);
+}
+
+void cli_json_warnings(FILE *f, const iso_sanity *s)
+{
+  fprintf(f, ", \"warnings\": [");
+  for (int i = 0; i < s->n; i++) {
+    fputs(i ? ", " : "", f);
+    cli_json_string(f, s->text[i]);
+  }
+  fputc(']', f);
+}
+
 void cli_warn_rigid(const char *path, const iso_modes *r)
 {
   if (r->n_rigid > 0)

@@ -390,6 +390,8 @@ int cmd_frf(int argc, char **argv)
     x.H = (const double(*)[6])H;
   if ((rc = compute(&o, &x, &d)) != CLI_OK)
     goto done;
+  iso_sanity san; /* with results only: an error stays one line */
+  cli_warn_sanity(o.path, m, &r, &san);
   if (o.csv)
     print_csv(&d);
   else if (o.json)

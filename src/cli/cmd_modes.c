@@ -60,6 +60,50 @@ static void print_rows(const char *title, const double A[6][6], int prec)
   printf("\n");
 }
 
+/* The one-to-one mode -> DOF assignment (the optimizer's, iso_assign_modes:
+ * the largest total KED share) and whether the dominant DOFs repeat (two
+ * modes led by the same DOF, so the assignment differs from them). */
+typedef struct assignment {
+  int dof[6];     /* mode j -> its assigned DOF */
+  int repeats;    /* some dominant DOF leads more than one mode */
+} assignment;
+
+static void assign(const iso_modes *r, assignment *a)
+{
+  iso_assign_modes(r->ked, a->dof);
+  a->repeats = 0;
+  for (int j = 0; j < 6; j++)
+    for (int k = j + 1; k < 6; k++)
+      if (r->dominant_dof[j] == r->dominant_dof[k])
+        a->repeats = 1;
+}
+
+static void print_repeats(const iso_modes *r, const assignment *a)
+{
+  if (!a->repeats) {
+    printf("\nThe dominant DOFs are distinct: each mode is assigned its dominant DOF.\n");
+    return;
+  }
+  printf("\nThe dominant DOFs repeat:");
+  for (int k = 0; k < 6; k++) {
+    int n = 0;
+    for (int j = 0; j < 6; j++)
+      n += r->dominant_dof[j] == k;
+    if (n < 2)
+      continue;
+    printf(" %s leads modes", iso_dof_name(k));
+    for (int j = 0; j < 6; j++)
+      if (r->dominant_dof[j] == k)
+        printf(" %d", j + 1);
+    printf(";");
+  }
+  printf(" the one-to-one assignment (largest total kinetic-energy share, as the optimizer\n"
+         "ties modes to DOFs) gives");
+  for (int j = 0; j < 6; j++)
+    printf(" %d:%s", j + 1, iso_dof_name(a->dof[j]));
+  printf(".\n");
+}
+
 static void print_listing(const iso_model *m, const iso_modes *r)
 {
   iso_units u = iso_model_units(m);
@@ -67,8 +111,8 @@ static void print_listing(const iso_model *m, const iso_modes *r)
   printf("isolayout modes: %s\n", iso_model_name(m)[0] ? iso_model_name(m) : "(unnamed)");
   printf("units %s; %zu isolators; mass %.6g %s", iso_units_name(u),
          iso_model_isolator_count(m), iso_model_mass(m), iso_units_mass(u));
-  if (u == ISO_UNITS_IN_LBF)
-    printf(" (gravity divisor %.6g)", iso_model_gravity(m));
+  if (u != ISO_UNITS_SI)
+    printf(" (%s divisor %.6g)", u == ISO_UNITS_IN_LBF ? "gravity" : "mass", iso_model_gravity(m));
   printf("\n\n");
   char title[160];
   snprintf(title, sizeof title,
@@ -109,19 +153,24 @@ static void print_listing(const iso_model *m, const iso_modes *r)
   printf("%6s %10s", "mode", "f (Hz)");
   for (int k = 0; k < 6; k++)
     printf(" %8s", iso_dof_name(k));
-  printf(" %9s\n", "dominant");
+  printf(" %9s %9s\n", "dominant", "assigned");
+  assignment asg;
+  assign(r, &asg);
   for (int j = 0; j < 6; j++) {
     printf("%6d %s", j + 1, fixed(b, sizeof b, r->freq_hz[j], 10, 4));
     for (int k = 0; k < 6; k++)
       printf(" %s", fixed(b, sizeof b, fabs(r->ked[j][k]) < 5e-5 ? 0.0 : 100.0 * r->ked[j][k],
                           8, 2));
-    printf(" %9s\n", iso_dof_name(r->dominant_dof[j]));
+    printf(" %9s %9s\n", iso_dof_name(r->dominant_dof[j]), iso_dof_name(asg.dof[j]));
   }
+  print_repeats(r, &asg);
   printf("\nCheck: max |K phi - lambda M phi| / scale = %.2e\n", iso_modes_residual(r));
 }
 
-static void print_json(const iso_model *m, const iso_modes *r)
+static void print_json(const iso_model *m, const iso_modes *r, const iso_sanity *san)
 {
+  assignment asg;
+  assign(r, &asg);
   iso_units u = iso_model_units(m);
   printf("{\"name\": ");
   cli_json_string(stdout, iso_model_name(m));
@@ -159,10 +208,16 @@ static void print_json(const iso_model *m, const iso_modes *r)
     cli_json_array(stdout, r->effective_mass[j], 6);
     printf(", \"kinetic_energy\": ");
     cli_json_array(stdout, r->ked[j], 6);
-    printf(", \"dominant_dof\": \"%s\"}", iso_dof_name(r->dominant_dof[j]));
+    printf(", \"dominant_dof\": \"%s\", \"assigned_dof\": \"%s\"}",
+           iso_dof_name(r->dominant_dof[j]), iso_dof_name(asg.dof[j]));
   }
-  printf("], \"residual\": ");
+  printf("], \"assignment\": [");
+  for (int j = 0; j < 6; j++)
+    printf("%s\"%s\"", j ? ", " : "", iso_dof_name(asg.dof[j]));
+  printf("], \"dominant_dofs_repeat\": %s", asg.repeats ? "true" : "false");
+  printf(", \"residual\": ");
   cli_json_number(stdout, iso_modes_residual(r));
+  cli_json_warnings(stdout, san);
   printf("}\n");
 }
 
@@ -206,10 +261,12 @@ int cmd_modes(int argc, char **argv)
   if (!p)
     return CLI_BAD_INPUT;
   iso_modes r;
+  iso_sanity san;
   int rc = solve(path, iso_problem_model(p), &r);
   if (rc == CLI_OK) {
+    cli_warn_sanity(path, iso_problem_model(p), &r, &san);
     if (json)
-      print_json(iso_problem_model(p), &r);
+      print_json(iso_problem_model(p), &r, &san);
     else
       print_listing(iso_problem_model(p), &r);
   }

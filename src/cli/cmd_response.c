@@ -375,6 +375,9 @@ int cmd_response(int argc, char **argv)
       goto done;
     }
   }
+  /* Warnings with results only: an error stays the one line on stderr. */
+  iso_sanity san;
+  cli_warn_sanity(a.path, m, &md, &san);
   if (a.out) {
     /* Ctrl-C or SIGTERM while the files are written: they are finished
      * (no temporary file left), then the command ends as interrupted. */
@@ -394,7 +397,9 @@ int cmd_response(int argc, char **argv)
         printf("%s", k++ ? ", " : "");
         json_env(stdout, m, iso_problem_environment(p, e), &a, &res[e]);
       }
-    printf("]}\n");
+    printf("]");
+    cli_json_warnings(stdout, &san);
+    printf("}\n");
   } else {
     for (size_t e = 0; e < n_env; e++)
       if (only == (size_t)-1 || e == only)
