@@ -1,0 +1,18 @@
+# Mount models and units (issue 10): hysteretic SDOF peak, the complex
+# modal solve against a direct physical solve, the modal path without loss
+# factors, static sag on the static stiffness, mm-N-kg against SI, axes
+# against rotation angles, rotation orders, orthonormalized axes, the
+# best.yaml round trip of the new keys.
+iso_add_test_program(test_mount
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_mount.c
+  CASES
+    mount_sdof_loss_peak
+    mount_loss_matches_direct_solve
+    mount_no_loss_is_modal_path
+    mount_static_sag_uses_static_stiffness
+    mount_mm_units_match_si
+    mount_axes_give_rotation_k
+    mount_rotation_orders_by_hand
+    mount_axes_orthonormalized
+    mount_write_round_trip
+)
