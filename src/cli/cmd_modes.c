@@ -97,8 +97,7 @@ static void print_repeats(const iso_modes *r, const assignment *a)
         printf(" %d", j + 1);
     printf(";");
   }
-  printf(" the one-to-one assignment (largest total kinetic-energy share, as the optimizer\n"
-         "ties modes to DOFs) gives");
+  printf("\nOne-to-one assignment (largest total kinetic-energy share; the optimizer's):");
   for (int j = 0; j < 6; j++)
     printf(" %d:%s", j + 1, iso_dof_name(a->dof[j]));
   printf(".\n");
