@@ -47,7 +47,8 @@ typedef enum tkind {
   T_CG,       /* body.cg.<sub>, sub 0..2 */
   T_INERTIA,  /* body.inertia.<entry>, sub 0..5: Jx Jy Jz Jxy Jxz Jyz */
   T_ISO,      /* isolator index, sub: iso_field */
-  T_LIMIT,    /* isolator index, sub 0 rated_load, 1 sway_space */
+  T_LIMIT,    /* isolator index, sub 0 rated_load, 1 sway_space, 2 loss_factor,
+                 3 dynamic_factor (mount scalars that leave kb alone) */
   T_LO,       /* design variable index: lower bound */
   T_HI,       /* design variable index: upper bound */
   T_DAMPING   /* damping.ratio (all six ratios) */
@@ -219,7 +220,23 @@ static const char *const inertia_names[6] = {"Jx", "Jy", "Jz", "Jxy", "Jxz", "Jy
 static const int inertia_row[6] = {0, 1, 2, 0, 0, 1}, inertia_colm[6] = {0, 1, 2, 1, 2, 2};
 static const char *const iso_fields[] = {"x",  "y",  "z",  "kx",         "ky",         "kz",
                                          "rx", "ry", "rz", "rated_load", "sway_space", "k*",
-                                         NULL};
+                                         "loss_factor", "dynamic_factor", NULL};
+/* The T_LIMIT subs by name (iso_fields 9, 10, 12, 13). */
+static const char *const limit_names[4] = {"rated_load", "sway_space", "loss_factor",
+                                           "dynamic_factor"};
+
+/* The storage of a T_LIMIT field. */
+static double *limit_slot(iso_mount *mt, int sub)
+{
+  return sub == 0 ? &mt->rated_load : sub == 1 ? &mt->sway_space : sub == 2 ? &mt->loss
+                                                                          : &mt->dyn_factor;
+}
+
+static double limit_value(const iso_mount *mt, int sub)
+{
+  return sub == 0 ? mt->rated_load : sub == 1 ? mt->sway_space : sub == 2 ? mt->loss
+                                                                       : mt->dyn_factor;
+}
 
 /* The closest of a NULL-terminated list, or NULL when none is close. */
 static const char *nearest(const char *word, const char *const *cands)
@@ -330,7 +347,8 @@ static int read_isolator_path(iso_pctx *c, const ynode *at, const char *path,
                         fname, path, hint);
     return iso__pfail(c, at,
                       "unknown isolator field '%.40s' in '%.80s'; fields are x y z kx ky kz "
-                      "rx ry rz rated_load sway_space and k* (kx, ky and kz)",
+                      "rx ry rz rated_load sway_space loss_factor dynamic_factor and k* (kx, "
+                      "ky and kz)",
                       fname, path);
   }
   size_t nlen = (size_t)(dot - path);
@@ -367,7 +385,7 @@ static int read_isolator_path(iso_pctx *c, const ynode *at, const char *path,
       for (int k = ISO_FIELD_KX; k <= ISO_FIELD_KZ && !rc; k++)
         rc = push_target(c, at, p, cap, T_ISO, k, i);
     else if (f >= 9)
-      rc = push_target(c, at, p, cap, T_LIMIT, f - 9, i);
+      rc = push_target(c, at, p, cap, T_LIMIT, f < 11 ? f - 9 : f - 10, i);
     else
       rc = push_target(c, at, p, cap, T_ISO, f, i);
     if (rc)
@@ -416,7 +434,7 @@ static char *target_name(const iso_sweep *s, const target *t)
     break;
   case T_LIMIT:
     pre = m->iso[t->index].name;
-    suf = t->sub ? "sway_space" : "rated_load";
+    suf = limit_names[t->sub];
     break;
   case T_LO:
   case T_HI: {
@@ -1245,8 +1263,8 @@ iso_status iso_sweep_case(const iso_sweep *s, size_t i, double *values, iso_mode
         iso_field f = (iso_field)tg->sub;
         *iso__field_slot(&m->iso[tg->index], f) = iso_model_get_field(bm, tg->index, f);
       } else if (tg->kind == T_LIMIT) {
-        m->iso[tg->index].rated_load = bm->iso[tg->index].rated_load;
-        m->iso[tg->index].sway_space = bm->iso[tg->index].sway_space;
+        *limit_slot(&m->iso[tg->index], tg->sub) =
+            limit_value(&bm->iso[tg->index], tg->sub);
       }
     }
   }
@@ -1283,7 +1301,7 @@ iso_status iso_sweep_case(const iso_sweep *s, size_t i, double *values, iso_mode
         slot = iso__field_slot(&m->iso[tg->index], (iso_field)tg->sub);
         break;
       case T_LIMIT:
-        slot = tg->sub ? &m->iso[tg->index].sway_space : &m->iso[tg->index].rated_load;
+        slot = limit_slot(&m->iso[tg->index], tg->sub);
         break;
       case T_DAMPING:
         slot = &zeta[0];
@@ -1305,9 +1323,13 @@ iso_status iso_sweep_case(const iso_sweep *s, size_t i, double *values, iso_mode
           CASE_FAIL(&e, "%s of %s must be >= 0, got %g", fn, in, val);
           continue;
         }
+      } else if (tg->kind == T_LIMIT && tg->sub == 3 && !(isfinite(val) && val >= 1)) {
+        CASE_FAIL(&e, "dynamic_factor of %s must be finite and >= 1, got %g",
+                  m->iso[tg->index].name, val);
+        continue;
       } else if (tg->kind == T_LIMIT && !(isfinite(val) && val >= 0)) {
-        CASE_FAIL(&e, "%s of %s must be finite and >= 0 (0 = no limit), got %g",
-                  tg->sub ? "sway_space" : "rated_load", m->iso[tg->index].name, val);
+        CASE_FAIL(&e, "%s of %s must be finite and >= 0%s, got %g", limit_names[tg->sub],
+                  m->iso[tg->index].name, tg->sub < 2 ? " (0 = no limit)" : "", val);
         continue;
       }
       *slot = sign * val;
