@@ -58,6 +58,25 @@ case $case_name in
     got=$(awk '{ printf "%.6g", $1 }' "$out.yaml")
     [ "$got" = "$want" ] || fail "CG z sag $got mm, expected $want"
     ;;
+  sweep_mount_fields)
+    # loss_factor and dynamic_factor as sweep fields: the sine peak of the
+    # hysteretic box is sqrt(1 + eta^2) / eta, the sag follows k / factor.
+    d=$(mktemp -d) || exit 1
+    sed -e 's/^damping: {ratio: 0.1}/damping: {ratio: 0}/' \
+        -e 's/^defaults: {stiffness: \[38300, 38300, 38300\]}/defaults: {stiffness: [38300, 38300, 38300], loss_factor: 0.3}/' \
+        "$t/frf_peak_sdof.yaml" > "$d/base.yaml"
+    printf 'environments:\n  - {name: s, kind: sine, axis: x, amplitude_g: 1, frequency_hz: [2, 200]}\n  - {name: g, kind: static, g: [0, 0, -1]}\n' >> "$d/base.yaml"
+    printf 'base: base.yaml\naction: response\nparameters:\n  - {field: "*.loss_factor", values: [0.1, 0.2]}\n  - {field: "*.dynamic_factor", values: [1, 2]}\n' > "$d/sw.yaml"
+    "$cli" sweep "$d/sw.yaml" --out "$d/o" > "$out" 2> "$err" || { rm -rf "$d"; fail "sweep failed"; }
+    res=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+      { printf "%s %s %.9g %.9g\n", $c["*.loss_factor"], $c["*.dynamic_factor"], $c["s.cg_x"], $c["g.cg_z"] }' "$d/o/results.csv")
+    rm -rf "$d"
+    echo "$res" | awk '{ e = $1; want = sqrt(1 + e * e) / e
+      sag = -12.7 * 9.80665 / (8 * 38300 / $2)
+      if (($3 - want) ^ 2 > (1e-7 * want) ^ 2) { print "peak", $3, "vs", want; bad = 1 }
+      if (($4 - sag) ^ 2 > (1e-7 * sag) ^ 2) { print "sag", $4, "vs", sag; bad = 1 } }
+      END { exit bad || NR != 4 }' || fail "sweep results: $res"
+    ;;
   frf_peak_sdof)
     sh "$t/frf_peak_case.sh" "$cli" "$src" || exit 1
     ;;
