@@ -309,7 +309,8 @@ static void print_csv(const frf_data *d)
   }
 }
 
-static void print_json(const frf_opts *o, const iso_model *m, const frf_data *d)
+static void print_json(const frf_opts *o, const iso_model *m, const frf_data *d,
+                       const iso_sanity *san)
 {
   printf("{\"input\": \"%s\", \"units\": ", iso_dof_name(o->input));
   cli_json_string(stdout, iso_units_name(iso_model_units(m)));
@@ -349,7 +350,9 @@ static void print_json(const frf_opts *o, const iso_model *m, const frf_data *d)
     printf(", \"frequency_hz\": %.17g, \"transmissibility\": %.17g}", d->peak[k].f_hz,
            d->peak[k].mag);
   }
-  printf("]}\n");
+  printf("]");
+  cli_json_warnings(stdout, san);
+  printf("}\n");
 }
 
 int cmd_frf(int argc, char **argv)
@@ -395,7 +398,7 @@ int cmd_frf(int argc, char **argv)
   if (o.csv)
     print_csv(&d);
   else if (o.json)
-    print_json(&o, m, &d);
+    print_json(&o, m, &d, &san);
   else
     print_text(&o, m, &d);
 done:
