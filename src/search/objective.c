@@ -446,8 +446,12 @@ static iso_status env_goal_value(iso_objective *o, const iso_goal *g, const iso_
   double zeta[6] = {0, 0, 0, 0, 0, 0};
   iso_model_get_damping(m, zeta);
   if (g->kind == ISO_GOAL_TRANSMISSIBILITY) {
-    double re[6], im[6];
-    iso_status st = iso_transmissibility(md, zeta, g->input, g->at_hz, re, im);
+    double re[6], im[6], H[6][6];
+    /* With loss factors, the exact complex solve (isolayout/response.h). */
+    iso_status st = iso_modes_loss_matrix(m, md, H)
+                        ? iso_transmissibility_loss(md, zeta, (const double(*)[6])H, g->input,
+                                                    g->at_hz, re, im)
+                        : iso_transmissibility(md, zeta, g->input, g->at_hz, re, im);
     if (st)
       return st;
     if (!g->has_at) {
