@@ -20,7 +20,8 @@ iso_add_test_program(test_mount
 # Command-line cases: the mode-to-DOF assignment, plausibility warnings,
 # mm-N-kg outputs, frf's refined peaks against the closed form.
 foreach(iso_case modes_assignment_distinct modes_assignment_repeat units_mm_typed_as_si_warns
-                 response_outputs_in_mm frf_peak_sdof sweep_mount_fields)
+                 response_outputs_in_mm frf_peak_sdof sweep_mount_fields
+                 optimize_best_yaml_round_trip)
   add_test(NAME mount_cli.${iso_case}
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/mount_cli_case.sh
                    $<TARGET_FILE:isolayout_cli> ${PROJECT_SOURCE_DIR} ${iso_case})

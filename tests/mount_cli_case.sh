@@ -77,6 +77,25 @@ case $case_name in
       if (($4 - sag) ^ 2 > (1e-7 * sag) ^ 2) { print "sag", $4, "vs", sag; bad = 1 } }
       END { exit bad || NR != 4 }' || fail "sweep results: $res"
     ;;
+  optimize_best_yaml_round_trip)
+    # best.yaml keeps units, axes, rotation_order, static_stiffness,
+    # dynamic_factor and loss_factor, and re-analyzes to the search's numbers.
+    d=$(mktemp -d) || exit 1
+    "$cli" optimize "$t/mount_optimize.yaml" --out "$d/o" --json > "$out" 2> "$err" ||
+      { rm -rf "$d"; fail "optimize failed"; }
+    b=$d/o/best.yaml
+    for key in 'units: mm-N-kg' 'axes: \[\[0, 1, 0\], \[-1, 0, 0\], \[0, 0, 1\]\]' \
+               'rotation_order: xyz' 'static_stiffness: \[30, 30, 45\]' 'dynamic_factor: 1.3' \
+               'loss_factor: 0.14999999999999999'; do
+      grep -q -- "$key" "$b" || { cp "$b" "$out"; rm -rf "$d"; fail "best.yaml lacks '$key'"; }
+    done
+    want=$(grep -o '"frequencies_hz": \[[^]]*\]' "$out" | head -n 1)
+    "$cli" modes "$b" --json > "$out" 2> "$err" || { rm -rf "$d"; fail "modes best.yaml"; }
+    got=$(grep -o '"frequencies_hz": \[[^]]*\]' "$out")
+    "$cli" response "$b" > /dev/null 2>> "$err" || { rm -rf "$d"; fail "response best.yaml"; }
+    rm -rf "$d"
+    [ -n "$want" ] && [ "$got" = "$want" ] || fail "best.yaml modes '$got', the search's '$want'"
+    ;;
   frf_peak_sdof)
     sh "$t/frf_peak_case.sh" "$cli" "$src" || exit 1
     ;;
