@@ -63,6 +63,12 @@ ISO_API iso_status iso_plot_convergence(const char *path, const double *history,
 ISO_API iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
                                              const double zeta[6], int input, double fmin,
                                              double fmax, const iso_design *d);
+/* The same with the hysteretic H of iso_modes_loss_matrix() (NULL: the
+ * picture above), |T| from iso_transmissibility_loss(). */
+ISO_API iso_status iso_plot_transmissibility_loss(const char *path, const iso_modes *modes,
+                                                  const double zeta[6], const double H[6][6],
+                                                  int input, double fmin, double fmax,
+                                                  const iso_design *d);
 
 /* One environment's response (environment.h): psd, the response PSDs of
  * the CG DOFs over the input PSD with each curve's GRMS in the legend;

@@ -508,12 +508,15 @@ static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p
       }
     if (fmax <= 0)
       fmin = fmax = 1;
+    double H[6][6];
+    int has_loss = iso_modes_loss_matrix(best, &r->best.modes, H);
     for (int ax = 0; ax < 3; ax++) {
       char name[64];
       snprintf(name, sizeof name, "transmissibility_%s.svg", iso_dof_name(ax));
       if (picture_path(od, name, pic, sizeof pic) == 0 &&
-          iso_plot_transmissibility(pic, &r->best.modes, zeta, ax, fmin / 10, fmax * 10, d) !=
-              ISO_OK)
+          iso_plot_transmissibility_loss(pic, &r->best.modes, zeta,
+                                         has_loss ? (const double(*)[6])H : NULL, ax, fmin / 10,
+                                         fmax * 10, d) != ISO_OK)
         draw_warning(pic);
     }
   }

@@ -921,6 +921,13 @@ iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
                                      const double zeta[6], int input, double fmin, double fmax,
                                      const iso_design *d)
 {
+  return iso_plot_transmissibility_loss(path, modes, zeta, NULL, input, fmin, fmax, d);
+}
+
+iso_status iso_plot_transmissibility_loss(const char *path, const iso_modes *modes,
+                                          const double zeta[6], const double H[6][6], int input,
+                                          double fmin, double fmax, const iso_design *d)
+{
   if (!path || !*path || !modes || !zeta || input < 0 || input > 2 || !isfinite(fmin) ||
       !isfinite(fmax) || !(fmin > 0.0) || !(fmax > fmin))
     return ISO_EINVAL;
@@ -937,7 +944,7 @@ iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
     double f = i == TR_POINTS - 1 ? fmax : i == 0 ? fmin : pow(10.0, lf);
     T->lf[i] = lf;
     double re[6], im[6];
-    int ok = iso_transmissibility(modes, zeta, input, f, re, im) == ISO_OK;
+    int ok = iso_transmissibility_loss(modes, zeta, H, input, f, re, im) == ISO_OK;
     for (int k = 0; k < 6; k++)
       T->lt[k][i] = ok ? iso__log_value(hypot(re[k], im[k]), TR_FLOOR) : NAN;
   }
