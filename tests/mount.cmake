@@ -8,6 +8,7 @@ iso_add_test_program(test_mount
   CASES
     mount_sdof_loss_peak
     mount_loss_matches_direct_solve
+    mount_psd_loss_sdof_integral
     mount_no_loss_is_modal_path
     mount_static_sag_uses_static_stiffness
     mount_mm_units_match_si

@@ -83,6 +83,43 @@ static void mount_sdof_loss_peak(void)
   iso_model_free(m);
 }
 
+/* A flat PSD on the hysteretic box: the CG's mean square along x against
+ * the SDOF integral of |T|^2 = (1 + eta^2) / ((1 - r^2)^2 + eta^2) S by
+ * Simpson's rule on a fine log grid (a reference independent of the
+ * library's quadrature and of its complex solve). */
+static void mount_psd_loss_sdof_integral(void)
+{
+  const double eta = 0.21, S = 0.013, fa = 3.7, fb = 730, zeta[6] = {0, 0, 0, 0, 0, 0};
+  iso_model *m = box_model(ISO_UNITS_IN_LBF, 23.9, 730, eta);
+  iso_modal_work *w = iso_modal_work_new();
+  iso_modes md;
+  ASSERT_EQ_INT(iso_modal_solve(w, m, &md), ISO_OK);
+  double fn = md.freq_hz[mode_along(&md, 0)];
+  const int n = 400000; /* even */
+  double la = log(fa), lb = log(fb), h = (lb - la) / n, sum = 0;
+  for (int i = 0; i <= n; i++) {
+    double f = exp(la + h * i), r = f / fn;
+    double t2 = (1 + eta * eta) / ((1 - r * r) * (1 - r * r) + eta * eta);
+    sum += (i == 0 || i == n ? 1 : i % 2 ? 4 : 2) * t2 * S * f; /* df = f du */
+  }
+  double ref = sqrt(sum * h / 3);
+  double f_hz[2] = {fa, fb}, val[2] = {S, S};
+  iso_environment env;
+  memset(&env, 0, sizeof env);
+  env.name = "random";
+  env.kind = ISO_ENV_PSD;
+  env.axis = 0;
+  env.n = 2;
+  env.f_hz = f_hz;
+  env.value = val;
+  iso_env_result res;
+  ASSERT_EQ_INT(iso_env_analyze(m, &md, zeta, &env, NULL, 0, &res), ISO_OK);
+  ASSERT_REL(res.cg[0], ref, 1e-8);
+  iso_env_result_free(&res);
+  iso_modal_work_free(w);
+  iso_model_free(m);
+}
+
 /* x = A^-1 b for a complex n x n A (row-major), partial pivoting. */
 static void csolve(int n, double complex *A, double complex *b)
 {
@@ -455,6 +492,7 @@ static void mount_write_round_trip(void)
 static const test_case cases[] = {
     {"mount_sdof_loss_peak", mount_sdof_loss_peak},
     {"mount_loss_matches_direct_solve", mount_loss_matches_direct_solve},
+    {"mount_psd_loss_sdof_integral", mount_psd_loss_sdof_integral},
     {"mount_no_loss_is_modal_path", mount_no_loss_is_modal_path},
     {"mount_static_sag_uses_static_stiffness", mount_static_sag_uses_static_stiffness},
     {"mount_mm_units_match_si", mount_mm_units_match_si},
