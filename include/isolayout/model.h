@@ -13,7 +13,10 @@
  *   Rotation angles are degrees, R = Rz(rz) Ry(ry) Rx(rx) maps local to
  *   body axes, and the isolator's stiffness in body axes is R diag(k) R^T.
  *   Units are in-lbf (in, lbf/in, mass in lbm, inertia in lbm in^2, a
- *   gravity divisor turning lbm into lbf s^2/in) or SI (m, N/m, kg, kg m^2).
+ *   gravity divisor turning lbm into lbf s^2/in), SI (m, N/m, kg, kg m^2)
+ *   or mm-N-kg (mm, N/mm, kg, kg mm^2, a divisor of 1000 turning kg into
+ *   N s^2/mm).  Beyond its springs an isolator can carry a rotation order or
+ *   axes, a static stiffness and a loss factor ("mount models" below).
  *   Matrices returned by the model are in consistent units
  *   (lbf s^2/in or kg based): the input mass divided by the gravity
  *   divisor (1 in SI).
