@@ -262,7 +262,7 @@ static int write_curve_csv(iso_outdir *od, const char *stem, const iso_environme
 /* --out DIR: the curves, the pictures and response.json of the analyzed
  * environments.  CLI_OK, or the exit status with the reason printed. */
 static int write_out(const resp_args *a, const iso_problem *p, size_t only,
-                     const iso_env_result *res)
+                     const iso_env_result *res, const iso_sanity *san)
 {
   const iso_model *m = iso_problem_model(p);
   size_t n_env = iso_problem_environment_count(p);
@@ -297,7 +297,9 @@ static int write_out(const resp_args *a, const iso_problem *p, size_t only,
         fprintf(f, "%s", k++ ? ", " : "");
         json_env(f, m, iso_problem_environment(p, e), a, &res[e]);
       }
-    fprintf(f, "], \"files\": {");
+    fprintf(f, "]");
+    cli_json_warnings(f, san);
+    fprintf(f, ", \"files\": {");
     for (size_t e = 0, k = 0; e < n_env; e++)
       if (only == (size_t)-1 || e == only) {
         fprintf(f, "%s", k++ ? ", " : "");
@@ -383,7 +385,7 @@ int cmd_response(int argc, char **argv)
      * (no temporary file left), then the command ends as interrupted. */
     cli_stop_saved saved;
     cli_catch_stop(&saved);
-    rc = write_out(&a, p, only, res);
+    rc = write_out(&a, p, only, res, &san);
     cli_release_stop(&saved);
     if (rc == CLI_OK && cli_stop_flag)
       rc = CLI_INTERRUPTED;
