@@ -16,6 +16,7 @@ iso_add_test_program(test_mount
     mount_rotation_orders_by_hand
     mount_axes_orthonormalized
     mount_write_round_trip
+    mount_default_axes
 )
 
 # Command-line cases: the mode-to-DOF assignment, plausibility warnings,

@@ -489,7 +489,33 @@ static void mount_write_round_trip(void)
   iso_problem_free(p);
 }
 
+/* Axes from defaults apply where an isolator gives neither axes nor
+ * rotation; an own rotation replaces them. */
+static void mount_default_axes(void)
+{
+  const char *text = "units: SI\n"
+                     "body: {mass: 3, inertia: [0.1, 0.2, 0.3]}\n"
+                     "defaults: {stiffness: [1e4, 2e4, 3e4],\n"
+                     "           axes: [[0, 0, 1], [1, 0, 0], [0, 1, 0]]}\n"
+                     "isolators:\n"
+                     "  - {position: [0.1, 0.1, 0]}\n"
+                     "  - {position: [-0.1, 0.1, 0], rotation: [0, 0, 0]}\n"
+                     "  - {position: [0, -0.1, 0], rotation: [0, 0, 0], rotation_order: yzx}\n";
+  iso_problem *p = load_text(text);
+  if (!p)
+    return;
+  const iso_model *m = iso_problem_model(p);
+  double A[3][3], R[3][3];
+  ASSERT_EQ_INT(iso_model_get_isolator_axes(m, 0, A), 1);
+  ASSERT_EQ_INT(iso_model_get_isolator_axes(m, 1, A), 0);
+  ASSERT_EQ_INT(iso_model_rotation_order(m, 2), ISO_ROT_YZX);
+  iso_model_isolator_rotation(m, 0, R); /* R = A^T: local x is model z */
+  ASSERT_TRUE(R[2][0] == 1 && R[0][1] == 1 && R[1][2] == 1);
+  iso_problem_free(p);
+}
+
 static const test_case cases[] = {
+    {"mount_default_axes", mount_default_axes},
     {"mount_sdof_loss_peak", mount_sdof_loss_peak},
     {"mount_loss_matches_direct_solve", mount_loss_matches_direct_solve},
     {"mount_psd_loss_sdof_integral", mount_psd_loss_sdof_integral},

@@ -103,6 +103,10 @@ int iso__mount_keys_apply(iso_pctx *c, const iso_mount_keys *own, const iso_moun
 {
   const iso_mount_keys *ax = own->axes_node ? own : (!own_rotation && dflt->axes_node) ? dflt
                                                                                       : NULL;
+  if (ax && ax == dflt && own->order_node)
+    return iso__pfail(c, own->order_node, "rotation_order applies to rotation angles, and this "
+                                          "isolator takes its axes from defaults (give it a "
+                                          "rotation to use angles)");
   if (ax) {
     double dev;
     if (iso_model_set_isolator_axes(m, i, (const double(*)[3])ax->axes, ISO_AXES_TOLERANCE,
