@@ -201,7 +201,8 @@ static void factors_modal(const modal_consts *mc, double w, modal_factors *mf);
  * (a rigid-body mode at w = 0). */
 static void factors_fast(const modal_consts *mc, double w, modal_factors *mf)
 {
-  if (mc->H && w > 0 && iso_modal_loss_solve(mc->lam, mc->c2, mc->H, mc->g, w, mf->dr, mf->di) == 0) {
+  if (mc->H && w > 0 &&
+      iso_modal_loss_solve(mc->lam, mc->c2, mc->H, mc->g, w, mf->dr, mf->di) == 0) {
     double w2 = w * w;
     for (int j = 0; j < 6; j++) {
       mf->ar[j] = -w2 * mf->dr[j];

@@ -95,7 +95,10 @@ static int read_body(iso_pctx *c, const ynode *body, iso_model *m)
                       "body.mass %g is too %s to compute with: %s is %g, outside the normal "
                       "doubles (%g to %g)",
                       mass, mc > 1 ? "large" : "small",
-                      m->units == ISO_UNITS_SI ? "it" : m->units == ISO_UNITS_MM_N_KG ? "mass / 1000 (N s^2/mm)" : "mass / gravity (lbf s^2/in)", mc,
+                      m->units == ISO_UNITS_SI          ? "it"
+                      : m->units == ISO_UNITS_MM_N_KG ? "mass / 1000 (N s^2/mm)"
+                                                      : "mass / gravity (lbf s^2/in)",
+                      mc,
                       DBL_MIN, DBL_MAX);
   iso_model_set_mass(m, mass);
   if (!(n = iso__prequire(c, body, "body", "inertia")) || read_inertia(c, n, J))
