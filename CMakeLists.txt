@@ -79,6 +79,9 @@ add_library(isolayout
   src/util/sort.c
   src/util/text.c
   src/core/model.c
+  src/core/mount.c
+  src/core/model_mount.c
+  src/core/sanity.c
   src/core/modal.c
   src/core/modal_update.c
   src/core/response.c
@@ -90,6 +93,7 @@ add_library(isolayout
   src/io/yaml.c
   src/io/problem_read.c
   src/io/problem.c
+  src/io/mount_read.c
   src/io/environment_read.c
   src/io/design_read.c
   src/io/problem_write.c

@@ -8,6 +8,7 @@
  * u = x + c ry - b rz, v = y + a rz - c rx, w = z + b rx - a ry) and
  * kb = R diag(k) R^T its stiffness in body axes.
  */
+#include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -50,52 +51,15 @@ static int all_finite(const double *v, size_t n)
   return 1;
 }
 
-void iso__rotation(const double deg[3], double R[3][3])
-{
-  const double d2r = 3.14159265358979323846 / 180.0;
-  double cx = cos(deg[0] * d2r), sx = sin(deg[0] * d2r);
-  double cy = cos(deg[1] * d2r), sy = sin(deg[1] * d2r);
-  double cz = cos(deg[2] * d2r), sz = sin(deg[2] * d2r);
-  /* Rz * Ry * Rx written out. */
-  R[0][0] = cz * cy;
-  R[0][1] = cz * sy * sx - sz * cx;
-  R[0][2] = cz * sy * cx + sz * sx;
-  R[1][0] = sz * cy;
-  R[1][1] = sz * sy * sx + cz * cx;
-  R[1][2] = sz * sy * cx - cz * sx;
-  R[2][0] = -sy;
-  R[2][1] = cy * sx;
-  R[2][2] = cy * cx;
-}
-
-/* kb = R diag(k) R^T; exact diag(k) when there is no rotation, so that an
- * unrotated isolator carries no rounding from cos(0) and sin(0). */
-void iso__mount_refresh(iso_mount *mt)
-{
-  if (mt->rot[0] == 0 && mt->rot[1] == 0 && mt->rot[2] == 0) {
-    memset(mt->kb, 0, sizeof mt->kb);
-    for (int i = 0; i < 3; i++)
-      mt->kb[i][i] = mt->k[i];
-    return;
-  }
-  double R[3][3];
-  iso__rotation(mt->rot, R);
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) {
-      double s = 0;
-      for (int l = 0; l < 3; l++)
-        s += R[i][l] * mt->k[l] * R[j][l];
-      mt->kb[i][j] = s;
-    }
-}
-
 iso_model *iso_model_new(iso_units units)
 {
   iso_model *m = calloc(1, sizeof *m);
   if (!m)
     return NULL;
   m->units = units;
-  m->gravity = units == ISO_UNITS_SI ? 1.0 : ISO_GRAVITY_IN_LBF_DEFAULT;
+  m->gravity = units == ISO_UNITS_SI        ? 1.0
+               : units == ISO_UNITS_MM_N_KG ? ISO_MASS_DIVISOR_MM
+                                            : ISO_GRAVITY_IN_LBF_DEFAULT;
   return m;
 }
 
@@ -159,7 +123,7 @@ const char *iso_model_name(const iso_model *m) { return m->name ? m->name : ""; 
 
 iso_status iso_model_set_gravity(iso_model *m, double g)
 {
-  if (m->units == ISO_UNITS_SI)
+  if (m->units != ISO_UNITS_IN_LBF)
     return iso__model_error(m, ISO_EINVAL, "gravity applies to in-lbf units only");
   if (!isfinite(g) || g <= 0)
     return iso__model_error(m, ISO_ERANGE, "gravity must be finite and > 0, got %g", g);
@@ -171,6 +135,8 @@ double iso_model_gravity(const iso_model *m) { return m->gravity; }
 
 double iso_model_g(const iso_model *m)
 {
+  if (m->units == ISO_UNITS_MM_N_KG)
+    return ISO_GRAVITY_MM;
   return m->units == ISO_UNITS_SI ? ISO_GRAVITY_SI : m->gravity;
 }
 
@@ -284,6 +250,11 @@ iso_status iso_model_add_isolator(iso_model *m, const iso_isolator *iso)
   memcpy(mt->k, iso->stiffness, sizeof mt->k);
   memcpy(mt->rot, iso->rotation_deg, sizeof mt->rot);
   mt->rated_load = mt->sway_space = 0;
+  mt->rot_order = ISO_ROT_ZYX;
+  mt->has_axes = mt->has_ks = 0;
+  memset(mt->axes, 0, sizeof mt->axes);
+  memset(mt->ks, 0, sizeof mt->ks);
+  mt->dyn_factor = mt->loss = 0;
   iso__mount_refresh(mt);
   m->n_iso++;
   return ISO_OK;
@@ -424,24 +395,6 @@ void iso_model_mass_matrix(const iso_model *m, double M[6][6])
   }
 }
 
-void iso__add_mount_stiffness(const double kb[3][3], const double r[3], double K[6][6])
-{
-  /* A = -[r]x maps theta to the translation theta x r. */
-  const double a = r[0], b = r[1], c = r[2];
-  const double A[3][3] = {{0, c, -b}, {-c, 0, a}, {b, -a, 0}};
-  double KA[3][3]; /* kb A */
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++)
-      KA[i][j] = kb[i][0] * A[0][j] + kb[i][1] * A[1][j] + kb[i][2] * A[2][j];
-  for (int i = 0; i < 3; i++)
-    for (int j = 0; j < 3; j++) {
-      K[i][j] += kb[i][j];
-      K[i][3 + j] += KA[i][j];
-      K[3 + j][i] += KA[i][j];
-      K[3 + i][3 + j] += A[0][i] * KA[0][j] + A[1][i] * KA[1][j] + A[2][i] * KA[2][j];
-    }
-}
-
 void iso_model_stiffness_matrix(const iso_model *m, double K[6][6])
 {
   memset(K, 0, 36 * sizeof(double));
@@ -464,11 +417,30 @@ int iso_dof_from_name(const char *name)
   return ISO_NDOF;
 }
 
-const char *iso_units_name(iso_units u) { return u == ISO_UNITS_SI ? "SI" : "in-lbf"; }
-const char *iso_units_length(iso_units u) { return u == ISO_UNITS_SI ? "m" : "in"; }
-const char *iso_units_force(iso_units u) { return u == ISO_UNITS_SI ? "N" : "lbf"; }
-const char *iso_units_mass(iso_units u) { return u == ISO_UNITS_SI ? "kg" : "lbm"; }
-const char *iso_units_mass_consistent(iso_units u)
+static const char *const unit_names[3][5] = {
+    {"in-lbf", "in", "lbf", "lbm", "lbf s^2/in"},
+    {"SI", "m", "N", "kg", "kg"},
+    {"mm-N-kg", "mm", "N", "kg", "N s^2/mm"}};
+
+static const char *unit_word(iso_units u, int w)
 {
-  return u == ISO_UNITS_SI ? "kg" : "lbf s^2/in";
+  return unit_names[u == ISO_UNITS_SI ? 1 : u == ISO_UNITS_MM_N_KG ? 2 : 0][w];
+}
+
+const char *iso_units_name(iso_units u) { return unit_word(u, 0); }
+const char *iso_units_length(iso_units u) { return unit_word(u, 1); }
+const char *iso_units_force(iso_units u) { return unit_word(u, 2); }
+const char *iso_units_mass(iso_units u) { return unit_word(u, 3); }
+const char *iso_units_mass_consistent(iso_units u) { return unit_word(u, 4); }
+
+int iso_units_from_name(const char *name)
+{
+  for (int u = 0; u < 3; u++) {
+    const char *a = unit_names[u][0], *b = name;
+    while (*a && *b && tolower((unsigned char)*a) == tolower((unsigned char)*b))
+      a++, b++;
+    if (!*a && !*b)
+      return u == 0 ? ISO_UNITS_IN_LBF : u == 1 ? ISO_UNITS_SI : ISO_UNITS_MM_N_KG;
+  }
+  return -1;
 }

@@ -222,8 +222,8 @@ static void case_reset(const iso_sweep *s, iso_model *m)
         iso_field f = (iso_field)tg->sub;
         *iso__field_slot(&m->iso[tg->index], f) = iso_model_get_field(bm, tg->index, f);
       } else if (tg->kind == T_LIMIT) {
-        m->iso[tg->index].rated_load = bm->iso[tg->index].rated_load;
-        m->iso[tg->index].sway_space = bm->iso[tg->index].sway_space;
+        *iso__limit_slot(&m->iso[tg->index], tg->sub) =
+            iso__limit_value(&bm->iso[tg->index], tg->sub);
       }
     }
   }
@@ -250,7 +250,7 @@ static double *target_slot(const target *tg, iso_model *m, case_body *b, double 
   case T_ISO:
     return iso__field_slot(&m->iso[tg->index], (iso_field)tg->sub);
   case T_LIMIT:
-    return tg->sub ? &m->iso[tg->index].sway_space : &m->iso[tg->index].rated_load;
+    return iso__limit_slot(&m->iso[tg->index], tg->sub);
   case T_DAMPING:
     return &b->zeta[0];
   case T_LO:
@@ -273,9 +273,13 @@ static int target_value_ok(const target *tg, const iso_model *m, double val, cas
       CASE_FAIL(e, "%s of %s must be >= 0, got %g", fn, in, val);
       return 0;
     }
+  } else if (tg->kind == T_LIMIT && tg->sub == 3 && !(isfinite(val) && val >= 1)) {
+    CASE_FAIL(e, "dynamic_factor of %s must be finite and >= 1, got %g", m->iso[tg->index].name,
+              val);
+    return 0;
   } else if (tg->kind == T_LIMIT && !(isfinite(val) && val >= 0)) {
-    CASE_FAIL(e, "%s of %s must be finite and >= 0 (0 = no limit), got %g",
-              tg->sub ? "sway_space" : "rated_load", m->iso[tg->index].name, val);
+    CASE_FAIL(e, "%s of %s must be finite and >= 0%s, got %g", iso__limit_names[tg->sub],
+              m->iso[tg->index].name, tg->sub < 2 ? " (0 = no limit)" : "", val);
     return 0;
   }
   return 1;

@@ -9,6 +9,7 @@
 #include <stdint.h>
 
 #include "isolayout/sweep.h"
+#include "model_int.h"
 #include "problem_int.h"
 
 #define MAX_SAMPLES 100000000.0      /* 10^8 cases for the random plans */
@@ -21,7 +22,8 @@ typedef enum tkind {
   T_CG,       /* body.cg.<sub>, sub 0..2 */
   T_INERTIA,  /* body.inertia.<entry>, sub 0..5: Jx Jy Jz Jxy Jxz Jyz */
   T_ISO,      /* isolator index, sub: iso_field */
-  T_LIMIT,    /* isolator index, sub 0 rated_load, 1 sway_space */
+  T_LIMIT,    /* isolator index, sub 0 rated_load, 1 sway_space, 2 loss_factor,
+                 3 dynamic_factor (mount scalars that leave kb alone) */
   T_LO,       /* design variable index: lower bound */
   T_HI,       /* design variable index: upper bound */
   T_DAMPING   /* damping.ratio (all six ratios) */
@@ -73,6 +75,22 @@ struct iso_sweep {
   size_t n_refresh;
   size_t *refresh;   /* isolators whose stiffness or rotation a parameter sets */
 };
+
+/* The T_LIMIT subs by name, and their storage in a mount. */
+static const char *const iso__limit_names[4] = {"rated_load", "sway_space", "loss_factor",
+                                                "dynamic_factor"};
+
+static inline double *iso__limit_slot(iso_mount *mt, int sub)
+{
+  return sub == 0 ? &mt->rated_load : sub == 1 ? &mt->sway_space : sub == 2 ? &mt->loss
+                                                                          : &mt->dyn_factor;
+}
+
+static inline double iso__limit_value(const iso_mount *mt, int sub)
+{
+  return sub == 0 ? mt->rated_load : sub == 1 ? mt->sway_space : sub == 2 ? mt->loss
+                                                                       : mt->dyn_factor;
+}
 
 #define PERM_TAG 0x4c48535f5045524dULL /* "LHS_PERM": the latin hypercube permutations' stream */
 

@@ -20,7 +20,7 @@ static const char *const body_paths[] = {
 static const char *const inertia_names[6] = {"Jx", "Jy", "Jz", "Jxy", "Jxz", "Jyz"};
 static const char *const iso_fields[] = {"x",  "y",  "z",  "kx",         "ky",         "kz",
                                          "rx", "ry", "rz", "rated_load", "sway_space", "k*",
-                                         NULL};
+                                         "loss_factor", "dynamic_factor", NULL};
 
 /* The closest of a NULL-terminated list, or NULL when none is close. */
 const char *iso__sweep_nearest(const char *word, const char *const *cands)
@@ -131,7 +131,8 @@ static int read_isolator_path(iso_pctx *c, const ynode *at, const char *path,
                         fname, path, hint);
     return iso__pfail(c, at,
                       "unknown isolator field '%.40s' in '%.80s'; fields are x y z kx ky kz "
-                      "rx ry rz rated_load sway_space and k* (kx, ky and kz)",
+                      "rx ry rz rated_load sway_space loss_factor dynamic_factor and k* (kx, "
+                      "ky and kz)",
                       fname, path);
   }
   size_t nlen = (size_t)(dot - path);
@@ -168,7 +169,7 @@ static int read_isolator_path(iso_pctx *c, const ynode *at, const char *path,
       for (int k = ISO_FIELD_KX; k <= ISO_FIELD_KZ && !rc; k++)
         rc = push_target(c, at, p, cap, T_ISO, k, i);
     else if (f >= 9)
-      rc = push_target(c, at, p, cap, T_LIMIT, f - 9, i);
+      rc = push_target(c, at, p, cap, T_LIMIT, f < 11 ? f - 9 : f - 10, i);
     else
       rc = push_target(c, at, p, cap, T_ISO, f, i);
     if (rc)
@@ -217,7 +218,7 @@ char *iso__sweep_target_name(const iso_sweep *s, const target *t)
     break;
   case T_LIMIT:
     pre = m->iso[t->index].name;
-    suf = t->sub ? "sway_space" : "rated_load";
+    suf = iso__limit_names[t->sub];
     break;
   case T_LO:
   case T_HI: {
