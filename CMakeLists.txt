@@ -76,6 +76,7 @@ endforeach()
 add_library(isolayout
   src/util/status.c
   src/util/outdir.c
+  src/util/wilson.c
   src/core/model.c
   src/core/modal.c
   src/core/modal_update.c
@@ -85,6 +86,7 @@ add_library(isolayout
   src/search/design.c
   src/search/objective.c
   src/search/optimize.c
+  src/search/robust.c
   src/io/yaml.c
   src/io/problem_read.c
   src/io/problem.c

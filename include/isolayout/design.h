@@ -99,7 +99,8 @@ typedef struct iso_optimizer_settings {
 typedef enum iso_objective_kind {
   ISO_OBJ_NONE = 0,
   ISO_OBJ_MARGIN,
-  ISO_OBJ_MEASURE
+  ISO_OBJ_MEASURE,
+  ISO_OBJ_YIELD /* the smoothed robust yield (isolayout/robust.h), maximized */
 } iso_objective_kind;
 
 typedef struct iso_objective_spec {
@@ -108,6 +109,25 @@ typedef struct iso_objective_spec {
   char quantity[32];     /* as written: "margin", "decoupling", "frequency", "grms", ... */
   iso_goal measure;      /* ISO_OBJ_MEASURE */
 } iso_objective_spec;
+
+/* Tolerances a robust layout is designed for (`robust:` in the design
+ * section; docs/optimizer.md "Robust layouts").  They mean what
+ * `isolayout tolerance` means (docs/sweeps.md): every isolator stiffness
+ * axis gets its own factor, stiffness and mass are relative, the CG offset
+ * is absolute (model length units, one draw per axis); normal: 3 sigma =
+ * the tolerance, uniform: the half-width. */
+typedef struct iso_robust_spec {
+  int enabled;          /* the design has a robust section */
+  double stiffness;     /* relative, >= 0 (0: not varied) */
+  double mass;          /* relative, >= 0 */
+  double cg;            /* absolute, length units, >= 0 */
+  int uniform;          /* 1: uniform, 0: normal (default) */
+  size_t samples;       /* the search's fixed samples (default 64) */
+  unsigned long seed;   /* of the search's samples (default 1) */
+  double min_yield;     /* a constraint on the smoothed yield, 0 = none */
+  double smoothing;     /* logistic width, in units of g (default 0.002) */
+  size_t verify_samples; /* draws of the independent check (default 10000) */
+} iso_robust_spec;
 
 typedef struct iso_design iso_design;
 
@@ -118,6 +138,8 @@ ISO_API const iso_goal *iso_design_goal(const iso_design *d, size_t i);
 ISO_API const iso_optimizer_settings *iso_design_settings(const iso_design *d);
 /* The design's objective (kind ISO_OBJ_NONE when it has none). */
 ISO_API const iso_objective_spec *iso_design_objective(const iso_design *d);
+/* The design's tolerances (enabled 0 when it has no robust section). */
+ISO_API const iso_robust_spec *iso_design_robust(const iso_design *d);
 /* A copy the caller owns (free with iso_design_free(), which accepts
  * NULL); NULL when out of memory.  Sweeps and the optimizer change copies:
  * bounds, settings. */

@@ -35,6 +35,7 @@
 #include "isolayout/export.h"
 #include "isolayout/model.h"
 #include "isolayout/objective.h"
+#include "isolayout/robust.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -86,6 +87,9 @@ typedef struct iso_optimize_result {
   iso_optimizer_settings settings; /* the settings the search ran with */
   char ending[96];           /* how it ended: "every goal met", "evaluation budget
                                 spent", "no improvement in 3 local runs", ... */
+  /* with a robust section (iso_design_robust()): */
+  int has_robust;
+  iso_robust_result robust;  /* the yield at x on the search's own samples */
 } iso_optimize_result;
 
 /* Runs the search.  OUT: *res (free with iso_optimize_result_free()).

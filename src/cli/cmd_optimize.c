@@ -198,8 +198,69 @@ static const char *goal_text(const iso_goal *g, char *buf, size_t n)
   return buf;
 }
 
+/* The robust section's settings and yields: the search's samples and the
+ * independent verification (ver). */
+static void write_robust_json(FILE *f, const iso_design *d, const iso_optimize_result *r,
+                              const iso_robust_result *ver)
+{
+  const iso_robust_spec *rs = iso_design_robust(d);
+  fprintf(f, ", \"robust\": {\"stiffness\": ");
+  cli_json_number(f, rs->stiffness);
+  fprintf(f, ", \"mass\": ");
+  cli_json_number(f, rs->mass);
+  fprintf(f, ", \"cg\": ");
+  cli_json_number(f, rs->cg);
+  fprintf(f, ", \"distribution\": \"%s\", \"min_yield\": ", rs->uniform ? "uniform" : "normal");
+  cli_json_number(f, rs->min_yield);
+  fprintf(f, ", \"smoothing\": ");
+  cli_json_number(f, rs->smoothing);
+  fprintf(f, ", \"search\": {\"samples\": %zu, \"seed\": %lu, \"passed\": %zu, \"yield\": ",
+          r->robust.samples, rs->seed, r->robust.passed);
+  cli_json_number(f, r->robust.yield);
+  fprintf(f, ", \"smoothed_yield\": ");
+  cli_json_number(f, r->robust.smoothed);
+  fprintf(f, "}, \"verified\": {\"samples\": %zu, \"seed\": %llu, \"solver\": \"LAPACK\", "
+             "\"passed\": %zu, \"yield\": ",
+          ver->samples, (unsigned long long)iso_robust_verify_seed(rs->seed), ver->passed);
+  cli_json_number(f, ver->yield);
+  fprintf(f, ", \"wilson95_lo\": ");
+  cli_json_number(f, ver->lo);
+  fprintf(f, ", \"wilson95_hi\": ");
+  cli_json_number(f, ver->hi);
+  fprintf(f, ", \"unsolved\": %zu}}", ver->unsolved);
+}
+
+/* The report's robustness section. */
+static void md_robust(FILE *f, const iso_model *m, const iso_design *d,
+                      const iso_optimize_result *r, const iso_robust_result *ver)
+{
+  const iso_robust_spec *rs = iso_design_robust(d);
+  fprintf(f, "## Robustness\n\nTolerances: stiffness %g (relative), mass %g (relative), CG %g "
+             "%s (absolute), %s (normal: the tolerance is 3 sigma; uniform: the half-width)."
+             "\n\n",
+          rs->stiffness, rs->mass, rs->cg, iso_units_length(iso_model_units(m)),
+          rs->uniform ? "uniform" : "normal");
+  fprintf(f, "| sample | draws | seed | solver | passed | yield | Wilson 95 %% |\n"
+             "|---|---:|---:|---|---:|---:|---|\n");
+  fprintf(f, "| the search's (fixed) | %zu | %lu | modal basis | %zu | %.2f %% (smoothed "
+             "%.2f %%) | |\n",
+          r->robust.samples, rs->seed, r->robust.passed, 100 * r->robust.yield,
+          100 * r->robust.smoothed);
+  fprintf(f, "| **independent check** | %zu | %llu | LAPACK | %zu | **%.2f %%** | %.2f %% - "
+             "%.2f %% |\n\n",
+          ver->samples, (unsigned long long)iso_robust_verify_seed(rs->seed), ver->passed,
+          100 * ver->yield, 100 * ver->lo, 100 * ver->hi);
+  if (rs->min_yield > 0)
+    fprintf(f, "The yield constraint: smoothed yield >= %g on the search's samples (%s).\n\n",
+            rs->min_yield, r->robust.smoothed >= rs->min_yield ? "met" : "**not met**");
+  fprintf(f, "A sample passes when it meets every goal; the nominal margins are in the goal "
+             "table above.  The check draws what `isolayout tolerance best.yaml` draws with "
+             "`--seed %llu --samples %zu` (docs/optimizer.md).\n\n",
+          (unsigned long long)iso_robust_verify_seed(rs->seed), ver->samples);
+}
+
 static void write_summary_json(FILE *f, const iso_design *d, const iso_optimize_result *r,
-                               const char *best_file)
+                               const char *best_file, const iso_robust_result *ver)
 {
   fprintf(f, "{\"status\": \"%s\", \"objective\": ", iso_opt_outcome_name(r->outcome));
   cli_json_number(f, r->objective);
@@ -252,6 +313,8 @@ static void write_summary_json(FILE *f, const iso_design *d, const iso_optimize_
     cli_json_number(f, r->first_feasible_value);
     fprintf(f, "}");
   }
+  if (ver)
+    write_robust_json(f, d, r, ver);
   fprintf(f, "}\n");
 }
 
@@ -296,7 +359,8 @@ static void md_modes(FILE *f, const iso_modes *md, const int assign[6])
 }
 
 static void write_report(FILE *f, const char *path, const iso_model *m, const iso_design *d,
-                         const iso_optimize_result *r, int have_damping)
+                         const iso_optimize_result *r, int have_damping,
+                         const iso_robust_result *ver)
 {
   iso_units u = iso_model_units(m);
   fprintf(f, "# isolayout optimize: %s\n\n", iso_model_name(m)[0] ? iso_model_name(m) : path);
@@ -340,6 +404,8 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
   fprintf(f, "\nPenalties: band and target use squared log distances, decoupling the "
              "squared shortfall of the KED share, separation the squared log shortfall of "
              "the ratio (formulas in docs/optimizer.md).\n\n");
+  if (ver)
+    md_robust(f, m, d, r, ver);
   fprintf(f, "## Modes of the best layout\n\n");
   md_modes(f, &r->best.modes, r->best.assignment);
   fprintf(f, "## Convergence\n\n");
@@ -451,7 +517,8 @@ static void write_environments(FILE *f, iso_outdir *od, const iso_problem *p,
 }
 
 static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p,
-                         const iso_design *d, const iso_optimize_result *r)
+                         const iso_design *d, const iso_optimize_result *r,
+                         const iso_robust_result *ver)
 {
   const iso_model *base = iso_problem_model(p);
   iso_model *best = iso_model_clone(base);
@@ -488,7 +555,7 @@ static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p
     goto done;
   if (!(f = open_out(od, "summary.json", &of)))
     goto done;
-  write_summary_json(f, d, r, best_path);
+  write_summary_json(f, d, r, best_path, ver);
   if (close_out(od, of))
     goto done;
   double zeta[6];
@@ -519,7 +586,7 @@ static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p
   }
   if (!(f = open_out(od, "report.md", &of)))
     goto done;
-  write_report(f, a->path, best, d, r, have_damping);
+  write_report(f, a->path, best, d, r, have_damping, ver);
   write_environments(f, od, p, best, r);
   if (close_out(od, of))
     goto done;
@@ -601,7 +668,21 @@ int cmd_optimize(int argc, char **argv)
     iso_problem_free(p);
     return st == ISO_EINVAL ? CLI_BAD_INPUT : CLI_FAILED;
   }
-  int wrote = write_outputs(&a, od, p, d, &r) == 0;
+  /* The answer's yield on an independent sample (docs/optimizer.md). */
+  iso_robust_result ver, *verp = NULL;
+  if (iso_design_robust(d)->enabled) {
+    st = iso_robust_verify(iso_problem_model(p), d, iso_design_robust(d), r.x, &ver);
+    if (st) {
+      cli_release_stop(&saved);
+      fprintf(stderr, "isolayout optimize: error: the yield check: %s\n", iso_strerror(st));
+      iso_outdir_close(od, 0, NULL, 0);
+      iso_optimize_result_free(&r);
+      iso_problem_free(p);
+      return CLI_FAILED;
+    }
+    verp = &ver;
+  }
+  int wrote = write_outputs(&a, od, p, d, &r, verp) == 0;
   int closed = cli_close_outdir("optimize", od, wrote);
   cli_release_stop(&saved);
   if (!wrote || closed != CLI_OK) {
@@ -611,7 +692,7 @@ int cmd_optimize(int argc, char **argv)
   if (a.json) {
     char best_path[sizeof dir + 16];
     snprintf(best_path, sizeof best_path, "%s/best.yaml", dir);
-    write_summary_json(stdout, d, &r, best_path);
+    write_summary_json(stdout, d, &r, best_path, verp);
   } else {
     printf("%s: %s\n", a.path, r.message);
     printf("objective %.6g; goals met %zu of %zu%s\n", r.objective, r.best.n_satisfied,
@@ -622,6 +703,11 @@ int cmd_optimize(int argc, char **argv)
     printf("\nvariables:");
     for (size_t i = 0; i < r.n; i++)
       printf(" %s=%.6g", iso_design_variable(d, i)->name, r.x[i]);
+    if (verp)
+      printf("\nyield %.2f %% of %zu independent draws (95 %% interval %.2f %% - %.2f %%); "
+             "%.2f %% of the search's %zu samples",
+             100 * ver.yield, ver.samples, 100 * ver.lo, 100 * ver.hi, 100 * r.robust.yield,
+             r.robust.samples);
     printf("\nwrote %s/best.yaml, report.md, history.csv, summary.json and pictures\n", dir);
   }
   rc = r.outcome == ISO_OPT_SATISFIED ? CLI_OK

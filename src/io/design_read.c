@@ -461,7 +461,7 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
 /* `objective: {maximize|minimize: QUANTITY, ...}` (docs/optimizer.md):
  * the quantity's keys are those of the goal of that name, without its
  * limit, weight and hard. */
-static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o)
+static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, int robust)
 {
   if (iso__pexpect_map(c, n, "design.objective"))
     return -1;
@@ -481,6 +481,7 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o)
   g->line = q->line;
   g->col = q->col;
   static const char *const margin_keys[] = {"maximize", NULL};
+  static const char *const yield_keys[] = {"maximize", NULL};
   static const char *const dec_keys[] = {"maximize", "dofs", NULL};
   static const char *const sep_keys[] = {"maximize", NULL};
   static const char *const freq_keys[] = {"maximize", "minimize", "mode", "dof", NULL};
@@ -495,6 +496,7 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o)
     const char *const *keys;
   } table[] = {
       {"margin", -1, 1, margin_keys},
+      {"yield", -3, 1, yield_keys},
       {"decoupling", ISO_GOAL_DECOUPLING, 1, dec_keys},
       {"separation", ISO_GOAL_SEPARATION, 1, sep_keys},
       {"frequency", -2, 2, freq_keys},
@@ -508,15 +510,11 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o)
   size_t t = 0, nt = sizeof table / sizeof table[0];
   while (t < nt && strcmp(table[t].name, name) != 0)
     t++;
-  if (t == nt) {
-    if (!strcmp(name, "yield"))
-      return iso__pfail(c, q, "objective yield needs a design.robust section, which this "
-                              "version of isolayout does not read yet");
-    return iso__pfail(c, q, "unknown objective '%s' (margin, decoupling, separation, "
+  if (t == nt)
+    return iso__pfail(c, q, "unknown objective '%s' (margin, yield, decoupling, separation, "
                             "frequency, grms, peak_acceleration, sway, isolator_load, "
                             "static_deflection, transmissibility)",
                       name);
-  }
   if (table[t].sense != 2 && table[t].sense != o->maximize)
     return iso__pfail(c, q, "%s is an objective to %s", name,
                       table[t].sense ? "maximize" : "minimize");
@@ -528,6 +526,12 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o)
   switch (table[t].kind) {
   case -1:
     o->kind = ISO_OBJ_MARGIN;
+    return 0;
+  case -3:
+    if (!robust)
+      return iso__pfail(c, q, "objective yield needs a design.robust section (the "
+                              "tolerances the yield is taken under)");
+    o->kind = ISO_OBJ_YIELD;
     return 0;
   case -2: {
     o->kind = ISO_OBJ_MEASURE;
@@ -635,11 +639,97 @@ static int read_optimizer(iso_pctx *c, const ynode *n, iso_optimizer_settings *o
   return 0;
 }
 
+/* ---- robust ---------------------------------------------------------------- */
+
+/* A number in [lo, hi) (hi_open) or [lo, hi]. */
+static int number_in(iso_pctx *c, const ynode *e, const char *what, double lo, double hi,
+                     int hi_open, double *v)
+{
+  if (iso__pnumber(c, e, what, v))
+    return -1;
+  if (!(*v >= lo && (hi_open ? *v < hi : *v <= hi)))
+    return iso__pfail(c, e, "%s must be in [%g, %g%c, got %g", what, lo, hi,
+                      hi_open ? ')' : ']', *v);
+  return 0;
+}
+
+/* An integer in [lo, hi]. */
+static int integer_in(iso_pctx *c, const ynode *e, const char *what, double lo, double hi,
+                      double *v)
+{
+  if (iso__pnumber(c, e, what, v))
+    return -1;
+  if (*v != floor(*v) || *v < lo || *v > hi)
+    return iso__pfail(c, e, "%s must be an integer in [%g, %g], got %g", what, lo, hi, *v);
+  return 0;
+}
+
+/* `robust: {stiffness, mass, cg, distribution, samples, seed, min_yield,
+ * smoothing, verify_samples}` (docs/optimizer.md "Robust layouts"). */
+static int read_robust(iso_pctx *c, const ynode *n, iso_robust_spec *r)
+{
+  static const char *const keys[] = {"stiffness", "mass",      "cg",        "distribution",
+                                     "samples",   "seed",      "min_yield", "smoothing",
+                                     "verify_samples", NULL};
+  if (iso__pexpect_map(c, n, "design.robust") || iso__pcheck_keys(c, n, "design.robust", keys))
+    return -1;
+  *r = (iso_robust_spec){1, 0, 0, 0, 0, 64, 1, 0, 0.002, 10000};
+  const ynode *e;
+  double v;
+  if ((e = iso__pget(n, "stiffness")) &&
+      number_in(c, e, "robust stiffness (relative)", 0, 1, 1, &r->stiffness))
+    return -1;
+  if ((e = iso__pget(n, "mass")) && number_in(c, e, "robust mass (relative)", 0, 1, 1, &r->mass))
+    return -1;
+  if ((e = iso__pget(n, "cg"))) {
+    if (iso__pnumber(c, e, "robust cg", &r->cg))
+      return -1;
+    if (!(r->cg >= 0 && isfinite(r->cg)))
+      return iso__pfail(c, e, "robust cg (absolute, length units) must be finite and >= 0, "
+                              "got %g", r->cg);
+  }
+  if ((e = iso__pget(n, "distribution"))) {
+    const char *s;
+    if (iso__pstring(c, e, "distribution", &s))
+      return -1;
+    if (strcmp(s, "normal") && strcmp(s, "uniform"))
+      return iso__pfail(c, e, "robust distribution must be normal or uniform, got '%.40s'", s);
+    r->uniform = !strcmp(s, "uniform");
+  }
+  if ((e = iso__pget(n, "samples"))) {
+    if (integer_in(c, e, "robust samples", 1, 1e6, &v))
+      return -1;
+    r->samples = (size_t)v;
+  }
+  if ((e = iso__pget(n, "seed"))) {
+    if (integer_in(c, e, "robust seed", 0, 4294967295.0, &v))
+      return -1;
+    r->seed = (unsigned long)v;
+  }
+  if ((e = iso__pget(n, "min_yield")) && number_in(c, e, "min_yield", 0, 1, 1, &r->min_yield))
+    return -1;
+  if ((e = iso__pget(n, "smoothing"))) {
+    if (iso__pnumber(c, e, "smoothing", &r->smoothing))
+      return -1;
+    if (!(r->smoothing > 0 && r->smoothing <= 1))
+      return iso__pfail(c, e, "smoothing must be in (0, 1], got %g", r->smoothing);
+  }
+  if ((e = iso__pget(n, "verify_samples"))) {
+    if (integer_in(c, e, "verify_samples", 10000, 1e8, &v))
+      return -1;
+    r->verify_samples = (size_t)v;
+  }
+  if (r->stiffness == 0 && r->mass == 0 && r->cg == 0)
+    return iso__pfail(c, n, "design.robust needs a tolerance above 0 (stiffness, mass or cg)");
+  return 0;
+}
+
 /* ---- the section --------------------------------------------------------- */
 
 int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design **out)
 {
-  static const char *const keys[] = {"variables", "goals", "objective", "optimizer", NULL};
+  static const char *const keys[] = {"variables", "goals", "objective", "optimizer",
+                                     "robust", NULL};
   *out = NULL;
   if (iso__pexpect_map(c, n, "design") || iso__pcheck_keys(c, n, "design", keys))
     return -1;
@@ -687,7 +777,9 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
       goto fail;
     d->n_goal = i + 1;
   }
-  if ((e = iso__pget(n, "objective")) && read_objective(c, e, &d->objective))
+  if ((e = iso__pget(n, "robust")) && read_robust(c, e, &d->robust))
+    goto fail;
+  if ((e = iso__pget(n, "objective")) && read_objective(c, e, &d->objective, d->robust.enabled))
     goto fail;
   if ((e = iso__pget(n, "optimizer")) && read_optimizer(c, e, &d->opt))
     goto fail;

@@ -184,6 +184,13 @@ static void write_design(FILE *f, const iso_design *d, const double *x)
     write_goal(f, &d->goal[g]);
   if (d->objective.kind != ISO_OBJ_NONE)
     write_objective(f, &d->objective);
+  const iso_robust_spec *r = &d->robust;
+  if (r->enabled)
+    fprintf(f, "  robust: {stiffness: %.17g, mass: %.17g, cg: %.17g, distribution: %s, "
+               "samples: %zu, seed: %lu, min_yield: %.17g, smoothing: %.17g, "
+               "verify_samples: %zu}\n",
+            r->stiffness, r->mass, r->cg, r->uniform ? "uniform" : "normal", r->samples,
+            r->seed, r->min_yield, r->smoothing, r->verify_samples);
   const iso_optimizer_settings *o = &d->opt;
   fprintf(f, "  optimizer: {algorithm: ");
   quote(f, o->algorithm);

@@ -40,24 +40,7 @@ static const char *const outcome_names[3] = {"ok", "unmet", "failed"};
 static const char *const plan_names[3] = {"grid", "latin_hypercube", "monte_carlo"};
 static const char *const action_names[3] = {"modes", "optimize", "response"};
 
-void iso_wilson_interval(size_t k, size_t n, double z, double *lo, double *hi)
-{
-  if (n == 0 || k > n) {
-    *lo = 0;
-    *hi = 1;
-    return;
-  }
-  double nn = (double)n, p = (double)k / nn, z2 = z * z;
-  double den = 1 + z2 / nn;
-  double mid = (p + z2 / (2 * nn)) / den;
-  double half = z * sqrt(p * (1 - p) / nn + z2 / (4 * nn * nn)) / den;
-  *lo = mid - half < 0 ? 0 : mid - half;
-  *hi = mid + half > 1 ? 1 : mid + half;
-  if (k == 0)
-    *lo = 0;
-  if (k == n)
-    *hi = 1;
-}
+/* iso_wilson_interval() is in src/util/wilson.c (the search layer uses it too). */
 
 /* ---- results.csv read back --------------------------------------------------- */
 

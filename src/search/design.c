@@ -34,6 +34,7 @@ const iso_goal *iso_design_goal(const iso_design *d, size_t i)
 }
 const iso_optimizer_settings *iso_design_settings(const iso_design *d) { return &d->opt; }
 const iso_objective_spec *iso_design_objective(const iso_design *d) { return &d->objective; }
+const iso_robust_spec *iso_design_robust(const iso_design *d) { return &d->robust; }
 
 iso_status iso_design_set_settings(iso_design *d, const iso_optimizer_settings *s)
 {
@@ -108,6 +109,7 @@ iso_design *iso_design_clone(const iso_design *d)
   c->n_goal = d->n_goal;
   c->opt = d->opt;
   c->objective = d->objective;
+  c->robust = d->robust;
   if (d->n_var) {
     c->var = calloc(d->n_var, sizeof *c->var);
     c->pub = calloc(d->n_var, sizeof *c->pub);

@@ -23,6 +23,7 @@ struct iso_design {
   iso_goal goal[ISO_MAX_GOALS];
   iso_optimizer_settings opt;
   iso_objective_spec objective;
+  iso_robust_spec robust;
   size_t n_refresh;
   size_t *refresh; /* isolators whose stiffness or rotation a variable drives */
 

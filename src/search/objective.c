@@ -27,6 +27,7 @@
 #include "isolayout/objective.h"
 #include "isolayout/response.h"
 #include "model_int.h"
+#include "objective_int.h"
 
 #define PI 3.14159265358979323846
 
@@ -53,6 +54,8 @@ struct iso_objective {
   iso_modes md2;
   double *x2;        /* [n] */
   const double *cur_x; /* the point being scored */
+  const iso_model *score_m; /* the layout whose modes are scored (o->m, or a
+                               robust sample's) */
 };
 
 /* ---- assignment ---------------------------------------------------------- */
@@ -535,7 +538,7 @@ static void score_env(scorer *s, const iso_goal *g, const iso_evaluation *ev, is
 {
   iso_objective *o = s->o;
   double v = NAN;
-  iso_status st = env_goal_value(o, g, o->m, &ev->modes, &v);
+  iso_status st = env_goal_value(o, g, o->score_m, &ev->modes, &v);
   if (st == ISO_OK && !isfinite(v))
     st = ISO_ENONFINITE; /* the analyses check their outputs; this is the last guard */
   if (s->want_grad)
@@ -594,6 +597,7 @@ static double evaluate(iso_objective *o, const double *x, double *grad, long onl
     memset(grad, 0, n * sizeof *grad);
   solve_at(o, x, grad != NULL);
   o->cur_x = x;
+  o->score_m = o->m;
   ev->n_goals = d->n_goal;
   if (ev->status != ISO_OK) {
     ev->n_satisfied = 0;
@@ -660,3 +664,37 @@ double iso_objective_constraint(iso_objective *o, size_t goal, const double *x, 
 }
 
 const iso_evaluation *iso_objective_last(const iso_objective *o) { return &o->ev; }
+
+/* A robust sample (objective_int.h): the goals scored on ev->modes, which
+ * the caller solved for layout sm; no gradient. */
+double iso__objective_score(iso_objective *o, const iso_model *sm, iso_evaluation *ev)
+{
+  const iso_design *d = o->d;
+  ev->n_goals = d->n_goal;
+  ev->n_satisfied = 0;
+  if (ev->status != ISO_OK)
+    return INFINITY;
+  if (o->need_assign)
+    iso_assign_modes(ev->modes.ked, ev->assignment);
+  else
+    for (int j = 0; j < 6; j++)
+      ev->assignment[j] = ev->modes.dominant_dof[j];
+  if (o->ws)
+    iso__env_ws_new_modes(o->ws);
+  o->score_m = sm;
+  double *s3 = o->scratch, worst = -INFINITY;
+  for (size_t gi = 0; gi < d->n_goal; gi++) {
+    const iso_goal *g = &d->goal[gi];
+    scorer s = {o, 0, 0.0, -INFINITY, s3, s3 + o->n, s3 + 2 * o->n};
+    iso_goal_result *r = &ev->goal[gi];
+    scorers[g->kind](&s, g, ev, r);
+    r->violation = s.worst;
+    r->penalty = g->weight * s.pen;
+    r->satisfied = s.worst <= 0;
+    ev->n_satisfied += (size_t)r->satisfied;
+    worst = s.worst > worst ? s.worst : worst;
+  }
+  o->score_m = o->m;
+  o->have_last = 0; /* the response cache holds the sample's modes */
+  return worst;
+}

@@ -38,6 +38,7 @@
 
 #include "design_int.h"
 #include "isolayout/optimize.h"
+#include "isolayout/robust.h"
 
 typedef struct search {
   iso_objective *obj;
@@ -66,6 +67,13 @@ typedef struct search {
   double *shift;         /* [n] auto: the seed's rotation of the Halton sample */
   int constrained;       /* SCORE: the goals are NLopt constraints */
   size_t stalled_runs;   /* auto's objective phase: runs in a row without a better score */
+  /* robust layouts (docs/optimizer.md "Robust layouts") */
+  iso_robust *rob;       /* the search's fixed samples, or NULL */
+  double min_yield;      /* the yield constraint, 0: none */
+  int yield_constraint;  /* the yield is an NLopt constraint (else a penalty) */
+  double *rob_x;         /* [n] the point rob_last belongs to */
+  int rob_have;          /* rob_last is valid */
+  iso_robust_result rob_last;
 } search;
 
 enum { MODE_PENALTY = 0, MODE_SHIFTED, MODE_SCORE };
@@ -196,6 +204,37 @@ static double hard_violation(const iso_design *d, const iso_evaluation *ev)
   return f;
 }
 
+/* The robust result of the layout at x (ev: its nominal scoring), kept for
+ * the constraint call at the same x.  A layout that cannot be solved has
+ * yield 0. */
+static const iso_robust_result *robust_at(search *s, const double *x, const iso_evaluation *ev)
+{
+  if (s->rob_have && memcmp(s->rob_x, x, s->n * sizeof *x) == 0)
+    return &s->rob_last;
+  if (ev->status != ISO_OK ||
+      iso_robust_eval(s->rob, x, &ev->modes, &s->rob_last) != ISO_OK) {
+    memset(&s->rob_last, 0, sizeof s->rob_last);
+    s->rob_last.hi = 1;
+  }
+  memcpy(s->rob_x, x, s->n * sizeof *x);
+  s->rob_have = 1;
+  return &s->rob_last;
+}
+
+/* The yield constraint's violation min_yield - smoothed yield (<= 0: met;
+ * -inf without a constraint). */
+static double yield_violation(const search *s, const iso_robust_result *rr)
+{
+  return s->min_yield > 0 && rr ? s->min_yield - rr->smoothed : -INFINITY;
+}
+
+/* Its penalty, weighted as a hard goal's: ISO_HARD_WEIGHT max(0, g + shift)^2. */
+static double yield_penalty(double g, double shift)
+{
+  double v = g + shift;
+  return v > 0 ? ISO_HARD_WEIGHT * v * v : 0.0;
+}
+
 static double floor_freq(double f) { return f > ISO_FREQ_FLOOR_HZ ? f : ISO_FREQ_FLOOR_HZ; }
 
 /* The objective's value at x (ev: its scoring); NAN when it has none. */
@@ -204,6 +243,8 @@ static double measure_value(search *s, const double *x, const iso_evaluation *ev
   const iso_objective_spec *o = s->spec;
   if (ev->status != ISO_OK)
     return NAN;
+  if (o->kind == ISO_OBJ_YIELD)
+    return robust_at(s, x, ev)->smoothed;
   if (o->kind == ISO_OBJ_MARGIN) {
     double m = INFINITY;
     for (size_t g = 0; g < s->d->n_goal; g++)
@@ -286,6 +327,17 @@ static double evaluate(search *s, const double *xin, double *grad)
   double hard = hard_violation(s->d, ev);
   double value = s->spec ? measure_value(s, x, ev) : NAN;
   double inside = shifted_penalty(s, ev);
+  if (s->min_yield > 0) {
+    /* the yield constraint counts as a hard goal: in the violation, the
+     * hard part and the shifted penalty; in f unless NLopt takes it */
+    double gy = yield_violation(s, robust_at(s, x, ev));
+    double py = yield_penalty(gy, 0);
+    full += py;
+    hard += gy > 0 ? py + DBL_MIN : 0;
+    inside += yield_penalty(gy, s->margin);
+    if (!s->yield_constraint)
+      f += py;
+  }
   double score = score_of(s, value, inside);
   if (grad && s->unit)
     for (size_t i = 0; i < s->n; i++)
@@ -344,7 +396,15 @@ static double nlopt_constraint(unsigned n, const double *u, double *grad, void *
   search *s = h->s;
   for (size_t i = 0; i < s->n; i++)
     s->xc[i] = unscale(s, i, u[i]);
-  double c = iso_objective_constraint(s->obj, h->goal, s->xc, grad);
+  double c;
+  if (h->goal == s->d->n_goal) { /* the yield constraint (no gradient) */
+    iso_objective_eval(s->obj, s->xc, NULL, NULL);
+    c = yield_violation(s, robust_at(s, s->xc, iso_objective_last(s->obj)));
+    if (grad)
+      memset(grad, 0, s->n * sizeof *grad);
+  } else {
+    c = iso_objective_constraint(s->obj, h->goal, s->xc, grad);
+  }
   if (s->mode == MODE_SCORE)
     c += s->margin; /* the objective's search keeps every goal this far inside */
   if (grad)
@@ -409,12 +469,14 @@ static int polish(search *s, double *u, size_t maxeval, double step)
     return -1;
   hard_ctx *hc = NULL;
   if (cobyla) {
-    hc = calloc(s->d->n_goal, sizeof *hc);
+    hc = calloc(s->d->n_goal + 1, sizeof *hc);
     if (!hc) {
       nlopt_destroy(o);
       return -1;
     }
-    for (size_t g = 0; g < s->d->n_goal; g++) {
+    /* every goal, and the yield constraint as goal index n_goal */
+    size_t ng = s->d->n_goal + (s->min_yield > 0);
+    for (size_t g = 0; g < ng; g++) {
       hc[g] = (hard_ctx){s, g};
       nlopt_add_inequality_constraint(o, nlopt_constraint, &hc[g], 0.0);
     }
@@ -602,7 +664,7 @@ static iso_status run_nlopt(search *s, const char *name)
   if ((int)alg < 0)
     return ISO_EINVAL;
   nlopt_opt o = nlopt_create(alg, (unsigned)n), local = NULL;
-  hard_ctx *hc = calloc(s->d->n_goal, sizeof *hc);
+  hard_ctx *hc = calloc(s->d->n_goal + 1, sizeof *hc);
   double *x = malloc(n * sizeof *x);
   iso_status st = ISO_ENOMEM;
   if (!o || !hc || !x)
@@ -655,6 +717,13 @@ static iso_status run_nlopt(search *s, const char *name)
       nlopt_remove_inequality_constraints(o);
       break;
     }
+  }
+  /* The yield constraint likewise, where the algorithm takes constraints. */
+  if (s->min_yield > 0 && takes_constraints(name, n)) {
+    size_t g = s->d->n_goal;
+    hc[g] = (hard_ctx){s, g};
+    s->yield_constraint =
+        nlopt_add_inequality_constraint(o, nlopt_constraint, &hc[g], 0.0) == NLOPT_SUCCESS;
   }
   for (size_t i = 0; i < n; i++)
     x[i] = (s->res->x_start[i] - s->lo[i]) / (s->hi[i] - s->lo[i]);
@@ -780,9 +849,16 @@ iso_status iso_optimize(const iso_model *base, const iso_design *d,
   s.xc = malloc(n * sizeof *s.xc);
   s.shift = malloc(n * sizeof *s.shift);
   s.obj = iso_objective_new(base, d, hard_c && !spec);
+  const iso_robust_spec *rs = iso_design_robust(d);
+  if (rs->enabled) {
+    s.rob = iso_robust_new(base, d, rs, rs->samples, rs->seed, 0);
+    s.rob_x = malloc((n ? n : 1) * sizeof *s.rob_x);
+    s.min_yield = rs->min_yield;
+  }
   iso_status st = ISO_ENOMEM;
   if (!res->x || !res->x_start || grow_history(&s) || !lo || !hi || !s.xs || !s.xc ||
-      !s.shift || !s.obj || measure_scorer(&s, base))
+      !s.shift || !s.obj || measure_scorer(&s, base) ||
+      (rs->enabled && (!s.rob || !s.rob_x)))
     goto done;
   uint64_t stream = (uint64_t)opt->settings.seed;
   for (size_t i = 0; i < n; i++) {
@@ -807,11 +883,19 @@ iso_status iso_optimize(const iso_model *base, const iso_design *d,
   /* Score the best point in full. */
   iso_objective_eval(s.obj, res->x, NULL, &res->best);
   res->best.objective = res->objective = full_objective(d, &res->best);
+  int yield_met = 1;
+  if (s.rob) {
+    res->has_robust = 1;
+    res->robust = *robust_at(&s, res->x, &res->best);
+    double gy = yield_violation(&s, &res->robust);
+    res->best.objective = res->objective += yield_penalty(gy, 0);
+    yield_met = !(gy > 0);
+  }
   if (spec)
     res->objective_value = measure_value(&s, res->x, &res->best);
   if (res->best.status != ISO_OK)
     res->outcome = ISO_OPT_FAILED;
-  else if (res->best.n_satisfied == d->n_goal)
+  else if (res->best.n_satisfied == d->n_goal && yield_met)
     res->outcome = ISO_OPT_SATISFIED;
   else
     res->outcome = ISO_OPT_UNSATISFIED;
@@ -831,6 +915,8 @@ done:
   free(s.xc);
   free(s.shift);
   iso_objective_free(s.obj);
+  iso_robust_free(s.rob);
+  free(s.rob_x);
   iso_objective_free(s.mobj);
   iso_design_free(s.mdesign);
   if (st)
