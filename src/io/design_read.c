@@ -653,14 +653,14 @@ static int number_in(iso_pctx *c, const ynode *e, const char *what, double lo, d
   return 0;
 }
 
-/* An integer in [lo, hi]. */
+/* An integer in [lo, hi] (range: how the message writes it). */
 static int integer_in(iso_pctx *c, const ynode *e, const char *what, double lo, double hi,
-                      double *v)
+                      const char *range, double *v)
 {
   if (iso__pnumber(c, e, what, v))
     return -1;
   if (*v != floor(*v) || *v < lo || *v > hi)
-    return iso__pfail(c, e, "%s must be an integer in [%g, %g], got %g", what, lo, hi, *v);
+    return iso__pfail(c, e, "%s must be an integer in %s, got %g", what, range, *v);
   return 0;
 }
 
@@ -697,12 +697,12 @@ static int read_robust(iso_pctx *c, const ynode *n, iso_robust_spec *r)
     r->uniform = !strcmp(s, "uniform");
   }
   if ((e = iso__pget(n, "samples"))) {
-    if (integer_in(c, e, "robust samples", 1, 1e6, &v))
+    if (integer_in(c, e, "robust samples", 1, 1e6, "[1, 10^6]", &v))
       return -1;
     r->samples = (size_t)v;
   }
   if ((e = iso__pget(n, "seed"))) {
-    if (integer_in(c, e, "robust seed", 0, 4294967295.0, &v))
+    if (integer_in(c, e, "robust seed", 0, 4294967295.0, "[0, 2^32)", &v))
       return -1;
     r->seed = (unsigned long)v;
   }
@@ -715,7 +715,7 @@ static int read_robust(iso_pctx *c, const ynode *n, iso_robust_spec *r)
       return iso__pfail(c, e, "smoothing must be in (0, 1], got %g", r->smoothing);
   }
   if ((e = iso__pget(n, "verify_samples"))) {
-    if (integer_in(c, e, "verify_samples", 10000, 1e8, &v))
+    if (integer_in(c, e, "verify_samples", 10000, 1e8, "[10000, 10^8]", &v))
       return -1;
     r->verify_samples = (size_t)v;
   }
