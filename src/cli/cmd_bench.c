@@ -11,6 +11,8 @@
  * seed), with iso_modal_solve_near() in the nominal's modal basis and, for
  * comparison, with a fresh LAPACK solve each; both are given in units of
  * one bare LAPACK solve (iso_modal_solve_matrices) of the nominal layout.
+ * With a design, bench_robust_eval times the whole evaluation the search
+ * makes (iso_robust_eval(): samples built, solved near, scored).
  */
 #include <math.h>
 #include <stdint.h>
@@ -154,6 +156,73 @@ done:
   iso_modal_work_free(w);
   iso_model_free(sm);
   free(Ks);
+  return rc;
+}
+
+/* The whole robust evaluation the search makes (iso_robust_eval(): the
+ * samples built from the layout, solved near it and scored on the goals),
+ * at the design's start, with the design's robust section or, without
+ * one, 64 stiffness samples at 3 sigma = 10 % (seed 1); in units of a bare
+ * LAPACK solve of the same layout timed in the same blocks. */
+static int bench_robust_eval(const iso_problem *p, size_t n, int json)
+{
+  const iso_model *m = iso_problem_model(p);
+  const iso_design *d = iso_problem_design(p);
+  iso_robust_spec spec = {1, 0.10, 0, 0, 0, ROBUST_SAMPLES, 1, 0, 0.002, 10000};
+  if (iso_design_robust(d)->enabled)
+    spec = *iso_design_robust(d);
+  size_t nv = iso_design_variable_count(d);
+  double *x = malloc((nv ? nv : 1) * sizeof *x);
+  iso_robust *rob = iso_robust_new(m, d, &spec, spec.samples, spec.seed, 0);
+  iso_modal_work *w = iso_modal_work_new();
+  int rc = CLI_FAILED;
+  if (!x || !rob || !w)
+    goto done;
+  for (size_t i = 0; i < nv; i++)
+    x[i] = iso_design_variable(d, i)->start;
+  double M[6][6], K[6][6];
+  iso_model_mass_matrix(m, M);
+  iso_model_stiffness_matrix(m, K);
+  iso_modes nominal, r;
+  iso_robust_result rr;
+  if (iso_modal_solve_matrices(w, M, K, iso_model_gravity(m), &nominal) != ISO_OK)
+    goto done;
+  size_t n_bare = n / 200 + 1, n_rob = n / (200 * spec.samples) + 1;
+  double t_bare = INFINITY, t_rob = INFINITY, checksum = 0;
+  for (int blk = 0; blk < ROBUST_BLOCKS; blk++) {
+    double t0 = now_seconds();
+    for (size_t e = 0; e < n_bare; e++) {
+      if (iso_modal_solve_matrices(w, M, K, iso_model_gravity(m), &r) != ISO_OK)
+        goto done;
+      checksum += r.freq_hz[0];
+    }
+    double t1 = now_seconds();
+    for (size_t e = 0; e < n_rob; e++) {
+      if (iso_robust_eval(rob, x, &nominal, &rr) != ISO_OK)
+        goto done;
+      checksum += rr.smoothed;
+    }
+    double t2 = now_seconds();
+    t_bare = fmin(t_bare, (t1 - t0) / (double)n_bare);
+    t_rob = fmin(t_rob, (t2 - t1) / (double)n_rob);
+  }
+  if (json)
+    printf(", \"robust_eval_samples\": %zu, \"robust_eval_seconds\": %.9f, "
+           "\"robust_eval_bare_solves\": %.2f",
+           spec.samples, t_rob, t_rob / t_bare);
+  else
+    printf("robust evaluation as the search makes it (iso_robust_eval, %zu samples: built, "
+           "solved near the layout, scored), best of %d blocks: %.1f us = %.2f bare solves "
+           "(%.2f us a sample; yield %zu of %zu; checksum %.6g)\n",
+           spec.samples, ROBUST_BLOCKS, 1e6 * t_rob, t_rob / t_bare,
+           1e6 * t_rob / (double)spec.samples, rr.passed, rr.samples, checksum);
+  rc = CLI_OK;
+done:
+  if (rc != CLI_OK)
+    fprintf(stderr, "isolayout bench: error: the robust evaluation (iso_robust_eval) failed\n");
+  iso_modal_work_free(w);
+  iso_robust_free(rob);
+  free(x);
   return rc;
 }
 
@@ -342,6 +411,8 @@ int cmd_bench(int argc, char **argv)
            "(%.2f us each; checksum %.6g)\n",
            n, path, n_iso, dt, (double)n / dt, 1e6 * dt / (double)n, checksum);
   rc = bench_robust(iso_problem_model(p), n, json);
+  if (rc == CLI_OK && iso_problem_design(p))
+    rc = bench_robust_eval(p, n, json);
   if (rc == CLI_OK && iso_problem_design(p))
     rc = bench_design(p, n, dt / (double)n, json);
   if (rc == CLI_OK && iso_problem_environment_count(p))
