@@ -8,6 +8,7 @@ set(ISO_ROBUST_CASES
   crn_deterministic
   zero_tolerance_yield_one
   search_set_matches_lapack
+  env_goals_search_set_matches_lapack
   wilson_interval_formula
   verify_seed_derived
   optimize_min_yield

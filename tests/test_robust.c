@@ -259,6 +259,41 @@ static void search_set_matches_lapack(void)
   iso_problem_free(p);
 }
 
+/* Environment goals read the sample's layout (loads, sway): the search's
+ * samples are built as layouts then, and still pass where LAPACK's do. */
+static void env_goals_search_set_matches_lapack(void)
+{
+  iso_problem *p = NULL;
+  iso_diag dg;
+  char path[1024];
+  snprintf(path, sizeof path, "%s/results/avionics_environments/best.yaml", ISO_SOURCE_DIR);
+  ASSERT_EQ_INT(iso_problem_load(path, &p, &dg), ISO_OK);
+  if (!p)
+    return;
+  const iso_design *d = iso_problem_design(p);
+  const iso_model *m = iso_problem_model(p);
+  iso_robust_spec rs = {1, 0.30, 0, 0, 0, 64, 1, 0, 0.002, 10000};
+  iso_robust *fast = iso_robust_new(m, d, &rs, 256, 4, 0),
+             *slow = iso_robust_new(m, d, &rs, 256, 4, 1);
+  size_t nv = iso_design_variable_count(d);
+  double x[16];
+  for (size_t i = 0; i < nv && i < 16; i++)
+    x[i] = iso_design_variable(d, i)->start;
+  ASSERT_TRUE(fast && slow && nv <= 16);
+  if (fast && slow && nv <= 16) {
+    iso_robust_result a, b;
+    ASSERT_EQ_INT(iso_robust_eval(fast, x, NULL, &a), ISO_OK);
+    ASSERT_EQ_INT(iso_robust_eval(slow, x, NULL, &b), ISO_OK);
+    if (!(a.passed > 0 && a.passed < 256))
+      FAILF("passed %zu of 256: the layout should have a yield between 0 and 1", a.passed);
+    ASSERT_EQ_INT(a.passed, b.passed);
+    ASSERT_NEAR(a.smoothed, b.smoothed, 1e-9);
+  }
+  iso_robust_free(fast);
+  iso_robust_free(slow);
+  iso_problem_free(p);
+}
+
 /* Wilson's formula at k = 50, n = 100 and its ends. */
 static void wilson_interval_formula(void)
 {
@@ -337,6 +372,7 @@ static const test_case cases[] = {
     {"crn_deterministic", crn_deterministic},
     {"zero_tolerance_yield_one", zero_tolerance_yield_one},
     {"search_set_matches_lapack", search_set_matches_lapack},
+    {"env_goals_search_set_matches_lapack", env_goals_search_set_matches_lapack},
     {"wilson_interval_formula", wilson_interval_formula},
     {"verify_seed_derived", verify_seed_derived},
     {"optimize_min_yield", optimize_min_yield},

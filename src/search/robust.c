@@ -16,7 +16,8 @@
  * (u_ia the isolator's axis a in body axes, T_i = [I | -[r_i]x]), which is
  * the model's K = sum T_i^T R_i diag(k_i) R_i^T T_i split by axis, then
  * solves it in the nominal modal basis (iso_modal_solve_near()).  With a
- * mass or CG tolerance each sample's layout is built through the model's
+ * mass or CG tolerance, or environment goals (which read the layout, not
+ * only its modes), each sample's layout is built through the model's
  * setters and both matrices assembled.  The verification set always builds
  * the layout through the setters and solves it with LAPACK.
  */
@@ -116,7 +117,12 @@ iso_robust *iso_robust_new(const iso_model *base, const iso_design *d,
   r->samples = samples;
   r->seed = seed;
   r->exact = exact;
-  r->model_path = exact || spec->mass > 0 || spec->cg > 0;
+  /* Environment goals read the layout itself (isolator loads, sway,
+   * damping), not only its modes: their samples are built as layouts too. */
+  int env_goals = 0;
+  for (size_t g = 0; g < d->n_goal; g++)
+    env_goals |= d->goal[g].kind >= ISO_GOAL_GRMS;
+  r->model_path = exact || spec->mass > 0 || spec->cg > 0 || env_goals;
   size_t rows = exact ? 1 : samples;
   r->draw = malloc(rows * r->n_draw * sizeof *r->draw);
   r->neg = calloc(rows, 1);
