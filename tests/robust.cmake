@@ -9,6 +9,7 @@ set(ISO_ROBUST_CASES
   zero_tolerance_yield_one
   search_set_matches_lapack
   env_goals_search_set_matches_lapack
+  robust_section_written_back
   wilson_interval_formula
   verify_seed_derived
   optimize_min_yield

@@ -14,6 +14,7 @@
  * and with a factor G on the mass instead, G in [kz / (m (2 pi hi)^2),
  * kz / (m (2 pi lo)^2)].
  */
+#define _POSIX_C_SOURCE 200809L /* open_memstream */
 #include "isolayout.h"
 #include "test.h"
 
@@ -294,6 +295,47 @@ static void env_goals_search_set_matches_lapack(void)
   iso_problem_free(p);
 }
 
+/* best.yaml keeps the robust section: written and read back, every key
+ * is the same number. */
+static void robust_section_written_back(void)
+{
+  iso_problem *p = load(", mass: 0.0237, cg: 0.00125, distribution: uniform, min_yield: 0.9125, "
+                        "smoothing: 0.0031, verify_samples: 12345", "{maximize: yield}");
+  if (!p)
+    return;
+  char *buf = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&buf, &len);
+  ASSERT_TRUE(f != NULL);
+  if (!f) {
+    iso_problem_free(p);
+    return;
+  }
+  ASSERT_EQ_INT(iso_problem_write(f, iso_problem_model(p), iso_problem_design(p), NULL), ISO_OK);
+  fclose(f);
+  iso_problem *q = NULL;
+  iso_diag dg;
+  ASSERT_EQ_INT(iso_problem_load_string("written", buf, len, &q, &dg), ISO_OK);
+  if (q) {
+    const iso_robust_spec *a = iso_design_robust(iso_problem_design(p)),
+                          *b = iso_design_robust(iso_problem_design(q));
+    ASSERT_TRUE(a->enabled && b->enabled && a->seed == b->seed);
+    ASSERT_NEAR(b->stiffness, 0.06, 0.0);
+    ASSERT_NEAR(b->mass, 0.0237, 0.0);
+    ASSERT_NEAR(b->cg, 0.00125, 0.0);
+    ASSERT_EQ_INT(b->uniform, 1);
+    ASSERT_EQ_INT(b->samples, 64);
+    ASSERT_EQ_INT(b->seed, 3);
+    ASSERT_NEAR(b->min_yield, 0.9125, 0.0);
+    ASSERT_NEAR(b->smoothing, 0.0031, 0.0);
+    ASSERT_EQ_INT(b->verify_samples, 12345);
+    ASSERT_EQ_INT(iso_design_objective(iso_problem_design(q))->kind, ISO_OBJ_YIELD);
+  }
+  iso_problem_free(q);
+  free(buf);
+  iso_problem_free(p);
+}
+
 /* Wilson's formula at k = 50, n = 100 and its ends. */
 static void wilson_interval_formula(void)
 {
@@ -373,6 +415,7 @@ static const test_case cases[] = {
     {"zero_tolerance_yield_one", zero_tolerance_yield_one},
     {"search_set_matches_lapack", search_set_matches_lapack},
     {"env_goals_search_set_matches_lapack", env_goals_search_set_matches_lapack},
+    {"robust_section_written_back", robust_section_written_back},
     {"wilson_interval_formula", wilson_interval_formula},
     {"verify_seed_derived", verify_seed_derived},
     {"optimize_min_yield", optimize_min_yield},
