@@ -13,6 +13,7 @@ set(ISO_ROBUST_CASES
   wilson_interval_formula
   verify_seed_derived
   optimize_min_yield
+  optimize_min_yield_nlopt
   optimize_maximize_yield
 )
 iso_add_test_program(test_robust SOURCES test_robust.c CASES ${ISO_ROBUST_CASES})

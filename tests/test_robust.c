@@ -384,6 +384,30 @@ static void optimize_min_yield(void)
   iso_problem_free(p);
 }
 
+/* The same with NLopt algorithms: LN_COBYLA takes the yield as an
+ * inequality constraint, LN_BOBYQA (no constraints) as a hard penalty. */
+static void optimize_min_yield_nlopt(void)
+{
+  const char *algs[2] = {"LN_COBYLA", "LN_BOBYQA"};
+  for (int a = 0; a < 2; a++) {
+    iso_problem *p = load(", min_yield: 0.9", NULL);
+    if (!p)
+      return;
+    const iso_design *d = iso_problem_design(p);
+    iso_optimize_options o = {*iso_design_settings(d), NULL, NULL, NULL, 0, 0};
+    snprintf(o.settings.algorithm, sizeof o.settings.algorithm, "%s", algs[a]);
+    o.settings.max_evaluations = 2000;
+    iso_optimize_result r;
+    ASSERT_EQ_INT(iso_optimize(iso_problem_model(p), d, &o, &r), ISO_OK);
+    if (r.outcome != ISO_OPT_SATISFIED || !(r.robust.smoothed >= 0.9))
+      FAILF("%s: outcome %s, smoothed yield %.4f", algs[a], iso_opt_outcome_name(r.outcome),
+            r.robust.smoothed);
+    ASSERT_TRUE(exact_normal(r.x[0], 0.06) >= 0.9);
+    iso_optimize_result_free(&r);
+    iso_problem_free(p);
+  }
+}
+
 /* {maximize: yield} ends near the best yield the closed form allows (found
  * by scanning kz). */
 static void optimize_maximize_yield(void)
@@ -419,6 +443,7 @@ static const test_case cases[] = {
     {"wilson_interval_formula", wilson_interval_formula},
     {"verify_seed_derived", verify_seed_derived},
     {"optimize_min_yield", optimize_min_yield},
+    {"optimize_min_yield_nlopt", optimize_min_yield_nlopt},
     {"optimize_maximize_yield", optimize_maximize_yield},
 };
 
