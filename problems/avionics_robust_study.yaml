@@ -47,4 +47,6 @@ design:
     - decoupling: {min_fraction: 0.95, dofs: [z]}
   robust: {stiffness: 0.10}
   objective: {maximize: yield}
-  optimizer: {algorithm: auto, max_evaluations: 20000, max_seconds: 0, seed: 1}
+  # 3000 evaluations (each solves the 64 samples): 20,000 give the same verified
+  # yield; no time limit, so the committed results do not depend on the machine.
+  optimizer: {algorithm: auto, max_evaluations: 3000, max_seconds: 0, seed: 1}
