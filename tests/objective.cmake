@@ -3,6 +3,7 @@
 # the analytic gradients against central finite differences.
 set(ISO_OBJECTIVE_CASES
   assign_brute_force
+  assign_distinct_row_maxima
   assign_shared_dominant
   goal_band_all
   goal_band_list

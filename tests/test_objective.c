@@ -196,6 +196,43 @@ static void test_assign_brute_force(void)
   ASSERT_EQ_INT(checked, 600);
 }
 
+/* Rows whose largest shares are strictly largest and in distinct DOFs
+ * (a permuted near-diagonal KED, as decoupled layouts have): the
+ * assignment is the rows' own maxima, the brute-force optimum, which is
+ * the only one. */
+static void test_assign_distinct_row_maxima(void)
+{
+  uint64_t rng = 77031;
+  for (int t = 0; t < 300; t++) {
+    int perm[6] = {0, 1, 2, 3, 4, 5};
+    for (int k = 5; k > 0; k--) {
+      int j = (int)(test_rng_next(&rng) % (uint64_t)(k + 1)), x = perm[k];
+      perm[k] = perm[j];
+      perm[j] = x;
+    }
+    double ked[6][6];
+    for (int j = 0; j < 6; j++) {
+      double sum = 0;
+      for (int k = 0; k < 6; k++) {
+        /* the mode's own DOF 0.3-1, the others below 0.3 / 5 each */
+        double v = k == perm[j] ? test_uniform(&rng, 0.3, 1) : test_uniform(&rng, 0, 0.059);
+        ked[j][k] = v;
+        sum += v;
+      }
+      for (int k = 0; k < 6; k++)
+        ked[j][k] /= sum;
+    }
+    int got[6], want[6] = {-1, -1, -1, -1, -1, -1}, n_best = 0;
+    iso_assign_modes(ked, got);
+    brute_assign(ked, want, &n_best);
+    ASSERT_EQ_INT(n_best, 1);
+    for (int j = 0; j < 6; j++) {
+      ASSERT_EQ_INT(got[j], perm[j]);
+      ASSERT_EQ_INT(want[j], perm[j]);
+    }
+  }
+}
+
 static void test_assign_shared_dominant(void)
 {
   /* Modes 1 and 2 are both dominated by x; the best one-to-one answer gives
@@ -1481,6 +1518,7 @@ static void env_goal_nonfinite_never_satisfied(void)
 
 static const test_case cases[] = {
     {"assign_brute_force", test_assign_brute_force},
+    {"assign_distinct_row_maxima", test_assign_distinct_row_maxima},
     {"assign_shared_dominant", test_assign_shared_dominant},
     {"goal_band_all", test_goal_band_all},
     {"goal_band_list", test_goal_band_list},

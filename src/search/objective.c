@@ -60,15 +60,44 @@ struct iso_objective {
 
 /* ---- assignment ---------------------------------------------------------- */
 
+/* The assignment when every mode's largest share is strictly above its
+ * other shares and those DOFs all differ: then it is the only optimum (any
+ * other assignment gives some mode a strictly smaller share and none a
+ * larger one).  1 when it applies (assign filled), else 0. */
+static int assign_by_rows(const double ked[6][6], int assign[6])
+{
+  unsigned used = 0;
+  for (int j = 0; j < 6; j++) {
+    int k = 0;
+    for (int l = 1; l < 6; l++)
+      k = ked[j][l] > ked[j][k] ? l : k;
+    for (int l = 0; l < 6; l++)
+      if (l != k && !(ked[j][l] < ked[j][k]))
+        return 0; /* a tie (or a NaN): the full search decides */
+    if (used & (1u << k))
+      return 0;
+    used |= 1u << k;
+    assign[j] = k;
+  }
+  return 1;
+}
+
+/* Popcounts of 0..63 (the modes a subset of DOFs has placed). */
+static const signed char popcount6[64] = {
+    0, 1, 1, 2, 1, 2, 2, 3, 1, 2, 2, 3, 2, 3, 3, 4, 1, 2, 2, 3, 2, 3, 3, 4, 2, 3, 3, 4, 3, 4, 4, 5,
+    1, 2, 2, 3, 2, 3, 3, 4, 2, 3, 3, 4, 3, 4, 4, 5, 2, 3, 3, 4, 3, 4, 4, 5, 3, 4, 4, 5, 4, 5, 5, 6};
+
 void iso_assign_modes(const double ked[6][6], int assign[6])
 {
+  if (assign_by_rows(ked, assign))
+    return;
   /* Exact: best[mask] is the largest total share giving modes
    * 0..popcount(mask)-1 the DOFs in mask (64 subsets x 6). */
   double best[64];
   signed char pick[64];
   best[0] = 0;
   for (int mask = 1; mask < 64; mask++) {
-    int j = __builtin_popcount((unsigned)mask) - 1; /* the mode placed last */
+    int j = popcount6[mask] - 1; /* the mode placed last */
     best[mask] = -1e300;
     pick[mask] = -1;
     for (int k = 0; k < 6; k++)

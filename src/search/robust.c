@@ -175,10 +175,11 @@ static void rank_one_terms(iso_robust *r)
       /* T^T u = (u, r x u): force along u at offset r from the CG */
       double v[6] = {u[0], u[1], u[2], c[1] * u[2] - c[2] * u[1], c[2] * u[0] - c[0] * u[2],
                      c[0] * u[1] - c[1] * u[0]};
-      double (*K)[6] = r->Ka[3 * i + (size_t)a];
+      double *K = r->Ka[3 * i + (size_t)a][0]; /* the upper triangle, packed by rows */
+      int t = 0;
       for (int p = 0; p < 6; p++)
-        for (int q = 0; q < 6; q++)
-          K[p][q] = mt->k[a] * v[p] * v[q];
+        for (int q = p; q < 6; q++)
+          K[t++] = mt->k[a] * v[p] * v[q];
     }
   }
 }
@@ -229,14 +230,19 @@ static double score_sample(iso_robust *r, size_t i, const iso_modal_basis *b,
   } else if (r->neg[i]) {
     ev->status = ISO_ERANGE; /* a negative stiffness: the case fails, as in a sweep */
   } else {
-    double Ks[6][6] = {{0}};
+    /* the 21 entries of the upper triangle, then mirrored: K_s exactly
+     * symmetric */
+    double up[21] = {0}, Ks[6][6];
     for (size_t t = 0; t < 3 * r->n_iso; t++) {
       double f = row[t];
-      const double (*K)[6] = (const double (*)[6])r->Ka[t];
-      for (int p = 0; p < 6; p++)
-        for (int q = 0; q < 6; q++)
-          Ks[p][q] += f * K[p][q];
+      const double *K = r->Ka[t][0];
+      for (int e = 0; e < 21; e++)
+        up[e] += f * K[e];
     }
+    int e = 0;
+    for (int p = 0; p < 6; p++)
+      for (int q = p; q < 6; q++, e++)
+        Ks[p][q] = Ks[q][p] = up[e];
     iso_modal_near_info info;
     ev->status = iso_modal_solve_near(r->w, b, M, Ks, g, &ev->modes, &info);
     out->fallbacks += info.path == ISO_MODAL_PATH_LAPACK;
