@@ -7,3 +7,6 @@ foreach(c nested_out_dir json_is_the_summary best_reanalyzes_to_same_modes unmet
             ${PROJECT_SOURCE_DIR} ${c})
   set_tests_properties(optimize_cli.${c} PROPERTIES TIMEOUT 120)
 endforeach()
+# It optimizes every shipped study in turn, the robust ones (64 sample solves
+# an evaluation) included: several minutes in a sanitizer build.
+set_tests_properties(optimize_cli.every_written_problem_loads PROPERTIES TIMEOUT 600)
