@@ -78,6 +78,7 @@ add_library(isolayout
   src/util/outdir.c
   src/util/sort.c
   src/util/text.c
+  src/util/wilson.c
   src/core/model.c
   src/core/mount.c
   src/core/model_mount.c
@@ -90,6 +91,7 @@ add_library(isolayout
   src/search/design.c
   src/search/objective.c
   src/search/optimize.c
+  src/search/robust.c
   src/io/yaml.c
   src/io/problem_read.c
   src/io/problem.c
