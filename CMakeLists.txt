@@ -98,6 +98,8 @@ add_library(isolayout
   src/report/plot_env.c
   src/report/sweep_report.c
   src/report/plot_sweep.c
+  src/report/report_text.c
+  src/report/optimize_report.c
 )
 target_include_directories(isolayout
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>

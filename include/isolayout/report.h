@@ -1,6 +1,7 @@
 /*
  * isolayout/report.h - files that describe a layout: the problem file
- * writer (best.yaml) and the pictures (PLplot, SVG device).
+ * writer (best.yaml), the pictures (PLplot, SVG device) and the report of
+ * an optimize run (report.md, summary.json, history.csv and the rest).
  *
  * Pictures are written to a temporary name beside path and renamed into
  * place only when complete, so a failure leaves no partial file.  PLplot
@@ -17,6 +18,7 @@
 #include "isolayout/export.h"
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
+#include "isolayout/optimize.h"
 #include "isolayout/outdir.h"
 
 #ifdef __cplusplus
@@ -72,6 +74,35 @@ ISO_API iso_status iso_plot_transmissibility(const char *path, const iso_modes *
  * space.  Same file handling as the other pictures. */
 ISO_API iso_status iso_plot_environment(const char *path, const iso_model *m,
                                         const iso_environment *env, const iso_env_result *res);
+
+/* ---- the report of an optimize run ---------------------------------- */
+
+/* Called with one sentence per picture that could not be drawn (the run
+ * goes on: the numbers are written whatever PLplot does). */
+typedef void iso_report_warn_fn(void *user, const char *message);
+
+typedef struct iso_optimize_report {
+  const char *problem_path;          /* as given on the command line; shown in report.md */
+  const struct iso_problem *problem; /* the problem searched (its base model, environments) */
+  const iso_design *design;          /* its design section */
+  const iso_optimize_result *result; /* what iso_optimize() found */
+  iso_report_warn_fn *warn;          /* NULL: warnings are dropped */
+  void *warn_user;
+} iso_optimize_report;
+
+/* Writes an optimize run's files into od (isolayout/outdir.h), in this
+ * order: best.yaml (iso_problem_write_file), history.csv, summary.json,
+ * layout.svg, convergence.svg, transmissibility_{x,y,z}.svg (with damping),
+ * report.md with env_<stem>.svg per environment.  Nothing is printed.
+ * ISO_OK; ISO_EINVAL for a NULL argument; ISO_ENOMEM; ISO_ERANGE when a
+ * time history is too long for best.yaml; ISO_EIO (iso_outdir_message()
+ * says why).  od stays open: the caller closes it. */
+ISO_API iso_status iso_optimize_report_write(iso_outdir *od, const iso_optimize_report *in);
+
+/* The summary of r as one JSON object and a newline (summary.json, and
+ * `optimize --json`); best_file is the path shown for best.yaml. */
+ISO_API void iso_optimize_summary_json(FILE *f, const iso_design *d,
+                                       const iso_optimize_result *r, const char *best_file);
 
 #ifdef __cplusplus
 }

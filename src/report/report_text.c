@@ -1,0 +1,58 @@
+/*
+ * report_text.c - the small writers every report shares: JSON values
+ * (RFC 8259) and HTML text (entities for the five characters that can end
+ * an element or an attribute).
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "report_int.h"
+
+void iso__json_string(FILE *f, const char *s)
+{
+  fputc('"', f);
+  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
+    if (*p == '"' || *p == '\\')
+      fprintf(f, "\\%c", *p);
+    else if (*p < 0x20)
+      fprintf(f, "\\u%04x", *p);
+    else if (*p == '/' && p != (const unsigned char *)s && p[-1] == '<')
+      fputs("\\/", f); /* "</script>" cannot end an HTML script block */
+    else
+      fputc(*p, f);
+  }
+  fputc('"', f);
+}
+
+void iso__json_number(FILE *f, double v)
+{
+  if (isfinite(v))
+    fprintf(f, "%.17g", v);
+  else
+    fputs("null", f);
+}
+
+void iso__json_array(FILE *f, const double *v, size_t n)
+{
+  fputc('[', f);
+  for (size_t i = 0; i < n; i++) {
+    if (i)
+      fputs(", ", f);
+    iso__json_number(f, v[i]);
+  }
+  fputc(']', f);
+}
+
+void iso__html_text(FILE *f, const char *s)
+{
+  for (const char *p = s; *p; p++) {
+    switch (*p) {
+    case '&': fputs("&amp;", f); break;
+    case '<': fputs("&lt;", f); break;
+    case '>': fputs("&gt;", f); break;
+    case '"': fputs("&quot;", f); break;
+    case '\'': fputs("&#39;", f); break;
+    default: fputc(*p, f);
+    }
+  }
+}
