@@ -131,6 +131,11 @@ ISO_API iso_status iso_design_set_bounds(iso_design *d, size_t variable, double 
 ISO_API iso_status iso_design_set_settings(iso_design *d, const iso_optimizer_settings *s);
 /* "band", "target", "decoupling", "separation". */
 ISO_API const char *iso_goal_kind_name(iso_goal_kind k);
+/* One line describing g, e.g. "band: mode of DOF z in [40, 55] Hz" or
+ * "grms of CG z in random_z <= 3", into buf[n] (cut to fit); returns buf.
+ * The one description every report (report.md, report.html, summary.md)
+ * shows. */
+ISO_API const char *iso_goal_describe(const iso_goal *g, char *buf, size_t n);
 
 /* Sets every linked field of m to sign * x[i]. */
 ISO_API iso_status iso_design_apply(const iso_design *d, const double *x, iso_model *m);

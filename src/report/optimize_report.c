@@ -58,62 +58,6 @@ static void draw_warning(report_run *run, const char *path)
   warnf(run, "could not draw %s", path);
 }
 
-static const char *goal_text(const iso_goal *g, char *buf, size_t n)
-{
-  switch (g->kind) {
-  case ISO_GOAL_BAND:
-    if (g->dof >= 0)
-      snprintf(buf, n, "band: mode of DOF %s in [%g, %g] Hz", iso_dof_name(g->dof), g->min_hz,
-               g->max_hz);
-    else if (g->modes == 0x3f)
-      snprintf(buf, n, "band: all modes in [%g, %g] Hz", g->min_hz, g->max_hz);
-    else {
-      int len = snprintf(buf, n, "band: modes");
-      for (int j = 0; j < 6 && len < (int)n; j++)
-        if ((g->modes >> j) & 1u)
-          len += snprintf(buf + len, n - (size_t)len, " %d", j + 1);
-      if (len < (int)n)
-        snprintf(buf + len, n - (size_t)len, " in [%g, %g] Hz", g->min_hz, g->max_hz);
-    }
-    break;
-  case ISO_GOAL_TARGET:
-    snprintf(buf, n, "target: mode %d at %g Hz +/- %g %%", g->mode + 1, g->hz,
-             100 * g->tolerance);
-    break;
-  case ISO_GOAL_DECOUPLING:
-    snprintf(buf, n, "decoupling: KED share >= %g%s", g->min_fraction,
-             g->dofs == 0x3f ? " (all modes)" : " (selected DOFs)");
-    break;
-  case ISO_GOAL_SEPARATION:
-    snprintf(buf, n, "separation: consecutive ratio >= %g", g->min_ratio);
-    break;
-  case ISO_GOAL_GRMS:
-  case ISO_GOAL_PEAK_ACCELERATION:
-  case ISO_GOAL_SWAY:
-  case ISO_GOAL_ISOLATOR_LOAD:
-  case ISO_GOAL_STATIC_DEFLECTION:
-  case ISO_GOAL_TRANSMISSIBILITY: {
-    char where[96] = "";
-    if (g->has_at)
-      snprintf(where, sizeof where, " at (%g, %g, %g)%s%s", g->at[0], g->at[1], g->at[2],
-               g->axis >= 0 ? " along " : "", g->axis >= 0 ? iso_dof_name(g->axis) : "");
-    else if (g->dof >= 0)
-      snprintf(where, sizeof where, " of CG %s", iso_dof_name(g->dof));
-    if (g->kind == ISO_GOAL_TRANSMISSIBILITY)
-      snprintf(buf, n, "transmissibility%s at %g Hz, input %s, <= %g", where, g->at_hz,
-               iso_dof_name(g->input), g->max);
-    else
-      snprintf(buf, n, "%s%s in %s <= %g", iso_goal_kind_name(g->kind), where, g->environment,
-               g->max);
-    break;
-  }
-  case ISO_GOAL_KIND_COUNT:
-    buf[0] = 0;
-    break;
-  }
-  return buf;
-}
-
 void iso_optimize_summary_json(FILE *f, const iso_design *d, const iso_optimize_result *r,
                                const char *best_file)
 {
@@ -249,7 +193,7 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
     const iso_goal_result *gr = &r->best.goal[g];
     char buf[160];
     fprintf(f, "| %zu | %s | %s | %.6g | %.4g | %.4g | %s |\n", g + 1,
-            goal_text(iso_design_goal(d, g), buf, sizeof buf),
+            iso_goal_describe(iso_design_goal(d, g), buf, sizeof buf),
             iso_design_goal(d, g)->hard ? "yes" : "", gr->value, gr->margin, gr->penalty,
             gr->satisfied ? "yes" : "**no**");
   }

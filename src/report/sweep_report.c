@@ -808,35 +808,9 @@ static void goals_list(FILE *f, const iso_sweep *s)
           iso_sweep_get_action(s) == ISO_SWEEP_OPTIMIZE ? " at its optimized layout" : "");
   for (size_t k = 0; k < n; k++) {
     const iso_goal *g = iso_design_goal(d, k);
-    fprintf(f, "%zu. %s%s", k + 1, iso_goal_kind_name(g->kind), g->hard ? " (hard)" : "");
-    switch (g->kind) {
-    case ISO_GOAL_BAND:
-      if (g->dof >= 0)
-        fprintf(f, ": the mode of DOF %s", iso_dof_name(g->dof));
-      else if (g->modes == 0x3f)
-        fprintf(f, ": every mode");
-      else {
-        fprintf(f, ": modes");
-        for (int j = 0; j < 6; j++)
-          if ((g->modes >> j) & 1u)
-            fprintf(f, " %d", j + 1);
-      }
-      fprintf(f, " in [%g, %g] Hz", g->min_hz, g->max_hz);
-      break;
-    case ISO_GOAL_TARGET:
-      fprintf(f, ": mode %d at %g Hz +/- %g %%", g->mode + 1, g->hz, 100 * g->tolerance);
-      break;
-    case ISO_GOAL_DECOUPLING:
-      fprintf(f, ": KED share >= %g%s", g->min_fraction,
-              g->dofs == 0x3f ? " (every mode)" : " (selected DOFs)");
-      break;
-    case ISO_GOAL_SEPARATION:
-      fprintf(f, ": consecutive frequency ratio >= %g", g->min_ratio);
-      break;
-    default:
-      fprintf(f, " <= %g%s%s", g->max, g->environment[0] ? " in " : "", g->environment);
-      break;
-    }
+    char buf[160];
+    fprintf(f, "%zu. %s%s", k + 1, iso_goal_describe(g, buf, sizeof buf),
+            g->hard ? " (hard)" : "");
     fprintf(f, "\n");
   }
   fprintf(f, "\n");
