@@ -100,7 +100,36 @@ add_library(isolayout
   src/report/plot_sweep.c
   src/report/report_text.c
   src/report/optimize_report.c
+  src/report/modes_report.c
+  src/report/html_page.c
 )
+# report.html inlines its script and style sheet (src/report/page.js,
+# page.css) and three.js with its OrbitControls (Debian libjs-three): each
+# is turned into a C array at build time (cmake/embed.cmake).  Without
+# libjs-three the page says that its 3D view was not built in.
+find_file(ISO_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
+find_file(ISO_ORBIT_JS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls
+          NO_DEFAULT_PATH)
+if(NOT ISO_THREE_JS OR NOT ISO_ORBIT_JS)
+  message(WARNING "isolayout: no three.js (Debian libjs-three, scripts/install-deps.sh): "
+                  "report.html is written without its 3D view")
+  set(ISO_THREE_JS ${CMAKE_CURRENT_SOURCE_DIR}/src/report/three_missing.js)
+  set(ISO_ORBIT_JS ${CMAKE_CURRENT_SOURCE_DIR}/src/report/three_missing.js)
+endif()
+foreach(pair "page_js=src/report/page.js" "page_css=src/report/page.css"
+             "three_js=${ISO_THREE_JS}" "orbit_js=${ISO_ORBIT_JS}")
+  string(REPLACE "=" ";" pair "${pair}")
+  list(GET pair 0 name)
+  list(GET pair 1 in)
+  get_filename_component(in "${in}" ABSOLUTE BASE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/embed/${name}.c)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DIN=${in} -DOUT=${out} -DNAME=iso__${name}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
+    DEPENDS ${in} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed.cmake
+    COMMENT "Embedding ${name} for report.html")
+  target_sources(isolayout PRIVATE ${out})
+endforeach()
 target_include_directories(isolayout
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${ISO_PRIVATE_INCLUDES})

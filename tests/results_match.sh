@@ -30,10 +30,12 @@ fi
 normalize() {
   sed -e 's/"wall_seconds": [0-9.e+-]*/"wall_seconds": T/' \
       -e 's/"best_file": "[^"]*"/"best_file": P/' \
-      -e 's/^- wall time: .*/- wall time: T/' "$1"
+      -e 's/^- wall time: .*/- wall time: T/' \
+      -e 's/<li>wall time: [^<]*</<li>wall time: T</' "$1"
 }
 fail=0
 for f in $(cd "$committed" && ls); do
+  case $f in report*.png) continue ;; esac # screenshots of report.html (scripts/screenshot-results.sh)
   if [ ! -f "$tmp/out/$f" ]; then
     echo "not produced any more: $f"; fail=1; continue
   fi

@@ -130,6 +130,11 @@ ISO_API iso_field iso_field_from_name(const char *name);
 ISO_API iso_status iso_model_set_damping(iso_model *m, const double zeta[6]);
 /* ISO_ENOTFOUND when the model has no damping. */
 ISO_API iso_status iso_model_get_damping(const iso_model *m, double zeta[6]);
+/* The body's size [lx, ly, lz] (length units), a box centred on the CG, for
+ * pictures only: the analysis never reads it.  ISO_ERANGE unless every
+ * side is finite and > 0; get: ISO_ENOTFOUND when none was set. */
+ISO_API iso_status iso_model_set_body_size(iso_model *m, const double size[3]);
+ISO_API iso_status iso_model_get_body_size(const iso_model *m, double size[3]);
 
 /* ---- matrices (consistent units) ----------------------------------------- */
 ISO_API void iso_model_mass_matrix(const iso_model *m, double M[6][6]);

@@ -99,6 +99,21 @@ typedef struct iso_optimize_report {
  * says why).  od stays open: the caller closes it. */
 ISO_API iso_status iso_optimize_report_write(iso_outdir *od, const iso_optimize_report *in);
 
+/* ---- the report of a modal analysis (`modes --out DIR`) --------------- */
+
+typedef struct iso_modes_report {
+  const char *problem_path;          /* as given on the command line */
+  const struct iso_problem *problem; /* its model is the layout analyzed */
+  const iso_modes *modes;            /* iso_modal_solve() of that model */
+  iso_report_warn_fn *warn;          /* NULL: warnings are dropped */
+  void *warn_user;
+} iso_modes_report;
+
+/* Writes report.md (the modes tables, as optimize's report.md has them),
+ * layout.svg and report.html into od.  Status as
+ * iso_optimize_report_write(); od stays open. */
+ISO_API iso_status iso_modes_report_write(iso_outdir *od, const iso_modes_report *in);
+
 /* The summary of r as one JSON object and a newline (summary.json, and
  * `optimize --json`); best_file is the path shown for best.yaml. */
 ISO_API void iso_optimize_summary_json(FILE *f, const iso_design *d,

@@ -1,11 +1,15 @@
 /*
  * cmd_modes.c - `isolayout modes` and `isolayout check`.
+ * `modes FILE --out DIR` also writes DIR/report.md, layout.svg and
+ * report.html (iso_modes_report_write, isolayout/report.h), DIR taken as
+ * every command takes its directory (docs/outputs.md).
  */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "cli.h"
+#include "isolayout/report.h"
 
 /* v with prec decimals in width columns, or in %g form (width - 5
  * significant digits) once the fixed form would not fit: a frequency of
@@ -186,14 +190,46 @@ static int solve(const char *path, const iso_model *m, iso_modes *r)
   return CLI_OK;
 }
 
+static void report_warning(void *user, const char *message)
+{
+  (void)user;
+  fprintf(stderr, "isolayout modes: warning: %s\n", message);
+}
+
+/* DIR/report.md, layout.svg, report.html; a CLI status. */
+static int write_report(const char *path, const char *dir, unsigned flags, const iso_problem *p,
+                        const iso_modes *r)
+{
+  iso_outdir *od = NULL;
+  int rc = cli_open_outdir("modes", dir, flags, &od);
+  if (rc != CLI_OK)
+    return rc;
+  iso_modes_report in = {path, p, r, report_warning, NULL};
+  iso_status st = iso_modes_report_write(od, &in);
+  if (st != ISO_OK)
+    fprintf(stderr, "isolayout modes: error: %s\n",
+            st == ISO_EIO ? iso_outdir_message(od) : iso_strerror(st));
+  int closed = cli_close_outdir("modes", od, st == ISO_OK);
+  return st != ISO_OK || closed != CLI_OK ? CLI_FAILED : CLI_OK;
+}
+
 int cmd_modes(int argc, char **argv)
 {
-  const char *path = NULL;
+  const char *path = NULL, *out = NULL;
   int json = 0;
+  unsigned flags = ISO_OUTDIR_REPLACE;
   for (int i = 1; i < argc; i++) {
     if (!strcmp(argv[i], "--json"))
       json = 1;
-    else if (argv[i][0] == '-' && argv[i][1])
+    else if (!strcmp(argv[i], "--force"))
+      flags |= ISO_OUTDIR_FORCE;
+    else if (!strcmp(argv[i], "--restart"))
+      flags |= ISO_OUTDIR_RESTART;
+    else if (!strcmp(argv[i], "--out")) {
+      if (++i == argc)
+        return cli_usage_error("modes", "--out needs a value");
+      out = argv[i];
+    } else if (argv[i][0] == '-' && argv[i][1])
       return cli_usage_error("modes", "unknown option '%s'", argv[i]);
     else if (path)
       return cli_usage_error("modes", "more than one FILE");
@@ -212,6 +248,8 @@ int cmd_modes(int argc, char **argv)
       print_json(iso_problem_model(p), &r);
     else
       print_listing(iso_problem_model(p), &r);
+    if (out)
+      rc = write_report(path, out, flags, p, &r);
   }
   iso_problem_free(p);
   return rc;

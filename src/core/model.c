@@ -411,6 +411,25 @@ iso_status iso_model_get_damping(const iso_model *m, double zeta[6])
   return ISO_OK;
 }
 
+iso_status iso_model_set_body_size(iso_model *m, const double size[3])
+{
+  for (int a = 0; a < 3; a++)
+    if (!(size[a] > 0 && isfinite(size[a])))
+      return iso__model_error(m, ISO_ERANGE, "body size must be finite and > 0, got %g",
+                              size[a]);
+  memcpy(m->body_size, size, sizeof m->body_size);
+  m->has_body_size = 1;
+  return ISO_OK;
+}
+
+iso_status iso_model_get_body_size(const iso_model *m, double size[3])
+{
+  if (!m->has_body_size)
+    return ISO_ENOTFOUND;
+  memcpy(size, m->body_size, sizeof m->body_size);
+  return ISO_OK;
+}
+
 /* ---- matrices ------------------------------------------------------------ */
 
 void iso_model_mass_matrix(const iso_model *m, double M[6][6])

@@ -26,6 +26,8 @@ struct iso_model {
   double cg[3];         /* model frame */
   size_t n_iso, cap_iso;
   iso_mount *iso;       /* [cap_iso], first n_iso used */
+  int has_body_size;    /* body.size given */
+  double body_size[3];  /* lx, ly, lz of the body's box, centred on the CG (length) */
   int has_damping;
   double zeta[6];       /* by ascending mode */
   char errmsg[256];

@@ -77,7 +77,7 @@ static int read_inertia(iso_pctx *c, const ynode *n, double J[3][3])
 
 static int read_body(iso_pctx *c, const ynode *body, iso_model *m)
 {
-  static const char *const keys[] = {"mass", "inertia", "cg", NULL};
+  static const char *const keys[] = {"mass", "inertia", "cg", "size", NULL};
   if (iso__pexpect_map(c, body, "body") || iso__pcheck_keys(c, body, "body", keys))
     return -1;
   const ynode *n;
@@ -114,6 +114,15 @@ static int read_body(iso_pctx *c, const ynode *body, iso_model *m)
     if (iso__pvector(c, n, "body.cg", 3, cg))
       return -1;
     iso_model_set_cg(m, cg);
+  }
+  /* size: the body's box for pictures (report.html), centred on the CG */
+  if ((n = iso__pget(body, "size"))) {
+    double size[3];
+    if (iso__pvector(c, n, "body.size", 3, size))
+      return -1;
+    if (iso_model_set_body_size(m, size))
+      return iso__pfail(c, n, "body.size: every side must be finite and > 0, got [%g, %g, %g]",
+                        size[0], size[1], size[2]);
   }
   return 0;
 }

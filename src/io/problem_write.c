@@ -213,6 +213,10 @@ iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d, c
   }
   fprintf(f, "]}\n  cg: ");
   vec(f, m->cg, 3);
+  if (m->has_body_size) {
+    fprintf(f, "\n  size: ");
+    vec(f, m->body_size, 3);
+  }
   fprintf(f, "\nisolators:\n");
   for (size_t i = 0; i < m->n_iso; i++) {
     const iso_mount *mt = &m->iso[i];

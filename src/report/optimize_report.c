@@ -7,6 +7,8 @@
  *   DIR/report.md      summary, variables, goals, modes, convergence, pictures,
  *                      and the best layout's response to each environment
  *   DIR/env_<stem>.svg (one per environment; stem: a safe file name)
+ *   DIR/report.html    report.md's text as HTML, the 3D view, the modes
+ *                      animating and the curves (html_page.c)
  * Every file goes through the run's output directory (isolayout/outdir.h):
  * a fresh temporary name, renamed when complete.  A picture that cannot be
  * drawn is a warning (the numbers are written whatever PLplot does).
@@ -115,7 +117,7 @@ void iso_optimize_summary_json(FILE *f, const iso_design *d, const iso_optimize_
   fprintf(f, "}\n");
 }
 
-static void md_modes(FILE *f, const iso_modes *md, const int assign[6])
+void iso__report_md_modes(FILE *f, const iso_modes *md, const int assign[6])
 {
   fprintf(f, "| mode | f (Hz) | assigned DOF | KED x | y | z | rx | ry | rz |\n");
   fprintf(f, "|---:|---:|:---:|---:|---:|---:|---:|---:|---:|\n");
@@ -201,7 +203,7 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
              "squared shortfall of the KED share, separation the squared log shortfall of "
              "the ratio (formulas in docs/optimizer.md).\n\n");
   fprintf(f, "## Modes of the best layout\n\n");
-  md_modes(f, &r->best.modes, r->best.assignment);
+  iso__report_md_modes(f, &r->best.modes, r->best.assignment);
   fprintf(f, "## Convergence\n\n");
   size_t first_sat = 0;
   for (size_t e = 0; e < r->history_length; e++)
@@ -394,15 +396,29 @@ iso_status iso_optimize_report_write(iso_outdir *od, const iso_optimize_report *
   double zeta[6];
   int have_damping = iso_model_get_damping(best, zeta) == ISO_OK;
   draw_pictures(&run, best, d, r, have_damping, zeta);
-  iso_outfile *of = NULL;
-  if (iso_outdir_begin(od, "report.md", &of) != ISO_OK) {
-    st = ISO_EIO;
+  /* report.md is written into memory first: report.html shows the same text */
+  char *md = NULL;
+  size_t md_len = 0;
+  FILE *f = open_memstream(&md, &md_len);
+  if (!f) {
+    st = ISO_ENOMEM;
     goto done;
   }
-  FILE *f = iso_outfile_stream(of);
   write_report(f, in->problem_path, best, d, r, have_damping);
   write_environments(f, &run, p, best, r);
-  st = iso_outfile_end(of, 1) == ISO_OK ? ISO_OK : ISO_EIO;
+  if (fclose(f) != 0) {
+    st = ISO_ENOMEM;
+    goto done_md;
+  }
+  if ((st = iso__report_text_write(od, "report.md", md, md_len)) != ISO_OK)
+    goto done_md;
+  const char *name = iso_model_name(best);
+  char title[256];
+  snprintf(title, sizeof title, "isolayout optimize: %s", name[0] ? name : in->problem_path);
+  iso__html_page pg = {title, md, best, d, &r->best.modes, r->best.assignment};
+  st = iso__html_page_write(od, "report.html", &pg);
+done_md:
+  free(md);
 done:
   iso_model_free(best);
   return st;

@@ -318,13 +318,6 @@ static void cg_mark(PLFLT x, PLFLT y, double r)
 
 /* ---- layout ------------------------------------------------------------------- */
 
-/* The box each isolator's position can take: per axis [lo, hi] and whether
- * a variable drives it. */
-typedef struct iso_span {
-  double lo[3], hi[3];
-  int driven[3];
-} iso_span;
-
 typedef struct layout_data {
   size_t n;
   double (*pos)[3];
@@ -338,13 +331,19 @@ typedef struct layout_data {
 
 static void layout_spans(layout_data *L, const iso_design *d)
 {
-  for (size_t i = 0; i < L->n; i++)
+  L->any_driven = iso__position_spans(d, L->n, (const double(*)[3])L->pos, L->span);
+}
+
+int iso__position_spans(const iso_design *d, size_t n, const double (*pos)[3], iso_span *span)
+{
+  int any = 0;
+  for (size_t i = 0; i < n; i++)
     for (int a = 0; a < 3; a++) {
-      L->span[i].lo[a] = L->span[i].hi[a] = L->pos[i][a];
-      L->span[i].driven[a] = 0;
+      span[i].lo[a] = span[i].hi[a] = pos[i][a];
+      span[i].driven[a] = 0;
     }
   if (!d)
-    return;
+    return 0;
   size_t nv = iso_design_variable_count(d);
   for (size_t v = 0; v < nv; v++) {
     const iso_variable *var = iso_design_variable(d, v);
@@ -352,13 +351,13 @@ static void layout_spans(layout_data *L, const iso_design *d)
       continue;
     for (size_t l = 0; l < var->n_links; l++) {
       const iso_link *k = &var->links[l];
-      if (k->isolator >= L->n || k->field < ISO_FIELD_X || k->field > ISO_FIELD_Z ||
+      if (k->isolator >= n || k->field < ISO_FIELD_X || k->field > ISO_FIELD_Z ||
           !isfinite(k->sign))
         continue;
       int a = (int)k->field - (int)ISO_FIELD_X;
       double p = k->sign * var->lo, q = k->sign * var->hi;
       double lo = p < q ? p : q, hi = p < q ? q : p;
-      iso_span *s = &L->span[k->isolator];
+      iso_span *s = &span[k->isolator];
       if (!s->driven[a]) {
         s->lo[a] = lo;
         s->hi[a] = hi;
@@ -367,9 +366,10 @@ static void layout_spans(layout_data *L, const iso_design *d)
         s->lo[a] = lo < s->lo[a] ? lo : s->lo[a];
         s->hi[a] = hi > s->hi[a] ? hi : s->hi[a];
       }
-      L->any_driven = 1;
+      any = 1;
     }
   }
+  return any;
 }
 
 /* The plotted range of each axis: everything drawn, padded by a share of

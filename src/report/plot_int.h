@@ -84,4 +84,18 @@ void iso__freq_labels(double wlo, double whi);
  * symbols are font glyphs on the svg device). */
 void iso__disc(PLFLT x, PLFLT y, double r);
 
+/* The box each isolator's position can take: per axis [lo, hi] and whether
+ * a variable drives it. */
+typedef struct iso_span {
+  double lo[3], hi[3];
+  int driven[3];
+} iso_span;
+
+/* span[i] for the n isolators at pos[i]: [pos, pos] on an axis no variable
+ * of d (NULL: none) drives, the bounds' image where one does.  Returns 1
+ * when some axis is driven. */
+struct iso_design;
+int iso__position_spans(const struct iso_design *d, size_t n, const double (*pos)[3],
+                        iso_span *span);
+
 #endif

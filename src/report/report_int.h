@@ -8,6 +8,11 @@
 #include <stddef.h>
 #include <stdio.h>
 
+#include "isolayout/design.h"
+#include "isolayout/modal.h"
+#include "isolayout/model.h"
+#include "isolayout/outdir.h"
+
 /* A JSON string: quotes, backslashes and control bytes escaped; "</" is
  * written "<\/" so the value may sit inside an HTML <script> block. */
 void iso__json_string(FILE *f, const char *s);
@@ -15,7 +20,28 @@ void iso__json_string(FILE *f, const char *s);
 void iso__json_number(FILE *f, double v);
 /* [v0, v1, ...] with iso__json_number. */
 void iso__json_array(FILE *f, const double *v, size_t n);
+/* Writes DIR/name holding the n bytes of text.  ISO_OK or ISO_EIO. */
+iso_status iso__report_text_write(iso_outdir *od, const char *name, const char *text, size_t n);
 /* s with &, <, >, " and ' as HTML entities. */
 void iso__html_text(FILE *f, const char *s);
+
+/* The modes tables of report.md: frequency, assigned DOF and KED shares;
+ * mode shapes; effective modal masses (optimize_report.c). */
+void iso__report_md_modes(FILE *f, const iso_modes *md, const int assign[6]);
+
+/* report.html (html_page.c): markdown is the report's text exactly as
+ * written to report.md; the page shows it as HTML beside a 3D view of
+ * model, the modes animating and the transmissibility curves. */
+typedef struct iso__html_page {
+  const char *title;        /* the page's title (user text: escaped) */
+  const char *markdown;     /* report.md's text */
+  const iso_model *model;   /* the layout shown */
+  const iso_design *design; /* NULL: no bounds boxes, no bands */
+  const iso_modes *modes;   /* NULL: no modes, no curves */
+  const int *assignment;    /* [6] mode -> DOF, or NULL: iso_assign_modes() */
+} iso__html_page;
+
+/* Writes DIR/name.  ISO_OK or ISO_EIO (iso_outdir_message() says why). */
+iso_status iso__html_page_write(iso_outdir *od, const char *name, const iso__html_page *pg);
 
 #endif

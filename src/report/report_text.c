@@ -43,6 +43,15 @@ void iso__json_array(FILE *f, const double *v, size_t n)
   fputc(']', f);
 }
 
+iso_status iso__report_text_write(iso_outdir *od, const char *name, const char *text, size_t n)
+{
+  iso_outfile *of = NULL;
+  if (iso_outdir_begin(od, name, &of) != ISO_OK)
+    return ISO_EIO;
+  fwrite(text, 1, n, iso_outfile_stream(of));
+  return iso_outfile_end(of, 1) == ISO_OK ? ISO_OK : ISO_EIO;
+}
+
 void iso__html_text(FILE *f, const char *s)
 {
   for (const char *p = s; *p; p++) {

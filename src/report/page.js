@@ -1,0 +1,385 @@
+/*
+ * page.js - report.html's script (inlined by html_page.c after three.js
+ * and its OrbitControls).  Reads the page's data (the JSON block
+ * #iso-data) and draws:
+ *   - the 3D view: the body as a box (body.size, centred on the CG, or the
+ *     mounts' bounding box), the CG, each isolator as three springs along
+ *     its local axes (x red, y green, z blue) with its name, the boxes the
+ *     design's bounds let each position take; orbit, pan, zoom and the
+ *     three standard views;
+ *   - the mode animation: the body displaced rigidly by phi_j sin(w t),
+ *     scaled so that its largest point moves `amplitude` x 15 % of the
+ *     model's size (one cycle per 1.5 s on screen, whatever the mode's
+ *     frequency), the springs stretching with it; frequency, assigned DOF
+ *     and KED shares beside it;
+ *   - |T| of the six CG DOFs for base input along x, y, z, the band goals
+ *     shaded, the modes marked, the values under the pointer.
+ * The location hash sets the state: #mode=2&t=0.1&paused&amp=0.5&view=top
+ * (t: seconds on the animation clock).  #selftest runs the checks of
+ * tests/html_check.sh and writes their results into #selftest-result.
+ * Names are put in the page as text nodes only, never as markup.
+ */
+(function () {
+  'use strict';
+  var errors = [];
+  window.addEventListener('error', function (e) { errors.push(String(e.message)); });
+  var data = JSON.parse(document.getElementById('iso-data').textContent);
+  var hash = {};
+  location.hash.replace(/^#/, '').split('&').forEach(function (kv) {
+    if (!kv) return;
+    var i = kv.indexOf('=');
+    hash[decodeURIComponent(i < 0 ? kv : kv.slice(0, i))] = i < 0 ? '' : decodeURIComponent(kv.slice(i + 1));
+  });
+  document.body.className += ' has-js';
+  var DOF = ['x', 'y', 'z', 'rx', 'ry', 'rz'];
+  var COLORS = ['#d62728', '#2ca02c', '#1f77b4', '#ff7f0e', '#9467bd', '#8c564b'];
+  var state = {
+    mode: Math.min(6, Math.max(1, parseInt(hash.mode || '1', 10) || 1)),
+    t: parseFloat(hash.t || '0') || 0,
+    playing: !('paused' in hash),
+    amp: hash.amp !== undefined ? Math.min(1, Math.max(0, parseFloat(hash.amp) || 0)) : 0.5,
+    input: 'z'
+  };
+  var PERIOD = 1.5; /* seconds per cycle on screen */
+  function el(id) { return document.getElementById(id); }
+  function text(node, s) { node.textContent = s; return node; }
+
+  /* ---- geometry --------------------------------------------------------- */
+  var isos = data.isolators || [];
+  var cg = data.cg;
+  function bodyBox() {
+    if (data.body_size) {
+      var h = data.body_size.map(function (v) { return v / 2; });
+      return { lo: [cg[0] - h[0], cg[1] - h[1], cg[2] - h[2]], hi: [cg[0] + h[0], cg[1] + h[1], cg[2] + h[2]] };
+    }
+    var lo = cg.slice(), hi = cg.slice();
+    isos.forEach(function (m) {
+      for (var a = 0; a < 3; a++) { lo[a] = Math.min(lo[a], m.position[a]); hi[a] = Math.max(hi[a], m.position[a]); }
+    });
+    return { lo: lo, hi: hi };
+  }
+  var box = bodyBox();
+  var size = Math.max(box.hi[0] - box.lo[0], box.hi[1] - box.lo[1], box.hi[2] - box.lo[2]) || 1;
+  (function padFlat() { /* a flat mount pattern still gets a body of some height */
+    for (var a = 0; a < 3; a++)
+      if (box.hi[a] - box.lo[a] < 0.1 * size) { box.lo[a] -= 0.05 * size; box.hi[a] += 0.05 * size; }
+  })();
+  var center = [0, 1, 2].map(function (a) { return (box.lo[a] + box.hi[a]) / 2; });
+
+  /* rigid-body motion of point p for mode shape s scaled by k: t + theta x (p - cg) */
+  function pointMotion(s, k, p) {
+    var r = [p[0] - cg[0], p[1] - cg[1], p[2] - cg[2]];
+    return [k * (s[0] + s[4] * r[2] - s[5] * r[1]),
+            k * (s[1] + s[5] * r[0] - s[3] * r[2]),
+            k * (s[2] + s[3] * r[1] - s[4] * r[0])];
+  }
+  /* the scale that moves the farthest point (mounts, box corners) amp x 15 % of size */
+  function modeScale(s) {
+    var pts = isos.map(function (m) { return m.position; });
+    for (var c = 0; c < 8; c++)
+      pts.push([c & 1 ? box.hi[0] : box.lo[0], c & 2 ? box.hi[1] : box.lo[1], c & 4 ? box.hi[2] : box.lo[2]]);
+    var big = 0;
+    pts.forEach(function (p) { var u = pointMotion(s, 1, p); big = Math.max(big, Math.hypot(u[0], u[1], u[2])); });
+    return big > 0 ? 0.15 * size / big : 0;
+  }
+
+  /* ---- mode panel ------------------------------------------------------- */
+  var modes = data.modes || [];
+  function showMode() {
+    var m = modes[state.mode - 1];
+    if (!m) return;
+    text(el('mode-number'), String(state.mode));
+    text(el('mode-frequency'), m.frequency_text);
+    text(el('mode-dof'), m.dof);
+    var bars = el('ked-bars');
+    bars.textContent = '';
+    for (var k = 0; k < 6; k++) {
+      var row = document.createElement('div'), track = document.createElement('div'), fill = document.createElement('div');
+      row.className = 'bar';
+      track.className = 'track';
+      fill.className = 'fill' + (DOF[k] === m.dof ? ' assigned' : '');
+      fill.style.width = (100 * Math.max(0, Math.min(1, m.ked[k]))).toFixed(1) + '%';
+      track.appendChild(fill);
+      row.appendChild(text(document.createElement('span'), DOF[k]));
+      row.appendChild(track);
+      row.appendChild(text(document.createElement('em'), (100 * m.ked[k]).toFixed(1) + ' %'));
+      bars.appendChild(row);
+    }
+    var bs = el('mode-buttons').children;
+    for (var i = 0; i < bs.length; i++) bs[i].className = i + 1 === state.mode ? 'on' : '';
+  }
+  function buildModeButtons() {
+    var span = el('mode-buttons');
+    modes.forEach(function (m, j) {
+      var b = text(document.createElement('button'), String(j + 1));
+      b.title = m.frequency_text + ' Hz';
+      b.addEventListener('click', function () { selectMode(j + 1); });
+      span.appendChild(b);
+    });
+  }
+  function selectMode(j) { state.mode = j; state.t = 0; showMode(); render(); }
+
+  /* ---- 3D view ---------------------------------------------------------- */
+  var three = typeof THREE !== 'undefined' && THREE.WebGLRenderer;
+  var renderer, scene, camera, controls, bodyGroup, springs = [];
+  function v3(p) { return new THREE.Vector3(p[0], p[1], p[2]); }
+  function label(name, p) {
+    var c = document.createElement('canvas'), g = c.getContext('2d');
+    c.width = 256; c.height = 64;
+    g.font = '28px sans-serif'; g.fillStyle = '#222';
+    g.fillText(name, 4, 40);
+    var s = new THREE.Sprite(new THREE.SpriteMaterial({ map: new THREE.CanvasTexture(c), depthTest: false }));
+    s.scale.set(0.28 * size, 0.07 * size, 1);
+    s.position.copy(v3(p));
+    s.center.set(0, 0.5);
+    return s;
+  }
+  function boxMesh(lo, hi, color, opacity) {
+    var d = [0, 1, 2].map(function (a) { return Math.max(hi[a] - lo[a], 0.01 * size); });
+    var geo = new THREE.BoxGeometry(d[0], d[1], d[2]);
+    var g = new THREE.Group();
+    var mesh = new THREE.Mesh(geo, new THREE.MeshLambertMaterial({ color: color, transparent: true, opacity: opacity, depthWrite: false }));
+    g.add(mesh);
+    g.add(new THREE.LineSegments(new THREE.EdgesGeometry(geo), new THREE.LineBasicMaterial({ color: color })));
+    g.position.set((lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2);
+    return g;
+  }
+  var COILS = 6, SPRING_PTS = 2 * COILS + 3;
+  /* a zigzag from a to b (model frame) with its width across the axis */
+  function springPoints(a, b, side, out) {
+    for (var i = 0; i < SPRING_PTS; i++) {
+      var f = i / (SPRING_PTS - 1), w = (i === 0 || i === SPRING_PTS - 1) ? 0 : (i % 2 ? 1 : -1) * 0.02 * size;
+      for (var c = 0; c < 3; c++) out[3 * i + c] = a[c] + (b[c] - a[c]) * f + side[c] * w;
+    }
+  }
+  function buildSprings() {
+    isos.forEach(function (m) {
+      for (var k = 0; k < 3; k++) {
+        var ax = m.axes[k], side = m.axes[(k + 1) % 3], L = 0.12 * size;
+        var anchor = [m.position[0] - L * ax[0], m.position[1] - L * ax[1], m.position[2] - L * ax[2]];
+        var pos = new Float32Array(3 * SPRING_PTS);
+        var geo = new THREE.BufferGeometry();
+        geo.setAttribute('position', new THREE.BufferAttribute(pos, 3));
+        var line = new THREE.Line(geo, new THREE.LineBasicMaterial({ color: COLORS[k] }));
+        scene.add(line);
+        springs.push({ anchor: anchor, at: m.position, side: side, pos: pos, geo: geo });
+        var foot = new THREE.Mesh(new THREE.BoxGeometry(0.02 * size, 0.02 * size, 0.02 * size), new THREE.MeshBasicMaterial({ color: 0x555555 }));
+        foot.position.copy(v3(anchor));
+        scene.add(foot);
+      }
+      scene.add(label(m.name, [m.position[0], m.position[1], m.position[2] + 0.05 * size]));
+    });
+  }
+  function axisLine(pair, color) { /* [point, direction]: the crank axis, the TRA */
+    if (!pair) return;
+    var p = pair[0], d = pair[1], n = Math.hypot(d[0], d[1], d[2]) || 1, h = size / n;
+    var geo = new THREE.BufferGeometry().setFromPoints([v3([p[0] - h * d[0], p[1] - h * d[1], p[2] - h * d[2]]), v3([p[0] + h * d[0], p[1] + h * d[1], p[2] + h * d[2]])]);
+    scene.add(new THREE.Line(geo, new THREE.LineDashedMaterial({ color: color, dashSize: 0.03 * size, gapSize: 0.02 * size })).computeLineDistances());
+  }
+  function buildScene() {
+    var host = el('scene');
+    renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+    renderer.setPixelRatio(1);
+    renderer.setSize(host.clientWidth, host.clientHeight);
+    renderer.setClearColor(0xfafafa);
+    host.appendChild(renderer.domElement);
+    scene = new THREE.Scene();
+    scene.add(new THREE.AmbientLight(0xffffff, 0.6));
+    var sun = new THREE.DirectionalLight(0xffffff, 0.6);
+    sun.position.set(1, -2, 3);
+    scene.add(sun);
+    camera = new THREE.PerspectiveCamera(35, host.clientWidth / host.clientHeight, size / 100, size * 100);
+    camera.up.set(0, 0, 1);
+    controls = new THREE.OrbitControls(camera, renderer.domElement);
+    controls.addEventListener('change', function () { if (!state.playing) render(); });
+    bodyGroup = new THREE.Group();
+    var inner = new THREE.Group(); /* the body in coordinates about the CG */
+    inner.add(boxMesh(box.lo, box.hi, 0x4682b4, 0.25));
+    var cgBall = new THREE.Mesh(new THREE.SphereGeometry(0.025 * size, 16, 12), new THREE.MeshLambertMaterial({ color: 0xcc2222 }));
+    cgBall.position.copy(v3(cg));
+    inner.add(cgBall);
+    inner.position.set(-cg[0], -cg[1], -cg[2]);
+    bodyGroup.add(inner);
+    bodyGroup.position.copy(v3(cg));
+    scene.add(bodyGroup);
+    scene.add(label('CG', [cg[0] + 0.03 * size, cg[1], cg[2]]));
+    (data.bounds || []).forEach(function (b) { scene.add(boxMesh(b.lo, b.hi, 0xe6a117, 0.18)); });
+    buildSprings();
+    axisLine(data.crank_axis, 0x7f3fbf);
+    axisLine(data.tra, 0x3f7f3f);
+    var axes = new THREE.AxesHelper(0.25 * size);
+    axes.position.set(box.lo[0] - 0.15 * size, box.lo[1] - 0.15 * size, box.lo[2] - 0.15 * size);
+    scene.add(axes);
+    setView(hash.view || 'iso');
+  }
+  function setView(name) {
+    var d = 2.2 * size, dirs = { front: [0, -1, 0], side: [1, 0, 0], top: [0, 0, 1], iso: [0.9, -1.3, 0.8] };
+    var v = dirs[name] || dirs.iso, n = Math.hypot(v[0], v[1], v[2]);
+    if (name === 'top') camera.up.set(0, 1, 0); else camera.up.set(0, 0, 1);
+    camera.position.set(center[0] + d * v[0] / n, center[1] + d * v[1] / n, center[2] + d * v[2] / n);
+    controls.target.copy(v3(center));
+    controls.update();
+    render();
+  }
+  /* the body and springs at the state's time */
+  function pose() {
+    var m = modes[state.mode - 1];
+    var s = m ? m.shape : [0, 0, 0, 0, 0, 0];
+    var k = state.amp * modeScale(s) * Math.sin(2 * Math.PI * state.t / PERIOD);
+    bodyGroup.position.set(cg[0] + k * s[0], cg[1] + k * s[1], cg[2] + k * s[2]);
+    var th = new THREE.Vector3(k * s[3], k * s[4], k * s[5]), ang = th.length();
+    bodyGroup.quaternion.setFromAxisAngle(ang > 0 ? th.clone().divideScalar(ang) : new THREE.Vector3(1, 0, 0), ang);
+    bodyGroup.updateMatrixWorld(true);
+    springs.forEach(function (sp) {
+      /* the mount point moves with the body: the same rigid transform */
+      var p = v3([sp.at[0] - cg[0], sp.at[1] - cg[1], sp.at[2] - cg[2]]).applyQuaternion(bodyGroup.quaternion).add(bodyGroup.position);
+      springPoints(sp.anchor, [p.x, p.y, p.z], sp.side, sp.pos);
+      sp.geo.attributes.position.needsUpdate = true;
+      sp.geo.computeBoundingSphere();
+    });
+  }
+  function render() {
+    if (!three) return;
+    pose();
+    renderer.render(scene, camera);
+  }
+  var last = null;
+  function tick(now) {
+    if (state.playing) {
+      if (last !== null) state.t += (now - last) / 1000;
+      render();
+    }
+    last = now;
+    requestAnimationFrame(tick);
+  }
+
+  /* ---- curves ------------------------------------------------------------ */
+  var SVGNS = 'http://www.w3.org/2000/svg';
+  function svgEl(name, attrs, parent) {
+    var e = document.createElementNS(SVGNS, name);
+    for (var a in attrs) e.setAttribute(a, attrs[a]);
+    if (parent) parent.appendChild(e);
+    return e;
+  }
+  function drawCurves() {
+    var host = el('plot'), cv = data.curves;
+    host.textContent = '';
+    if (!cv) { host.appendChild(text(document.createElement('p'), 'No damping section: no transmissibility curves.')); return; }
+    var W = 1000, H = 380, L = 60, R = 110, T = 14, B = 40;
+    var svg = svgEl('svg', { viewBox: '0 0 ' + W + ' ' + H, preserveAspectRatio: 'none' }, host);
+    var f = cv.f, ys = cv[state.input], ymin = Infinity, ymax = 0;
+    ys.forEach(function (row) { row.forEach(function (v) { if (v > 0) { ymin = Math.min(ymin, v); ymax = Math.max(ymax, v); } }); });
+    var lx0 = Math.log10(f[0]), lx1 = Math.log10(f[f.length - 1]);
+    var ly1 = Math.ceil(Math.log10(ymax)), ly0 = Math.max(Math.floor(Math.log10(ymin)), ly1 - 6);
+    ymin = Math.pow(10, ly0); /* six decades at most: smaller values sit on the bottom edge */
+    function X(hz) { return L + (W - L - R) * (Math.log10(hz) - lx0) / (lx1 - lx0); }
+    function Y(v) { return T + (H - T - B) * (ly1 - Math.log10(Math.max(v, ymin))) / (ly1 - ly0 || 1); }
+    (data.bands || []).forEach(function (b) {
+      var x0 = X(Math.max(b.lo, f[0])), x1 = X(Math.min(b.hi, f[f.length - 1]));
+      if (x1 > x0) svgEl('title', {}, svgEl('rect', { x: x0, y: T, width: x1 - x0, height: H - T - B, fill: '#9fd49f', 'fill-opacity': 0.35 }, svg)).textContent = b.label;
+    });
+    for (var d = Math.ceil(lx0); d <= lx1; d++) {
+      svgEl('line', { x1: X(Math.pow(10, d)), x2: X(Math.pow(10, d)), y1: T, y2: H - B, stroke: '#ddd' }, svg);
+      text(svgEl('text', { x: X(Math.pow(10, d)), y: H - B + 16, 'text-anchor': 'middle', 'font-size': 12 }, svg), String(Math.pow(10, d)));
+    }
+    for (var e = ly0; e <= ly1; e++) {
+      svgEl('line', { x1: L, x2: W - R, y1: Y(Math.pow(10, e)), y2: Y(Math.pow(10, e)), stroke: '#ddd' }, svg);
+      text(svgEl('text', { x: L - 6, y: Y(Math.pow(10, e)) + 4, 'text-anchor': 'end', 'font-size': 12 }, svg), '1e' + e);
+    }
+    modes.forEach(function (m, j) {
+      if (m.frequency_hz > f[0] && m.frequency_hz < f[f.length - 1]) {
+        svgEl('line', { x1: X(m.frequency_hz), x2: X(m.frequency_hz), y1: T, y2: H - B, stroke: '#888', 'stroke-dasharray': '4 3' }, svg);
+        text(svgEl('text', { x: X(m.frequency_hz) + 2, y: T + 12, 'font-size': 11, fill: '#555' }, svg), String(j + 1));
+      }
+    });
+    ys.forEach(function (row, k) {
+      var dpath = '';
+      row.forEach(function (v, i) { if (v !== null) dpath += (dpath ? 'L' : 'M') + X(f[i]).toFixed(1) + ' ' + Y(v).toFixed(1); });
+      svgEl('path', { d: dpath, fill: 'none', stroke: COLORS[k], 'stroke-width': 1.6 }, svg);
+      svgEl('line', { x1: W - R + 10, x2: W - R + 34, y1: T + 16 * k + 8, y2: T + 16 * k + 8, stroke: COLORS[k], 'stroke-width': 2 }, svg);
+      text(svgEl('text', { x: W - R + 40, y: T + 16 * k + 12, 'font-size': 12 }, svg), DOF[k]);
+    });
+    svgEl('rect', { x: L, y: T, width: W - L - R, height: H - T - B, fill: 'none', stroke: '#333' }, svg);
+    text(svgEl('text', { x: (L + W - R) / 2, y: H - 6, 'text-anchor': 'middle', 'font-size': 12 }, svg), 'frequency (Hz); |T| of the CG DOFs, base input along ' + state.input);
+    var cursor = svgEl('line', { y1: T, y2: H - B, stroke: '#000', visibility: 'hidden' }, svg);
+    svg.addEventListener('mousemove', function (ev) {
+      var r = svg.getBoundingClientRect(), x = (ev.clientX - r.left) * W / r.width;
+      var lf = lx0 + (lx1 - lx0) * (x - L) / (W - L - R), i = Math.round((lf - lx0) / (lx1 - lx0) * (f.length - 1));
+      if (i < 0 || i >= f.length) return;
+      cursor.setAttribute('x1', X(f[i])); cursor.setAttribute('x2', X(f[i])); cursor.setAttribute('visibility', 'visible');
+      text(el('hover'), f[i].toPrecision(4) + ' Hz: ' + ys.map(function (row, k) { return DOF[k] + ' ' + (row[i] === null ? '-' : row[i].toPrecision(4)); }).join(', '));
+    });
+  }
+
+  /* ---- controls and start -------------------------------------------------- */
+  function wire() {
+    Array.prototype.forEach.call(document.querySelectorAll('button[data-view]'), function (b) {
+      b.addEventListener('click', function () { if (three) setView(b.getAttribute('data-view')); });
+    });
+    Array.prototype.forEach.call(document.querySelectorAll('button[data-input]'), function (b) {
+      b.addEventListener('click', function () { state.input = b.getAttribute('data-input'); drawCurves(); });
+    });
+    var play = el('play'), amp = el('amplitude');
+    text(play, state.playing ? 'pause' : 'play');
+    play.addEventListener('click', function () { state.playing = !state.playing; text(play, state.playing ? 'pause' : 'play'); render(); });
+    amp.value = String(state.amp);
+    amp.addEventListener('input', function () { state.amp = parseFloat(amp.value); render(); });
+  }
+  /* #selftest: the checks tests/html_check.sh reads back from the DOM */
+  function pixels() {
+    var gl = renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight;
+    var px = new Uint8Array(4 * w * h), seen = {}, n = 0, hsh = 0;
+    gl.readPixels(0, 0, w, h, gl.RGBA, gl.UNSIGNED_BYTE, px);
+    for (var i = 0; i < px.length; i += 4) {
+      var c = (px[i] << 16) | (px[i + 1] << 8) | px[i + 2];
+      if (!seen[c]) { seen[c] = 1; n++; }
+      hsh = (Math.imul(hsh, 31) + c) | 0;
+    }
+    return { colours: n, hash: hsh };
+  }
+  function selftest() {
+    var out = [];
+    state.playing = false;
+    for (var j = 1; j <= modes.length; j++) {
+      selectMode(j);
+      out.push('mode ' + j + ' ' + el('mode-frequency').textContent);
+    }
+    if (three) {
+      state.mode = 2; state.amp = 1;
+      state.t = 0.1; render(); var a = pixels();
+      state.t = 0.1; render(); var b = pixels();
+      state.t = 0.45; render(); var c = pixels();
+      out.push('colours ' + a.colours);
+      out.push('paused_same ' + (a.hash === b.hash ? 1 : 0));
+      out.push('animated_differs ' + (a.hash !== c.hash ? 1 : 0));
+    } else {
+      out.push('no_webgl 1');
+    }
+    Array.prototype.forEach.call(document.querySelectorAll('#report table'), function (t) {
+      var sec = t.getAttribute('data-section');
+      Array.prototype.forEach.call(t.querySelectorAll('tbody tr, tr'), function (tr) {
+        if (tr.parentNode.tagName === 'THEAD') return;
+        var cells = Array.prototype.map.call(tr.children, function (td) { return td.textContent.replace(/\s+/g, '_') || '-'; });
+        out.push('row ' + sec.replace(/\s+/g, '_') + ' ' + cells.join(' '));
+      });
+    });
+    errors.forEach(function (e) { out.push('error ' + e); });
+    out.push('done');
+    var res = el('selftest-result');
+    res.textContent = out.join('\n');
+    res.hidden = false;
+  }
+  try {
+    buildModeButtons();
+    wire();
+    showMode();
+    drawCurves();
+    if (three) buildScene();
+    else text(el('scene'), 'The 3D view was not built in (no three.js when isolayout was built).');
+  } catch (e) {
+    errors.push(String(e && e.message));
+    throw e;
+  }
+  if ('selftest' in hash) selftest();
+  else { render(); requestAnimationFrame(tick); }
+})();

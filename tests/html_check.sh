@@ -1,0 +1,131 @@
+#!/bin/sh
+# html_check.sh BIN ROOT STUDY [optimize|modes|hostile] - report.html in a
+# headless browser.  Runs `isolayout optimize` (or `modes --out`) on
+# problems/STUDY.yaml (hostile: tests/html/STUDY.yaml) into a scratch
+# directory, then checks its report.html:
+#   - the markup outside the inline scripts names nothing to load (no src,
+#     href, url(), @import, link, iframe ...), a Content-Security-Policy
+#     forbids every load, and the page is under 2 MB;
+#   - opened from file:// in chromium (--headless=new, SwiftShader WebGL)
+#     with #selftest, the browser's log holds no console message (script
+#     errors, refused loads and failed requests are all console errors);
+#   - the self-test (page.js) read the WebGL canvas back: many distinct
+#     colours; the same paused instant twice gives the same pixels, two
+#     instants of the animation different ones;
+#   - selecting modes 1-6 shows the frequencies `isolayout modes` prints;
+#   - optimize: the Goals, Variables and Modes tables in the DOM hold the
+#     numbers of summary.json;
+#   - hostile: an isolator named </script><script>alert(1) is shown as
+#     text and the page still runs.
+# Exit 77 (skipped) only when chromium is not installed.
+set -u
+bin=$1 root=$2 study=$3 kind=${4:-optimize}
+chromium=${CHROMIUM:-$(command -v chromium || command -v chromium-browser || true)}
+if [ -z "$chromium" ]; then
+  echo "SKIP: chromium is not installed (scripts/install-deps.sh installs it): report.html not checked in a browser"
+  exit 77
+fi
+tmp=$(mktemp -d) || exit 1
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+case $kind in
+  optimize) src="problems/$study.yaml"
+    (cd "$root" && "$bin" optimize "$src" --out "$tmp/out") >"$tmp/stdout" 2>&1 ||
+      { cat "$tmp/stdout"; fail "optimize $study"; } ;;
+  modes) src="problems/$study.yaml" ;;
+  hostile) src="tests/html/$study.yaml" ;;
+  *) fail "unknown kind $kind" ;;
+esac
+if [ "$kind" != optimize ]; then
+  (cd "$root" && "$bin" modes "$src" --out "$tmp/out") >"$tmp/stdout" 2>&1 ||
+    { cat "$tmp/stdout"; fail "modes $study"; }
+fi
+page="$tmp/out/report.html"
+[ -f "$page" ] || fail "no report.html"
+
+# 1. the file itself
+size=$(wc -c <"$page")
+[ "$size" -lt 2097152 ] || fail "report.html is $size bytes (>= 2 MB)"
+grep -q "Content-Security-Policy\" content=\"default-src 'none'" "$page" || fail "no CSP"
+awk '{
+  line = $0
+  while (line != "") {
+    if (inside) { i = index(line, "</script>"); if (!i) { line = ""; break }; line = substr(line, i + 9); inside = 0 }
+    else { i = index(line, "<script"); if (!i) { print line; line = ""; break }
+           print substr(line, 1, i - 1); line = substr(line, i); inside = 1
+           j = index(line, ">"); line = substr(line, j + 1) }
+  }
+}' "$page" >"$tmp/markup"
+# (names from the problem file are escaped text: a raw "<" opens a tag)
+if grep -n -i -E '<[^>]*[[:space:]](src|href|action|poster|srcset|data|background)[[:space:]]*=|<(link|iframe|object|embed|img|base|frame)[[:space:]>]' "$tmp/markup"; then
+  fail "the markup names something to load"
+fi
+if sed -n '/<style>/,/<\/style>/p' "$tmp/markup" | grep -n -i -E 'url\(|@import'; then
+  fail "the style sheet names something to load"
+fi
+[ "$(grep -c '<script' "$page")" -eq 4 ] || fail "expected 4 script blocks (data, three.js, OrbitControls, page.js)"
+
+# 2. the page in the browser
+flags="--headless=new --use-angle=swiftshader --enable-unsafe-swiftshader --disable-gpu-sandbox
+  --no-first-run --disable-extensions --disable-background-networking --disable-component-update
+  --disable-sync --user-data-dir=$tmp/profile --window-size=1280,1000 --virtual-time-budget=4000"
+[ "$(id -u)" -eq 0 ] && flags="$flags --no-sandbox"
+# shellcheck disable=SC2086
+timeout 120 "$chromium" $flags --enable-logging=stderr --v=0 --dump-dom \
+  "file://$page#selftest" >"$tmp/dom" 2>"$tmp/log" || { tail -20 "$tmp/log"; fail "chromium"; }
+if grep -E ':CONSOLE|Uncaught|net::ERR|Refused to' "$tmp/log"; then
+  fail "the browser's console logged the lines above"
+fi
+sed -n '/<pre id="selftest-result">/,/^done<\/pre>/p' "$tmp/dom" |
+  sed -e 's/<pre id="selftest-result">//' -e 's/<\/pre>//' >"$tmp/result"
+grep -q '^done$' "$tmp/result" || { head -c 2000 "$tmp/dom"; fail "the self-test did not finish"; }
+if grep '^error ' "$tmp/result"; then fail "script errors"; fi
+grep -q '^no_webgl' "$tmp/result" && fail "no WebGL (SwiftShader)"
+colours=$(awk '$1 == "colours" { print $2 }' "$tmp/result")
+[ "${colours:-0}" -ge 50 ] || fail "the 3D view is blank: $colours distinct colours"
+grep -q '^paused_same 1$' "$tmp/result" || fail "a paused instant drawn twice differs"
+grep -q '^animated_differs 1$' "$tmp/result" || fail "two instants of the animation look the same"
+
+# 3. the frequencies, as `isolayout modes` prints them
+model="$tmp/out/best.yaml"
+[ "$kind" = optimize ] || model="$root/$src"
+"$bin" modes "$model" | awk '/^Eigenvalues/ { on = 1; getline; next }
+  on && NF == 3 { print "mode", $1, $3; next } on { exit }' >"$tmp/want"
+grep '^mode ' "$tmp/result" >"$tmp/got"
+[ "$(wc -l <"$tmp/want")" -eq 6 ] || fail "isolayout modes printed no frequencies"
+cmp -s "$tmp/want" "$tmp/got" || { diff "$tmp/want" "$tmp/got"; fail "the page's frequencies differ"; }
+
+# 4. the tables against summary.json (optimize)
+if [ "$kind" = optimize ]; then
+  json="$tmp/out/summary.json"
+  tr ',' '\n' <"$json" | sed -n 's/.*"value": *//p' >"$tmp/jv"
+  # the goals' margins (the last "margin" is the settings')
+  tr ',' '\n' <"$json" | sed -n 's/.*"margin": *\([-0-9.eE+]*\).*/\1/p' | head -n "$(wc -l <"$tmp/jv")" >"$tmp/jm"
+  tr ',' '\n' <"$json" | sed -n 's/.*"satisfied": *//p' >"$tmp/js"
+  awk '$2 == "Goals" { print $6 }' "$tmp/result" >"$tmp/dv"
+  awk '$2 == "Goals" { print $7 }' "$tmp/result" >"$tmp/dm"
+  awk '$2 == "Goals" { print ($9 == "yes" ? "true" : "false") }' "$tmp/result" >"$tmp/ds"
+  sed -n 's/.*"frequencies_hz": \[\([^]]*\)\].*/\1/p' "$json" | tr ',' '\n' >"$tmp/jf"
+  awk '$2 == "Modes_of_the_best_layout" && n < 6 { print $4; n++ }' "$tmp/result" >"$tmp/df"
+  sed -n 's/.*"variables": {\([^}]*\)}.*/\1/p' "$json" | tr ',' '\n' | sed 's/.*: *//' >"$tmp/jx"
+  awk '$2 == "Variables" { print $6 }' "$tmp/result" >"$tmp/dx"
+  same() { # same WHAT JSON DOM RELTOL
+    paste "$3" "$2" | awk -v what="$1" -v tol="$4" '
+      { n++; a = $1 + 0; b = $2 + 0; d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b
+        if (d > tol * m + 1e-300 && !(a == 0 && b == 0)) { print what " row " n ": page " $1 ", summary.json " $2; bad = 1 } }
+      END { if (n == 0) { print what ": no rows"; bad = 1 }; exit bad }' || fail "$1"
+    [ "$(wc -l <"$2")" -eq "$(wc -l <"$3")" ] || fail "$1: $(wc -l <"$3") rows in the page, $(wc -l <"$2") in summary.json"
+  }
+  same "goal values" "$tmp/jv" "$tmp/dv" 5e-6
+  same "goal margins" "$tmp/jm" "$tmp/dm" 5e-4
+  same "frequencies" "$tmp/jf" "$tmp/df" 5e-6
+  same "variables" "$tmp/jx" "$tmp/dx" 5e-6
+  cmp -s "$tmp/js" "$tmp/ds" || fail "goals' satisfied differ"
+fi
+
+# 5. a hostile name stays text
+if [ "$kind" = hostile ]; then
+  grep -q '</script><script>alert' "$page" && fail "a name was written as markup"
+  grep -q '&lt;/script&gt;&lt;script&gt;alert(1)' "$tmp/dom" || fail "the hostile name is not shown as text"
+fi
+echo "report.html of $study ($kind, $size bytes): ok"
