@@ -101,6 +101,7 @@ add_library(isolayout
   src/report/report_text.c
   src/report/optimize_report.c
   src/report/modes_report.c
+  src/report/response_report.c
   src/report/html_page.c
 )
 # report.html inlines its script and style sheet (src/report/page.js,

@@ -16,6 +16,7 @@ body:
   mass: 4.5                          # kg
   inertia: {Jx: 0.021, Jy: 0.032, Jz: 0.038, Jxy: 0.0012}   # kg m^2
   cg: [0.004, -0.003, 0.0]           # m, model frame
+  size: [0.26, 0.18, 0.12]           # m, the chassis (drawn in report.html)
 defaults:
   stiffness: [90000, 90000, 120000]  # N/m along the grommet axes
 isolators:

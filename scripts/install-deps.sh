@@ -26,6 +26,10 @@ set -euo pipefail
 #                          svgcairo / pdfcairo devices (the plain "svg" device is
 #                          in libplplot17 itself)
 #   libopenmpi-dev, openmpi-bin   optional MPI build (-DISOLAYOUT_MPI=ON)
+#   libjs-three            three.js (and its OrbitControls), inlined into
+#                          report.html's 3D view at build time
+#   chromium               the tests open report.html in headless chromium
+#                          (tests/html_check.sh; skipped when it is absent)
 PKGS=(
   build-essential
   cmake
@@ -39,6 +43,8 @@ PKGS=(
   plplot-driver-cairo
   libopenmpi-dev
   openmpi-bin
+  libjs-three
+  chromium
 )
 if [[ -n "${ISOLAYOUT_EXTRA_PKGS:-}" ]]; then
   # shellcheck disable=SC2206  # word splitting intended

@@ -1,6 +1,6 @@
 #!/bin/sh
-# html_check.sh BIN ROOT STUDY [optimize|modes|hostile] - report.html in a
-# headless browser.  Runs `isolayout optimize` (or `modes --out`) on
+# html_check.sh BIN ROOT STUDY [optimize|modes|response|hostile] - report.html in a
+# headless browser.  Runs `isolayout optimize` (or `modes`, `response` --out) on
 # problems/STUDY.yaml (hostile: tests/html/STUDY.yaml) into a scratch
 # directory, then checks its report.html:
 #   - the markup outside the inline scripts names nothing to load (no src,
@@ -32,11 +32,15 @@ case $kind in
   optimize) src="problems/$study.yaml"
     (cd "$root" && "$bin" optimize "$src" --out "$tmp/out") >"$tmp/stdout" 2>&1 ||
       { cat "$tmp/stdout"; fail "optimize $study"; } ;;
-  modes) src="problems/$study.yaml" ;;
+  modes | response) src="problems/$study.yaml" ;;
   hostile) src="tests/html/$study.yaml" ;;
   *) fail "unknown kind $kind" ;;
 esac
-if [ "$kind" != optimize ]; then
+if [ "$kind" = response ]; then
+  # exit 1: some limit exceeded, a result the shipped environments show
+  (cd "$root" && "$bin" response "$src" --out "$tmp/out") >"$tmp/stdout" 2>&1
+  [ $? -le 1 ] || { cat "$tmp/stdout"; fail "response $study"; }
+elif [ "$kind" != optimize ]; then
   (cd "$root" && "$bin" modes "$src" --out "$tmp/out") >"$tmp/stdout" 2>&1 ||
     { cat "$tmp/stdout"; fail "modes $study"; }
 fi
@@ -89,6 +93,7 @@ grep -q '^animated_differs 1$' "$tmp/result" || fail "two instants of the animat
 # 3. the frequencies, as `isolayout modes` prints them
 model="$tmp/out/best.yaml"
 [ "$kind" = optimize ] || model="$root/$src"
+[ "$kind" = hostile ] && model="$root/$src"
 "$bin" modes "$model" | awk '/^Eigenvalues/ { on = 1; getline; next }
   on && NF == 3 { print "mode", $1, $3; next } on { exit }' >"$tmp/want"
 grep '^mode ' "$tmp/result" >"$tmp/got"
@@ -121,6 +126,19 @@ if [ "$kind" = optimize ]; then
   same "frequencies" "$tmp/jf" "$tmp/df" 5e-6
   same "variables" "$tmp/jx" "$tmp/dx" 5e-6
   cmp -s "$tmp/js" "$tmp/ds" || fail "goals' satisfied differ"
+fi
+
+# 4b. response: each environment's CG values against response.json
+if [ "$kind" = response ]; then
+  sed 's/"cg": {/\n&/g' "$tmp/out/response.json" | sed -n 's/^"cg": {\([^}]*\)}.*/\1/p' |
+    tr ',' '\n' | sed 's/.*: *//' >"$tmp/jc"
+  awk '$2 ~ /^Environment_/ && ($3 == "GRMS" || $3 == "peak_G" || $3 == "deflection") {
+    for (k = 4; k <= 9; k++) print $k }' "$tmp/result" >"$tmp/dc"
+  paste "$tmp/dc" "$tmp/jc" | awk '{ n++; d = $1 - $2; if (d < 0) d = -d; m = $2 < 0 ? -$2 : $2
+    if (d > 5e-5 * m + 1e-300) { print "CG value " n ": page " $1 ", response.json " $2; bad = 1 } }
+    END { if (n == 0) { print "no CG rows"; bad = 1 }; exit bad }' || fail "CG values"
+  [ "$(wc -l <"$tmp/dc")" -eq "$(wc -l <"$tmp/jc")" ] || fail "CG rows: page $(wc -l <"$tmp/dc"), response.json $(wc -l <"$tmp/jc")"
+  grep -c '^row Environment_' "$tmp/result" >/dev/null || fail "no environment tables"
 fi
 
 # 5. a hostile name stays text

@@ -114,6 +114,21 @@ typedef struct iso_modes_report {
  * iso_optimize_report_write(); od stays open. */
 ISO_API iso_status iso_modes_report_write(iso_outdir *od, const iso_modes_report *in);
 
+/* ---- the report of `response --out DIR` ------------------------------- */
+
+typedef struct iso_response_report {
+  const char *problem_path;          /* as given on the command line */
+  const struct iso_problem *problem; /* its model and environments */
+  const iso_modes *modes;            /* iso_modal_solve() of its model */
+  const iso_env_result *results;     /* [environment count]: iso_env_analyze() of each */
+  size_t only;                       /* the one environment reported, or (size_t)-1: all */
+} iso_response_report;
+
+/* Writes report.md (each environment's CG values and isolator table, the
+ * modes) and report.html (the same text, the 3D view, the modes, each
+ * environment's curves) into od.  Status as iso_optimize_report_write(). */
+ISO_API iso_status iso_response_report_write(iso_outdir *od, const iso_response_report *in);
+
 /* The summary of r as one JSON object and a newline (summary.json, and
  * `optimize --json`); best_file is the path shown for best.yaml. */
 ISO_API void iso_optimize_summary_json(FILE *f, const iso_design *d,

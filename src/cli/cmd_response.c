@@ -5,7 +5,8 @@
  *
  *   isolayout response FILE [--environment NAME] [--at X,Y,Z ...] [--json] [--out DIR]
  *
- * --out DIR writes DIR/response.json, a CSV per environment
+ * --out DIR writes DIR/response.json, report.md and report.html
+ * (iso_response_report_write, isolayout/report.h), a CSV per environment
  * (<stem>.csv: the curve of the CG responses) and a picture per
  * environment (<stem>.svg), where stem is a safe file name made from the
  * environment's name (response.json's "files" gives each), through
@@ -262,7 +263,7 @@ static int write_curve_csv(iso_outdir *od, const char *stem, const iso_environme
 /* --out DIR: the curves, the pictures and response.json of the analyzed
  * environments.  CLI_OK, or the exit status with the reason printed. */
 static int write_out(const resp_args *a, const iso_problem *p, size_t only,
-                     const iso_env_result *res)
+                     const iso_modes *md, const iso_env_result *res)
 {
   const iso_model *m = iso_problem_model(p);
   size_t n_env = iso_problem_environment_count(p);
@@ -307,6 +308,10 @@ static int write_out(const resp_args *a, const iso_problem *p, size_t only,
       }
     fprintf(f, "}}\n");
     ok = iso_outfile_end(of, 1) == ISO_OK;
+  }
+  if (ok) {
+    iso_response_report in = {a->path, p, md, res, only};
+    ok = iso_response_report_write(od, &in) == ISO_OK;
   }
   if (!ok)
     fprintf(stderr, "isolayout response: error: %s\n",
@@ -380,7 +385,7 @@ int cmd_response(int argc, char **argv)
      * (no temporary file left), then the command ends as interrupted. */
     cli_stop_saved saved;
     cli_catch_stop(&saved);
-    rc = write_out(&a, p, only, res);
+    rc = write_out(&a, p, only, &md, res);
     cli_release_stop(&saved);
     if (rc == CLI_OK && cli_stop_flag)
       rc = CLI_INTERRUPTED;

@@ -357,6 +357,45 @@ static void data_curves(FILE *f, const iso_modes *md, const double zeta[6], cons
   fputs("]", f);
 }
 
+#define ENV_POINTS 600
+
+/* One environment's curves, every k-th point so that at most ENV_POINTS
+ * remain (the CSV beside the page holds them all). */
+static void data_environment(FILE *f, const iso_environment *e, const iso_env_result *r)
+{
+  static const char *const xlabel[] = {
+      [ISO_ENV_PSD] = "frequency (Hz); response PSD of the CG DOFs and the input (G^2/Hz; rotations (rad/s^2)^2/Hz)",
+      [ISO_ENV_HALF_SINE] = "time (s); absolute acceleration of the CG DOFs and the input (G; rotations rad/s^2)",
+      [ISO_ENV_TIME_HISTORY] = "time (s); absolute acceleration of the CG DOFs and the input (G; rotations rad/s^2)",
+      [ISO_ENV_SINE] = "frequency (Hz); amplitude of the CG DOFs and the input (G; rotations rad/s^2)",
+      [ISO_ENV_STATIC] = ""};
+  fputs("{\"name\": ", f);
+  iso__json_string(f, e->name);
+  fprintf(f, ", \"kind\": \"%s\"", iso_env_kind_name(e->kind));
+  if (!r->n_curve || !r->curve_x) {
+    fputs("}", f);
+    return;
+  }
+  size_t step = (r->n_curve + ENV_POINTS - 1) / ENV_POINTS;
+  int log = e->kind == ISO_ENV_PSD || e->kind == ISO_ENV_SINE;
+  fprintf(f, ", \"log\": %s, \"xlabel\": ", log ? "true" : "false");
+  iso__json_string(f, e->kind >= 0 && e->kind <= ISO_ENV_STATIC ? xlabel[e->kind] : "");
+  const double *rows[8] = {r->curve_x, r->curve_input};
+  for (int k = 0; k < 6; k++)
+    rows[2 + k] = r->curve[k];
+  for (int c = 0; c < 8; c++) {
+    fputs(c == 0 ? ", \"x\": [" : c == 1 ? "], \"input\": [" : c == 2 ? "], \"cg\": [[" : "], [", f);
+    for (size_t i = 0, k = 0; i < r->n_curve; i += step, k++) {
+      double v = rows[c] ? rows[c][i] : NAN;
+      if (isfinite(v))
+        fprintf(f, "%s%.5g", k ? "," : "", v);
+      else
+        fprintf(f, "%snull", k ? "," : "");
+    }
+  }
+  fputs("]]}", f);
+}
+
 static void page_data(FILE *f, const iso__html_page *pg)
 {
   const iso_model *m = pg->model;
@@ -389,6 +428,12 @@ static void page_data(FILE *f, const iso__html_page *pg)
     if (iso_model_get_damping(m, zeta) == ISO_OK)
       data_curves(f, pg->modes, zeta, pg->design);
   }
+  fputs(", \"environments\": [", f);
+  for (size_t e = 0; e < pg->n_env; e++) {
+    fputs(e ? ", " : "", f);
+    data_environment(f, pg->env[e], pg->env_res[e]);
+  }
+  fputs("]", f);
   fputs("}", f);
 }
 
@@ -414,7 +459,9 @@ static const char page_view[] =
     "<section id=\"curves\" class=\"js\"><h2>Transmissibility</h2>\n"
     "<div class=\"row\">Base input along: <button data-input=\"x\">x</button>"
     "<button data-input=\"y\">y</button><button data-input=\"z\">z</button></div>\n"
-    "<div id=\"plot\"></div><div id=\"hover\"></div></section>\n"
+    "<div id=\"plot\"></div></section>\n"
+    "<section id=\"environments\" class=\"js\" hidden><h2>Environments</h2>"
+    "<div id=\"env-plots\"></div></section>\n"
     "<noscript><p>The 3D view, the mode animation and the curves need JavaScript; the "
     "tables below are plain HTML.</p></noscript>\n";
 

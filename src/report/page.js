@@ -261,53 +261,93 @@
     if (parent) parent.appendChild(e);
     return e;
   }
-  function drawCurves() {
-    var host = el('plot'), cv = data.curves;
+  /* A plot into host: x (ascending), series [{y, name, color}], o: logx,
+   * logy, bands [{lo, hi, label}], marks [{x, label}], xlabel.  Hover shows
+   * every series' value at the nearest x. */
+  function plot(host, x, series, o) {
     host.textContent = '';
-    if (!cv) { host.appendChild(text(document.createElement('p'), 'No damping section: no transmissibility curves.')); return; }
-    var W = 1000, H = 380, L = 60, R = 110, T = 14, B = 40;
+    var W = 1000, H = 380, L = 70, R = 130, T = 14, B = 40;
     var svg = svgEl('svg', { viewBox: '0 0 ' + W + ' ' + H, preserveAspectRatio: 'none' }, host);
-    var f = cv.f, ys = cv[state.input], ymin = Infinity, ymax = 0;
-    ys.forEach(function (row) { row.forEach(function (v) { if (v > 0) { ymin = Math.min(ymin, v); ymax = Math.max(ymax, v); } }); });
-    var lx0 = Math.log10(f[0]), lx1 = Math.log10(f[f.length - 1]);
-    var ly1 = Math.ceil(Math.log10(ymax)), ly0 = Math.max(Math.floor(Math.log10(ymin)), ly1 - 6);
-    ymin = Math.pow(10, ly0); /* six decades at most: smaller values sit on the bottom edge */
-    function X(hz) { return L + (W - L - R) * (Math.log10(hz) - lx0) / (lx1 - lx0); }
-    function Y(v) { return T + (H - T - B) * (ly1 - Math.log10(Math.max(v, ymin))) / (ly1 - ly0 || 1); }
-    (data.bands || []).forEach(function (b) {
-      var x0 = X(Math.max(b.lo, f[0])), x1 = X(Math.min(b.hi, f[f.length - 1]));
-      if (x1 > x0) svgEl('title', {}, svgEl('rect', { x: x0, y: T, width: x1 - x0, height: H - T - B, fill: '#9fd49f', 'fill-opacity': 0.35 }, svg)).textContent = b.label;
+    var n = x.length, ymin = Infinity, ymax = -Infinity;
+    series.forEach(function (sr) { sr.y.forEach(function (v) { if (v !== null && (!o.logy || v > 0)) { ymin = Math.min(ymin, v); ymax = Math.max(ymax, v); } }); });
+    if (!(ymax >= ymin)) { ymin = o.logy ? 1e-3 : -1; ymax = 1; }
+    var fx = o.logx ? Math.log10 : function (v) { return v; }, fy = o.logy ? Math.log10 : function (v) { return v; };
+    var x0 = fx(x[0]), x1 = fx(x[n - 1]), y0, y1;
+    if (o.logy) { y1 = Math.ceil(Math.log10(ymax)); y0 = Math.max(Math.floor(Math.log10(ymin)), y1 - 6); }
+    else { var pad = 0.05 * (ymax - ymin || 1); y0 = ymin - pad; y1 = ymax + pad; }
+    if (!(x1 > x0)) x1 = x0 + 1;
+    function X(v) { return L + (W - L - R) * (fx(v) - x0) / (x1 - x0); }
+    function Y(v) { var t = fy(o.logy ? Math.max(v, Math.pow(10, y0)) : v); return T + (H - T - B) * (y1 - t) / (y1 - y0); }
+    (o.bands || []).forEach(function (b) {
+      var a0 = X(Math.max(b.lo, x[0])), a1 = X(Math.min(b.hi, x[n - 1]));
+      if (a1 > a0) text(svgEl('title', {}, svgEl('rect', { x: a0, y: T, width: a1 - a0, height: H - T - B, fill: '#9fd49f', 'fill-opacity': 0.35 }, svg)), b.label);
     });
-    for (var d = Math.ceil(lx0); d <= lx1; d++) {
-      svgEl('line', { x1: X(Math.pow(10, d)), x2: X(Math.pow(10, d)), y1: T, y2: H - B, stroke: '#ddd' }, svg);
-      text(svgEl('text', { x: X(Math.pow(10, d)), y: H - B + 16, 'text-anchor': 'middle', 'font-size': 12 }, svg), String(Math.pow(10, d)));
+    function ticks(lo, hi, log) {
+      var out = [];
+      if (log) { for (var d = Math.ceil(lo); d <= hi; d++) out.push(Math.pow(10, d)); return out; }
+      var step = Math.pow(10, Math.floor(Math.log10((hi - lo) / 5))), k = (hi - lo) / step;
+      step *= k > 25 ? 5 : k > 10 ? 2 : 1;
+      for (var v = Math.ceil(lo / step) * step; v <= hi; v += step) out.push(Math.abs(v) < step / 1e6 ? 0 : v);
+      return out;
     }
-    for (var e = ly0; e <= ly1; e++) {
-      svgEl('line', { x1: L, x2: W - R, y1: Y(Math.pow(10, e)), y2: Y(Math.pow(10, e)), stroke: '#ddd' }, svg);
-      text(svgEl('text', { x: L - 6, y: Y(Math.pow(10, e)) + 4, 'text-anchor': 'end', 'font-size': 12 }, svg), '1e' + e);
-    }
-    modes.forEach(function (m, j) {
-      if (m.frequency_hz > f[0] && m.frequency_hz < f[f.length - 1]) {
-        svgEl('line', { x1: X(m.frequency_hz), x2: X(m.frequency_hz), y1: T, y2: H - B, stroke: '#888', 'stroke-dasharray': '4 3' }, svg);
-        text(svgEl('text', { x: X(m.frequency_hz) + 2, y: T + 12, 'font-size': 11, fill: '#555' }, svg), String(j + 1));
+    ticks(x0, x1, o.logx).forEach(function (v) {
+      svgEl('line', { x1: X(v), x2: X(v), y1: T, y2: H - B, stroke: '#ddd' }, svg);
+      text(svgEl('text', { x: X(v), y: H - B + 16, 'text-anchor': 'middle', 'font-size': 12 }, svg), String(+v.toPrecision(6)));
+    });
+    ticks(y0, y1, o.logy).forEach(function (v) {
+      svgEl('line', { x1: L, x2: W - R, y1: Y(v), y2: Y(v), stroke: '#ddd' }, svg);
+      text(svgEl('text', { x: L - 6, y: Y(v) + 4, 'text-anchor': 'end', 'font-size': 12 }, svg), o.logy ? '1e' + Math.round(Math.log10(v)) : String(+v.toPrecision(6)));
+    });
+    (o.marks || []).forEach(function (m) {
+      if (m.x > x[0] && m.x < x[n - 1]) {
+        svgEl('line', { x1: X(m.x), x2: X(m.x), y1: T, y2: H - B, stroke: '#888', 'stroke-dasharray': '4 3' }, svg);
+        text(svgEl('text', { x: X(m.x) + 2, y: T + 12, 'font-size': 11, fill: '#555' }, svg), m.label);
       }
     });
-    ys.forEach(function (row, k) {
-      var dpath = '';
-      row.forEach(function (v, i) { if (v !== null) dpath += (dpath ? 'L' : 'M') + X(f[i]).toFixed(1) + ' ' + Y(v).toFixed(1); });
-      svgEl('path', { d: dpath, fill: 'none', stroke: COLORS[k], 'stroke-width': 1.6 }, svg);
-      svgEl('line', { x1: W - R + 10, x2: W - R + 34, y1: T + 16 * k + 8, y2: T + 16 * k + 8, stroke: COLORS[k], 'stroke-width': 2 }, svg);
-      text(svgEl('text', { x: W - R + 40, y: T + 16 * k + 12, 'font-size': 12 }, svg), DOF[k]);
+    series.forEach(function (sr, k) {
+      var d = '';
+      sr.y.forEach(function (v, i) { if (v !== null && (!o.logy || v > 0)) d += (d ? 'L' : 'M') + X(x[i]).toFixed(1) + ' ' + Y(v).toFixed(1); });
+      svgEl('path', { d: d, fill: 'none', stroke: sr.color, 'stroke-width': 1.6 }, svg);
+      svgEl('line', { x1: W - R + 10, x2: W - R + 34, y1: T + 16 * k + 8, y2: T + 16 * k + 8, stroke: sr.color, 'stroke-width': 2 }, svg);
+      text(svgEl('text', { x: W - R + 40, y: T + 16 * k + 12, 'font-size': 12 }, svg), sr.name);
     });
     svgEl('rect', { x: L, y: T, width: W - L - R, height: H - T - B, fill: 'none', stroke: '#333' }, svg);
-    text(svgEl('text', { x: (L + W - R) / 2, y: H - 6, 'text-anchor': 'middle', 'font-size': 12 }, svg), 'frequency (Hz); |T| of the CG DOFs, base input along ' + state.input);
+    text(svgEl('text', { x: (L + W - R) / 2, y: H - 6, 'text-anchor': 'middle', 'font-size': 12 }, svg), o.xlabel);
     var cursor = svgEl('line', { y1: T, y2: H - B, stroke: '#000', visibility: 'hidden' }, svg);
+    var hover = document.createElement('div');
+    hover.className = 'hover';
+    host.appendChild(hover);
     svg.addEventListener('mousemove', function (ev) {
-      var r = svg.getBoundingClientRect(), x = (ev.clientX - r.left) * W / r.width;
-      var lf = lx0 + (lx1 - lx0) * (x - L) / (W - L - R), i = Math.round((lf - lx0) / (lx1 - lx0) * (f.length - 1));
-      if (i < 0 || i >= f.length) return;
-      cursor.setAttribute('x1', X(f[i])); cursor.setAttribute('x2', X(f[i])); cursor.setAttribute('visibility', 'visible');
-      text(el('hover'), f[i].toPrecision(4) + ' Hz: ' + ys.map(function (row, k) { return DOF[k] + ' ' + (row[i] === null ? '-' : row[i].toPrecision(4)); }).join(', '));
+      var r = svg.getBoundingClientRect(), px = (ev.clientX - r.left) * W / r.width, best = -1, bd = Infinity;
+      for (var i = 0; i < n; i++) { var dd = Math.abs(X(x[i]) - px); if (dd < bd) { bd = dd; best = i; } }
+      if (best < 0) return;
+      cursor.setAttribute('x1', X(x[best])); cursor.setAttribute('x2', X(x[best])); cursor.setAttribute('visibility', 'visible');
+      text(hover, x[best].toPrecision(4) + ': ' + series.map(function (sr) { return sr.name + ' ' + (sr.y[best] === null ? '-' : sr.y[best].toPrecision(4)); }).join(', '));
+    });
+  }
+  function drawCurves() {
+    var host = el('plot'), cv = data.curves;
+    if (!cv) { host.textContent = ''; host.appendChild(text(document.createElement('p'), 'No damping section: no transmissibility curves.')); return; }
+    plot(host, cv.f, cv[state.input].map(function (y, k) { return { y: y, name: DOF[k], color: COLORS[k] }; }), {
+      logx: true, logy: true, bands: data.bands,
+      marks: modes.map(function (m, j) { return { x: m.frequency_hz, label: String(j + 1) }; }),
+      xlabel: 'frequency (Hz); |T| of the CG DOFs, base input along ' + state.input
+    });
+  }
+  /* each environment's curves (response): the input and the CG DOFs */
+  function drawEnvironments() {
+    var envs = data.environments || [], host = el('env-plots');
+    if (!envs.length || !host) return;
+    el('environments').hidden = false;
+    envs.forEach(function (e) {
+      host.appendChild(text(document.createElement('h3'), e.name + ' (' + e.kind + ')'));
+      var div = document.createElement('div');
+      div.className = 'plot';
+      host.appendChild(div);
+      if (!e.x) { div.appendChild(text(document.createElement('p'), 'No curve (static).')); return; }
+      var series = e.cg.map(function (y, k) { return { y: y, name: DOF[k], color: COLORS[k] }; });
+      series.push({ y: e.input, name: 'input', color: '#000' });
+      plot(div, e.x, series, { logx: e.log, logy: e.log, xlabel: e.xlabel, marks: e.log ? modes.map(function (m, j) { return { x: m.frequency_hz, label: String(j + 1) }; }) : [] });
     });
   }
 
@@ -374,6 +414,7 @@
     wire();
     showMode();
     drawCurves();
+    drawEnvironments();
     if (three) buildScene();
     else text(el('scene'), 'The 3D view was not built in (no three.js when isolayout was built).');
   } catch (e) {

@@ -9,6 +9,7 @@
 #include <stdio.h>
 
 #include "isolayout/design.h"
+#include "isolayout/environment.h"
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
 #include "isolayout/outdir.h"
@@ -39,6 +40,9 @@ typedef struct iso__html_page {
   const iso_design *design; /* NULL: no bounds boxes, no bands */
   const iso_modes *modes;   /* NULL: no modes, no curves */
   const int *assignment;    /* [6] mode -> DOF, or NULL: iso_assign_modes() */
+  size_t n_env;             /* environments whose curves are drawn (response) */
+  const iso_environment *const *env;  /* [n_env] */
+  const iso_env_result *const *env_res; /* [n_env], their results */
 } iso__html_page;
 
 /* Writes DIR/name.  ISO_OK or ISO_EIO (iso_outdir_message() says why). */
