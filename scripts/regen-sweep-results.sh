@@ -21,5 +21,5 @@ for sweep in $(cat results/SWEEPS); do
   fi
   rm -rf "results/$sweep"
   mkdir -p "results/$sweep"
-  cp "$scratch/$sweep/summary.md" "$scratch/$sweep"/*.svg "results/$sweep/"
+  cp "$scratch/$sweep/summary.md" "$scratch/$sweep/report.html" "$scratch/$sweep"/*.svg "results/$sweep/"
 done

@@ -1,11 +1,16 @@
 # report.html in a headless chromium (tests/html_check.sh): every shipped
-# design study's optimize page, one `modes --out` page, and a page whose
-# names try to be markup.  Skipped (exit 77, with the reason) only when
+# design study's optimize page, the shipped sweeps' committed pages, one
+# `modes --out` and one `response --out` page, and a page whose names try
+# to be markup.  Skipped (exit 77, with the reason) only when
 # chromium is not installed.
 file(STRINGS ${PROJECT_SOURCE_DIR}/results/STUDIES ISO_HTML_STUDIES)
 set(ISO_HTML_CASES)
 foreach(study ${ISO_HTML_STUDIES})
   list(APPEND ISO_HTML_CASES "${study}=optimize")
+endforeach()
+file(STRINGS ${PROJECT_SOURCE_DIR}/results/SWEEPS ISO_HTML_SWEEPS)
+foreach(sweep ${ISO_HTML_SWEEPS})
+  list(APPEND ISO_HTML_CASES "${sweep}=sweep")
 endforeach()
 list(APPEND ISO_HTML_CASES "avionics_box_si=modes" "avionics_environments=response"
      "hostile_names=hostile")

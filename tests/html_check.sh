@@ -34,12 +34,15 @@ case $kind in
       { cat "$tmp/stdout"; fail "optimize $study"; } ;;
   modes | response) src="problems/$study.yaml" ;;
   hostile) src="tests/html/$study.yaml" ;;
+  sweep) src="results/$study" ;; # the committed page (results.STUDY checks it is current)
   *) fail "unknown kind $kind" ;;
 esac
 if [ "$kind" = response ]; then
   # exit 1: some limit exceeded, a result the shipped environments show
   (cd "$root" && "$bin" response "$src" --out "$tmp/out") >"$tmp/stdout" 2>&1
   [ $? -le 1 ] || { cat "$tmp/stdout"; fail "response $study"; }
+elif [ "$kind" = sweep ]; then
+  mkdir -p "$tmp/out" && cp "$root/results/$study/report.html" "$root/results/$study/summary.md" "$tmp/out/"
 elif [ "$kind" != optimize ]; then
   (cd "$root" && "$bin" modes "$src" --out "$tmp/out") >"$tmp/stdout" 2>&1 ||
     { cat "$tmp/stdout"; fail "modes $study"; }
@@ -88,7 +91,24 @@ grep -q '^no_webgl' "$tmp/result" && fail "no WebGL (SwiftShader)"
 colours=$(awk '$1 == "colours" { print $2 }' "$tmp/result")
 [ "${colours:-0}" -ge 50 ] || fail "the 3D view is blank: $colours distinct colours"
 grep -q '^paused_same 1$' "$tmp/result" || fail "a paused instant drawn twice differs"
-grep -q '^animated_differs 1$' "$tmp/result" || fail "two instants of the animation look the same"
+if [ "$kind" != sweep ]; then
+  grep -q '^animated_differs 1$' "$tmp/result" || fail "two instants of the animation look the same"
+fi
+
+# 3s. sweep: every table row of summary.md is in the page, cell for cell
+if [ "$kind" = sweep ]; then
+  awk '/^## / { sec = substr($0, 4); gsub(/[ \t]+/, "_", sec) }
+    /^\|/ && !/^\|[-:|]+\|$/ { if (prev !~ /^\|/) { prev = $0; next }  # the header row
+      n = split($0, c, "|"); line = "row " sec
+      for (i = 2; i < n; i++) { v = c[i]; gsub(/^ +| +$/, "", v); gsub(/\*\*|`/, "", v); gsub(/[ \t]+/, "_", v); line = line " " (v == "" ? "-" : v) }
+      print line }
+    { prev = $0 }' "$tmp/out/summary.md" | sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g' >"$tmp/want_rows"
+  grep '^row ' "$tmp/result" >"$tmp/got_rows"
+  [ -s "$tmp/want_rows" ] || fail "summary.md has no tables"
+  cmp -s "$tmp/want_rows" "$tmp/got_rows" || { diff "$tmp/want_rows" "$tmp/got_rows" | head; fail "the page's tables differ from summary.md"; }
+  echo "report.html of $study (sweep, $size bytes): ok"
+  exit 0
+fi
 
 # 3. the frequencies, as `isolayout modes` prints them
 model="$tmp/out/best.yaml"

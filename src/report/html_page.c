@@ -396,6 +396,42 @@ static void data_environment(FILE *f, const iso_environment *e, const iso_env_re
   fputs("]]}", f);
 }
 
+#define SWEEP_ROWS 4000
+
+static void json_column(FILE *f, const double *v, size_t n, size_t step)
+{
+  fputc('[', f);
+  for (size_t r = 0, k = 0; r < n; r += step, k++) {
+    if (isfinite(v[r]))
+      fprintf(f, "%s%.6g", k ? "," : "", v[r]);
+    else
+      fprintf(f, "%snull", k ? "," : "");
+  }
+  fputc(']', f);
+}
+
+/* A sweep's frequencies and parameters, every k-th row so that at most
+ * SWEEP_ROWS remain (results.csv beside the page holds them all). */
+static void data_sweep(FILE *f, const iso__html_sweep *sw)
+{
+  size_t step = (sw->n_rows + SWEEP_ROWS - 1) / SWEEP_ROWS;
+  step = step ? step : 1;
+  fprintf(f, ", \"sweep\": {\"cases\": %zu, \"shown_every\": %zu, \"f\": [", sw->n_rows, step);
+  for (int j = 0; j < 6; j++) {
+    fputs(j ? ", " : "", f);
+    json_column(f, sw->f[j], sw->n_rows, step);
+  }
+  fputs("], \"parameters\": [", f);
+  for (size_t c = 0; c < sw->n_param; c++) {
+    fputs(c ? ", {\"name\": " : "{\"name\": ", f);
+    iso__json_string(f, sw->param_name[c]);
+    fputs(", \"values\": ", f);
+    json_column(f, sw->param[c], sw->n_rows, step);
+    fputs("}", f);
+  }
+  fputs("]}", f);
+}
+
 static void page_data(FILE *f, const iso__html_page *pg)
 {
   const iso_model *m = pg->model;
@@ -434,6 +470,8 @@ static void page_data(FILE *f, const iso__html_page *pg)
     data_environment(f, pg->env[e], pg->env_res[e]);
   }
   fputs("]", f);
+  if (pg->sweep)
+    data_sweep(f, pg->sweep);
   fputs("}", f);
 }
 
@@ -462,6 +500,8 @@ static const char page_view[] =
     "<div id=\"plot\"></div></section>\n"
     "<section id=\"environments\" class=\"js\" hidden><h2>Environments</h2>"
     "<div id=\"env-plots\"></div></section>\n"
+    "<section id=\"sweep\" class=\"js\" hidden><h2>Cases</h2>"
+    "<div id=\"sweep-plots\"></div></section>\n"
     "<noscript><p>The 3D view, the mode animation and the curves need JavaScript; the "
     "tables below are plain HTML.</p></noscript>\n";
 

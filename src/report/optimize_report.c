@@ -415,7 +415,7 @@ iso_status iso_optimize_report_write(iso_outdir *od, const iso_optimize_report *
   const char *name = iso_model_name(best);
   char title[256];
   snprintf(title, sizeof title, "isolayout optimize: %s", name[0] ? name : in->problem_path);
-  iso__html_page pg = {title, md, best, d, &r->best.modes, r->best.assignment, 0, NULL, NULL};
+  iso__html_page pg = {title, md, best, d, &r->best.modes, r->best.assignment, 0, NULL, NULL, NULL};
   st = iso__html_page_write(od, "report.html", &pg);
 done_md:
   free(md);

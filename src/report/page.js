@@ -13,7 +13,9 @@
  *     frequency), the springs stretching with it; frequency, assigned DOF
  *     and KED shares beside it;
  *   - |T| of the six CG DOFs for base input along x, y, z, the band goals
- *     shaded, the modes marked, the values under the pointer.
+ *     shaded, the modes marked, the values under the pointer;
+ *   - each environment's curves (response), a sweep's frequency histograms
+ *     and frequencies against each parameter (sweep, tolerance).
  * The location hash sets the state: #mode=2&t=0.1&paused&amp=0.5&view=top
  * (t: seconds on the animation clock).  #selftest runs the checks of
  * tests/html_check.sh and writes their results into #selftest-result.
@@ -306,8 +308,12 @@
     });
     series.forEach(function (sr, k) {
       var d = '';
-      sr.y.forEach(function (v, i) { if (v !== null && (!o.logy || v > 0)) d += (d ? 'L' : 'M') + X(x[i]).toFixed(1) + ' ' + Y(v).toFixed(1); });
-      svgEl('path', { d: d, fill: 'none', stroke: sr.color, 'stroke-width': 1.6 }, svg);
+      sr.y.forEach(function (v, i) {
+        if (v === null || (o.logy && v <= 0)) return;
+        var px = X(x[i]).toFixed(1) + ' ' + Y(v).toFixed(1);
+        d += o.points ? 'M' + px + 'h0.1' : (d ? 'L' : 'M') + px;
+      });
+      svgEl('path', { d: d, fill: 'none', stroke: sr.color, 'stroke-width': o.points ? 4 : 1.6, 'stroke-linecap': 'round' }, svg);
       svgEl('line', { x1: W - R + 10, x2: W - R + 34, y1: T + 16 * k + 8, y2: T + 16 * k + 8, stroke: sr.color, 'stroke-width': 2 }, svg);
       text(svgEl('text', { x: W - R + 40, y: T + 16 * k + 12, 'font-size': 12 }, svg), sr.name);
     });
@@ -351,6 +357,41 @@
     });
   }
 
+  /* a sweep's cases: a histogram per frequency, the frequencies against each parameter */
+  function drawSweep() {
+    var sw = data.sweep, host = el('sweep-plots');
+    if (!sw || !host) return;
+    el('sweep').hidden = false;
+    var note = sw.shown_every > 1 ? ' (' + Math.ceil(sw.cases / sw.shown_every) + ' of ' + sw.cases + ' cases shown: one in ' + sw.shown_every + ')' : ' (' + sw.cases + ' cases)';
+    var lo = Infinity, hi = -Infinity, NB = 40;
+    sw.f.forEach(function (col) { col.forEach(function (v) { if (v !== null) { lo = Math.min(lo, v); hi = Math.max(hi, v); } }); });
+    if (!(hi >= lo)) return;
+    if (hi === lo) { lo -= 0.5; hi += 0.5; }
+    var xs = [], w = (hi - lo) / NB;
+    for (var b = 0; b < NB; b++) xs.push(lo + (b + 0.5) * w);
+    var hist = sw.f.map(function (col, j) {
+      var c = xs.map(function () { return 0; });
+      col.forEach(function (v) { if (v !== null) c[Math.min(NB - 1, Math.floor((v - lo) / w))]++; });
+      return { y: c, name: 'f' + (j + 1), color: COLORS[j] };
+    });
+    host.appendChild(text(document.createElement('h3'), 'Natural frequencies' + note));
+    var div = document.createElement('div');
+    div.className = 'plot';
+    host.appendChild(div);
+    plot(div, xs, hist, { xlabel: 'frequency (Hz); cases per bin of ' + w.toPrecision(3) + ' Hz' });
+    sw.parameters.forEach(function (p) {
+      var idx = p.values.map(function (v, i) { return i; }).filter(function (i) { return p.values[i] !== null; });
+      idx.sort(function (a, b) { return p.values[a] - p.values[b]; });
+      host.appendChild(text(document.createElement('h3'), 'Frequencies against ' + p.name + note));
+      var d2 = document.createElement('div');
+      d2.className = 'plot';
+      host.appendChild(d2);
+      plot(d2, idx.map(function (i) { return p.values[i]; }), sw.f.map(function (col, j) {
+        return { y: idx.map(function (i) { return col[i]; }), name: 'f' + (j + 1), color: COLORS[j] };
+      }), { points: true, xlabel: p.name + '; frequencies (Hz)' });
+    });
+  }
+
   /* ---- controls and start -------------------------------------------------- */
   function wire() {
     Array.prototype.forEach.call(document.querySelectorAll('button[data-view]'), function (b) {
@@ -391,7 +432,7 @@
       state.t = 0.45; render(); var c = pixels();
       out.push('colours ' + a.colours);
       out.push('paused_same ' + (a.hash === b.hash ? 1 : 0));
-      out.push('animated_differs ' + (a.hash !== c.hash ? 1 : 0));
+      if (modes.length) out.push('animated_differs ' + (a.hash !== c.hash ? 1 : 0));
     } else {
       out.push('no_webgl 1');
     }
@@ -413,8 +454,10 @@
     buildModeButtons();
     wire();
     showMode();
-    drawCurves();
+    if (modes.length) drawCurves();
+    else { el('curves').hidden = true; el('mode-info').hidden = true; el('play').parentNode.hidden = true; el('mode-buttons').parentNode.hidden = true; }
     drawEnvironments();
+    drawSweep();
     if (three) buildScene();
     else text(el('scene'), 'The 3D view was not built in (no three.js when isolayout was built).');
   } catch (e) {

@@ -33,6 +33,17 @@ void iso__report_md_modes(FILE *f, const iso_modes *md, const int assign[6]);
 /* report.html (html_page.c): markdown is the report's text exactly as
  * written to report.md; the page shows it as HTML beside a 3D view of
  * model, the modes animating and the transmissibility curves. */
+/* A sweep's cases for the page's histograms and scatters (sweep_report.c):
+ * f[j][r] the frequency j+1 of row r (NaN for a failed case), param[c][r]
+ * the value of parameter c. */
+typedef struct iso__html_sweep {
+  size_t n_rows;
+  const double *f[6];           /* [6][n_rows] */
+  size_t n_param;
+  const char *const *param_name; /* [n_param] */
+  const double *const *param;   /* [n_param][n_rows] */
+} iso__html_sweep;
+
 typedef struct iso__html_page {
   const char *title;        /* the page's title (user text: escaped) */
   const char *markdown;     /* report.md's text */
@@ -43,6 +54,7 @@ typedef struct iso__html_page {
   size_t n_env;             /* environments whose curves are drawn (response) */
   const iso_environment *const *env;  /* [n_env] */
   const iso_env_result *const *env_res; /* [n_env], their results */
+  const iso__html_sweep *sweep; /* NULL, or a sweep's cases (summary pages) */
 } iso__html_page;
 
 /* Writes DIR/name.  ISO_OK or ISO_EIO (iso_outdir_message() says why). */

@@ -1,6 +1,8 @@
 /*
  * sweep_report.c - the summary of a finished sweep (isolayout/sweep_run.h):
- * DIR/summary.md and its pictures, from DIR/results.csv read back (so a
+ * DIR/summary.md and its pictures, and DIR/report.html (summary.md's text,
+ * the base layout in 3D, the frequencies' histograms and scatters against
+ * each parameter; html_page.c), from DIR/results.csv read back (so a
  * report can be made again, and a baseline can be any earlier run's
  * directory).
  *
@@ -27,6 +29,7 @@
 
 #include "isolayout/sweep_run.h"
 #include "isolayout/outdir.h"
+#include "report_int.h"
 #include "sweep_int.h"
 #include "sweep_run_int.h"
 
@@ -772,6 +775,55 @@ static iso_status baseline(FILE *md, iso_outdir *od, const iso_sweep *s, const c
   return ISO_OK;
 }
 
+/* ---- report.html ---------------------------------------------------------------------- */
+
+/* report.html: the text of summary.md (md), the base layout, the cases'
+ * frequencies and parameters column by column. */
+static iso_status write_page(iso_outdir *od, const iso_sweep *s, const table *t, const char *md)
+{
+  const iso_problem *base = iso_sweep_base(s);
+  const iso_model *m = iso_problem_model(base);
+  size_t n = t->n_rows, fc[6];
+  int have_f = n > 0;
+  for (int j = 0; j < 6 && have_f; j++) {
+    char name[8];
+    snprintf(name, sizeof name, "f%d", j + 1);
+    have_f = (fc[j] = column(t, name)) != (size_t)-1;
+  }
+  size_t np = have_f ? t->n_param : 0;
+  double *col = have_f ? malloc((6 + np) * n * sizeof *col) : NULL;
+  const double **param = calloc(np ? np : 1, sizeof *param);
+  const char **pname = calloc(np ? np : 1, sizeof *pname);
+  iso__html_sweep sw = {n, {NULL}, np, pname, param};
+  if (have_f && (!col || !param || !pname)) {
+    free(col);
+    free(param);
+    free(pname);
+    return ISO_ENOMEM;
+  }
+  for (size_t c = 0; have_f && c < 6 + np; c++) {
+    size_t from = c < 6 ? fc[c] : c - 6;
+    for (size_t r = 0; r < n; r++)
+      col[c * n + r] = t->v[r * t->n_num + from];
+    if (c < 6)
+      sw.f[c] = col + c * n;
+    else {
+      param[c - 6] = col + c * n;
+      pname[c - 6] = t->names[c - 6 + 3];
+    }
+  }
+  char title[256];
+  const char *name = iso_model_name(m);
+  snprintf(title, sizeof title, "Sweep summary%s%s", name[0] ? ": " : "", name);
+  iso__html_page pg = {title, md,   m,    iso_problem_design(base), NULL, NULL,
+                       0,     NULL, NULL, have_f ? &sw : NULL};
+  iso_status st = iso__html_page_write(od, "report.html", &pg);
+  free(col);
+  free(param);
+  free(pname);
+  return st;
+}
+
 /* ---- summary.md ----------------------------------------------------------------------- */
 
 static void header(FILE *f, const iso_sweep *s, const table *t)
@@ -928,14 +980,16 @@ static iso_status report_locked(iso_outdir *od, const iso_sweep *s, const char *
   sum->yield = t.n_rows ? (double)sum->ok / (double)t.n_rows : NAN;
   iso_wilson_interval(sum->ok, t.n_rows, Z95, &sum->yield_lo, &sum->yield_hi);
 
+  /* summary.md is written into memory first: report.html shows the same text */
   double *scratch = malloc((t.n_rows ? t.n_rows : 1) * sizeof *scratch);
-  iso_outfile *of = NULL;
-  st = scratch ? iso_outdir_begin(od, "summary.md", &of) : ISO_ENOMEM;
-  if (st != ISO_OK) {
-    snprintf(message, message_size, "%s", scratch ? iso_outdir_message(od) : "out of memory");
+  char *md = NULL;
+  size_t md_len = 0;
+  FILE *f = scratch ? open_memstream(&md, &md_len) : NULL;
+  if (!f) {
+    st = ISO_ENOMEM;
+    snprintf(message, message_size, "out of memory");
     goto done;
   }
-  FILE *f = iso_outfile_stream(of);
   header(f, s, &t);
   fprintf(f, "## Outcomes\n\n| outcome | cases | share |\n|---|---:|---:|\n");
   size_t counts[3] = {sum->ok, sum->unmet, sum->failed};
@@ -964,14 +1018,22 @@ static iso_status report_locked(iso_outdir *od, const iso_sweep *s, const char *
   if (baseline_dir) {
     st = baseline(f, od, s, baseline_dir, &t, sum, message, message_size);
     if (st != ISO_OK) {
-      iso_outfile_end(of, 0);
+      fclose(f);
       goto done;
     }
   }
   pictures(f, od, &t);
-  if ((st = iso_outfile_end(of, 1)) != ISO_OK)
-    snprintf(message, message_size, "%s", iso_outdir_message(od));
+  if (fclose(f) != 0) {
+    st = ISO_ENOMEM;
+    snprintf(message, message_size, "out of memory");
+    goto done;
+  }
+  if ((st = iso__report_text_write(od, "summary.md", md, md_len)) != ISO_OK ||
+      (st = write_page(od, s, &t, md)) != ISO_OK)
+    snprintf(message, message_size, "%s",
+             st == ISO_ENOMEM ? "out of memory" : iso_outdir_message(od));
 done:
+  free(md);
   free(scratch);
   table_free(&t);
   /* A results.csv missing or not a sweep's is a file that cannot be read
