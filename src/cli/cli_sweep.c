@@ -227,5 +227,5 @@ void cli_sweep_print_outcomes(const char *path, const iso_sweep_summary *sum, co
     printf("yield %.2f %% (95 %% interval %.2f %% - %.2f %%)\n", 100 * sum->yield,
            100 * sum->yield_lo, 100 * sum->yield_hi);
   cli_sweep_print_baseline(baseline, sum, dir);
-  printf("wrote %s/results.csv, results.jsonl, summary.md and pictures\n", dir);
+  printf("wrote %s/results.csv, results.jsonl, summary.md, report.html and pictures\n", dir);
 }

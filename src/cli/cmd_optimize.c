@@ -222,7 +222,9 @@ int cmd_optimize(int argc, char **argv)
     printf("\nvariables:");
     for (size_t i = 0; i < r.n; i++)
       printf(" %s=%.6g", iso_design_variable(d, i)->name, r.x[i]);
-    printf("\nwrote %s/best.yaml, report.md, history.csv, summary.json and pictures\n", dir);
+    printf("\nwrote %s/best.yaml, report.md, report.html, history.csv, summary.json and "
+           "pictures\n",
+           dir);
   }
   rc = r.outcome == ISO_OPT_SATISFIED ? CLI_OK
        : r.outcome == ISO_OPT_UNSATISFIED ? CLI_UNMET

@@ -326,7 +326,7 @@ int cmd_tolerance(int argc, char **argv)
     printf("worst case: every case meets every goal (objective 0)\n");
   print_corners(corners);
   cli_sweep_print_baseline(a.baseline, &sum, dir);
-  printf("wrote %s/results.csv, results.jsonl, summary.md and pictures\n", dir);
+  printf("wrote %s/results.csv, results.jsonl, summary.md, report.html and pictures\n", dir);
   print_stats(&st);
   rc = sum.unmet || sum.failed ? CLI_UNMET : CLI_OK;
 done:
