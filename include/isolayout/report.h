@@ -93,7 +93,10 @@ typedef struct iso_optimize_report {
 /* Writes an optimize run's files into od (isolayout/outdir.h), in this
  * order: best.yaml (iso_problem_write_file), history.csv, summary.json,
  * layout.svg, convergence.svg, transmissibility_{x,y,z}.svg (with damping),
- * report.md with env_<stem>.svg per environment.  Nothing is printed.
+ * report.md with env_<stem>.svg per environment, report.html (report.md's
+ * text, a 3D view of the best layout, its modes animating, the
+ * transmissibility curves; one file that loads nothing).  Nothing is
+ * printed.
  * ISO_OK; ISO_EINVAL for a NULL argument; ISO_ENOMEM; ISO_ERANGE when a
  * time history is too long for best.yaml; ISO_EIO (iso_outdir_message()
  * says why).  od stays open: the caller closes it. */

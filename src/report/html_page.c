@@ -60,7 +60,7 @@ static void md_inline(FILE *f, const char *s, size_t n)
     fputs("</strong>", f);
 }
 
-/* The cells of a table row "| a | b |": calls back with each cell's text. */
+/* The cells of a table row "| a | b |": cell[k], len[k] (trimmed); returns their count. */
 static size_t md_cells(const char *s, size_t n, const char *cell[], size_t len[], size_t max)
 {
   size_t k = 0, i = 0;
