@@ -312,6 +312,58 @@ static void write_environments(FILE *f, report_run *run, const iso_problem *p,
   free(drawn);
 }
 
+/* The page's environment curves: each environment the best layout
+ * responds to (as write_environments() analyzes them), into env[], res[]
+ * and ptr[] (pointers into res); returns their count. */
+static size_t page_environments(const iso_problem *p, const iso_model *best,
+                                const iso_optimize_result *r, const iso_environment **env,
+                                iso_env_result *res, const iso_env_result **ptr)
+{
+  size_t n = iso_problem_environment_count(p), k = 0;
+  double zeta[6] = {0, 0, 0, 0, 0, 0};
+  int damped = iso_model_get_damping(best, zeta) == ISO_OK;
+  if (r->best.status != ISO_OK)
+    return 0;
+  for (size_t e = 0; e < n; e++) {
+    const iso_environment *en = iso_problem_environment(p, e);
+    if (en->kind != ISO_ENV_STATIC && !damped)
+      continue;
+    if (iso_env_analyze(best, &r->best.modes, zeta, en, NULL, 0, &res[k]) != ISO_OK)
+      continue;
+    env[k] = en;
+    ptr[k] = &res[k];
+    k++;
+  }
+  return k;
+}
+
+/* report.html: report.md's text (md) and the best layout. */
+static iso_status write_page(iso_outdir *od, const iso_optimize_report *in,
+                             const iso_model *best, const char *md)
+{
+  const iso_optimize_result *r = in->result;
+  size_t n = iso_problem_environment_count(in->problem), k;
+  const iso_environment **env = calloc(n ? n : 1, sizeof *env);
+  iso_env_result *res = calloc(n ? n : 1, sizeof *res);
+  const iso_env_result **ptr = calloc(n ? n : 1, sizeof *ptr);
+  iso_status st = ISO_ENOMEM;
+  if (env && res && ptr) {
+    k = page_environments(in->problem, best, r, env, res, ptr);
+    const char *name = iso_model_name(best);
+    char title[256];
+    snprintf(title, sizeof title, "isolayout optimize: %s", name[0] ? name : in->problem_path);
+    iso__html_page pg = {title, md,  best, in->design, &r->best.modes, r->best.assignment,
+                         k,     env, ptr,  NULL};
+    st = iso__html_page_write(od, "report.html", &pg);
+    for (size_t e = 0; e < k; e++)
+      iso_env_result_free(&res[e]);
+  }
+  free(env);
+  free(res);
+  free(ptr);
+  return st;
+}
+
 /* history.csv: every evaluation's objective and the best so far. */
 static iso_status write_history(iso_outdir *od, const iso_optimize_result *r)
 {
@@ -410,13 +462,8 @@ iso_status iso_optimize_report_write(iso_outdir *od, const iso_optimize_report *
     st = ISO_ENOMEM;
     goto done_md;
   }
-  if ((st = iso__report_text_write(od, "report.md", md, md_len)) != ISO_OK)
-    goto done_md;
-  const char *name = iso_model_name(best);
-  char title[256];
-  snprintf(title, sizeof title, "isolayout optimize: %s", name[0] ? name : in->problem_path);
-  iso__html_page pg = {title, md, best, d, &r->best.modes, r->best.assignment, 0, NULL, NULL, NULL};
-  st = iso__html_page_write(od, "report.html", &pg);
+  if ((st = iso__report_text_write(od, "report.md", md, md_len)) == ISO_OK)
+    st = write_page(od, in, best, md);
 done_md:
   free(md);
 done:
