@@ -68,6 +68,9 @@ if [ $# -gt 0 ]; then
   for o in "$@"; do
     [ -f "$o" ] || { echo "check-layers.sh: no object file $o" >&2; exit 2; }
     n=$(basename "$(dirname "$o")")/$(basename "$o" .c.o)
+    # the page's scripts and styles, turned into C at build time
+    # (cmake/embed.cmake), belong to the report layer that includes them
+    case "$n" in embed/*) n=report/${n#embed/} ;; esac
     nm -g --defined-only "$o" | awk -v n="$n" 'NF == 3 {print $3, n}' >>"$defs"
     nm -u "$o" | awk -v n="$n" '{print $NF, n}' >>"$uses"
   done

@@ -1,6 +1,8 @@
 /*
  * isolayout/report.h - files that describe a layout: the pictures (PLplot,
- * SVG device).  The problem file writer (best.yaml) is in problem.h.
+ * SVG device) and the report of an optimize run (report.md, summary.json,
+ * history.csv and the rest).  The problem file writer (best.yaml) is in
+ * problem.h.
  *
  * Pictures are written to a temporary name beside path and renamed into
  * place only when complete, so a failure leaves no partial file.  PLplot
@@ -17,6 +19,7 @@
 #include "isolayout/export.h"
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
+#include "isolayout/optimize.h"
 #include "isolayout/outdir.h"
 #include "isolayout/problem.h"
 
@@ -55,6 +58,72 @@ ISO_API iso_status iso_plot_transmissibility_loss(const char *path, const iso_mo
  * space.  Same file handling as the other pictures. */
 ISO_API iso_status iso_plot_environment(const char *path, const iso_model *m,
                                         const iso_environment *env, const iso_env_result *res);
+
+/* ---- the report of an optimize run ---------------------------------- */
+
+/* Called with one sentence per picture that could not be drawn (the run
+ * goes on: the numbers are written whatever PLplot does). */
+typedef void iso_report_warn_fn(void *user, const char *message);
+
+typedef struct iso_optimize_report {
+  const char *problem_path;          /* as given on the command line; shown in report.md */
+  const struct iso_problem *problem; /* the problem searched (its base model, environments) */
+  const iso_design *design;          /* its design section */
+  const iso_optimize_result *result; /* what iso_optimize() found */
+  const struct iso_robust_result *verified; /* the answer's independent yield check
+                                               (iso_robust_verify), or NULL: none */
+  iso_report_warn_fn *warn;          /* NULL: warnings are dropped */
+  void *warn_user;
+} iso_optimize_report;
+
+/* Writes an optimize run's files into od (isolayout/outdir.h), in this
+ * order: best.yaml (iso_problem_write_file), history.csv, summary.json,
+ * layout.svg, convergence.svg, transmissibility_{x,y,z}.svg (with damping),
+ * report.md with env_<stem>.svg per environment, report.html (report.md's
+ * text, a 3D view of the best layout, its modes animating, the
+ * transmissibility curves; one file that loads nothing).  Nothing is
+ * printed.
+ * ISO_OK; ISO_EINVAL for a NULL argument; ISO_ENOMEM; ISO_ERANGE when a
+ * time history is too long for best.yaml; ISO_EIO (iso_outdir_message()
+ * says why).  od stays open: the caller closes it. */
+ISO_API iso_status iso_optimize_report_write(iso_outdir *od, const iso_optimize_report *in);
+
+/* ---- the report of a modal analysis (`modes --out DIR`) --------------- */
+
+typedef struct iso_modes_report {
+  const char *problem_path;          /* as given on the command line */
+  const struct iso_problem *problem; /* its model is the layout analyzed */
+  const iso_modes *modes;            /* iso_modal_solve() of that model */
+  iso_report_warn_fn *warn;          /* NULL: warnings are dropped */
+  void *warn_user;
+} iso_modes_report;
+
+/* Writes report.md (the modes tables, as optimize's report.md has them),
+ * layout.svg and report.html into od.  Status as
+ * iso_optimize_report_write(); od stays open. */
+ISO_API iso_status iso_modes_report_write(iso_outdir *od, const iso_modes_report *in);
+
+/* ---- the report of `response --out DIR` ------------------------------- */
+
+typedef struct iso_response_report {
+  const char *problem_path;          /* as given on the command line */
+  const struct iso_problem *problem; /* its model and environments */
+  const iso_modes *modes;            /* iso_modal_solve() of its model */
+  const iso_env_result *results;     /* [environment count]: iso_env_analyze() of each */
+  size_t only;                       /* the one environment reported, or (size_t)-1: all */
+} iso_response_report;
+
+/* Writes report.md (each environment's CG values and isolator table, the
+ * modes) and report.html (the same text, the 3D view, the modes, each
+ * environment's curves) into od.  Status as iso_optimize_report_write(). */
+ISO_API iso_status iso_response_report_write(iso_outdir *od, const iso_response_report *in);
+
+/* The summary of r as one JSON object and a newline (summary.json, and
+ * `optimize --json`); best_file is the path shown for best.yaml; ver (may
+ * be NULL) the independent yield check of a robust design. */
+ISO_API void iso_optimize_summary_json(FILE *f, const iso_design *d,
+                                       const iso_optimize_result *r, const char *best_file,
+                                       const struct iso_robust_result *ver);
 
 #ifdef __cplusplus
 }

@@ -97,4 +97,18 @@ iso_status iso__plot_sweep_histograms(const char *path, const double *const f[6]
 iso_status iso__plot_sweep_scatter(const char *path, const double *x, const double *const f[6],
                                    size_t n, const char *xlabel, size_t max_points);
 
+/* The box each isolator's position can take: per axis [lo, hi] and whether
+ * a variable drives it. */
+typedef struct iso_span {
+  double lo[3], hi[3];
+  int driven[3];
+} iso_span;
+
+/* span[i] for the n isolators at pos[i]: [pos, pos] on an axis no variable
+ * of d (NULL: none) drives, the bounds' image where one does.  Returns 1
+ * when some axis is driven. */
+struct iso_design;
+int iso__position_spans(const struct iso_design *d, size_t n, const double (*pos)[3],
+                        iso_span *span);
+
 #endif
