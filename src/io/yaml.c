@@ -218,14 +218,20 @@ static size_t utf8_length(const unsigned char *p, size_t left)
  * libfyaml 0.7.12: invalid UTF-8 (some sequences make its scanner loop
  * forever), and flow brackets nested past the depth limit (it tokenizes a
  * whole run of '[' before the first event, about 340 bytes of memory per
- * bracket).  The bracket count skips comments and quoted scalars; it can
- * only undercount what libfyaml would nest. */
+ * bracket), and block explicit keys ("? key"), inside which a simple key
+ * whose ':' is followed by a tab and a '-' makes it free a simple key twice
+ * (fy_fetch_value; "? 1:\t-" is enough, found by tests/fuzz).  Problem files
+ * have no use for explicit keys: a key is a plain name.  The bracket count
+ * skips comments and quoted scalars; it can only undercount what libfyaml
+ * would nest.  An explicit key is a '?' followed by a blank that leads its
+ * line (after indentation and "- " entries) outside flow brackets. */
 static int prescan(const char *text, size_t len, iso_diag *diag)
 {
   const unsigned char *p = (const unsigned char *)text;
   int line = 1, col = 1, depth = 0;
   char quote = 0;
   int comment = 0;
+  int lead = 1; /* only blanks and "- " so far on this line */
   unsigned char prev = '\n';
   for (size_t i = 0; i < len;) {
     size_t n = utf8_length(p + i, len - i);
@@ -241,6 +247,17 @@ static int prescan(const char *text, size_t len, iso_diag *diag)
     } else {
       col++;
     }
+    if (n == 1 && !comment && !quote && lead && ch != ' ' && ch != '\t' && ch != '\n') {
+      int blank_next = i + 1 >= len || strchr(" \t\r\n", p[i + 1]);
+      if (ch == '?' && blank_next && depth == 0) {
+        set_diag(diag, line, col - 1, "explicit keys ('? key') are not supported in problem files");
+        return -1;
+      }
+      if (!(ch == '-' && blank_next))
+        lead = 0;
+    }
+    if (ch == '\n')
+      lead = 1;
     if (n == 1 && !comment) {
       if (quote) {
         if (quote == '"' && ch == '\\' && i + 1 < len) {
