@@ -75,6 +75,7 @@ endforeach()
 
 add_library(isolayout
   src/util/status.c
+  src/util/version.c
   src/util/outdir.c
   src/core/model.c
   src/core/modal.c
@@ -102,7 +103,7 @@ add_library(isolayout
 target_include_directories(isolayout
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${ISO_PRIVATE_INCLUDES})
-target_link_libraries(isolayout PUBLIC PkgConfig::LAPACKE PRIVATE PkgConfig::FYAML PkgConfig::PLPLOT NLopt::nlopt Threads::Threads m ${CMAKE_DL_LIBS})
+target_link_libraries(isolayout PRIVATE PkgConfig::LAPACKE PkgConfig::FYAML PkgConfig::PLPLOT NLopt::nlopt Threads::Threads m ${CMAKE_DL_LIBS})
 target_compile_options(isolayout PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
 set_target_properties(isolayout PROPERTIES C_VISIBILITY_PRESET hidden VERSION ${PROJECT_VERSION})
 if(ISO_LAPACK_RPATH)
@@ -142,7 +143,9 @@ if(ISOLAYOUT_MPI)
   target_compile_definitions(isolayout_cli PRIVATE ISOLAYOUT_HAVE_MPI=1)
 endif()
 
-include(GNUInstallDirs)
+# Version header, SONAME, the tests' library, package files (cmake/package.cmake).
+include(cmake/package.cmake)
+
 install(TARGETS isolayout isolayout_cli EXPORT isolayoutTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

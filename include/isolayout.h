@@ -5,6 +5,7 @@
 #ifndef ISOLAYOUT_H
 #define ISOLAYOUT_H
 
+#include "isolayout/version.h" /* generated from project(VERSION) */
 #include "isolayout/status.h"
 #include "isolayout/outdir.h"
 #include "isolayout/model.h"
@@ -19,7 +20,5 @@
 #include "isolayout/sweep.h"
 #include "isolayout/sweep_run.h"
 /* isolayout/sweep_mpi.h: only in a build with ISOLAYOUT_MPI=ON. */
-
-#define ISOLAYOUT_VERSION "0.1.0"
 
 #endif

@@ -3,7 +3,7 @@
 function(iso_add_test_program prog)
   cmake_parse_arguments(T "" "" "CASES;SOURCES" ${ARGN})
   add_executable(${prog} ${T_SOURCES})
-  target_link_libraries(${prog} PRIVATE isolayout m)
+  target_link_libraries(${prog} PRIVATE isolayout_internal m)
   target_include_directories(${prog} PRIVATE ${ISO_PRIVATE_INCLUDES} ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(${prog} PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
   target_compile_definitions(${prog} PRIVATE ISO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

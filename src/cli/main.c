@@ -39,7 +39,7 @@ static const command commands[] = {
 
 static void usage(FILE *f)
 {
-  fprintf(f, "isolayout %s - vibration isolator layout design\n\nusage:\n", ISOLAYOUT_VERSION);
+  fprintf(f, "isolayout %s - vibration isolator layout design\n\nusage:\n", iso_version());
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)
     fprintf(f, "  isolayout %s\n", commands[i].usage);
   fprintf(f, "\nExit status: 0 ok, 1 goals unmet, 2 bad input or usage, 3 numerical failure.\n");
@@ -53,7 +53,7 @@ int main(int argc, char **argv)
     return argc < 2 ? CLI_BAD_INPUT : CLI_OK;
   }
   if (!strcmp(argv[1], "--version")) {
-    printf("isolayout %s\n", ISOLAYOUT_VERSION);
+    printf("isolayout %s\n", iso_version());
     return CLI_OK;
   }
   for (size_t i = 0; i < sizeof commands / sizeof commands[0]; i++)

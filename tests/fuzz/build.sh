@@ -18,7 +18,7 @@ srcs=""
 for f in "$root"/src/util/*.c "$root"/src/core/*.c "$root"/src/search/*.c \
          "$root"/src/io/*.c "$root"/src/sweep/*.c; do
   case "$(basename "$f")" in
-    sweep_mpi.c) ;;
+    sweep_mpi.c|version.c) ;; # version.c needs the header CMake generates
     *) srcs="$srcs $f" ;;
   esac
 done
