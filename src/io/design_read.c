@@ -46,11 +46,11 @@ static int add_link(iso_pctx *c, const ynode *at, iso_var_int *v, size_t vi, cla
     size_t cap = v->cap_links ? 2 * v->cap_links : 4;
     iso_link *p = realloc(v->links, cap * sizeof *p);
     if (!p)
-      return iso__pfail(c, at, "out of memory");
+      return iso__poom(c, at, "out of memory");
     v->links = p;
     char **t = realloc(v->set_text, cap * sizeof *t);
     if (!t)
-      return iso__pfail(c, at, "out of memory");
+      return iso__poom(c, at, "out of memory");
     v->set_text = t;
     v->cap_links = cap;
   }
@@ -97,7 +97,7 @@ static int read_set_entry(iso_pctx *c, const ynode *e, iso_var_int *v, size_t vi
   /* Keep the entry's text with its first link (best.yaml writes it back). */
   char *text = malloc(strlen(s) + 1);
   if (!text)
-    return iso__pfail(c, e, "out of memory");
+    return iso__poom(c, e, "out of memory");
   strcpy(text, s);
   v->set_text[before] = text;
   return 0;
@@ -120,7 +120,7 @@ static int read_variable(iso_pctx *c, const ynode *n, size_t vi, iso_design *d,
     if (strcmp(d->var[j].name, name) == 0)
       return iso__pfail(c, e, "duplicate variable name '%s'", name);
   if (!(v->name = malloc(strlen(name) + 1)))
-    return iso__pfail(c, e, "out of memory");
+    return iso__poom(c, e, "out of memory");
   strcpy(v->name, name);
   if (!(e = iso__prequire(c, n, what, "set")) || iso__pexpect_seq(c, e, "set"))
     return -1;
@@ -646,7 +646,7 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
   iso_design *d = calloc(1, sizeof *d);
   claim_map cl = {NULL, NULL};
   if (!d)
-    return iso__pfail(c, n, "out of memory");
+    return iso__poom(c, n, "out of memory");
   strcpy(d->opt.algorithm, "auto");
   d->opt.max_evaluations = 20000;
   d->opt.max_seconds = 60;
@@ -665,7 +665,7 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
   d->pub = calloc(vars->n, sizeof *d->pub);
   cl.vars = d->var;
   if (!cl.owner || !d->var || !d->pub) {
-    iso__pfail(c, n, "out of memory");
+    iso__poom(c, n, "out of memory");
     goto fail;
   }
   for (size_t i = 0; i < vars->n; i++) {
@@ -694,7 +694,7 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
   /* The isolators whose kb depends on a variable, each once. */
   d->refresh = malloc(m->n_iso * sizeof *d->refresh);
   if (!d->refresh) {
-    iso__pfail(c, n, "out of memory");
+    iso__poom(c, n, "out of memory");
     goto fail;
   }
   for (size_t i = 0; i < m->n_iso; i++)

@@ -142,7 +142,7 @@ static int dup_array(iso_pctx *c, const ynode *at, size_t n, double **out)
 {
   *out = malloc((n ? n : 1) * sizeof **out);
   if (!*out)
-    return iso__pfail(c, at, "out of memory");
+    return iso__poom(c, at, "out of memory");
   return 0;
 }
 
@@ -241,11 +241,11 @@ static int grow(iso_pctx *c, const ynode *at, const char *shown, size_t *cap, do
     nc = MAX_SAMPLES;
   double *p = realloc(*t, nc * sizeof *p);
   if (!p)
-    return iso__pfail(c, at, "out of memory reading the time history '%s'", shown);
+    return iso__poom(c, at, "out of memory reading the time history '%s'", shown);
   *t = p;
   p = realloc(*a, nc * sizeof *p);
   if (!p)
-    return iso__pfail(c, at, "out of memory reading the time history '%s'", shown);
+    return iso__poom(c, at, "out of memory reading the time history '%s'", shown);
   *a = p;
   *cap = nc;
   return 0;
@@ -422,7 +422,7 @@ static int read_csv(iso_pctx *c, const ynode *at, const char *shown, const char 
   char *buf = malloc(size + 1);
   if (!buf) {
     close(fd);
-    return iso__pfail(c, at, "out of memory reading the time history '%s'", shown);
+    return iso__poom(c, at, "out of memory reading the time history '%s'", shown);
   }
   size_t got = 0;
   int err = 0;
@@ -595,7 +595,7 @@ static int read_time_history(iso_pctx *c, const ynode *map, const char *what,
     return iso__pfail(c, file, "file must not be empty");
   char *path = join_path(base_dir ? base_dir : "", s);
   if (!path)
-    return iso__pfail(c, file, "out of memory");
+    return iso__poom(c, file, "out of memory");
   int rc = read_csv(c, file, s, path, g_len, e);
   free(path);
   return rc;
@@ -690,7 +690,7 @@ static int read_env(iso_pctx *c, const ynode *n, size_t i, const char *base_dir,
   *name_node = v;
   char *name = malloc(strlen(s) + 1);
   if (!name)
-    return iso__pfail(c, v, "out of memory");
+    return iso__poom(c, v, "out of memory");
   strcpy(name, s);
   e->name = name;
   snprintf(what, sizeof what, "environment '%.60s'", s);
@@ -739,12 +739,12 @@ int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_m
   iso_env_set *s = calloc(1, sizeof *s);
   iso_name_ref *refs = NULL;
   if (!s)
-    return iso__pfail(c, n, "out of memory");
+    return iso__poom(c, n, "out of memory");
   if (n->n) {
     s->env = calloc(n->n, sizeof *s->env);
     refs = malloc(n->n * sizeof *refs);
     if (!s->env || !refs) {
-      iso__pfail(c, n, "out of memory reading %zu environments", n->n);
+      iso__poom(c, n, "out of memory reading %zu environments", n->n);
       goto fail;
     }
   }

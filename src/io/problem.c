@@ -183,7 +183,7 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
     return iso__pfail(c, list, "isolators must list at least one isolator");
   iso_name_ref *refs = malloc(list->n * sizeof *refs);
   if (!refs)
-    return iso__pfail(c, list, "out of memory reading %zu isolators", list->n);
+    return iso__poom(c, list, "out of memory reading %zu isolators", list->n);
   int rc = -1;
   for (size_t i = 0; i < list->n; i++) {
     const ynode *e = list->item[i], *v;
@@ -231,12 +231,12 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
       goto done;
     if ((v = iso__pget(e, "sway_space")) && read_limit(c, v, "sway_space", &sway))
       goto done;
-    if (iso_model_add_isolator(m, &iso)) {
+    iso_status ms = iso_model_add_isolator(m, &iso);
+    if (!ms)
+      ms = iso_model_set_isolator_limits(m, i, rated, sway);
+    if (ms) {
       iso__pfail(c, e, "%s: %s", what, iso_model_errmsg(m));
-      goto done;
-    }
-    if (iso_model_set_isolator_limits(m, i, rated, sway)) {
-      iso__pfail(c, e, "%s: %s", what, iso_model_errmsg(m));
+      c->oom |= ms == ISO_ENOMEM;
       goto done;
     }
     refs[i].name = m->iso[i].name;
@@ -337,7 +337,7 @@ static int check_layout(iso_pctx *c, const ynode *root, const iso_model *m,
 {
   iso_modal_work *w = iso_modal_work_new();
   if (!w)
-    return iso__pfail(c, root, "out of memory");
+    return iso__poom(c, root, "out of memory");
   iso_modes md;
   iso_status st = iso_modal_solve(w, m, &md);
   iso_modal_work_free(w);
@@ -364,6 +364,7 @@ static int check_layout(iso_pctx *c, const ynode *root, const iso_model *m,
                         "the mass matrix (body.mass and body.inertia%s) is not positive "
                         "definite in double precision",
                         m->units == ISO_UNITS_SI ? "" : " over the gravity divisor");
+    c->oom |= st == ISO_ENOMEM;
     return iso__pfail(c, iso__pget(root, "isolators"), "the modal solution of this layout "
                       "failed: %s", iso_strerror(st));
   }
@@ -414,12 +415,12 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
 
   iso_model *m = iso_model_new(units);
   if (!m)
-    return iso__pfail(c, root, "out of memory");
+    return iso__poom(c, root, "out of memory");
   if ((n = iso__pget(root, "name"))) {
     if (iso__pstring(c, n, "name", &s))
       goto fail;
     if (iso_model_set_name(m, s)) {
-      iso__pfail(c, n, "out of memory");
+      iso__poom(c, n, "out of memory");
       goto fail;
     }
   }
@@ -456,7 +457,7 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
     /* The model is the layout at the start point. */
     double *x = malloc((*dout)->n_var * sizeof *x);
     if (!x) {
-      iso__pfail(c, n, "out of memory");
+      iso__poom(c, n, "out of memory");
       goto fail;
     }
     for (size_t i = 0; i < (*dout)->n_var; i++)
@@ -465,6 +466,7 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
     free(x);
     if (st) {
       iso__pfail(c, n, "design start point: %s", iso_model_errmsg(m));
+      c->oom |= st == ISO_ENOMEM;
       goto fail;
     }
   }
@@ -506,10 +508,11 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   iso_status cs = iso__check_text(text, len, diag);
   if (cs)
     return cs;
-  ytree *t = iso__ytree_parse(text, len, diag);
-  if (!t) {
+  ytree *t = NULL;
+  iso_status ps = iso__ytree_parse(text, len, &t, diag);
+  if (ps != ISO_OK) {
     iso__diag_sanitize(diag);
-    return ISO_EPARSE;
+    return ps;
   }
   /* Relative time-history files are found beside the problem file: the
    * directory part of name ("" when it has none). */
@@ -522,7 +525,7 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   }
   memcpy(base_dir, name, dlen);
   base_dir[dlen] = '\0';
-  iso_pctx c = {diag};
+  iso_pctx c = {diag, 0};
   iso_model *m = NULL;
   iso_design *d = NULL;
   iso_env_set *e = NULL;
@@ -531,7 +534,7 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   iso__ytree_free(t);
   if (rc) {
     iso__diag_sanitize(diag);
-    return ISO_EPARSE;
+    return c.oom ? ISO_ENOMEM : ISO_EPARSE;
   }
   iso_problem *p = calloc(1, sizeof *p);
   if (!p) {

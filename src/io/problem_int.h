@@ -11,9 +11,12 @@
 
 typedef struct iso_pctx {
   iso_diag *diag;
+  int oom; /* a failure was for want of memory (ISO_ENOMEM, not ISO_EPARSE) */
 } iso_pctx;
 
 int iso__pfail(iso_pctx *c, const ynode *n, const char *fmt, ...) ISO_PRINTF(3, 4);
+/* iso__pfail() for an allocation that failed: also sets c->oom. */
+int iso__poom(iso_pctx *c, const ynode *n, const char *fmt, ...) ISO_PRINTF(3, 4);
 /* The value under key in map, or NULL. */
 const ynode *iso__pget(const ynode *map, const char *key);
 /* n must be a mapping (what names it in the message). */

@@ -38,6 +38,18 @@ int iso__pfail(iso_pctx *c, const ynode *n, const char *fmt, ...)
   return -1;
 }
 
+int iso__poom(iso_pctx *c, const ynode *n, const char *fmt, ...)
+{
+  va_list ap;
+  c->oom = 1;
+  c->diag->line = n ? n->line : 1;
+  c->diag->column = n ? n->col : 1;
+  va_start(ap, fmt);
+  vsnprintf(c->diag->message, sizeof c->diag->message, fmt, ap);
+  va_end(ap);
+  return -1;
+}
+
 const ynode *iso__pget(const ynode *map, const char *key)
 {
   if (!map || map->kind != YN_MAP)

@@ -288,10 +288,11 @@ static int prescan(const char *text, size_t len, iso_diag *diag)
   return 0;
 }
 
-ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
+iso_status iso__ytree_parse(const char *text, size_t len, ytree **out, iso_diag *diag)
 {
+  *out = NULL;
   if (prescan(text, len, diag))
-    return NULL;
+    return ISO_EPARSE;
   ytree *t = calloc(1, sizeof *t);
   struct fy_diag *fyd = NULL;
   struct fy_parser *fyp = NULL;
@@ -428,14 +429,15 @@ ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
   fy_diag_destroy(fyd);
   if (failed) {
     iso__ytree_free(t);
-    return NULL;
+    return ISO_EPARSE;
   }
-  return t;
+  *out = t;
+  return ISO_OK;
 
 oom:
   fy_parser_destroy(fyp);
   fy_diag_destroy(fyd);
   iso__ytree_free(t);
   set_diag(diag, 1, 1, "out of memory while reading the file");
-  return NULL;
+  return ISO_ENOMEM;
 }

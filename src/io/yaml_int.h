@@ -30,9 +30,10 @@ typedef struct ynode {
 
 typedef struct ytree ytree;
 
-/* Parses text.  On failure returns NULL and fills diag (its file field is
- * left to the caller).  An empty stream is an error too. */
-ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag);
+/* Parses text.  OUT: *out on ISO_OK (NULL otherwise).  Returns ISO_OK,
+ * ISO_EPARSE (invalid; an empty stream too) or ISO_ENOMEM, and on failure
+ * fills diag (its file field is left to the caller). */
+iso_status iso__ytree_parse(const char *text, size_t len, ytree **out, iso_diag *diag);
 const ynode *iso__ytree_root(const ytree *t);
 void iso__ytree_free(ytree *t);
 

@@ -243,7 +243,7 @@ static int push_target(iso_pctx *c, const ynode *at, param *p, size_t *cap, tkin
     size_t nc = *cap ? 2 * *cap : 4;
     target *t = realloc(p->t, nc * sizeof *t);
     if (!t)
-      return iso__pfail(c, at, "out of memory");
+      return iso__poom(c, at, "out of memory");
     p->t = t;
     *cap = nc;
   }
@@ -453,7 +453,7 @@ static int read_values(iso_pctx *c, const ynode *n, param *p)
   if (n->n == 0)
     return iso__pfail(c, n, "values must list at least one value");
   if (!(p->values = malloc(n->n * sizeof *p->values)))
-    return iso__pfail(c, n, "out of memory");
+    return iso__poom(c, n, "out of memory");
   for (size_t i = 0; i < n->n; i++)
     if (iso__pnumber(c, n->item[i], "a value", &p->values[i]))
       return -1;
@@ -567,7 +567,7 @@ static int read_parameter(iso_pctx *c, const ynode *n, size_t pi, iso_sweep *s,
   if ((values != NULL) + (range != NULL) + (tol != NULL) != 1)
     return iso__pfail(c, n, "a parameter takes exactly one of values, range or tolerance");
   if (!(p->label = dup_str(path)))
-    return iso__pfail(c, f, "out of memory");
+    return iso__poom(c, f, "out of memory");
   if (read_path(c, f, path, s->base, p))
     return -1;
   if (values) {
@@ -646,7 +646,7 @@ static int make_columns(iso_pctx *c, const ynode *params, iso_sweep *s)
          *tmp = malloc(n * sizeof *tmp);
   int rc = 0;
   if (!s->col || !owner || !idx || !tmp) {
-    rc = iso__pfail(c, params, "out of memory");
+    rc = iso__poom(c, params, "out of memory");
     goto done;
   }
   s->n_col = n;
@@ -657,7 +657,7 @@ static int make_columns(iso_pctx *c, const ynode *params, iso_sweep *s)
       s->col[p->col + j] = p->kind == P_TOLERANCE ? target_name(s, &p->t[j]) : dup_str(p->label);
       owner[p->col + j] = i;
       if (!s->col[p->col + j])
-        rc = iso__pfail(c, params, "out of memory");
+        rc = iso__poom(c, params, "out of memory");
     }
   }
   if (rc)
@@ -717,7 +717,7 @@ static int make_plan(iso_pctx *c, const ynode *root, const ynode *params, iso_sw
     if (p->kind != P_RANGE)
       continue;
     if (!(p->perm = malloc(s->samples * sizeof *p->perm)))
-      return iso__pfail(c, params, "out of memory for the latin hypercube strata");
+      return iso__poom(c, params, "out of memory for the latin hypercube strata");
     for (size_t k = 0; k < s->samples; k++)
       p->perm[k] = (uint32_t)k;
     /* Fisher-Yates from the stream (seed, PERM_TAG, parameter index). */
@@ -830,14 +830,15 @@ static iso_status load_text(const char *name, const char *text, size_t len, int 
   iso_status st = iso__check_text(text, len, diag);
   if (st)
     return st;
-  ytree *tree = iso__ytree_parse(text, len, diag);
-  if (!tree) {
+  ytree *tree = NULL;
+  st = iso__ytree_parse(text, len, &tree, diag);
+  if (st != ISO_OK) {
     iso__diag_sanitize(diag);
-    return ISO_EPARSE;
+    return st;
   }
   static const char *const keys[] = {"base",       "action",  "plan", "samples", "seed",
                                      "parameters", "outputs", NULL};
-  iso_pctx c = {diag};
+  iso_pctx c = {diag, 0};
   const ynode *root = iso__ytree_root(tree), *n, *params = NULL;
   char *base_path = NULL;
   size_t *driven = NULL;
@@ -995,6 +996,8 @@ static iso_status load_text(const char *name, const char *text, size_t len, int 
   s->fingerprint = h;
   st = ISO_OK;
 done:
+  if (st == ISO_EPARSE && c.oom)
+    st = ISO_ENOMEM;
   if (st != ISO_OK) {
     if (tol && !in_base) {
       snprintf(diag->file, sizeof diag->file, "%s", name);

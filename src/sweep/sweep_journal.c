@@ -352,8 +352,9 @@ iso_status iso__journal_open(const char *dir, const iso_sweep *s, unsigned flags
                       "--restart to discard it, or give another --out",
                       dir);
   int fresh = restart || id != 1; /* the journal starts empty */
-  if (!refused && fresh && write_id(od, fp, n) != ISO_OK)
-    refused = iso__set_message(message, message_size, ISO_EIO, "%s", iso_outdir_message(od));
+  iso_status ws = ISO_OK;
+  if (!refused && fresh && (ws = write_id(od, fp, n)) != ISO_OK)
+    refused = iso__set_message(message, message_size, ws, "%s", iso_outdir_message(od));
   if (refused) {
     iso_outdir_close(od, 0, NULL, 0);
     return refused;

@@ -384,10 +384,10 @@ static iso_status claim(iso_outdir *od, const char *name)
   if (!list_has(&od->now, name)) {
     int listed = list_has(&od->old, name);
     if (list_add(&od->now, name) != 0)
-      st = ISO_ENOMEM;
+      st = set_msg(od, ISO_ENOMEM, "out of memory");
     else if (!listed && write_manifest(od, 0) != 0)
-      st = set_msg(od, ISO_EIO, "cannot write %s/%s: %s", od->path, MANIFEST_NAME,
-                   reason(errno));
+      st = set_msg(od, errno == ENOMEM ? ISO_ENOMEM : ISO_EIO, "cannot write %s/%s: %s",
+                   od->path, MANIFEST_NAME, reason(errno));
   }
   pthread_mutex_unlock(&od->mu);
   return st;
@@ -581,8 +581,8 @@ iso_status iso_outdir_close(iso_outdir *od, int ok, char *message, size_t messag
       if (!list_has(&od->now, od->old.v[k]))
         unlinkat(od->dfd, od->old.v[k], 0);
     if (write_manifest(od, 1) != 0)
-      st = set_msg(od, ISO_EIO, "cannot write %s/%s: %s", od->path, MANIFEST_NAME,
-                   reason(errno));
+      st = set_msg(od, errno == ENOMEM ? ISO_ENOMEM : ISO_EIO, "cannot write %s/%s: %s",
+                   od->path, MANIFEST_NAME, reason(errno));
   }
   pthread_mutex_unlock(&od->mu);
   if (wrote && fsync(od->dfd) != 0 && errno != EINVAL && st == ISO_OK)
