@@ -17,7 +17,9 @@
  * Every picture uses a stream of its own (plmkstrm ... plend1) that renders
  * into memory (open_memstream handed over with plsfile, so PLplot never
  * opens a file, never prompts and cannot fail half-way through a file of
- * ours).  The bytes are then written through iso__file_replace() (a fresh
+ * ours).  Each public function draws in a child process (plot_child.c)
+ * that hands the bytes to the parent, which writes them through
+ * iso__file_replace() (a fresh
  * temporary name beside PATH, renamed onto it: outdir.c).
  * PLplot's recoverable errors (plabort) are caught by a handler that marks
  * the picture failed instead of printing.  The svg device writes no dates
@@ -134,7 +136,7 @@ iso_status iso__pic_end(iso_picture *p, const char *path)
   iso_status st = ISO_EIO;
   if (!pl_failed && p->buf && p->len >= sizeof tail - 1 &&
       memcmp(p->buf + p->len - (sizeof tail - 1), tail, sizeof tail - 1) == 0)
-    st = iso__file_replace(path, p->buf, p->len);
+    st = iso__pic_deliver(path, p->buf, p->len);
   free(p->buf);
   p->buf = NULL;
   return st;
@@ -527,7 +529,7 @@ static void layout_key(const layout_data *L, PLFLT vx0, PLFLT vx1, PLFLT vy0, PL
   iso__text_at(0.04, 0.31, 0.0, buf);
 }
 
-iso_status iso_plot_layout(const char *path, const iso_model *m, const iso_design *d)
+static iso_status layout_draw(const char *path, const iso_model *m, const iso_design *d)
 {
   if (!path || !*path || !m)
     return ISO_EINVAL;
@@ -578,6 +580,23 @@ done:
   free(L.name);
   free(L.span);
   return st;
+}
+
+typedef struct layout_args {
+  const iso_model *m;
+  const iso_design *d;
+} layout_args;
+
+static iso_status layout_thunk(const char *path, const void *args)
+{
+  const layout_args *a = args;
+  return layout_draw(path, a->m, a->d);
+}
+
+iso_status iso_plot_layout(const char *path, const iso_model *m, const iso_design *d)
+{
+  layout_args a = {m, d};
+  return iso__pic_isolated(path, layout_thunk, &a);
 }
 
 /* ---- convergence -------------------------------------------------------------- */
@@ -717,8 +736,8 @@ out:
   free(by);
 }
 
-iso_status iso_plot_convergence(const char *path, const double *history, const double *best,
-                                size_t n)
+static iso_status convergence_draw(const char *path, const double *history, const double *best,
+                                       size_t n)
 {
   if (!path || !*path || (n > 0 && !history))
     return ISO_EINVAL;
@@ -743,6 +762,25 @@ iso_status iso_plot_convergence(const char *path, const double *history, const d
   }
   free(own);
   return st;
+}
+
+typedef struct convergence_args {
+  const double *history;
+  const double *best;
+  size_t n;
+} convergence_args;
+
+static iso_status convergence_thunk(const char *path, const void *args)
+{
+  const convergence_args *a = args;
+  return convergence_draw(path, a->history, a->best, a->n);
+}
+
+iso_status iso_plot_convergence(const char *path, const double *history, const double *best,
+                                size_t n)
+{
+  convergence_args a = {history, best, n};
+  return iso__pic_isolated(path, convergence_thunk, &a);
 }
 
 /* ---- transmissibility --------------------------------------------------------- */
@@ -917,9 +955,9 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
            blw, lcol, lsty, lw, NULL, NULL, NULL, NULL);
 }
 
-iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
-                                     const double zeta[6], int input, double fmin, double fmax,
-                                     const iso_design *d)
+static iso_status transmissibility_draw(const char *path, const iso_modes *modes,
+                                            const double zeta[6], int input, double fmin,
+                                            double fmax, const iso_design *d)
 {
   if (!path || !*path || !modes || !zeta || input < 0 || input > 2 || !isfinite(fmin) ||
       !isfinite(fmax) || !(fmin > 0.0) || !(fmax > fmin))
@@ -969,4 +1007,26 @@ iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
   }
   free(T);
   return st;
+}
+
+typedef struct transmissibility_args {
+  const iso_modes *modes;
+  const double *zeta;
+  int input;
+  double fmin, fmax;
+  const iso_design *d;
+} transmissibility_args;
+
+static iso_status transmissibility_thunk(const char *path, const void *args)
+{
+  const transmissibility_args *a = args;
+  return transmissibility_draw(path, a->modes, a->zeta, a->input, a->fmin, a->fmax, a->d);
+}
+
+iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
+                                     const double zeta[6], int input, double fmin, double fmax,
+                                     const iso_design *d)
+{
+  transmissibility_args a = {modes, zeta, input, fmin, fmax, d};
+  return iso__pic_isolated(path, transmissibility_thunk, &a);
 }

@@ -943,8 +943,8 @@ static void input_line(const env_pic *E, char *out, size_t cap)
              R->max_sway_fraction, E->kind == ISO_ENV_PSD ? " (3 sigma)" : "");
 }
 
-iso_status iso_plot_environment(const char *path, const iso_model *m, const iso_environment *env,
-                                const iso_env_result *res)
+static iso_status environment_draw(const char *path, const iso_model *m,
+                                   const iso_environment *env, const iso_env_result *res)
 {
   if (!path || !*path || !m || !env || !res || res->kind < 0 ||
       res->kind >= ISO_ENV_KIND_COUNT || res->kind != env->kind)
@@ -1029,4 +1029,23 @@ iso_status iso_plot_environment(const char *path, const iso_model *m, const iso_
   st = iso__pic_end(&pic, path);
   free(work);
   return st;
+}
+
+typedef struct environment_args {
+  const iso_model *m;
+  const iso_environment *env;
+  const iso_env_result *res;
+} environment_args;
+
+static iso_status environment_thunk(const char *path, const void *args)
+{
+  const environment_args *a = args;
+  return environment_draw(path, a->m, a->env, a->res);
+}
+
+iso_status iso_plot_environment(const char *path, const iso_model *m, const iso_environment *env,
+                                const iso_env_result *res)
+{
+  environment_args a = {m, env, res};
+  return iso__pic_isolated(path, environment_thunk, &a);
 }

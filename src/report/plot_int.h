@@ -55,6 +55,26 @@ iso_status iso__pic_begin(iso_picture *p, PLINT w, PLINT h);
 /* Ends the stream and, when everything went well, writes path. */
 iso_status iso__pic_end(iso_picture *p, const char *path);
 
+/* ---- pictures in a child process (plot_child.c) ---- */
+
+/* The longest a picture may take to draw; then its child is killed and the
+ * picture reported failed (ISO_EIO).  The largest pictures the program
+ * draws (a sweep's scatter of 5,000 cases) take well under a second. */
+#define ISO_PICTURE_SECONDS 60
+
+/* Draws the picture for path (in the child); args is the caller's. */
+typedef iso_status (*iso_pic_draw_fn)(const char *path, const void *args);
+/* Runs draw(path, args) in a child process and writes what it drew to
+ * path (a fresh temporary name renamed onto it).  ISO_OK; ISO_EIO when
+ * the child failed, crashed or hung; ISO_ENOMEM; ISO_EINVAL from draw. */
+iso_status iso__pic_isolated(const char *path, iso_pic_draw_fn draw, const void *args);
+/* The same with another time limit (tests). */
+iso_status iso__pic_isolated_for(const char *path, iso_pic_draw_fn draw, const void *args,
+                                 double seconds);
+/* The finished picture: to the parent through the pipe in a drawing
+ * child, else straight to path. */
+iso_status iso__pic_deliver(const char *path, const char *buf, size_t len);
+
 /* Copies text for PLplot: '#' (PLplot's escape) doubled, control bytes and
  * invalid UTF-8 replaced by '?', cut (at a character boundary) to fit. */
 void iso__pl_escape(char *out, size_t cap, const char *in);

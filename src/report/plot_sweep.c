@@ -114,8 +114,8 @@ static void histogram_panel(const double *sorted, size_t k, size_t n, int j, PLF
   iso__mtext("l", 4.2, 0.5, 0.5, "cases");
 }
 
-iso_status iso__plot_sweep_histograms(const char *path, const double *const f[6], size_t n,
-                                      const char *title)
+static iso_status histograms_draw(const char *path, const double *const f[6], size_t n,
+                                       const char *title)
 {
   if (!path || !*path || !f)
     return ISO_EINVAL;
@@ -144,6 +144,25 @@ iso_status iso__plot_sweep_histograms(const char *path, const double *const f[6]
   return st;
 }
 
+typedef struct histograms_args {
+  const double *const *f;
+  size_t n;
+  const char *title;
+} histograms_args;
+
+static iso_status histograms_thunk(const char *path, const void *args)
+{
+  const histograms_args *a = args;
+  return histograms_draw(path, a->f, a->n, a->title);
+}
+
+iso_status iso__plot_sweep_histograms(const char *path, const double *const f[6], size_t n,
+                                      const char *title)
+{
+  histograms_args a = {f, n, title};
+  return iso__pic_isolated(path, histograms_thunk, &a);
+}
+
 /* ---- scatter ------------------------------------------------------------------ */
 
 /* World units per mm in the current viewport. */
@@ -157,8 +176,8 @@ static void world_per_mm(double *wx, double *wy)
   *wy = (w3 - w2) / ((v3 - v2) * (s3 - s2));
 }
 
-iso_status iso__plot_sweep_scatter(const char *path, const double *x, const double *const f[6],
-                                   size_t n, const char *xlabel, size_t max_points)
+static iso_status scatter_draw(const char *path, const double *x, const double *const f[6],
+                                    size_t n, const char *xlabel, size_t max_points)
 {
   if (!path || !*path || !x || !f || max_points == 0)
     return ISO_EINVAL;
@@ -239,4 +258,25 @@ iso_status iso__plot_sweep_scatter(const char *path, const double *x, const doub
     plptex(0.22, y - 0.01, 1.0, 0.0, 0.0, t);
   }
   return iso__pic_end(&pic, path);
+}
+
+typedef struct scatter_args {
+  const double *x;
+  const double *const *f;
+  size_t n;
+  const char *xlabel;
+  size_t max_points;
+} scatter_args;
+
+static iso_status scatter_thunk(const char *path, const void *args)
+{
+  const scatter_args *a = args;
+  return scatter_draw(path, a->x, a->f, a->n, a->xlabel, a->max_points);
+}
+
+iso_status iso__plot_sweep_scatter(const char *path, const double *x, const double *const f[6],
+                                   size_t n, const char *xlabel, size_t max_points)
+{
+  scatter_args a = {x, f, n, xlabel, max_points};
+  return iso__pic_isolated(path, scatter_thunk, &a);
 }
