@@ -5,7 +5,9 @@
 # this is a quick no-op (no apt-get update, no network).  Works as root (a fresh
 # chroot or container has no sudo) or as a normal user with sudo.
 #
-# Usage: scripts/install-deps.sh [--check]
+# Usage: scripts/install-deps.sh [--ci] [--check]
+#   --ci      also the tools of CI's fault steps (.ci/run): clang with libFuzzer
+#             (clang, libclang-rt-14-dev) for tests/fuzz, gcovr for coverage
 #   --check   only report missing packages; exit 1 if any are missing.
 #
 # Environment:
@@ -40,18 +42,26 @@ PKGS=(
   libopenmpi-dev
   openmpi-bin
 )
+# Only with --ci (the Quick start does not need them).
+CI_PKGS=(
+  clang
+  libclang-rt-14-dev
+  gcovr
+)
 if [[ -n "${ISOLAYOUT_EXTRA_PKGS:-}" ]]; then
   # shellcheck disable=SC2206  # word splitting intended
   PKGS+=(${ISOLAYOUT_EXTRA_PKGS})
 fi
 
 check_only=0
-case "${1:-}" in
-  --check) check_only=1 ;;
-  "") ;;
-  -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
-  *) echo "install-deps.sh: unknown argument: $1" >&2; exit 2 ;;
-esac
+for arg in "$@"; do
+  case "$arg" in
+    --check) check_only=1 ;;
+    --ci) PKGS+=("${CI_PKGS[@]}") ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    *) echo "install-deps.sh: unknown argument: $arg" >&2; exit 2 ;;
+  esac
+done
 
 if ! command -v dpkg-query >/dev/null 2>&1 || ! command -v apt-get >/dev/null 2>&1; then
   echo "install-deps.sh: this script needs a Debian/Ubuntu system (dpkg + apt-get)." >&2

@@ -1,0 +1,8 @@
+units: in-lbf
+body:
+  mass: 35
+  inertia: [804, 1213, 1035]
+defaults:
+  stiffness: &k [1200, 1600, 1200]
+isolators:
+  - {name: A, position: [0, 0, 0], stiffness: *k}

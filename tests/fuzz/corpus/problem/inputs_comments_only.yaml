@@ -1,0 +1,6 @@
+
+   
+# nothing here but comments
+
+    # and an indented one
+

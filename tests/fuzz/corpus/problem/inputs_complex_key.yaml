@@ -1,0 +1,7 @@
+units: in-lbf
+body:
+  mass: 35
+  ? [inertia, cg]
+  : [804, 1213, 1035]
+isolators:
+  - {name: A, position: [0, 0, 0], stiffness: [1200, 1600, 1200]}

@@ -1,0 +1,4 @@
+units: in-lbf
+body:
+  mass: 35
+  ? 1:	-

@@ -1,0 +1,6 @@
+units: in-lbf
+body:
+  mass: 35
+  inertia: [804, 1213, 1035]
+isolators:
+  - {name: A, position: [1e999, 0, 0], stiffness: [1200, 1600, 1200]}

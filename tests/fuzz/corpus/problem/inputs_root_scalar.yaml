@@ -1,0 +1,2 @@
+# a problem file that is just a string
+isolayout

@@ -1,0 +1,8 @@
+units: in-lbf
+body:
+  mass: 35
+  inertia: [804, 1213, 1035]
+isolators:
+  - name: A
+    position: [5, -3.91, -5.3]
+    stifness: [1200, 1600, 1200]

@@ -1,0 +1,4 @@
+# base is an empty string
+base: base.yaml
+parameters:
+  - {field: body.mass, values: [30, 35]}

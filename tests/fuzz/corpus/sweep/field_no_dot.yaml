@@ -1,0 +1,4 @@
+# a path that is neither a body, damping, design nor isolator path
+base: base.yaml
+parameters:
+  - {field: mass, values: [30, 35]}

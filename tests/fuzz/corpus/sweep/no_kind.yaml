@@ -1,0 +1,4 @@
+# a parameter with none of values, range, tolerance
+base: base.yaml
+parameters:
+  - {field: body.mass}

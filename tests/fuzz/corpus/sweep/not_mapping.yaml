@@ -1,0 +1,2 @@
+# the sweep file is a list
+- base: bases/ratios.yaml

@@ -1,0 +1,3 @@
+# no parameters
+base: base.yaml
+parameters: []

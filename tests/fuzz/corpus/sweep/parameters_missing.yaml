@@ -1,0 +1,3 @@
+# no parameters key
+base: base.yaml
+action: modes

@@ -1,0 +1,6 @@
+# an unknown plan
+base: base.yaml
+plan: montecarlo
+samples: 10
+parameters:
+  - {field: body.mass, values: [30, 35]}

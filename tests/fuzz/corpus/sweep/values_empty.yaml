@@ -1,0 +1,4 @@
+# an empty values list
+base: base.yaml
+parameters:
+  - {field: body.mass, values: []}
