@@ -11,9 +11,10 @@ cd "$ROOT_DIR"
 JOBS="${ISOLAYOUT_JOBS:-2}"
 
 # The flags come from the command line (a coverage build is the user's
-# choice); CMakeLists.txt itself never sets CMAKE_C_FLAGS.
+# choice); CMakeLists.txt itself never sets CMAKE_C_FLAGS.  Atomic counters:
+# the sweep runner's threads would otherwise race them (negative counts).
 cmake -S . -B build-cov -DCMAKE_BUILD_TYPE=Debug \
-  -DCMAKE_C_FLAGS=--coverage -DCMAKE_EXE_LINKER_FLAGS=--coverage \
+  "-DCMAKE_C_FLAGS=--coverage -fprofile-update=atomic" -DCMAKE_EXE_LINKER_FLAGS=--coverage \
   -DCMAKE_SHARED_LINKER_FLAGS=--coverage >/dev/null
 cmake --build build-cov -j"$JOBS" >/dev/null
 find build-cov -name '*.gcda' -delete
@@ -23,5 +24,5 @@ fi
 ctest --test-dir build-cov -j"$JOBS" --output-on-failure --no-tests=error >build-cov/ctest.log 2>&1 ||
   { tail -n 40 build-cov/ctest.log; exit 1; }
 tail -n 3 build-cov/ctest.log
-gcovr --root . --filter 'src/' --object-directory build-cov --print-summary build-cov |
+gcovr --root . --filter 'src/' --object-directory build-cov --gcov-ignore-parse-errors --print-summary build-cov |
   tee build-cov/coverage.txt | tail -n 40

@@ -16,8 +16,9 @@
 
 enum { CLI_OK = 0, CLI_UNMET = 1, CLI_BAD_INPUT = 2, CLI_FAILED = 3, CLI_INTERRUPTED = 130 };
 
-/* Loads FILE or prints FILE:LINE:COL: error: ... and returns NULL. */
-iso_problem *cli_load(const char *path);
+/* Loads FILE into *out: CLI_OK, or after FILE:LINE:COL: error: ... on
+ * stderr CLI_BAD_INPUT (CLI_FAILED when memory ran out). */
+int cli_load(const char *path, iso_problem **out);
 void cli_print_diag(const iso_diag *d);
 /* "isolayout CMD: error: ..." on stderr; returns CLI_BAD_INPUT. */
 int cli_usage_error(const char *cmd, const char *fmt, ...) ISO_PRINTF(2, 3);

@@ -14,15 +14,15 @@ void cli_print_diag(const iso_diag *d)
   fprintf(stderr, "%s:%d:%d: error: %s\n", d->file, d->line, d->column, d->message);
 }
 
-iso_problem *cli_load(const char *path)
+int cli_load(const char *path, iso_problem **out)
 {
-  iso_problem *p = NULL;
   iso_diag d;
-  if (iso_problem_load(path, &p, &d) != ISO_OK) {
+  iso_status st = iso_problem_load(path, out, &d);
+  if (st != ISO_OK) {
     cli_print_diag(&d);
-    return NULL;
+    return st == ISO_ENOMEM ? CLI_FAILED : CLI_BAD_INPUT;
   }
-  return p;
+  return CLI_OK;
 }
 
 int cli_usage_error(const char *cmd, const char *fmt, ...)

@@ -308,9 +308,10 @@ int cmd_bench(int argc, char **argv)
   }
   if (!path)
     return cli_usage_error("bench", "missing FILE");
-  iso_problem *p = cli_load(path);
-  if (!p)
-    return CLI_BAD_INPUT;
+  iso_problem *p = NULL;
+  int load_rc = cli_load(path, &p);
+  if (load_rc != CLI_OK)
+    return load_rc;
   iso_model *m = iso_model_clone(iso_problem_model(p));
   iso_modal_work *w = iso_modal_work_new();
   int rc = CLI_OK;

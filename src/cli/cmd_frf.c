@@ -277,9 +277,10 @@ int cmd_frf(int argc, char **argv)
   int rc = parse_opts(argc, argv, &o);
   if (rc)
     return rc;
-  iso_problem *p = cli_load(o.path);
-  if (!p)
-    return CLI_BAD_INPUT;
+  iso_problem *p = NULL;
+  int load_rc = cli_load(o.path, &p);
+  if (load_rc != CLI_OK)
+    return load_rc;
   const iso_model *m = iso_problem_model(p);
   double zeta[6];
   frf_data d = {0, 0, NULL, NULL, NULL};

@@ -202,9 +202,10 @@ int cmd_modes(int argc, char **argv)
   }
   if (!path)
     return cli_usage_error("modes", "missing FILE");
-  iso_problem *p = cli_load(path);
-  if (!p)
-    return CLI_BAD_INPUT;
+  iso_problem *p = NULL;
+  int load_rc = cli_load(path, &p);
+  if (load_rc != CLI_OK)
+    return load_rc;
   iso_modes r;
   int rc = solve(path, iso_problem_model(p), &r);
   if (rc == CLI_OK) {
@@ -221,9 +222,10 @@ int cmd_check(int argc, char **argv)
 {
   if (argc != 2 || argv[1][0] == '-')
     return cli_usage_error("check", "usage: isolayout check FILE");
-  iso_problem *p = cli_load(argv[1]);
-  if (!p)
-    return CLI_BAD_INPUT;
+  iso_problem *p = NULL;
+  int load_rc = cli_load(argv[1], &p);
+  if (load_rc != CLI_OK)
+    return load_rc;
   const iso_model *m = iso_problem_model(p);
   size_t n = iso_model_isolator_count(m);
   printf("%s: ok (%s, %zu isolator%s%s)\n", argv[1], iso_units_name(iso_model_units(m)), n,

@@ -535,9 +535,10 @@ int cmd_optimize(int argc, char **argv)
   int rc = parse_args(argc, argv, &a);
   if (rc)
     return rc;
-  iso_problem *p = cli_load(a.path);
-  if (!p)
-    return CLI_BAD_INPUT;
+  iso_problem *p = NULL;
+  int load_rc = cli_load(a.path, &p);
+  if (load_rc != CLI_OK)
+    return load_rc;
   const iso_design *d = iso_problem_design(p);
   if (!d) {
     fprintf(stderr, "%s:1:1: error: optimize needs a 'design' section (variables and goals)\n",

@@ -322,9 +322,10 @@ int cmd_response(int argc, char **argv)
   int rc = parse_args(argc, argv, &a);
   if (rc)
     return rc;
-  iso_problem *p = cli_load(a.path);
-  if (!p)
-    return CLI_BAD_INPUT;
+  iso_problem *p = NULL;
+  int load_rc = cli_load(a.path, &p);
+  if (load_rc != CLI_OK)
+    return load_rc;
   const iso_model *m = iso_problem_model(p);
   size_t n_env = iso_problem_environment_count(p), only = (size_t)-1;
   iso_modal_work *w = NULL;

@@ -361,7 +361,8 @@ iso_status iso__ytree_parse(const char *text, size_t len, ytree **out, iso_diag 
       }
       size_t sl = 0;
       const char *s = fy_token_get_text(ev->scalar.value, &sl);
-      if (!n || !(n->text = arena_alloc(t, sl + 1)))
+      /* NULL text for a token: libfyaml could not allocate it. */
+      if (!n || (!s && ev->scalar.value) || !(n->text = arena_alloc(t, sl + 1)))
         goto oom_ev;
       if (sl)
         memcpy(n->text, s, sl);
@@ -408,6 +409,10 @@ iso_status iso__ytree_parse(const char *text, size_t len, ytree **out, iso_diag 
   if (!failed && fy_parser_get_stream_error(fyp)) {
     void *it = NULL;
     struct fy_diag_error *e = fy_diag_errors_iterate(fyd, &it);
+    /* libfyaml reports every syntax error; a stream error without one
+     * is a failure it could not describe: its memory ran out. */
+    if (!e)
+      goto oom;
     int line = e ? e->line : 1, col = e ? e->column : 1;
     if (line > count_lines(text, len) && depth > 0) {
       /* past the end: the input stops inside an open mapping or sequence */
