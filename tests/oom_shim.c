@@ -8,12 +8,16 @@
  * The real functions come from dlsym(RTLD_NEXT); the few allocations dlsym
  * itself makes before they are known are served from a static pool.
  * Counting is for single-threaded commands (a drawing child counts on
- * from its parent's count).
+ * from its parent's count).  A crash (SIGSEGV, SIGBUS, SIGABRT) prints its
+ * stack (function names of the shared libraries) to stderr and exits
+ * 128 + signal, so scripts/oom-cli.sh can say where it happened.
  */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <errno.h>
+#include <execinfo.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -104,6 +108,25 @@ void free(void *p)
   resolve();
   if (real_free)
     real_free(p);
+}
+
+static void on_crash(int sig)
+{
+  void *frames[32];
+  static const char head[] = "oom_shim: crashed, stack:\n";
+  if (write(2, head, sizeof head - 1) < 0)
+    _exit(128 + sig);
+  backtrace_symbols_fd(frames, backtrace(frames, 32), 2);
+  _exit(128 + sig);
+}
+
+__attribute__((constructor)) static void install(void)
+{
+  void *frame[1];
+  backtrace(frame, 1); /* loads libgcc's unwinder now, not in the handler */
+  signal(SIGSEGV, on_crash);
+  signal(SIGBUS, on_crash);
+  signal(SIGABRT, on_crash);
 }
 
 __attribute__((destructor)) static void report(void)
