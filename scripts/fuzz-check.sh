@@ -31,7 +31,7 @@ for t in "${TARGETS[@]}"; do
     "$OUT/fuzz_$t" -max_len=4096 -timeout=5 -rss_limit_mb=2048 \
       -max_total_time="$SECONDS_EACH" -print_final_stats=1 "${dict[@]}" \
       -artifact_prefix="$OUT/artifacts/$t-" "$corpus" "tests/fuzz/corpus/$t" 2>&1 |
-    grep -E '^(INFO: Seed|#[0-9]+ +(INITED|DONE))|^stat::number_of_executed_units|^stat::average_exec_per_sec|ERROR|SUMMARY|^Done' || true
+    grep -E '^(INFO: Seed|#[0-9]+[[:space:]]+(INITED|DONE))|^stat::number_of_executed_units|^stat::average_exec_per_sec|ERROR|SUMMARY|^Done' || true
   if ls "$OUT/artifacts/$t-"* >/dev/null 2>&1; then
     echo "fuzz-check: fuzz_$t found a problem: $(ls "$OUT/artifacts/$t-"*)" >&2
     exit 1
