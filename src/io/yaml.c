@@ -218,14 +218,20 @@ static size_t utf8_length(const unsigned char *p, size_t left)
  * libfyaml 0.7.12: invalid UTF-8 (some sequences make its scanner loop
  * forever), and flow brackets nested past the depth limit (it tokenizes a
  * whole run of '[' before the first event, about 340 bytes of memory per
- * bracket).  The bracket count skips comments and quoted scalars; it can
- * only undercount what libfyaml would nest. */
+ * bracket), and block explicit keys ("? key"), inside which a simple key
+ * whose ':' is followed by a tab and a '-' makes it free a simple key twice
+ * (fy_fetch_value; "? 1:\t-" is enough, found by tests/fuzz).  Problem files
+ * have no use for explicit keys: a key is a plain name.  The bracket count
+ * skips comments and quoted scalars; it can only undercount what libfyaml
+ * would nest.  An explicit key is a '?' followed by a blank that leads its
+ * line (after indentation and "- " entries) outside flow brackets. */
 static int prescan(const char *text, size_t len, iso_diag *diag)
 {
   const unsigned char *p = (const unsigned char *)text;
   int line = 1, col = 1, depth = 0;
   char quote = 0;
   int comment = 0;
+  int lead = 1; /* only blanks and "- " so far on this line */
   unsigned char prev = '\n';
   for (size_t i = 0; i < len;) {
     size_t n = utf8_length(p + i, len - i);
@@ -241,6 +247,17 @@ static int prescan(const char *text, size_t len, iso_diag *diag)
     } else {
       col++;
     }
+    if (n == 1 && !comment && !quote && lead && ch != ' ' && ch != '\t' && ch != '\n') {
+      int blank_next = i + 1 >= len || strchr(" \t\r\n", p[i + 1]);
+      if (ch == '?' && blank_next && depth == 0) {
+        set_diag(diag, line, col - 1, "explicit keys ('? key') are not supported in problem files");
+        return -1;
+      }
+      if (!(ch == '-' && blank_next))
+        lead = 0;
+    }
+    if (ch == '\n')
+      lead = 1;
     if (n == 1 && !comment) {
       if (quote) {
         if (quote == '"' && ch == '\\' && i + 1 < len) {
@@ -271,10 +288,11 @@ static int prescan(const char *text, size_t len, iso_diag *diag)
   return 0;
 }
 
-ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
+iso_status iso__ytree_parse(const char *text, size_t len, ytree **out, iso_diag *diag)
 {
+  *out = NULL;
   if (prescan(text, len, diag))
-    return NULL;
+    return ISO_EPARSE;
   ytree *t = calloc(1, sizeof *t);
   struct fy_diag *fyd = NULL;
   struct fy_parser *fyp = NULL;
@@ -343,7 +361,8 @@ ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
       }
       size_t sl = 0;
       const char *s = fy_token_get_text(ev->scalar.value, &sl);
-      if (!n || !(n->text = arena_alloc(t, sl + 1)))
+      /* NULL text for a token: libfyaml could not allocate it. */
+      if (!n || (!s && ev->scalar.value) || !(n->text = arena_alloc(t, sl + 1)))
         goto oom_ev;
       if (sl)
         memcpy(n->text, s, sl);
@@ -390,6 +409,10 @@ ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
   if (!failed && fy_parser_get_stream_error(fyp)) {
     void *it = NULL;
     struct fy_diag_error *e = fy_diag_errors_iterate(fyd, &it);
+    /* libfyaml reports every syntax error; a stream error without one
+     * is a failure it could not describe: its memory ran out. */
+    if (!e)
+      goto oom;
     int line = e ? e->line : 1, col = e ? e->column : 1;
     if (line > count_lines(text, len) && depth > 0) {
       /* past the end: the input stops inside an open mapping or sequence */
@@ -411,14 +434,15 @@ ytree *iso__ytree_parse(const char *text, size_t len, iso_diag *diag)
   fy_diag_destroy(fyd);
   if (failed) {
     iso__ytree_free(t);
-    return NULL;
+    return ISO_EPARSE;
   }
-  return t;
+  *out = t;
+  return ISO_OK;
 
 oom:
   fy_parser_destroy(fyp);
   fy_diag_destroy(fyd);
   iso__ytree_free(t);
   set_diag(diag, 1, 1, "out of memory while reading the file");
-  return NULL;
+  return ISO_ENOMEM;
 }

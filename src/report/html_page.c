@@ -508,8 +508,9 @@ static const char page_view[] =
 iso_status iso__html_page_write(iso_outdir *od, const char *name, const iso__html_page *pg)
 {
   iso_outfile *of = NULL;
-  if (iso_outdir_begin(od, name, &of) != ISO_OK)
-    return ISO_EIO;
+  iso_status st = iso_outdir_begin(od, name, &of);
+  if (st != ISO_OK)
+    return st; /* ISO_EIO, or ISO_ENOMEM */
   FILE *f = iso_outfile_stream(of);
   /* The policy forbids every load: the page is one file, also where a
    * name from the problem file would try to be markup. */
@@ -534,5 +535,5 @@ iso_status iso__html_page_write(iso_outdir *od, const char *name, const iso__htm
   fputs("\n</script>\n<script>\n", f);
   raw(f, iso__page_js, iso__page_js_len);
   fputs("\n</script>\n</body>\n</html>\n", f);
-  return iso_outfile_end(of, 1) == ISO_OK ? ISO_OK : ISO_EIO;
+  return iso_outfile_end(of, 1); /* ISO_EIO, or ISO_ENOMEM */
 }

@@ -436,13 +436,14 @@ static iso_status write_page(iso_outdir *od, const iso_optimize_report *in,
 static iso_status write_history(iso_outdir *od, const iso_optimize_result *r)
 {
   iso_outfile *of = NULL;
-  if (iso_outdir_begin(od, "history.csv", &of) != ISO_OK)
-    return ISO_EIO;
+  iso_status st = iso_outdir_begin(od, "history.csv", &of);
+  if (st != ISO_OK)
+    return st; /* ISO_EIO, or ISO_ENOMEM */
   FILE *f = iso_outfile_stream(of);
   fprintf(f, "evaluation,objective,best\n");
   for (size_t e = 0; e < r->history_length; e++)
     fprintf(f, "%zu,%.17g,%.17g\n", e + 1, r->history[e], r->history_best[e]);
-  return iso_outfile_end(of, 1) == ISO_OK ? ISO_OK : ISO_EIO;
+  return iso_outfile_end(of, 1); /* ISO_EIO, or ISO_ENOMEM */
 }
 
 static iso_status write_summary_file(iso_outdir *od, const iso_design *d,
@@ -450,10 +451,11 @@ static iso_status write_summary_file(iso_outdir *od, const iso_design *d,
                                      const iso_robust_result *ver)
 {
   iso_outfile *of = NULL;
-  if (iso_outdir_begin(od, "summary.json", &of) != ISO_OK)
-    return ISO_EIO;
+  iso_status st = iso_outdir_begin(od, "summary.json", &of);
+  if (st != ISO_OK)
+    return st; /* ISO_EIO, or ISO_ENOMEM */
   iso_optimize_summary_json(iso_outfile_stream(of), d, r, best_path, ver);
-  return iso_outfile_end(of, 1) == ISO_OK ? ISO_OK : ISO_EIO;
+  return iso_outfile_end(of, 1); /* ISO_EIO, or ISO_ENOMEM */
 }
 
 /* layout.svg, convergence.svg and (with damping) transmissibility_{x,y,z}.svg. */

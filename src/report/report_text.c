@@ -46,10 +46,11 @@ void iso__json_array(FILE *f, const double *v, size_t n)
 iso_status iso__report_text_write(iso_outdir *od, const char *name, const char *text, size_t n)
 {
   iso_outfile *of = NULL;
-  if (iso_outdir_begin(od, name, &of) != ISO_OK)
-    return ISO_EIO;
+  iso_status st = iso_outdir_begin(od, name, &of);
+  if (st != ISO_OK)
+    return st; /* ISO_EIO, or ISO_ENOMEM */
   fwrite(text, 1, n, iso_outfile_stream(of));
-  return iso_outfile_end(of, 1) == ISO_OK ? ISO_OK : ISO_EIO;
+  return iso_outfile_end(of, 1); /* ISO_EIO, or ISO_ENOMEM */
 }
 
 void iso__html_text(FILE *f, const char *s)

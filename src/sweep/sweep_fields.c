@@ -44,7 +44,7 @@ static int push_target(iso_pctx *c, const ynode *at, param *p, size_t *cap, tkin
     size_t nc = *cap ? 2 * *cap : 4;
     target *t = realloc(p->t, nc * sizeof *t);
     if (!t)
-      return iso__pfail(c, at, "out of memory");
+      return iso__poom(c, at, "out of memory");
     p->t = t;
     *cap = nc;
   }

@@ -40,7 +40,7 @@ static int read_values(iso_pctx *c, const ynode *n, param *p)
   if (n->n == 0)
     return iso__pfail(c, n, "values must list at least one value");
   if (!(p->values = malloc(n->n * sizeof *p->values)))
-    return iso__pfail(c, n, "out of memory");
+    return iso__poom(c, n, "out of memory");
   for (size_t i = 0; i < n->n; i++)
     if (iso__pnumber(c, n->item[i], "a value", &p->values[i]))
       return -1;
@@ -154,7 +154,7 @@ static int read_parameter(iso_pctx *c, const ynode *n, size_t pi, iso_sweep *s,
   if ((values != NULL) + (range != NULL) + (tol != NULL) != 1)
     return iso__pfail(c, n, "a parameter takes exactly one of values, range or tolerance");
   if (!(p->label = strdup(path)))
-    return iso__pfail(c, f, "out of memory");
+    return iso__poom(c, f, "out of memory");
   if (iso__sweep_read_path(c, f, path, s->base, p))
     return -1;
   if (values) {
@@ -233,7 +233,7 @@ static int make_columns(iso_pctx *c, const ynode *params, iso_sweep *s)
          *tmp = malloc(n * sizeof *tmp);
   int rc = 0;
   if (!s->col || !owner || !idx || !tmp) {
-    rc = iso__pfail(c, params, "out of memory");
+    rc = iso__poom(c, params, "out of memory");
     goto done;
   }
   s->n_col = n;
@@ -244,7 +244,7 @@ static int make_columns(iso_pctx *c, const ynode *params, iso_sweep *s)
       s->col[p->col + j] = p->kind == P_TOLERANCE ? iso__sweep_target_name(s, &p->t[j]) : strdup(p->label);
       owner[p->col + j] = i;
       if (!s->col[p->col + j])
-        rc = iso__pfail(c, params, "out of memory");
+        rc = iso__poom(c, params, "out of memory");
     }
   }
   if (rc)
@@ -304,7 +304,7 @@ static int make_plan(iso_pctx *c, const ynode *root, const ynode *params, iso_sw
     if (p->kind != P_RANGE)
       continue;
     if (!(p->perm = malloc(s->samples * sizeof *p->perm)))
-      return iso__pfail(c, params, "out of memory for the latin hypercube strata");
+      return iso__poom(c, params, "out of memory for the latin hypercube strata");
     for (size_t k = 0; k < s->samples; k++)
       p->perm[k] = (uint32_t)k;
     /* Fisher-Yates from the stream (seed, PERM_TAG, parameter index). */
@@ -481,7 +481,7 @@ static iso_status read_base(iso_pctx *c, const char *name, const ynode *root, in
     return iso__pfail(c, n, "base must name the base problem file"), ISO_EPARSE;
   char *base_path = resolve_base(name, str, tol);
   if (!base_path)
-    return iso__pfail(c, tol ? root : n, "out of memory"), ISO_ENOMEM;
+    return iso__poom(c, tol ? root : n, "out of memory"), ISO_ENOMEM;
   iso_status st = load_base(c, tol ? root : n, base_path, tol, s, h);
   free(base_path);
   if (st != ISO_OK) {
@@ -511,7 +511,7 @@ static iso_status read_parameters(iso_pctx *c, const ynode *root, iso_sweep *s)
   size_t *driven = NULL;
   if (!(s->p = calloc(params->n, sizeof *s->p)) ||
       !(driven = driven_map(iso_problem_design(s->base), m->n_iso)))
-    return iso__pfail(c, params, "out of memory"), ISO_ENOMEM;
+    return iso__poom(c, params, "out of memory"), ISO_ENOMEM;
   iso_status st = ISO_OK;
   for (size_t i = 0; i < params->n && st == ISO_OK; i++) {
     s->n_param = i + 1;
@@ -560,19 +560,20 @@ static iso_status load_text(const char *name, const char *text, size_t len, int 
   iso_status st = iso__check_text(text, len, diag);
   if (st)
     return st;
-  ytree *tree = iso__ytree_parse(text, len, diag);
-  if (!tree) {
+  ytree *tree = NULL;
+  st = iso__ytree_parse(text, len, &tree, diag);
+  if (st != ISO_OK) {
     iso__diag_sanitize(diag);
-    return ISO_EPARSE;
+    return st;
   }
   static const char *const keys[] = {"base",       "action",  "plan", "samples", "seed",
                                      "parameters", "outputs", NULL};
-  iso_pctx c = {diag};
+  iso_pctx c = {diag, 0};
   const ynode *root = iso__ytree_root(tree);
   int in_base = 0; /* the diagnostic is the base problem's own */
   iso_sweep *s = calloc(1, sizeof *s);
   if (!s) {
-    iso__pfail(&c, root, "out of memory");
+    iso__poom(&c, root, "out of memory");
     st = ISO_ENOMEM;
   } else if (iso__pexpect_map(&c, root, "the sweep file") ||
              iso__pcheck_keys(&c, root, "the sweep file", keys) ||
@@ -580,9 +581,11 @@ static iso_status load_text(const char *name, const char *text, size_t len, int 
     st = ISO_EPARSE;
   } else if ((st = read_base(&c, name, root, tol, s, &h, &in_base)) == ISO_OK &&
              (st = read_parameters(&c, root, s)) == ISO_OK && make_refresh(s) != 0) {
-    iso__pfail(&c, iso__pget(root, "parameters"), "out of memory");
+    iso__poom(&c, iso__pget(root, "parameters"), "out of memory");
     st = ISO_ENOMEM;
   }
+  if (st == ISO_EPARSE && c.oom)
+    st = ISO_ENOMEM;
   if (st == ISO_OK) {
     s->fingerprint = h;
   } else {
