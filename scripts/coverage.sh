@@ -21,8 +21,13 @@ find build-cov -name '*.gcda' -delete
 if [[ $(id -u) -eq 0 ]]; then
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 fi
-ctest --test-dir build-cov -j"$JOBS" --output-on-failure --no-tests=error >build-cov/ctest.log 2>&1 ||
-  { tail -n 40 build-cov/ctest.log; exit 1; }
+# The suite's verdict is CI's steps 2, 3 and 5; here it is the measure.  A
+# test that fails in this slow instrumented build (a timing ratio on a
+# loaded machine) is shown, and the figure is still printed.
+if ! ctest --test-dir build-cov -j"$JOBS" --output-on-failure --no-tests=error >build-cov/ctest.log 2>&1; then
+  echo "coverage: some tests failed in the instrumented build:"
+  sed -n '/The following tests FAILED/,$p' build-cov/ctest.log
+fi
 tail -n 3 build-cov/ctest.log
 gcovr --root . --filter 'src/' --object-directory build-cov --gcov-ignore-parse-errors --print-summary build-cov |
   tee build-cov/coverage.txt | tail -n 40
