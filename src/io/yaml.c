@@ -288,161 +288,173 @@ static int prescan(const char *text, size_t len, iso_diag *diag)
   return 0;
 }
 
+/* The event parser over text, quiet, its errors collected in *fyd.  0, or
+ * -1 out of memory (whatever was made is in *fyd and *fyp). */
+static int parser_open(const char *text, size_t len, struct fy_diag **fyd,
+                       struct fy_parser **fyp)
+{
+  struct fy_diag_cfg dcfg;
+  fy_diag_cfg_default(&dcfg);
+  dcfg.output_fn = diag_silent;
+  dcfg.fp = NULL;
+  if (!(*fyd = fy_diag_create(&dcfg)))
+    return -1;
+  fy_diag_set_collect_errors(*fyd, true);
+  struct fy_parse_cfg cfg = {.search_path = "",
+                             .flags = FYPCF_QUIET | FYPCF_DEFAULT_VERSION_1_2 |
+                                      FYPCF_DISABLE_RECYCLING,
+                             .userdata = NULL,
+                             .diag = *fyd};
+  *fyp = fy_parser_create(&cfg);
+  return *fyp && fy_parser_set_string(*fyp, text, len) == 0 ? 0 : -1;
+}
+
+/* The tree being built: its open mappings and sequences. */
+typedef struct builder {
+  ytree *t;
+  frame stack[ISO_PROBLEM_MAX_DEPTH + 1];
+  int depth, docs;
+} builder;
+
+/* A scalar event into the tree.  0; 1 after a diagnostic; -1 out of memory. */
+static int add_scalar(builder *b, struct fy_event *ev, int line, int col, iso_diag *diag)
+{
+  ynode *n = new_node(b->t, YN_SCALAR, line, col);
+  /* Block scalars cost libfyaml 0.7.12 quadratic time to format (many
+   * blank lines in one): problem files have no use for them. */
+  enum fy_scalar_style st = fy_token_scalar_style(ev->scalar.value);
+  if (st == FYSS_LITERAL || st == FYSS_FOLDED) {
+    set_diag(diag, line, col, "block scalars (| and >) are not supported in problem files");
+    return 1;
+  }
+  size_t sl = 0;
+  const char *s = fy_token_get_text(ev->scalar.value, &sl);
+  /* NULL text for a token: libfyaml could not allocate it. */
+  if (!n || (!s && ev->scalar.value) || !(n->text = arena_alloc(b->t, sl + 1)))
+    return -1;
+  if (sl)
+    memcpy(n->text, s, sl);
+  n->text[sl] = '\0';
+  n->len = sl;
+  n->quoted = st != FYSS_PLAIN && st != FYSS_ANY;
+  return attach(b->t, b->stack, b->depth, n) ? -1 : 0;
+}
+
+/* One parser event into the tree.  0; 1 after a diagnostic (the input is
+ * refused); -1 out of memory. */
+static int add_event(builder *b, struct fy_event *ev, iso_diag *diag)
+{
+  int line, col;
+  event_position(ev, b->stack, b->depth, &line, &col);
+  struct fy_token *tag = ev->type == FYET_SCALAR           ? ev->scalar.tag
+                         : ev->type == FYET_MAPPING_START  ? ev->mapping_start.tag
+                         : ev->type == FYET_SEQUENCE_START ? ev->sequence_start.tag
+                                                           : NULL;
+  if (tag) {
+    const struct fy_mark *tm = fy_token_start_mark(tag);
+    if (tm) {
+      line = tm->line + 1;
+      col = tm->column + 1;
+    }
+    set_diag(diag, line, col, "YAML tags (such as !!str) are not supported in problem files");
+    return 1;
+  }
+  int rc = 0;
+  ynode *n;
+  switch (ev->type) {
+  case FYET_DOCUMENT_START:
+    if (++b->docs > 1) {
+      set_diag(diag, line, col, "more than one YAML document in the file");
+      rc = 1;
+    }
+    break;
+  case FYET_ALIAS:
+    set_diag(diag, line, col, "YAML aliases are not supported in problem files");
+    rc = 1;
+    break;
+  case FYET_SCALAR:
+    rc = add_scalar(b, ev, line, col, diag);
+    break;
+  case FYET_SEQUENCE_START:
+  case FYET_MAPPING_START:
+    if (b->depth >= ISO_PROBLEM_MAX_DEPTH) {
+      set_diag(diag, line, col, "nesting deeper than %d levels", ISO_PROBLEM_MAX_DEPTH);
+      rc = 1;
+      break;
+    }
+    n = new_node(b->t, ev->type == FYET_MAPPING_START ? YN_MAP : YN_SEQ, line, col);
+    if (!n || attach(b->t, b->stack, b->depth, n))
+      return -1;
+    b->stack[b->depth].node = n;
+    b->stack[b->depth].key = NULL;
+    b->depth++;
+    break;
+  case FYET_SEQUENCE_END:
+  case FYET_MAPPING_END:
+    b->depth--;
+    break;
+  default:
+    break;
+  }
+  if (rc == 0 && b->t->n_nodes > ISO_PROBLEM_MAX_NODES) {
+    set_diag(diag, line, col, "more than %zu YAML nodes", (size_t)ISO_PROBLEM_MAX_NODES);
+    rc = 1;
+  }
+  return rc;
+}
+
+/* After a stream error: its position and message.  1 after the
+ * diagnostic; -1 when libfyaml gave none (its memory ran out: it reports
+ * every syntax error). */
+static int stream_error(const builder *b, struct fy_diag *fyd, const char *text, size_t len,
+                        iso_diag *diag)
+{
+  void *it = NULL;
+  struct fy_diag_error *e = fy_diag_errors_iterate(fyd, &it);
+  if (!e)
+    return -1;
+  int line = e->line, col = e->column;
+  if (line > count_lines(text, len) && b->depth > 0) {
+    /* past the end: the input stops inside an open mapping or sequence */
+    const ynode *open = b->stack[b->depth - 1].node;
+    set_diag(diag, open->line, open->col,
+             "invalid YAML: the file ends inside this %s (truncated?)",
+             open->kind == YN_MAP ? "mapping" : "sequence");
+  } else {
+    set_diag(diag, line > 0 ? line : 1, col > 0 ? col : 1, "invalid YAML: %s", e->msg);
+  }
+  return 1;
+}
+
 iso_status iso__ytree_parse(const char *text, size_t len, ytree **out, iso_diag *diag)
 {
   *out = NULL;
   if (prescan(text, len, diag))
     return ISO_EPARSE;
-  ytree *t = calloc(1, sizeof *t);
+  builder b = {.t = calloc(1, sizeof *b.t)};
   struct fy_diag *fyd = NULL;
   struct fy_parser *fyp = NULL;
-  frame stack[ISO_PROBLEM_MAX_DEPTH + 1];
-  int depth = 0, docs = 0, failed = 0;
-  if (!t)
-    goto oom;
-
-  struct fy_diag_cfg dcfg;
-  fy_diag_cfg_default(&dcfg);
-  dcfg.output_fn = diag_silent;
-  dcfg.fp = NULL;
-  fyd = fy_diag_create(&dcfg);
-  if (!fyd)
-    goto oom;
-  fy_diag_set_collect_errors(fyd, true);
-  struct fy_parse_cfg cfg = {.search_path = "",
-                             .flags = FYPCF_QUIET | FYPCF_DEFAULT_VERSION_1_2 |
-                                      FYPCF_DISABLE_RECYCLING,
-                             .userdata = NULL,
-                             .diag = fyd};
-  fyp = fy_parser_create(&cfg);
-  if (!fyp || fy_parser_set_string(fyp, text, len))
-    goto oom;
-
+  int rc = !b.t || parser_open(text, len, &fyd, &fyp) ? -1 : 0;
   struct fy_event *ev;
-  while (!failed && (ev = fy_parser_parse(fyp)) != NULL) {
-    ynode *n = NULL;
-    int line, col;
-    event_position(ev, stack, depth, &line, &col);
-    struct fy_token *tag = ev->type == FYET_SCALAR           ? ev->scalar.tag
-                           : ev->type == FYET_MAPPING_START  ? ev->mapping_start.tag
-                           : ev->type == FYET_SEQUENCE_START ? ev->sequence_start.tag
-                                                             : NULL;
-    if (tag) {
-      const struct fy_mark *tm = fy_token_start_mark(tag);
-      if (tm) {
-        line = tm->line + 1;
-        col = tm->column + 1;
-      }
-      set_diag(diag, line, col, "YAML tags (such as !!str) are not supported in problem files");
-      failed = 1;
-      fy_parser_event_free(fyp, ev);
-      break;
-    }
-    switch (ev->type) {
-    case FYET_DOCUMENT_START:
-      if (++docs > 1) {
-        set_diag(diag, line, col, "more than one YAML document in the file");
-        failed = 1;
-      }
-      break;
-    case FYET_ALIAS:
-      set_diag(diag, line, col, "YAML aliases are not supported in problem files");
-      failed = 1;
-      break;
-    case FYET_SCALAR: {
-      n = new_node(t, YN_SCALAR, line, col);
-      /* Block scalars cost libfyaml 0.7.12 quadratic time to format
-       * (many blank lines in one): problem files have no use for them. */
-      enum fy_scalar_style bst = fy_token_scalar_style(ev->scalar.value);
-      if (bst == FYSS_LITERAL || bst == FYSS_FOLDED) {
-        set_diag(diag, line, col, "block scalars (| and >) are not supported in problem files");
-        failed = 1;
-        break; /* the event is freed below */
-      }
-      size_t sl = 0;
-      const char *s = fy_token_get_text(ev->scalar.value, &sl);
-      /* NULL text for a token: libfyaml could not allocate it. */
-      if (!n || (!s && ev->scalar.value) || !(n->text = arena_alloc(t, sl + 1)))
-        goto oom_ev;
-      if (sl)
-        memcpy(n->text, s, sl);
-      n->text[sl] = '\0';
-      n->len = sl;
-      enum fy_scalar_style st = fy_token_scalar_style(ev->scalar.value);
-      n->quoted = st != FYSS_PLAIN && st != FYSS_ANY;
-      if (attach(t, stack, depth, n))
-        goto oom_ev;
-      break;
-    }
-    case FYET_SEQUENCE_START:
-    case FYET_MAPPING_START:
-      if (depth >= ISO_PROBLEM_MAX_DEPTH) {
-        set_diag(diag, line, col, "nesting deeper than %d levels", ISO_PROBLEM_MAX_DEPTH);
-        failed = 1;
-        break;
-      }
-      n = new_node(t, ev->type == FYET_MAPPING_START ? YN_MAP : YN_SEQ, line, col);
-      if (!n || attach(t, stack, depth, n))
-        goto oom_ev;
-      stack[depth].node = n;
-      stack[depth].key = NULL;
-      depth++;
-      break;
-    case FYET_SEQUENCE_END:
-    case FYET_MAPPING_END:
-      depth--;
-      break;
-    default:
-      break;
-    }
-    if (!failed && t->n_nodes > ISO_PROBLEM_MAX_NODES) {
-      set_diag(diag, line, col, "more than %zu YAML nodes", (size_t)ISO_PROBLEM_MAX_NODES);
-      failed = 1;
-    }
+  while (rc == 0 && (ev = fy_parser_parse(fyp)) != NULL) {
+    rc = add_event(&b, ev, diag);
     fy_parser_event_free(fyp, ev);
-    continue;
-  oom_ev:
-    fy_parser_event_free(fyp, ev);
-    goto oom;
   }
-
-  if (!failed && fy_parser_get_stream_error(fyp)) {
-    void *it = NULL;
-    struct fy_diag_error *e = fy_diag_errors_iterate(fyd, &it);
-    /* libfyaml reports every syntax error; a stream error without one
-     * is a failure it could not describe: its memory ran out. */
-    if (!e)
-      goto oom;
-    int line = e ? e->line : 1, col = e ? e->column : 1;
-    if (line > count_lines(text, len) && depth > 0) {
-      /* past the end: the input stops inside an open mapping or sequence */
-      line = stack[depth - 1].node->line;
-      col = stack[depth - 1].node->col;
-      set_diag(diag, line, col, "invalid YAML: the file ends inside this %s (truncated?)",
-               stack[depth - 1].node->kind == YN_MAP ? "mapping" : "sequence");
-    } else {
-      set_diag(diag, line > 0 ? line : 1, col > 0 ? col : 1, "invalid YAML: %s",
-               e ? e->msg : "syntax error");
-    }
-    failed = 1;
-  }
-  if (!failed && !t->root) {
+  if (rc == 0 && fy_parser_get_stream_error(fyp))
+    rc = stream_error(&b, fyd, text, len, diag);
+  if (rc == 0 && !b.t->root) {
     set_diag(diag, 1, 1, "the file is empty (no YAML document)");
-    failed = 1;
+    rc = 1;
   }
   fy_parser_destroy(fyp);
   fy_diag_destroy(fyd);
-  if (failed) {
-    iso__ytree_free(t);
+  if (rc == 0) {
+    *out = b.t;
+    return ISO_OK;
+  }
+  iso__ytree_free(b.t);
+  if (rc > 0)
     return ISO_EPARSE;
-  }
-  *out = t;
-  return ISO_OK;
-
-oom:
-  fy_parser_destroy(fyp);
-  fy_diag_destroy(fyd);
-  iso__ytree_free(t);
   set_diag(diag, 1, 1, "out of memory while reading the file");
   return ISO_ENOMEM;
 }
