@@ -110,6 +110,8 @@ add_library(isolayout
   src/sweep/sweep_run.c
   src/report/plot.c
   src/report/plot_child.c
+  src/report/plot_layout.c
+  src/report/plot_curves.c
   src/report/plot_env.c
   src/report/sweep_report.c
   src/report/plot_sweep.c

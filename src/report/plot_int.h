@@ -52,6 +52,8 @@ typedef struct iso_picture {
  * a failure while drawing).  ISO_EIO when there is no "svg" device or no
  * free stream, ISO_ENOMEM. */
 iso_status iso__pic_begin(iso_picture *p, PLINT w, PLINT h);
+/* Marks the picture being drawn as failed (it is then not written). */
+void iso__pic_fail(void);
 /* Ends the stream and, when everything went well, writes path. */
 iso_status iso__pic_end(iso_picture *p, const char *path);
 
@@ -103,6 +105,8 @@ void iso__freq_labels(double wlo, double whi);
 /* A filled disc of radius r mm at (x, y), in the current colour (plpoin's
  * symbols are font glyphs on the svg device). */
 void iso__disc(PLFLT x, PLFLT y, double r);
+/* World units per mm in the current viewport, along x and y. */
+void iso__world_per_mm(double *wx, double *wy);
 
 /* ---- sweep pictures (plot_sweep.c) ---- */
 
