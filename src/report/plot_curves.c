@@ -270,16 +270,9 @@ void iso__freq_labels(double wlo, double whi)
 }
 
 /* One panel: DOFs first..first+2 of T. */
-static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const char *ylabel,
-                     const char *title)
+/* The band goals, shaded behind everything. */
+static void tr_bands(const tr_data *T, double ylo, double yhi)
 {
-  static const PLINT colour[3] = {C_RED, C_GREEN, C_BLUE};
-  double ylo, yhi;
-  iso__log_range(T->lt[first], 3 * TR_POINTS, 7.0, &ylo, &yhi);
-  plvpor(0.11, 0.79, vy0, vy1);
-  plwind(T->wlo, T->whi, ylo, yhi);
-
-  /* band goals, behind everything */
   size_t ng = T->d ? iso_design_goal_count(T->d) : 0;
   plcol0(C_BAND);
   for (size_t i = 0; i < ng; i++) {
@@ -290,14 +283,11 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
     PLFLT px[4] = {x0, x1, x1, x0}, py[4] = {ylo, ylo, yhi, yhi};
     plfill(4, px, py);
   }
-  int decades = floor(T->whi + 1e-9) - ceil(T->wlo - 1e-9) >= 1.0; /* two or more */
-  iso__axes(decades ? "bclnst" : "bclst", "bclnstv");
-  if (!decades)
-    iso__freq_labels(T->wlo, T->whi);
-  iso__mtext("l", 4.0, 0.5, 0.5, ylabel);
-  iso__mtext("t", 0.8, 0.5, 0.5, title);
+}
 
-  /* natural frequencies */
+/* The natural frequencies in the range, dashed, labelled f1 .. f6. */
+static void tr_modes(const tr_data *T, double ylo, double yhi)
+{
   plcol0(C_MODE);
   pllsty(2);
   plschr(0.0, 0.6);
@@ -313,30 +303,13 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
   }
   pllsty(1);
   plschr(0.0, 0.8);
+}
 
-  int shown[3], zero[3], any_shown = 0; /* does the curve reach the range? */
-  for (int k = 0; k < 3; k++) {
-    PLFLT x[TR_POINTS], y[TR_POINTS];
-    memcpy(x, T->lf, sizeof x);
-    shown[k] = 0;
-    zero[k] = 1;
-    for (int i = 0; i < TR_POINTS; i++) {
-      y[i] = T->lt[first + k][i];
-      shown[k] |= isfinite(y[i]) && y[i] >= ylo;
-      zero[k] &= y[i] == -INFINITY;
-    }
-    any_shown |= shown[k];
-    plcol0(colour[k]);
-    plwidth(1.6);
-    iso__line_log(TR_POINTS, x, y, NAN);
-  }
-  plwidth(1.0);
-  if (!any_shown) {
-    plcol0(C_BLACK);
-    plptex(0.5 * (T->wlo + T->whi), 0.5 * (ylo + yhi), 1.0, 0.0, 0.5,
-           "|T| is zero (below 1e-12) everywhere");
-  }
-
+/* The key: the three DOFs (marked off scale or zero where the curve is
+ * not in the window) and the band goals. */
+static void tr_legend(const tr_data *T, int first, const PLINT colour[3], const int shown[3],
+                      const int zero[3], int any_shown)
+{
   PLINT opt[4], tcol[4], lcol[4], lsty[4], bcol[4], bpat[4];
   PLFLT lw[4], bsc[4], blw[4];
   PLCHAR_VECTOR text[4];
@@ -378,6 +351,49 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
            PL_POSITION_VIEWPORT | PL_POSITION_OUTSIDE | PL_POSITION_RIGHT, 0.015, 0.0, 0.04,
            C_WHITE, C_BLACK, 1, 0, 0, nl, opt, 0.8, 0.7, 1.8, 0.0, tcol, text, bcol, bpat, bsc,
            blw, lcol, lsty, lw, NULL, NULL, NULL, NULL);
+}
+
+/* One panel: DOFs first .. first + 2 between viewport heights vy0, vy1. */
+static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const char *ylabel,
+                     const char *title)
+{
+  static const PLINT colour[3] = {C_RED, C_GREEN, C_BLUE};
+  double ylo, yhi;
+  iso__log_range(T->lt[first], 3 * TR_POINTS, 7.0, &ylo, &yhi);
+  plvpor(0.11, 0.79, vy0, vy1);
+  plwind(T->wlo, T->whi, ylo, yhi);
+  tr_bands(T, ylo, yhi);
+  int decades = floor(T->whi + 1e-9) - ceil(T->wlo - 1e-9) >= 1.0; /* two or more */
+  iso__axes(decades ? "bclnst" : "bclst", "bclnstv");
+  if (!decades)
+    iso__freq_labels(T->wlo, T->whi);
+  iso__mtext("l", 4.0, 0.5, 0.5, ylabel);
+  iso__mtext("t", 0.8, 0.5, 0.5, title);
+  tr_modes(T, ylo, yhi);
+
+  int shown[3], zero[3], any_shown = 0; /* does the curve reach the range? */
+  for (int k = 0; k < 3; k++) {
+    PLFLT x[TR_POINTS], y[TR_POINTS];
+    memcpy(x, T->lf, sizeof x);
+    shown[k] = 0;
+    zero[k] = 1;
+    for (int i = 0; i < TR_POINTS; i++) {
+      y[i] = T->lt[first + k][i];
+      shown[k] |= isfinite(y[i]) && y[i] >= ylo;
+      zero[k] &= y[i] == -INFINITY;
+    }
+    any_shown |= shown[k];
+    plcol0(colour[k]);
+    plwidth(1.6);
+    iso__line_log(TR_POINTS, x, y, NAN);
+  }
+  plwidth(1.0);
+  if (!any_shown) {
+    plcol0(C_BLACK);
+    plptex(0.5 * (T->wlo + T->whi), 0.5 * (ylo + yhi), 1.0, 0.0, 0.5,
+           "|T| is zero (below 1e-12) everywhere");
+  }
+  tr_legend(T, first, colour, shown, zero, any_shown);
 }
 
 static iso_status transmissibility_draw(const char *path, const iso_modes *modes,
