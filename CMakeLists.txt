@@ -85,6 +85,7 @@ add_library(isolayout
   src/core/sanity.c
   src/core/modal.c
   src/core/modal_update.c
+  src/core/frames.c
   src/core/response.c
   src/core/transient.c
   src/core/environment.c
@@ -96,6 +97,7 @@ add_library(isolayout
   src/io/problem_read.c
   src/io/problem.c
   src/io/mount_read.c
+  src/io/frame_read.c
   src/io/environment_read.c
   src/io/design_read.c
   src/io/problem_write.c

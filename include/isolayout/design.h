@@ -16,6 +16,7 @@
 #include <stddef.h>
 
 #include "isolayout/export.h"
+#include "isolayout/modal.h"
 #include "isolayout/model.h"
 
 #ifdef __cplusplus
@@ -43,6 +44,7 @@ typedef enum iso_goal_kind {
   ISO_GOAL_TARGET,     /* one mode at hz within a relative tolerance */
   ISO_GOAL_DECOUPLING, /* KED share of each mode's assigned DOF >= min_fraction */
   ISO_GOAL_SEPARATION, /* consecutive frequency ratios >= min_ratio */
+  ISO_GOAL_TRA,        /* the roll mode's KED share of rotation about the TRA >= min_fraction */
   /* environment goals (environment.h); each "value <= max" */
   ISO_GOAL_GRMS,              /* psd: GRMS of a CG DOF or a point */
   ISO_GOAL_PEAK_ACCELERATION, /* half_sine, time_history: peak absolute acceleration, G */
@@ -63,7 +65,9 @@ typedef struct iso_goal {
   unsigned dofs;       /* decoupling: bit k selects modes assigned to DOF k */
   double min_hz, max_hz; /* band */
   double hz, tolerance;  /* target */
-  double min_fraction;   /* decoupling */
+  double min_fraction;   /* decoupling, tra */
+  iso_frame frame;       /* decoupling: the frame of the shares and the assignment
+                            (default the model frame); tra: ISO_FRAME_TRA */
   double min_ratio;      /* separation */
   /* environment goals */
   char environment[64];  /* the environment's name */

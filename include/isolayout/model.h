@@ -206,6 +206,13 @@ ISO_API iso_status iso_model_get_damping(const iso_model *m, double zeta[6]);
  * side is finite and > 0; get: ISO_ENOTFOUND when none was set. */
 ISO_API iso_status iso_model_set_body_size(iso_model *m, const double size[3]);
 ISO_API iso_status iso_model_get_body_size(const iso_model *m, double size[3]);
+/* The crank axis (the direction of the torque about the crankshaft, model
+ * frame), for the torque roll axis (modal.h, iso_model_tra()).  The set
+ * stores c / |c|; ISO_ERANGE unless c is finite with | |c| - 1 | <=
+ * ISO_AXES_TOLERANCE (a unit vector to the rounding of a CAD export).  get:
+ * ISO_ENOTFOUND when none was set. */
+ISO_API iso_status iso_model_set_crank_axis(iso_model *m, const double c[3]);
+ISO_API iso_status iso_model_get_crank_axis(const iso_model *m, double c[3]);
 
 /* ---- matrices (consistent units) ----------------------------------------- */
 ISO_API void iso_model_mass_matrix(const iso_model *m, double M[6][6]);

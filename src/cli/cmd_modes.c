@@ -107,7 +107,93 @@ static void print_repeats(const iso_modes *r, const assignment *a)
   printf(".\n");
 }
 
-static void print_listing(const iso_model *m, const iso_modes *r)
+/* The torque roll axis, the roll mode and the elastic centre
+ * (isolayout/modal.h, "frames").  has_tra: the model has a crank axis. */
+typedef struct body_axes {
+  int has_tra;
+  double crank[3], tra[3], angle_deg;
+  int roll_mode, roll_dof; /* the mode assigned to rotation about the TRA */
+  double roll_share;       /* its KED share of that rotation */
+  int has_ec;              /* iso_elastic_centre() located a point */
+  double ec[3], ec_residual;
+} body_axes;
+
+static void find_body_axes(const iso_model *m, const iso_modes *r, body_axes *b)
+{
+  memset(b, 0, sizeof *b);
+  iso_frame f = {ISO_FRAME_TRA, {{0}}, 0, {0, 0, 0}};
+  iso_frame_map map;
+  if (iso_model_tra(m, b->tra, &b->angle_deg) == ISO_OK &&
+      iso_frame_resolve(m, &f, &map) == ISO_OK) {
+    double ked[6][6];
+    int a[6];
+    iso_model_get_crank_axis(m, b->crank);
+    iso_modes_ked_frame(r, &map, ked);
+    iso_assign_modes((const double(*)[6])ked, a);
+    b->has_tra = 1;
+    b->roll_dof = map.roll_dof;
+    for (int j = 0; j < 6; j++)
+      if (a[j] == map.roll_dof) {
+        b->roll_mode = j;
+        b->roll_share = ked[j][map.roll_dof];
+      }
+  }
+  double cg[3];
+  iso_model_get_cg(m, cg);
+  b->has_ec = iso_elastic_centre(r->stiffness, cg, b->ec, &b->ec_residual) == ISO_OK;
+}
+
+static void print_body_axes(const iso_model *m, const iso_modes *r, const body_axes *b)
+{
+  const char *len = iso_units_length(iso_model_units(m));
+  if (b->has_tra) {
+    printf("\nTorque roll axis: [%.6f, %.6f, %.6f], %.4g deg from the crank axis "
+           "[%.6f, %.6f, %.6f]\n",
+           b->tra[0], b->tra[1], b->tra[2], b->angle_deg, b->crank[0], b->crank[1],
+           b->crank[2]);
+    printf("Roll mode: mode %d at %.4f Hz (assigned to %s in the tra frame), %.2f %% of its "
+           "kinetic energy in rotation about the TRA\n",
+           b->roll_mode + 1, r->freq_hz[b->roll_mode], iso_dof_name(b->roll_dof),
+           100.0 * b->roll_share);
+  }
+  if (b->has_ec && b->ec_residual <= ISO_ELASTIC_CENTRE_TOLERANCE)
+    printf("\nElastic centre: (%.6g, %.6g, %.6g) %s (residual %.2e)\n", b->ec[0], b->ec[1],
+           b->ec[2], len, b->ec_residual);
+  else if (b->has_ec)
+    printf("\nElastic centre: none (no point decouples translation from rotation; the "
+           "nearest, (%.6g, %.6g, %.6g) %s, leaves a residual coupling of %.3g)\n",
+           b->ec[0], b->ec[1], b->ec[2], len, b->ec_residual);
+  else
+    printf("\nElastic centre: none (the translational stiffness is singular)\n");
+}
+
+/* The KED table in a frame other than the model's. */
+static void print_frame_table(const iso_modes *r, const iso_frame_map *map, const char *name)
+{
+  double ked[6][6];
+  int a[6];
+  char b[40];
+  iso_modes_ked_frame(r, map, ked);
+  iso_assign_modes((const double(*)[6])ked, a);
+  printf("\nKinetic energy distribution in the %s frame (axes x [%.6f, %.6f, %.6f], y [%.6f, "
+         "%.6f, %.6f], z [%.6f, %.6f, %.6f]; origin (%.6g, %.6g, %.6g))\n",
+         name, map->axes[0][0], map->axes[0][1], map->axes[0][2], map->axes[1][0],
+         map->axes[1][1], map->axes[1][2], map->axes[2][0], map->axes[2][1], map->axes[2][2],
+         map->origin[0], map->origin[1], map->origin[2]);
+  printf("%6s %10s", "mode", "f (Hz)");
+  for (int k = 0; k < 6; k++)
+    printf(" %8s", iso_dof_name(k));
+  printf(" %9s\n", "assigned");
+  for (int j = 0; j < 6; j++) {
+    printf("%6d %s", j + 1, fixed(b, sizeof b, r->freq_hz[j], 10, 4));
+    for (int k = 0; k < 6; k++)
+      printf(" %s", fixed(b, sizeof b, fabs(ked[j][k]) < 5e-5 ? 0.0 : 100.0 * ked[j][k], 8, 2));
+    printf(" %9s\n", iso_dof_name(a[j]));
+  }
+}
+
+static void print_listing(const iso_model *m, const iso_modes *r, const iso_frame_map *fm,
+                          const char *frame_name)
 {
   iso_units u = iso_model_units(m);
   const char *len = iso_units_length(u), *frc = iso_units_force(u);
@@ -167,10 +253,72 @@ static void print_listing(const iso_model *m, const iso_modes *r)
     printf(" %9s %9s\n", iso_dof_name(r->dominant_dof[j]), iso_dof_name(asg.dof[j]));
   }
   print_repeats(r, &asg);
+  if (fm)
+    print_frame_table(r, fm, frame_name);
+  body_axes ba;
+  find_body_axes(m, r, &ba);
+  print_body_axes(m, r, &ba);
   printf("\nCheck: max |K phi - lambda M phi| / scale = %.2e\n", iso_modes_residual(r));
 }
 
-static void print_json(const iso_model *m, const iso_modes *r, const iso_sanity *san)
+static void json_body_axes(const iso_model *m, const iso_modes *r, const iso_frame_map *fm,
+                           const char *frame_name)
+{
+  body_axes b;
+  find_body_axes(m, r, &b);
+  printf(", \"crank_axis\": ");
+  if (b.has_tra)
+    cli_json_array(stdout, b.crank, 3);
+  else
+    printf("null");
+  printf(", \"tra\": ");
+  if (b.has_tra) {
+    printf("{\"axis\": ");
+    cli_json_array(stdout, b.tra, 3);
+    printf(", \"angle_deg\": ");
+    cli_json_number(stdout, b.angle_deg);
+    printf(", \"roll_mode\": %d, \"roll_dof\": \"%s\", \"roll_share\": ", b.roll_mode + 1,
+           iso_dof_name(b.roll_dof));
+    cli_json_number(stdout, b.roll_share);
+    printf("}");
+  } else
+    printf("null");
+  printf(", \"elastic_centre\": ");
+  if (b.has_ec) {
+    printf("{\"exists\": %s, \"point\": ",
+           b.ec_residual <= ISO_ELASTIC_CENTRE_TOLERANCE ? "true" : "false");
+    cli_json_array(stdout, b.ec, 3);
+    printf(", \"residual\": ");
+    cli_json_number(stdout, b.ec_residual);
+    printf("}");
+  } else
+    printf("null");
+  if (!fm)
+    return;
+  double ked[6][6];
+  int a[6];
+  iso_modes_ked_frame(r, fm, ked);
+  iso_assign_modes((const double(*)[6])ked, a);
+  printf(", \"frame\": {\"kind\": \"%s\", \"axes\": [", frame_name);
+  for (int i = 0; i < 3; i++) {
+    printf(i ? ", " : "");
+    cli_json_array(stdout, fm->axes[i], 3);
+  }
+  printf("], \"origin\": ");
+  cli_json_array(stdout, fm->origin, 3);
+  printf(", \"kinetic_energy\": [");
+  for (int j = 0; j < 6; j++) {
+    printf(j ? ", " : "");
+    cli_json_array(stdout, ked[j], 6);
+  }
+  printf("], \"assignment\": [");
+  for (int j = 0; j < 6; j++)
+    printf("%s\"%s\"", j ? ", " : "", iso_dof_name(a[j]));
+  printf("]}");
+}
+
+static void print_json(const iso_model *m, const iso_modes *r, const iso_sanity *san,
+                       const iso_frame_map *fm, const char *frame_name)
 {
   assignment asg;
   assign(r, &asg);
@@ -220,6 +368,7 @@ static void print_json(const iso_model *m, const iso_modes *r, const iso_sanity 
   printf("], \"dominant_dofs_repeat\": %s", asg.repeats ? "true" : "false");
   printf(", \"residual\": ");
   cli_json_number(stdout, iso_modes_residual(r));
+  json_body_axes(m, r, fm, frame_name);
   cli_json_warnings(stdout, san);
   printf("}\n");
 }
@@ -269,7 +418,7 @@ static int write_report(const char *path, const char *dir, unsigned flags, const
 
 int cmd_modes(int argc, char **argv)
 {
-  const char *path = NULL, *out = NULL;
+  const char *path = NULL, *out = NULL, *frame_name = NULL;
   int json = 0;
   unsigned flags = ISO_OUTDIR_REPLACE;
   for (int i = 1; i < argc; i++) {
@@ -283,6 +432,14 @@ int cmd_modes(int argc, char **argv)
       if (++i == argc)
         return cli_usage_error("modes", "--out needs a value");
       out = argv[i];
+    } else if (!strcmp(argv[i], "--frame")) {
+      if (++i == argc)
+        return cli_usage_error("modes", "--frame needs a value (model, principal, tra)");
+      frame_name = argv[i];
+      if (strcmp(frame_name, "model") && strcmp(frame_name, "principal") &&
+          strcmp(frame_name, "tra"))
+        return cli_usage_error("modes", "unknown frame '%s' (model, principal, tra)",
+                               frame_name);
     } else if (argv[i][0] == '-' && argv[i][1])
       return cli_usage_error("modes", "unknown option '%s'", argv[i]);
     else if (path)
@@ -298,12 +455,24 @@ int cmd_modes(int argc, char **argv)
   iso_modes r;
   iso_sanity san;
   int rc = solve(path, iso_problem_model(p), &r);
+  iso_frame_map fmap, *fm = NULL;
+  if (rc == CLI_OK && frame_name) {
+    iso_frame f = {!strcmp(frame_name, "model")       ? ISO_FRAME_MODEL
+                   : !strcmp(frame_name, "principal") ? ISO_FRAME_PRINCIPAL
+                                                      : ISO_FRAME_TRA,
+                   {{0}}, 0, {0, 0, 0}};
+    if (iso_frame_resolve(iso_problem_model(p), &f, &fmap) != ISO_OK) {
+      fprintf(stderr, "%s:1:1: error: --frame tra needs body.crank_axis in the file\n", path);
+      rc = CLI_BAD_INPUT;
+    } else
+      fm = &fmap;
+  }
   if (rc == CLI_OK) {
     cli_warn_sanity(path, iso_problem_model(p), &r, &san);
     if (json)
-      print_json(iso_problem_model(p), &r, &san);
+      print_json(iso_problem_model(p), &r, &san, fm, frame_name);
     else
-      print_listing(iso_problem_model(p), &r);
+      print_listing(iso_problem_model(p), &r, fm, frame_name);
     if (out)
       rc = write_report(path, out, flags, p, &r);
   }

@@ -13,7 +13,7 @@ typedef struct command {
 } command;
 
 static const command commands[] = {
-    {"modes", cmd_modes, "modes FILE [--json] [--out DIR]  natural frequencies, mode shapes, KED (DIR: report.md, report.html)"},
+    {"modes", cmd_modes, "modes FILE [--json] [--frame model|principal|tra] [--out DIR]  natural frequencies, mode shapes, KED (DIR: report.md, report.html)"},
     {"check", cmd_check, "check FILE                  validate a problem file only"},
     {"frf", cmd_frf,
      "frf FILE --input x|y|z [--fmin F] [--fmax F] [--points N] [--at X,Y,Z]... [--csv|--json]\n"

@@ -401,6 +401,28 @@ iso_status iso_model_get_body_size(const iso_model *m, double size[3])
   return ISO_OK;
 }
 
+iso_status iso_model_set_crank_axis(iso_model *m, const double c[3])
+{
+  double n = sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+  if (!(isfinite(n) && fabs(n - 1.0) <= ISO_AXES_TOLERANCE))
+    return iso__model_error(m, ISO_ERANGE,
+                            "the crank axis must be a unit vector, got [%g, %g, %g] "
+                            "of length %g",
+                            c[0], c[1], c[2], n);
+  for (int a = 0; a < 3; a++)
+    m->crank[a] = c[a] / n;
+  m->has_crank = 1;
+  return ISO_OK;
+}
+
+iso_status iso_model_get_crank_axis(const iso_model *m, double c[3])
+{
+  if (!m->has_crank)
+    return ISO_ENOTFOUND;
+  memcpy(c, m->crank, sizeof m->crank);
+  return ISO_OK;
+}
+
 /* ---- matrices ------------------------------------------------------------ */
 
 void iso_model_mass_matrix(const iso_model *m, double M[6][6])

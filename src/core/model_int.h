@@ -35,6 +35,8 @@ struct iso_model {
   iso_mount *iso;       /* [cap_iso], first n_iso used */
   int has_body_size;    /* body.size given */
   double body_size[3];  /* lx, ly, lz of the body's box, centred on the CG (length) */
+  int has_crank;        /* body.crank_axis given */
+  double crank[3];      /* the crank axis, unit, model frame */
   int has_damping;
   double zeta[6];       /* by ascending mode */
   char errmsg[256];

@@ -299,10 +299,14 @@ static int read_env_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal
 static int bind_goal(iso_pctx *c, iso_goal *g, const iso_env_set *envs, const iso_model *m,
                      const ynode *at)
 {
-  if (g->kind < ISO_GOAL_GRMS)
-    return 0;
   ynode pos = {YN_SCALAR, g->env_line, g->env_col, 0, NULL, 0, 0, NULL, 0, NULL};
   ynode gpos = {YN_SCALAR, g->line, g->col, 0, NULL, 0, 0, NULL, 0, NULL};
+  if (g->frame.kind == ISO_FRAME_TRA && !m->has_crank)
+    return iso__pfail(c, &gpos, "a %s goal in the tra frame needs body.crank_axis (the "
+                                "torque direction the torque roll axis is taken from)",
+                      iso_goal_kind_name(g->kind));
+  if (g->kind < ISO_GOAL_GRMS)
+    return 0;
   if (g->kind != ISO_GOAL_TRANSMISSIBILITY) {
     const iso_environment *env = NULL;
     for (size_t k = 0; envs && k < envs->n; k++)
@@ -353,14 +357,15 @@ int iso__design_bind(iso_pctx *c, iso_design *d, const iso_env_set *envs, const 
 static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
 {
   static const char *const kinds[] = {"band",          "target",           "decoupling",
-                                      "separation",    "grms",             "peak_acceleration",
+                                      "separation",    "tra",              "grms",
+                                      "peak_acceleration",
                                       "sway",          "isolator_load",    "static_deflection",
                                       "transmissibility", NULL};
   if (iso__pexpect_map(c, n, "a goal") || iso__pcheck_keys(c, n, "a goal", kinds))
     return -1;
   if (n->n != 1)
     return iso__pfail(c, n, "a goal is a mapping with exactly one kind (band, target, "
-                            "decoupling, separation, grms, peak_acceleration, sway, "
+                            "decoupling, separation, tra, grms, peak_acceleration, sway, "
                             "isolator_load, static_deflection, transmissibility)");
   const ynode *key = n->item[0], *p = n->item[1], *e;
   memset(g, 0, sizeof *g);
@@ -374,16 +379,17 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
       g->kind = (iso_goal_kind)k;
   static const char *const band_keys[] = {"modes", "dof", "min_hz", "max_hz", "weight", "hard", NULL};
   static const char *const target_keys[] = {"mode", "hz", "tolerance", "weight", "hard", NULL};
-  static const char *const dec_keys[] = {"min_fraction", "dofs", "weight", "hard", NULL};
+  static const char *const dec_keys[] = {"min_fraction", "dofs", "frame", "weight", "hard", NULL};
   static const char *const sep_keys[] = {"min_ratio", "weight", "hard", NULL};
+  static const char *const tra_keys[] = {"min_fraction", "weight", "hard", NULL};
   static const char *const grms_keys[] = {"environment", "dof", "at", "axis", "max", "weight", "hard", NULL};
   static const char *const peak_keys[] = {"environment", "dof", "at", "axis", "max_g", "weight", "hard", NULL};
   static const char *const frac_keys[] = {"environment", "max_fraction", "weight", "hard", NULL};
   static const char *const defl_keys[] = {"environment", "dof", "max", "weight", "hard", NULL};
   static const char *const tr_keys[] = {"input", "dof", "at", "axis", "at_hz", "max", "weight", "hard", NULL};
   static const char *const *const keysets[] = {band_keys, target_keys, dec_keys,  sep_keys,
-                                               grms_keys, peak_keys,   frac_keys, frac_keys,
-                                               defl_keys, tr_keys};
+                                               tra_keys,  grms_keys,   peak_keys, frac_keys,
+                                               frac_keys, defl_keys,   tr_keys};
   char what[32];
   snprintf(what, sizeof what, "%s goal", key->text);
   if (iso__pexpect_map(c, p, what) || iso__pcheck_keys(c, p, what, keysets[g->kind]))
@@ -431,12 +437,20 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
     break;
   }
   case ISO_GOAL_DECOUPLING:
+  case ISO_GOAL_TRA:
     if (!(e = iso__prequire(c, p, what, "min_fraction")) ||
         iso__pnumber(c, e, "min_fraction", &g->min_fraction))
       return -1;
     if (!(g->min_fraction > 0 && g->min_fraction <= 1))
       return iso__pfail(c, e, "min_fraction must be in (0, 1], got %g", g->min_fraction);
+    if (g->kind == ISO_GOAL_TRA) {
+      g->frame.kind = ISO_FRAME_TRA;
+      g->dofs = 0x3f;
+      break;
+    }
     if (read_dofs(c, iso__pget(p, "dofs"), &g->dofs))
+      return -1;
+    if ((e = iso__pget(p, "frame")) && iso__frame_read(c, e, &g->frame))
       return -1;
     break;
   case ISO_GOAL_SEPARATION:

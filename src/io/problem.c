@@ -78,7 +78,7 @@ static int read_inertia(iso_pctx *c, const ynode *n, double J[3][3])
 
 static int read_body(iso_pctx *c, const ynode *body, iso_model *m)
 {
-  static const char *const keys[] = {"mass", "inertia", "cg", "size", NULL};
+  static const char *const keys[] = {"mass", "inertia", "cg", "size", "crank_axis", NULL};
   if (iso__pexpect_map(c, body, "body") || iso__pcheck_keys(c, body, "body", keys))
     return -1;
   const ynode *n;
@@ -127,6 +127,20 @@ static int read_body(iso_pctx *c, const ynode *body, iso_model *m)
     if (iso_model_set_body_size(m, size))
       return iso__pfail(c, n, "body.size: every side must be finite and > 0, got [%g, %g, %g]",
                         size[0], size[1], size[2]);
+  }
+  /* crank_axis: the torque direction, for the torque roll axis (modes) */
+  if ((n = iso__pget(body, "crank_axis"))) {
+    double c3[3];
+    if (iso__pvector(c, n, "body.crank_axis", 3, c3))
+      return -1;
+    double len = sqrt(c3[0] * c3[0] + c3[1] * c3[1] + c3[2] * c3[2]);
+    if (len == 0)
+      return iso__pfail(c, n, "body.crank_axis is the zero vector: give the crankshaft's "
+                              "direction, e.g. [0, 1, 0]");
+    if (iso_model_set_crank_axis(m, c3))
+      return iso__pfail(c, n, "body.crank_axis: a unit vector (direction cosines) is "
+                              "needed, got [%g, %g, %g] of length %g",
+                        c3[0], c3[1], c3[2], len);
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 #ifndef ISOLAYOUT_PROBLEM_INT_H
 #define ISOLAYOUT_PROBLEM_INT_H
 
+#include "isolayout/modal.h"
 #include "isolayout/problem.h"
 #include "yaml_int.h"
 
@@ -72,6 +73,10 @@ int iso__mount_keys_read(iso_pctx *c, const ynode *map, const char *what, iso_mo
  * its own rotation angles, so the default axes do not apply). */
 int iso__mount_keys_apply(iso_pctx *c, const iso_mount_keys *own, const iso_mount_keys *dflt,
                           int own_rotation, iso_model *m, size_t i);
+
+/* ---- frames (frame_read.c) ----------------------------------------------- */
+/* A `frame:` value: model | principal | tra | {axes: [...], origin: cg | [x, y, z]}. */
+int iso__frame_read(iso_pctx *c, const ynode *n, iso_frame *f);
 
 /* Where a name was given, for the uniqueness checks of isolators and
  * environments. */

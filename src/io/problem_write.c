@@ -59,6 +59,26 @@ static void vec(FILE *f, const double *v, size_t n)
   fputc(']', f);
 }
 
+/* A decoupling goal's frame in the reader's form (frame_read.c). */
+static void write_frame(FILE *f, const iso_frame *fr)
+{
+  if (fr->kind != ISO_FRAME_AXES) {
+    fputs(iso_frame_kind_name(fr->kind), f);
+    return;
+  }
+  fputs("{axes: [", f);
+  for (int i = 0; i < 3; i++) {
+    fputs(i ? ", " : "", f);
+    vec(f, fr->axes[i], 3);
+  }
+  fputs("], origin: ", f);
+  if (fr->has_origin)
+    vec(f, fr->origin, 3);
+  else
+    fputs("cg", f);
+  fputs("}", f);
+}
+
 /* The keys of a goal after its kind; an objective's measure (limit 0)
  * has no limit. */
 static void write_goal_keys(FILE *f, const iso_goal *g, int limit)
@@ -100,10 +120,18 @@ static void write_goal_keys(FILE *f, const iso_goal *g, int limit)
         }
       fprintf(f, "]");
     }
+    if (g->frame.kind != ISO_FRAME_MODEL) {
+      fprintf(f, "%sframe: ", limit || g->dofs != 0x3f ? ", " : "");
+      write_frame(f, &g->frame);
+    }
     break;
   case ISO_GOAL_SEPARATION:
     if (limit)
       fprintf(f, "min_ratio: %.17g", g->min_ratio);
+    break;
+  case ISO_GOAL_TRA:
+    if (limit)
+      fprintf(f, "min_fraction: %.17g", g->min_fraction);
     break;
   case ISO_GOAL_GRMS:
   case ISO_GOAL_PEAK_ACCELERATION:
@@ -256,6 +284,10 @@ iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d, c
   if (m->has_body_size) {
     fprintf(f, "\n  size: ");
     vec(f, m->body_size, 3);
+  }
+  if (m->has_crank) {
+    fprintf(f, "\n  crank_axis: ");
+    vec(f, m->crank, 3);
   }
   fprintf(f, "\nisolators:\n");
   for (size_t i = 0; i < m->n_iso; i++) {

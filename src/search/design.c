@@ -14,7 +14,7 @@
 #include "model_int.h"
 
 static const char *const goal_names[ISO_GOAL_KIND_COUNT] = {
-    "band", "target", "decoupling", "separation", "grms", "peak_acceleration", "sway",
+    "band", "target", "decoupling", "separation", "tra", "grms", "peak_acceleration", "sway",
     "isolator_load", "static_deflection", "transmissibility"};
 
 const char *iso_goal_kind_name(iso_goal_kind k)
@@ -45,11 +45,16 @@ const char *iso_goal_describe(const iso_goal *g, char *buf, size_t n)
              100 * g->tolerance);
     break;
   case ISO_GOAL_DECOUPLING:
-    snprintf(buf, n, "decoupling: KED share >= %g%s", g->min_fraction,
-             g->dofs == 0x3f ? " (all modes)" : " (selected DOFs)");
+    snprintf(buf, n, "decoupling: KED share >= %g%s%s%s", g->min_fraction,
+             g->dofs == 0x3f ? " (all modes)" : " (selected DOFs)",
+             g->frame.kind != ISO_FRAME_MODEL ? ", frame " : "",
+             g->frame.kind != ISO_FRAME_MODEL ? iso_frame_kind_name(g->frame.kind) : "");
     break;
   case ISO_GOAL_SEPARATION:
     snprintf(buf, n, "separation: consecutive ratio >= %g", g->min_ratio);
+    break;
+  case ISO_GOAL_TRA:
+    snprintf(buf, n, "tra: roll mode's share of rotation about the TRA >= %g", g->min_fraction);
     break;
   case ISO_GOAL_GRMS:
   case ISO_GOAL_PEAK_ACCELERATION:

@@ -42,6 +42,7 @@ struct iso_objective {
   size_t n;          /* variables */
   double *dlnf;      /* [n][6]    d ln f_j / dx_i */
   double *dked;      /* [n][6][6] d KED_jk / dx_i */
+  double *dphi;      /* [n][6][6] d phi_jk / dx_i (frame shares, frames.c) */
   double *scratch;   /* [3n] penalty, worst-item and item gradients */
   iso_evaluation ev; /* the last evaluation */
   double *last_x;    /* [n] the point ev belongs to */
@@ -131,9 +132,10 @@ iso_objective *iso_objective_new(const iso_model *base, const iso_design *d,
   o->w = iso_modal_work_new();
   o->dlnf = calloc(o->n * 6, sizeof *o->dlnf);
   o->dked = calloc(o->n * 36, sizeof *o->dked);
+  o->dphi = calloc(o->n * 36, sizeof *o->dphi);
   o->scratch = calloc(o->n * 3, sizeof *o->scratch);
   o->last_x = calloc(o->n ? o->n : 1, sizeof *o->last_x);
-  if (!o->m || !o->w || !o->dlnf || !o->dked || !o->scratch || !o->last_x) {
+  if (!o->m || !o->w || !o->dlnf || !o->dked || !o->dphi || !o->scratch || !o->last_x) {
     iso_objective_free(o);
     return NULL;
   }
@@ -150,7 +152,7 @@ iso_objective *iso_objective_new(const iso_model *base, const iso_design *d,
     }
   }
   for (size_t g = 0; g < d->n_goal; g++) {
-    if (d->goal[g].kind == ISO_GOAL_DECOUPLING)
+    if (d->goal[g].kind == ISO_GOAL_DECOUPLING || d->goal[g].kind == ISO_GOAL_TRA)
       o->need_assign = o->need_ked_grad = 1;
     if (d->goal[g].kind == ISO_GOAL_BAND && d->goal[g].dof >= 0)
       o->need_assign = 1;
@@ -166,6 +168,7 @@ void iso_objective_free(iso_objective *o)
   iso_modal_work_free(o->w);
   free(o->dlnf);
   free(o->dked);
+  free(o->dphi);
   free(o->scratch);
   free(o->last_x);
   iso__env_ws_free(o->ws);
@@ -331,6 +334,7 @@ static void mode_derivatives(iso_objective *o, const iso_modes *md)
         for (int a = 0; a < 6; a++)
           dphi[a] += c * phi[k][a];
       }
+      memcpy(o->dphi + 36 * i + 6 * j, dphi, sizeof dphi);
       for (int k = 0; k < 6; k++) {
         double mp = 0, mdp = 0;
         for (int a = 0; a < 6; a++) {
@@ -430,19 +434,51 @@ static void score_target(scorer *s, const iso_goal *g, const iso_evaluation *ev,
   r->margin = g->tolerance - fabs(f / g->hz - 1.0);
 }
 
+/* Decoupling (any frame) and tra: each selected mode's share of its
+ * assigned DOF.  In a frame other than the model's the shares are
+ * iso_modes_ked_frame()'s and the assignment is made on them; the frame
+ * is resolved on the scored layout's body (a microsecond: a 3x3 Jacobi at
+ * most), and the shares' gradient is analytic, from d phi
+ * (iso_modes_ked_frame_derivative()).  A tra goal selects the mode
+ * assigned to the roll DOF of the tra frame. */
 static void score_decoupling(scorer *s, const iso_goal *g, const iso_evaluation *ev,
                              iso_goal_result *r)
 {
   const iso_objective *o = s->o;
+  const double(*ked)[6] = (const double(*)[6])ev->modes.ked;
+  const int *assign = ev->assignment;
+  double fked[6][6];
+  int fassign[6];
+  iso_frame_map map;
+  int framed = g->frame.kind != ISO_FRAME_MODEL;
   r->value = INFINITY;
+  if (framed) {
+    if (iso_frame_resolve(o->score_m, &g->frame, &map) != ISO_OK) {
+      item(s, NAN); /* the reader refuses such frames; a last guard */
+      r->margin = -INFINITY;
+      return;
+    }
+    iso_modes_ked_frame(&ev->modes, &map, fked);
+    iso_assign_modes((const double(*)[6])fked, fassign);
+    ked = (const double(*)[6])fked;
+    assign = fassign;
+  }
   for (int j = 0; j < 6; j++) {
-    int k = ev->assignment[j];
-    if (!((g->dofs >> k) & 1u))
+    int k = assign[j];
+    if (g->kind == ISO_GOAL_TRA ? k != map.roll_dof : !((g->dofs >> k) & 1u))
       continue;
-    double share = ev->modes.ked[j][k];
+    double share = ked[j][k];
     if (s->want_grad)
-      for (size_t i = 0; i < o->n; i++)
-        s->dg[i] = -o->dked[36 * i + 6 * j + k];
+      for (size_t i = 0; i < o->n; i++) {
+        if (!framed) {
+          s->dg[i] = -o->dked[36 * i + 6 * j + k];
+          continue;
+        }
+        double dk[6][6];
+        iso_modes_ked_frame_derivative(&ev->modes, &map,
+                                       (const double(*)[6])(o->dphi + 36 * i), dk);
+        s->dg[i] = -dk[j][k];
+      }
     item(s, g->min_fraction - share);
     if (share < r->value)
       r->value = share;
@@ -585,7 +621,7 @@ static void score_env(scorer *s, const iso_goal *g, const iso_evaluation *ev, is
 typedef void (*score_fn)(scorer *, const iso_goal *, const iso_evaluation *,
                          iso_goal_result *);
 static const score_fn scorers[ISO_GOAL_KIND_COUNT] = {
-    score_band, score_target, score_decoupling, score_separation, score_env,
+    score_band, score_target, score_decoupling, score_separation, score_decoupling, score_env,
     score_env,  score_env,    score_env,        score_env,        score_env};
 
 /* Solves at x and scores every goal.  With grad, fills df/dx (objective) or,
