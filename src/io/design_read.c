@@ -302,9 +302,9 @@ static int bind_goal(iso_pctx *c, iso_goal *g, const iso_env_set *envs, const is
   ynode pos = {YN_SCALAR, g->env_line, g->env_col, 0, NULL, 0, 0, NULL, 0, NULL};
   ynode gpos = {YN_SCALAR, g->line, g->col, 0, NULL, 0, 0, NULL, 0, NULL};
   if (g->frame.kind == ISO_FRAME_TRA && !m->has_crank)
-    return iso__pfail(c, &gpos, "a %s goal in the tra frame needs body.crank_axis (the "
-                                "torque direction the torque roll axis is taken from)",
-                      iso_goal_kind_name(g->kind));
+    return iso__pfail(c, &gpos, "a %s needs body.crank_axis (the torque direction the "
+                                "torque roll axis is taken from)",
+                      g->kind == ISO_GOAL_TRA ? "tra goal" : "decoupling goal in the tra frame");
   if (g->kind < ISO_GOAL_GRMS)
     return 0;
   if (g->kind != ISO_GOAL_TRANSMISSIBILITY) {

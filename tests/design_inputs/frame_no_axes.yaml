@@ -1,0 +1,17 @@
+# decoupling frame mapping without axes
+units: in-lbf
+body:
+  mass: 35
+  inertia: [804, 1213, 1035]
+defaults:
+  stiffness: [1200, 1600, 1200]
+isolators:
+  - {name: I1, position: [5, -3.9, -5.3]}
+  - {name: I2, position: [5, -3.9, 5.3]}
+  - {name: I3, position: [-5, -3.9, 5.3]}
+  - {name: I4, position: [-5, -3.9, -5.3]}
+design:
+  variables:
+    - {name: k, set: ["*.ky"], bounds: [100, 3000]}
+  goals:
+    - decoupling: {min_fraction: 0.9, frame: {origin: cg}}

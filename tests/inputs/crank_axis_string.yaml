@@ -1,0 +1,8 @@
+# body.crank_axis string
+units: in-lbf
+body:
+  mass: 35
+  inertia: [804, 1213, 1035]
+  crank_axis: y
+isolators:
+  - {position: [0, 0, 0], stiffness: [1200, 1600, 1200]}
