@@ -134,16 +134,18 @@ if [ "$kind" = optimize ]; then
   awk '$2 == "Modes_of_the_best_layout" && n < 6 { print $4; n++ }' "$tmp/result" >"$tmp/df"
   sed -n 's/.*"variables": {\([^}]*\)}.*/\1/p' "$json" | tr ',' '\n' | sed 's/.*: *//' >"$tmp/jx"
   awk '$2 == "Variables" { print $6 }' "$tmp/result" >"$tmp/dx"
-  same() { # same WHAT JSON DOM RELTOL
-    paste "$3" "$2" | awk -v what="$1" -v tol="$4" '
+  same() { # same WHAT JSON DOM RELTOL [ABSTOL]
+    paste "$3" "$2" | awk -v what="$1" -v tol="$4" -v abstol="${5:-1e-300}" '
       { n++; a = $1 + 0; b = $2 + 0; d = a - b; if (d < 0) d = -d; m = b < 0 ? -b : b
-        if (d > tol * m + 1e-300 && !(a == 0 && b == 0)) { print what " row " n ": page " $1 ", summary.json " $2; bad = 1 } }
+        if (d > tol * m + abstol && !(a == 0 && b == 0)) { print what " row " n ": page " $1 ", summary.json " $2; bad = 1 } }
       END { if (n == 0) { print what ": no rows"; bad = 1 }; exit bad }' || fail "$1"
     [ "$(wc -l <"$2")" -eq "$(wc -l <"$3")" ] || fail "$1: $(wc -l <"$3") rows in the page, $(wc -l <"$2") in summary.json"
   }
   same "goal values" "$tmp/jv" "$tmp/dv" 5e-6
   same "goal margins" "$tmp/jm" "$tmp/dm" 5e-4
-  same "frequencies" "$tmp/jf" "$tmp/df" 5e-6
+  # the page prints frequencies with 4 decimals: half a unit of the last (5e-5 Hz) is
+  # more than 5e-6 of a frequency below 10 Hz
+  same "frequencies" "$tmp/jf" "$tmp/df" 5e-6 5.000001e-5
   same "variables" "$tmp/jx" "$tmp/dx" 5e-6
   cmp -s "$tmp/js" "$tmp/ds" || fail "goals' satisfied differ"
 fi

@@ -449,9 +449,21 @@ static void page_data(FILE *f, const iso__html_page *pg)
     json_vec3(f, size);
   else
     fputs("null", f);
-  /* Hooks for the crank axis and the torque-roll axis: not computed yet;
-   * page.js draws them when these are [point, direction] pairs. */
-  fputs(", \"crank_axis\": null, \"tra\": null", f);
+  /* The crank axis and the torque roll axis through the CG, as [point,
+   * direction] pairs page.js draws (null without a crank axis). */
+  double crank[3], tra[3];
+  if (iso_model_get_crank_axis(m, crank) == ISO_OK && iso_model_tra(m, tra, NULL) == ISO_OK) {
+    fputs(", \"crank_axis\": [", f);
+    json_vec3(f, cg);
+    fputs(", ", f);
+    json_vec3(f, crank);
+    fputs("], \"tra\": [", f);
+    json_vec3(f, cg);
+    fputs(", ", f);
+    json_vec3(f, tra);
+    fputs("]", f);
+  } else
+    fputs(", \"crank_axis\": null, \"tra\": null", f);
   data_isolators(f, m, pg->design);
   if (pg->modes) {
     int assign[6];

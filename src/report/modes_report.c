@@ -41,6 +41,7 @@ static void write_md(FILE *f, const char *path, const iso_model *m, const iso_mo
           iso_units_length(u), iso_units_force(u), iso_units_length(u));
   fprintf(f, "## Modes\n\n");
   iso__report_md_modes(f, md, assign);
+  iso__report_md_tra(f, m, md);
   fprintf(f, "## Pictures\n\n![layout](layout.svg)\n\n");
 }
 

@@ -182,6 +182,50 @@ void iso_optimize_summary_json(FILE *f, const iso_design *d, const iso_optimize_
   fprintf(f, "}\n");
 }
 
+void iso__report_md_tra(FILE *f, const iso_model *m, const iso_modes *md)
+{
+  double c[3], t[3], ang, ked[6][6], cg[3], e[3], res;
+  iso_frame fr = {ISO_FRAME_TRA, {{0}}, 0, {0, 0, 0}};
+  iso_frame_map map;
+  int a[6], roll = -1;
+  if (iso_model_get_crank_axis(m, c) != ISO_OK || iso_model_tra(m, t, &ang) != ISO_OK ||
+      iso_frame_resolve(m, &fr, &map) != ISO_OK)
+    return;
+  iso_modes_ked_frame(md, &map, ked);
+  iso_assign_modes((const double(*)[6])ked, a);
+  for (int j = 0; j < 6; j++)
+    roll = a[j] == map.roll_dof ? j : roll;
+  fprintf(f, "### Torque roll axis\n\n");
+  fprintf(f, "Crank axis [%.6f, %.6f, %.6f]; torque roll axis (along J^-1 e_crank) "
+             "[%.6f, %.6f, %.6f], %.3f deg from it.  ",
+          c[0], c[1], c[2], t[0], t[1], t[2], ang);
+  fprintf(f, "Roll mode: mode %d at %.4f Hz, %.2f %% of its kinetic energy in rotation about "
+             "the TRA (the tra frame's %s).\n\n",
+          roll + 1, md->freq_hz[roll], 100 * ked[roll][map.roll_dof],
+          iso_dof_name(map.roll_dof));
+  fprintf(f, "KED in the tra frame (origin the CG; its %s axis is the TRA):\n\n",
+          iso_dof_name(map.roll_dof - 3));
+  fprintf(f, "| mode | f (Hz) | assigned DOF | KED x | y | z | rx | ry | rz |\n");
+  fprintf(f, "|---:|---:|:---:|---:|---:|---:|---:|---:|---:|\n");
+  for (int j = 0; j < 6; j++) {
+    fprintf(f, "| %d | %.4f | %s |", j + 1, md->freq_hz[j], iso_dof_name(a[j]));
+    for (int k = 0; k < 6; k++)
+      fprintf(f, " %.1f%s |", fabs(ked[j][k]) < 5e-4 ? 0.0 : 100 * ked[j][k],
+              k == a[j] ? " *" : "");
+    fprintf(f, "\n");
+  }
+  iso_model_get_cg(m, cg);
+  const char *len = iso_units_length(iso_model_units(m));
+  if (iso_elastic_centre(md->stiffness, cg, e, &res) != ISO_OK)
+    fprintf(f, "\nElastic centre: none (the translational stiffness is singular).\n\n");
+  else if (res <= ISO_ELASTIC_CENTRE_TOLERANCE)
+    fprintf(f, "\nElastic centre: (%.6g, %.6g, %.6g) %s.\n\n", e[0], e[1], e[2], len);
+  else
+    fprintf(f, "\nElastic centre: none (no point decouples translation from rotation; the "
+               "least-squares point (%.6g, %.6g, %.6g) %s leaves %.3g of the coupling).\n\n",
+            e[0], e[1], e[2], len, res);
+}
+
 void iso__report_md_modes(FILE *f, const iso_modes *md, const int assign[6])
 {
   fprintf(f, "| mode | f (Hz) | assigned DOF | KED x | y | z | rx | ry | rz |\n");
@@ -272,6 +316,7 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
     md_robust(f, m, d, r, ver);
   fprintf(f, "## Modes of the best layout\n\n");
   iso__report_md_modes(f, &r->best.modes, r->best.assignment);
+  iso__report_md_tra(f, m, &r->best.modes);
   fprintf(f, "## Convergence\n\n");
   size_t first_sat = 0;
   for (size_t e = 0; e < r->history_length; e++)

@@ -172,11 +172,13 @@
       scene.add(label(m.name, [m.position[0], m.position[1], m.position[2] + 0.05 * size]));
     });
   }
-  function axisLine(pair, color) { /* [point, direction]: the crank axis, the TRA */
+  function axisLine(pair, color, name, end) { /* [point, direction]: the crank axis, the TRA; its label at end +1 or -1 */
     if (!pair) return;
     var p = pair[0], d = pair[1], n = Math.hypot(d[0], d[1], d[2]) || 1, h = size / n;
     var geo = new THREE.BufferGeometry().setFromPoints([v3([p[0] - h * d[0], p[1] - h * d[1], p[2] - h * d[2]]), v3([p[0] + h * d[0], p[1] + h * d[1], p[2] + h * d[2]])]);
     scene.add(new THREE.Line(geo, new THREE.LineDashedMaterial({ color: color, dashSize: 0.03 * size, gapSize: 0.02 * size })).computeLineDistances());
+    var e = 1.05 * end * h;
+    scene.add(label(name, [p[0] + e * d[0], p[1] + e * d[1], p[2] + e * d[2]]));
   }
   function buildScene() {
     var host = el('scene');
@@ -207,8 +209,8 @@
     scene.add(label('CG', [cg[0] + 0.03 * size, cg[1], cg[2]]));
     (data.bounds || []).forEach(function (b) { scene.add(boxMesh(b.lo, b.hi, 0xe6a117, 0.18)); });
     buildSprings();
-    axisLine(data.crank_axis, 0x7f3fbf);
-    axisLine(data.tra, 0x3f7f3f);
+    axisLine(data.crank_axis, 0x7f3fbf, 'crank axis', 1);
+    axisLine(data.tra, 0x3f7f3f, 'TRA', -1);
     var axes = new THREE.AxesHelper(0.25 * size);
     axes.position.set(box.lo[0] - 0.15 * size, box.lo[1] - 0.15 * size, box.lo[2] - 0.15 * size);
     scene.add(axes);

@@ -29,6 +29,10 @@ void iso__html_text(FILE *f, const char *s);
 /* The modes tables of report.md: frequency, assigned DOF and KED shares;
  * mode shapes; effective modal masses (optimize_report.c). */
 void iso__report_md_modes(FILE *f, const iso_modes *md, const int assign[6]);
+/* With a crank axis: the torque roll axis, the roll mode's share of
+ * rotation about it, the KED table in the tra frame and the elastic
+ * centre (optimize_report.c); nothing without one. */
+void iso__report_md_tra(FILE *f, const iso_model *m, const iso_modes *md);
 
 /* report.html (html_page.c): markdown is the report's text exactly as
  * written to report.md; the page shows it as HTML beside a 3D view of

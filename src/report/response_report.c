@@ -89,6 +89,7 @@ iso_status iso_response_report_write(iso_outdir *od, const iso_response_report *
   iso_assign_modes(in->modes->ked, assign);
   fprintf(f, "## Modes\n\n");
   iso__report_md_modes(f, in->modes, assign);
+  iso__report_md_tra(f, m, in->modes);
   if (fclose(f) != 0)
     goto done;
   if ((st = iso__report_text_write(od, "report.md", md, md_len)) != ISO_OK)
