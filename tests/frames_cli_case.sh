@@ -55,7 +55,7 @@ case $case_name in
   modes_elastic_centre_seed)
     run modes "$src/problems/seed_example1.yaml" --json
     [ $rc -eq 0 ] || fail "exit $rc"
-    has '"crank_axis": null, "tra": null' "$out"
+    grep -q '"crank_axis"\|"tra"' "$out" && fail "crank_axis or tra without a crank axis"
     has '"elastic_centre": {"exists": true, "point": \[0, -3.9100000000000001, 0\]' "$out"
     run modes "$src/problems/seed_example1.yaml"
     has '^Elastic centre: (0, -3.91, 0) in' "$out"

@@ -266,14 +266,11 @@ static void json_body_axes(const iso_model *m, const iso_modes *r, const iso_fra
 {
   body_axes b;
   find_body_axes(m, r, &b);
-  printf(", \"crank_axis\": ");
-  if (b.has_tra)
-    cli_json_array(stdout, b.crank, 3);
-  else
-    printf("null");
-  printf(", \"tra\": ");
+  /* Keys left out rather than null: null is the writer's NaN. */
   if (b.has_tra) {
-    printf("{\"axis\": ");
+    printf(", \"crank_axis\": ");
+    cli_json_array(stdout, b.crank, 3);
+    printf(", \"tra\": {\"axis\": ");
     cli_json_array(stdout, b.tra, 3);
     printf(", \"angle_deg\": ");
     cli_json_number(stdout, b.angle_deg);
@@ -281,8 +278,7 @@ static void json_body_axes(const iso_model *m, const iso_modes *r, const iso_fra
            iso_dof_name(b.roll_dof));
     cli_json_number(stdout, b.roll_share);
     printf("}");
-  } else
-    printf("null");
+  }
   printf(", \"elastic_centre\": ");
   if (b.has_ec) {
     printf("{\"exists\": %s, \"point\": ",
@@ -292,7 +288,7 @@ static void json_body_axes(const iso_model *m, const iso_modes *r, const iso_fra
     cli_json_number(stdout, b.ec_residual);
     printf("}");
   } else
-    printf("null");
+    printf("{\"exists\": false}");
   if (!fm)
     return;
   double ked[6][6];
