@@ -77,6 +77,7 @@ add_library(isolayout
   src/util/status.c
   src/util/version.c
   src/util/outdir.c
+  src/util/files.c
   src/util/sort.c
   src/util/text.c
   src/util/wilson.c

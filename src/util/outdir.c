@@ -82,24 +82,6 @@ struct iso_outfile {
 
 /* ---- small helpers ---------------------------------------------------------- */
 
-int iso__write_all(int fd, const void *data, size_t n)
-{
-  const char *p = data;
-  while (n > 0) {
-    ssize_t w = write(fd, p, n);
-    if (w < 0 && errno == EINTR)
-      continue;
-    if (w <= 0) {
-      if (w == 0)
-        errno = EIO;
-      return -1;
-    }
-    p += w;
-    n -= (size_t)w;
-  }
-  return 0;
-}
-
 static iso_status set_msg(iso_outdir *od, iso_status st, const char *fmt, ...) ISO_PRINTF(3, 4);
 static iso_status set_msg(iso_outdir *od, iso_status st, const char *fmt, ...)
 {
@@ -157,133 +139,6 @@ static int name_ok(const char *name)
     if (name[k] == '/' || (unsigned char)name[k] < 0x20 || name[k] == 0x7f)
       return 0;
   return 1;
-}
-
-/* ".<name>.<pid>.<n>.tmp": a temporary file of ours (perhaps a killed
- * run's). */
-static int is_temp_name(const char *s)
-{
-  size_t n = strlen(s);
-  if (n < 8 || s[0] != '.' || strcmp(s + n - 4, ".tmp") != 0)
-    return 0;
-  /* the two numbers before ".tmp" */
-  size_t k = n - 4;
-  for (int part = 0; part < 2; part++) {
-    size_t end = k;
-    while (k > 0 && s[k - 1] >= '0' && s[k - 1] <= '9')
-      k--;
-    if (k == end || k == 0 || s[k - 1] != '.')
-      return 0;
-    k--;
-  }
-  return k > 1;
-}
-
-/* The process that made a temporary file (its pid is the name's first
- * number) is running. */
-static int temp_owner_alive(const char *s)
-{
-  size_t n = strlen(s), k = n - 4; /* before ".tmp" */
-  while (k > 0 && s[k - 1] != '.')
-    k--; /* the counter */
-  size_t end = k - 1, b = end;
-  while (b > 0 && s[b - 1] != '.')
-    b--; /* the pid */
-  long pid = 0;
-  for (size_t i = b; i < end; i++)
-    pid = pid * 10 + (s[i] - '0');
-  if (pid <= 0 || pid > 4194304)
-    return 0;
-  return kill((pid_t)pid, 0) == 0 || errno == EPERM;
-}
-
-/* Creates a fresh temporary file for name in dfd: OUT: tmp[cap]. */
-static int open_temp(int dfd, const char *name, char *tmp, size_t cap)
-{
-  for (int tries = 0; tries < 100; tries++) {
-    /* One counter for the process: names differ across threads and
-     * directories, and taking it needs no lock (claim() holds od->mu). */
-    static atomic_ulong seq;
-    unsigned long n = atomic_fetch_add(&seq, 1) + 1;
-    snprintf(tmp, cap, ".%s.%ld.%lu.tmp", name, (long)getpid(), n);
-    int fd = openat(dfd, tmp, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
-    if (fd >= 0 || errno != EEXIST)
-      return fd;
-  }
-  errno = EEXIST;
-  return -1;
-}
-
-/* The temporary-file-and-rename write of data as name in dfd. */
-static int replace_at(int dfd, const char *name, const void *data, size_t len)
-{
-  char tmp[ISO_OUTDIR_NAME_MAX + 64];
-  int fd = open_temp(dfd, name, tmp, sizeof tmp);
-  if (fd < 0)
-    return -1;
-  int bad = iso__write_all(fd, data, len) != 0 || fdatasync(fd) != 0;
-  int err = errno;
-  if (close(fd) != 0 && !bad) {
-    bad = 1;
-    err = errno;
-  }
-  if (!bad && renameat(dfd, tmp, dfd, name) != 0) {
-    bad = 1;
-    err = errno;
-  }
-  if (bad) {
-    unlinkat(dfd, tmp, 0);
-    errno = err;
-    return -1;
-  }
-  return 0;
-}
-
-iso_status iso__file_replace(const char *path, const void *data, size_t len)
-{
-  if (!path || !*path || (!data && len))
-    return ISO_EINVAL;
-  const char *slash = strrchr(path, '/');
-  const char *base = slash ? slash + 1 : path;
-  if (strlen(base) > ISO_OUTDIR_NAME_MAX || !*base || !strcmp(base, ".") || !strcmp(base, ".."))
-    return ISO_EINVAL;
-  char *dir = NULL;
-  if (slash) {
-    size_t n = slash == path ? 1 : (size_t)(slash - path);
-    dir = strndup(path, n);
-    if (!dir)
-      return ISO_ENOMEM;
-  }
-  int dfd = open(dir ? dir : ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  free(dir);
-  if (dfd < 0)
-    return ISO_EIO;
-  int rc = replace_at(dfd, base, data, len);
-  int err = errno;
-  close(dfd);
-  errno = err;
-  return rc == 0 ? ISO_OK : ISO_EIO;
-}
-
-/* mkdir -p; 1 when the last component was made now, 0 when it was there,
- * -1 with errno. */
-static int make_dirs(const char *dir)
-{
-  char buf[ISO_OUTDIR_PATH_MAX + 1];
-  snprintf(buf, sizeof buf, "%s", dir);
-  size_t n = strlen(buf);
-  while (n > 1 && buf[n - 1] == '/')
-    buf[--n] = '\0';
-  for (char *p = buf + 1; *p; p++)
-    if (*p == '/') {
-      *p = '\0';
-      if (mkdir(buf, 0777) != 0 && errno != EEXIST)
-        return -1;
-      *p = '/';
-    }
-  if (mkdir(buf, 0777) == 0)
-    return 1;
-  return errno == EEXIST ? 0 : -1;
 }
 
 /* ---- the manifest ------------------------------------------------------------ */
@@ -366,7 +221,7 @@ static int write_manifest(iso_outdir *od, int only_now)
     for (size_t k = 0; k < od->old.n; k++)
       if (!list_has(&od->now, od->old.v[k]))
         len += (size_t)sprintf(buf + len, "%s\n", od->old.v[k]);
-  int rc = replace_at(od->dfd, MANIFEST_NAME, buf, len);
+  int rc = iso__replace_at(od->dfd, MANIFEST_NAME, buf, len);
   int err = errno;
   free(buf);
   errno = err;
@@ -446,10 +301,10 @@ static iso_status scan(iso_outdir *od, size_t *n_foreign, char *shown, size_t sh
     if (!strcmp(s, ".") || !strcmp(s, "..") || !strcmp(s, LOCK_NAME) ||
         !strcmp(s, MANIFEST_NAME) || list_has(&od->old, s))
       continue;
-    if (is_temp_name(s)) {
+    if (iso__is_temp_name(s)) {
       /* A killed run's goes; a live process's stays (one that lost its
        * lock when DIR/.lock was removed under it is still writing). */
-      if (!temp_owner_alive(s))
+      if (!iso__temp_owner_alive(s))
         unlinkat(od->dfd, s, 0);
       continue;
     }
@@ -526,7 +381,7 @@ iso_status iso_outdir_open(const char *path, unsigned flags, iso_outdir **out, c
   od->flags = flags;
   snprintf(od->path, sizeof od->path, "%s", path);
   iso_status st = ISO_OK;
-  int made = make_dirs(path);
+  int made = iso__make_dirs(path);
   if (made < 0)
     st = set_msg(od, ISO_EIO, "cannot create %s: %s", path, strerror(errno));
   od->created = made == 1;
@@ -700,7 +555,7 @@ iso_status iso_outdir_write(iso_outdir *od, const char *name, const void *data, 
   iso_status st = claim(od, name);
   if (st != ISO_OK)
     return st;
-  if (replace_at(od->dfd, name, data, len) != 0)
+  if (iso__replace_at(od->dfd, name, data, len) != 0)
     return set_msg(od, ISO_EIO, "cannot write %s/%s: %s", od->path, name, reason(errno));
   od->wrote = 1;
   return ISO_OK;
@@ -718,7 +573,7 @@ iso_status iso_outdir_begin(iso_outdir *od, const char *name, iso_outfile **out)
     return ISO_ENOMEM;
   of->od = od;
   snprintf(of->name, sizeof of->name, "%s", name);
-  int fd = open_temp(od->dfd, name, of->tmp, sizeof of->tmp);
+  int fd = iso__open_temp(od->dfd, name, of->tmp, sizeof of->tmp);
   if (fd < 0) {
     free(of);
     return set_msg(od, ISO_EIO, "cannot write %s/%s: %s", od->path, name, reason(errno));

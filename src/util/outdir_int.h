@@ -20,4 +20,19 @@ iso_status iso__file_replace(const char *path, const void *data, size_t len);
  * zero-length write). */
 int iso__write_all(int fd, const void *data, size_t n);
 
+/* ".<name>.<pid>.<n>.tmp": a temporary file of ours (perhaps a killed
+ * run's), and whether the process that made it (its pid is the name's
+ * first number) is running. */
+int iso__is_temp_name(const char *s);
+int iso__temp_owner_alive(const char *s);
+/* Creates a fresh temporary file for name in dfd: its descriptor and the
+ * name in tmp[cap], or -1 with errno. */
+int iso__open_temp(int dfd, const char *name, char *tmp, size_t cap);
+/* The temporary-file-and-rename write of data as name in dfd: 0, or -1
+ * with errno (no temporary file left). */
+int iso__replace_at(int dfd, const char *name, const void *data, size_t len);
+/* mkdir -p; 1 when the last component was made now, 0 when it was there,
+ * -1 with errno. */
+int iso__make_dirs(const char *dir);
+
 #endif
