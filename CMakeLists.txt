@@ -89,6 +89,8 @@ add_library(isolayout
   src/core/transient.c
   src/core/environment.c
   src/search/design.c
+  src/search/design_parts.c
+  src/search/discrete.c
   src/search/objective.c
   src/search/optimize.c
   src/search/robust.c
@@ -98,6 +100,7 @@ add_library(isolayout
   src/io/mount_read.c
   src/io/environment_read.c
   src/io/design_read.c
+  src/io/part_read.c
   src/io/problem_write.c
   src/sweep/sweep.c
   src/sweep/sweep_read.c

@@ -3,8 +3,8 @@
  * settings (problem file key `design:`; format in docs/problem-format.md).
  *
  * A variable is one scalar x_i in [lo, hi] that drives one or more
- * isolator fields: field = sign * x_i (sign -1 for a set entry written
- * with a leading '-').  A goal scores the modal solution (objective.h).
+ * isolator fields: field = factor * x_i (factor c for a set entry written
+ * c*FIELD, -1 for one written with a leading '-', else 1).  A goal scores the modal solution (objective.h).
  *
  * Ownership: a design belongs to the problem it was read with
  * (iso_problem_design()); the pointers returned here stay valid as long as
@@ -27,7 +27,7 @@ extern "C" {
 typedef struct iso_link {
   size_t isolator; /* index in the model */
   iso_field field;
-  double sign;     /* +1 or -1 */
+  double factor;   /* field = factor * x, finite and != 0 (c*FIELD; -FIELD is -1) */
 } iso_link;
 
 typedef struct iso_variable {
@@ -37,6 +37,18 @@ typedef struct iso_variable {
   double lo, hi;   /* bounds, lo < hi */
   double start;    /* in [lo, hi] */
 } iso_variable;
+
+/* A discrete variable (docs/optimizer.md "Parts"): one part among parts
+ * for every isolator of its set.  The parts are indices into the design's
+ * catalog (iso_design_part()); a choice is an index into parts. */
+typedef struct iso_discrete {
+  const char *name;
+  size_t n_parts;
+  const size_t *parts;     /* [n_parts] */
+  size_t n_isolators;
+  const size_t *isolators; /* [n_isolators] indices in the model */
+  size_t start;            /* the file's choice, < n_parts */
+} iso_discrete;
 
 typedef enum iso_goal_kind {
   ISO_GOAL_BAND = 0,   /* frequencies of modes inside [min_hz, max_hz] */
@@ -86,6 +98,8 @@ typedef struct iso_optimizer_settings {
   unsigned long seed;       /* default 1; also shifts auto's low-discrepancy sample */
   double margin;            /* auto aims every goal item at g <= -margin (default
                                1e-3), so that a satisfied answer is inside its goals */
+  size_t max_combinations;  /* parts: every combination is searched when there
+                               are at most this many (default 256; 0 = 256) */
 } iso_optimizer_settings;
 
 /* What "best" means among the layouts that meet every goal (`objective:`
@@ -159,7 +173,22 @@ ISO_API const char *iso_goal_kind_name(iso_goal_kind k);
  * shows. */
 ISO_API const char *iso_goal_describe(const iso_goal *g, char *buf, size_t n);
 
-/* Sets every linked field of m to sign * x[i]. */
+/* ---- parts ---------------------------------------------------------------
+ * The discrete variables and the catalog they choose from. */
+ISO_API size_t iso_design_discrete_count(const iso_design *d);
+ISO_API const iso_discrete *iso_design_discrete(const iso_design *d, size_t i);
+ISO_API size_t iso_design_part_count(const iso_design *d);
+ISO_API const iso_part *iso_design_part(const iso_design *d, size_t i);
+/* Makes every isolator of discrete variable k the part
+ * parts[choice[k]] (choice NULL: the starts).  ISO_EINVAL for a choice out
+ * of range. */
+ISO_API iso_status iso_design_apply_parts(const iso_design *d, const size_t *choice,
+                                          iso_model *m);
+/* The number of combinations of parts (the product of the variables' part
+ * counts; SIZE_MAX when it overflows; 1 without discrete variables). */
+ISO_API size_t iso_design_combinations(const iso_design *d);
+
+/* Sets every linked field of m to factor * x[i]. */
 ISO_API iso_status iso_design_apply(const iso_design *d, const double *x, iso_model *m);
 
 #ifdef __cplusplus

@@ -196,6 +196,38 @@ ISO_API void iso_model_static_stiffness_matrix(const iso_model *m, double K[6][6
 /* The hysteretic matrix sum_i eta_i K_i (K_i isolator i's share of K). */
 ISO_API void iso_model_loss_matrix(const iso_model *m, double K[6][6]);
 
+/* ---- parts (a catalog's mounts; docs/problem-format.md "Catalog") ---------
+ * A part is a mount one can buy: the fields it lists are set together on
+ * every isolator that is that part, and the isolator remembers the part's
+ * name (best.yaml writes `part:` back rather than the fields). */
+#define ISO_PART_NAME_MAX 64 /* a part's name is shorter than this */
+enum {
+  ISO_PART_STIFFNESS = 1u << 0,        /* stiffness[3] */
+  ISO_PART_RATED_LOAD = 1u << 1,       /* rated_load */
+  ISO_PART_SWAY_SPACE = 1u << 2,       /* sway_space */
+  ISO_PART_STATIC_STIFFNESS = 1u << 3, /* static_stiffness[3] */
+  ISO_PART_DYNAMIC_FACTOR = 1u << 4,   /* dynamic_factor */
+  ISO_PART_LOSS_FACTOR = 1u << 5       /* loss_factor */
+};
+
+typedef struct iso_part {
+  const char *name;        /* unique in its catalog, shorter than ISO_PART_NAME_MAX */
+  unsigned fields;         /* ISO_PART_* bits: what the part sets */
+  double stiffness[3];     /* along local axes (force/length), >= 0 */
+  double rated_load;       /* force; 0 = no limit */
+  double sway_space;       /* length; 0 = no limit */
+  double static_stiffness[3]; /* >= 0 */
+  double dynamic_factor;   /* >= 1 */
+  double loss_factor;      /* >= 0 */
+} iso_part;
+
+/* Makes isolator i part p: sets every field p lists (the others stay) and
+ * records its name.  ISO_ENOTFOUND, ISO_ERANGE (a value out of its range,
+ * or a name too long; nothing changed). */
+ISO_API iso_status iso_model_apply_part(iso_model *m, size_t i, const iso_part *p);
+/* The name of the part isolator i is, "" when none. */
+ISO_API const char *iso_model_isolator_part(const iso_model *m, size_t i);
+
 /* ---- damping ------------------------------------------------------------- */
 /* Modal damping ratios, one per mode in ascending frequency, in [0, 1). */
 ISO_API iso_status iso_model_set_damping(iso_model *m, const double zeta[6]);

@@ -90,9 +90,29 @@ typedef struct iso_optimize_result {
   /* with a robust section (iso_design_robust()): */
   int has_robust;
   iso_robust_result robust;  /* the yield at x on the search's own samples */
+  /* with discrete variables (iso_design_discrete(); docs/optimizer.md "Parts"): */
+  size_t n_discrete;
+  size_t *choice;            /* [n_discrete] the chosen part of each: an index into
+                                its parts (iso_design_apply_parts() makes the layout) */
+  size_t combinations;       /* of parts (SIZE_MAX: more than a size_t counts) */
+  size_t combinations_searched; /* continuous searches run, one per combination */
+  size_t evaluations_per_combination; /* the budget of each of them */
+  int relaxed;               /* 1: relaxed search, nearest parts, neighbourhood;
+                                0: every combination */
+  size_t relaxed_evaluations; /* evaluations of the relaxed search */
 } iso_optimize_result;
 
-/* Runs the search.  OUT: *res (free with iso_optimize_result_free()).
+/* Runs the search; with discrete variables, the mixed search of parts
+ * (docs/optimizer.md "Parts"): every combination of parts when there are
+ * at most settings.max_combinations, each with the continuous search on
+ * an equal share of max_evaluations (and of max_seconds); otherwise a
+ * relaxed continuous search on half the budget (each part variable a
+ * continuous index interpolating its parts' fields), its nearest parts,
+ * then a neighbourhood search (one part up or down in each variable, the
+ * best move taken while one improves) sharing the other half.  The best
+ * of those by the one rule of "best" wins; res->x is its continuous
+ * point, res->choice its parts.
+ * OUT: *res (free with iso_optimize_result_free()).
  * Returns ISO_OK when a search ran (see res->outcome), ISO_EINVAL for an
  * unknown algorithm, ISO_ENOMEM. */
 ISO_API iso_status iso_optimize(const iso_model *base, const iso_design *d,

@@ -205,7 +205,12 @@ int cmd_optimize(int argc, char **argv)
   /* The answer's yield on an independent sample (docs/optimizer.md). */
   iso_robust_result ver, *verp = NULL;
   if (iso_design_robust(d)->enabled) {
-    st = iso_robust_verify(iso_problem_model(p), d, iso_design_robust(d), r.x, &ver);
+    /* with parts, at the chosen ones */
+    iso_model *chosen = r.choice ? iso_model_clone(iso_problem_model(p)) : NULL;
+    st = r.choice && (!chosen || iso_design_apply_parts(d, r.choice, chosen)) ? ISO_ENOMEM
+         : iso_robust_verify(chosen ? chosen : iso_problem_model(p), d, iso_design_robust(d),
+                             r.x, &ver);
+    iso_model_free(chosen);
     if (st) {
       cli_release_stop(&saved);
       fprintf(stderr, "isolayout optimize: error: the yield check: %s\n", iso_strerror(st));
@@ -237,6 +242,10 @@ int cmd_optimize(int argc, char **argv)
     printf("\nvariables:");
     for (size_t i = 0; i < r.n; i++)
       printf(" %s=%.6g", iso_design_variable(d, i)->name, r.x[i]);
+    for (size_t k = 0; k < r.n_discrete; k++) {
+      const iso_discrete *v = iso_design_discrete(d, k);
+      printf(" %s=%s", v->name, iso_design_part(d, v->parts[r.choice[k]])->name);
+    }
     if (verp)
       printf("\nyield %.2f %% of %zu independent draws (95 %% interval %.2f %% - %.2f %%); "
              "%.2f %% of the search's %zu samples",

@@ -255,6 +255,7 @@ iso_status iso_model_add_isolator(iso_model *m, const iso_isolator *iso)
   memset(mt->axes, 0, sizeof mt->axes);
   memset(mt->ks, 0, sizeof mt->ks);
   mt->dyn_factor = mt->loss = 0;
+  mt->part[0] = '\0';
   iso__mount_refresh(mt);
   m->n_iso++;
   return ISO_OK;

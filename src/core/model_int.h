@@ -22,6 +22,7 @@ typedef struct iso_mount {
   double loss;     /* hysteretic loss factor eta, >= 0 */
   double rated_load; /* force units; 0 = no limit */
   double sway_space; /* length; 0 = no limit */
+  char part[ISO_PART_NAME_MAX]; /* the catalog part it is, "" = none */
 } iso_mount;
 
 struct iso_model {

@@ -179,3 +179,61 @@ void iso_model_loss_matrix(const iso_model *m, double K[6][6])
     iso__add_mount_stiffness(kb, r, K);
   }
 }
+
+/* ---- parts ---------------------------------------------------------------- */
+
+static int part_values_ok(const iso_part *p)
+{
+  for (int l = 0; l < 3; l++) {
+    if ((p->fields & ISO_PART_STIFFNESS) && !(p->stiffness[l] >= 0 && p->stiffness[l] <= DBL_MAX))
+      return 0;
+    if ((p->fields & ISO_PART_STATIC_STIFFNESS) &&
+        !(p->static_stiffness[l] >= 0 && p->static_stiffness[l] <= DBL_MAX))
+      return 0;
+  }
+  if ((p->fields & ISO_PART_RATED_LOAD) && !(p->rated_load >= 0 && p->rated_load <= DBL_MAX))
+    return 0;
+  if ((p->fields & ISO_PART_SWAY_SPACE) && !(p->sway_space >= 0 && p->sway_space <= DBL_MAX))
+    return 0;
+  if ((p->fields & ISO_PART_DYNAMIC_FACTOR) &&
+      !(p->dynamic_factor >= 1 && p->dynamic_factor <= DBL_MAX))
+    return 0;
+  if ((p->fields & ISO_PART_LOSS_FACTOR) && !(p->loss_factor >= 0 && p->loss_factor <= DBL_MAX))
+    return 0;
+  return !((p->fields & ISO_PART_STATIC_STIFFNESS) && (p->fields & ISO_PART_DYNAMIC_FACTOR));
+}
+
+iso_status iso_model_apply_part(iso_model *m, size_t i, const iso_part *p)
+{
+  if (i >= m->n_iso)
+    return iso__model_error(m, ISO_ENOTFOUND, "no isolator %zu", i + 1);
+  if (!p || !p->name || strlen(p->name) >= ISO_PART_NAME_MAX || !part_values_ok(p))
+    return iso__model_error(m, ISO_ERANGE, "part '%s' has a value out of range",
+                            p && p->name ? p->name : "?");
+  iso_mount *mt = &m->iso[i];
+  if (p->fields & ISO_PART_STIFFNESS)
+    memcpy(mt->k, p->stiffness, sizeof mt->k);
+  if (p->fields & ISO_PART_RATED_LOAD)
+    mt->rated_load = p->rated_load;
+  if (p->fields & ISO_PART_SWAY_SPACE)
+    mt->sway_space = p->sway_space;
+  if (p->fields & ISO_PART_STATIC_STIFFNESS) {
+    memcpy(mt->ks, p->static_stiffness, sizeof mt->ks);
+    mt->has_ks = 1;
+    mt->dyn_factor = 0;
+  }
+  if (p->fields & ISO_PART_DYNAMIC_FACTOR) {
+    mt->has_ks = 0;
+    mt->dyn_factor = p->dynamic_factor;
+  }
+  if (p->fields & ISO_PART_LOSS_FACTOR)
+    mt->loss = p->loss_factor;
+  strcpy(mt->part, p->name);
+  iso__mount_refresh(mt);
+  return ISO_OK;
+}
+
+const char *iso_model_isolator_part(const iso_model *m, size_t i)
+{
+  return i < m->n_iso ? m->iso[i].part : "";
+}

@@ -4,7 +4,8 @@
  * every error:
  *
  *   design:
- *     variables: [{name, set: [I1.x, -I4.x, "*.ky"], bounds: [lo, hi], start}]
+ *     variables: [{name, set: [I1.x, -I4.x, "*.ky", 0.55*I1.kx], bounds: [lo, hi], start},
+ *                 {name, parts: [P1, P2], set: [I1, I2], start: P1}]
  *     goals: [{band: {...}}, {target: {...}}, {decoupling: {...}}, {separation: {...}},
  *             environment goals]
  *     optimizer: {algorithm, local_algorithm, max_evaluations, max_seconds, seed}
@@ -29,7 +30,7 @@ typedef struct claim_map {
 } claim_map;
 
 static int add_link(iso_pctx *c, const ynode *at, iso_var_int *v, size_t vi, claim_map *cl,
-                    size_t iso, iso_field f, double sign, const iso_model *m)
+                    size_t iso, iso_field f, double factor, const iso_model *m)
 {
   size_t slot = iso * ISO_FIELD_COUNT + (size_t)f;
   if (cl->owner[slot] == vi + 1)
@@ -59,8 +60,30 @@ static int add_link(iso_pctx *c, const ynode *at, iso_var_int *v, size_t vi, cla
     v->set_text = t;
     v->cap_links = cap;
   }
-  v->links[v->n_links] = (iso_link){iso, f, sign};
+  v->links[v->n_links] = (iso_link){iso, f, factor};
   v->set_text[v->n_links++] = NULL;
+  return 0;
+}
+
+/* The factor of a set entry: c*FIELD (c a number, finite and not 0),
+ * -FIELD (-1) or FIELD (1).  OUT: *factor, *rest the FIELD part. */
+static int set_factor(iso_pctx *c, const ynode *e, const char *s, double *factor,
+                      const char **rest)
+{
+  *factor = 1;
+  *rest = s;
+  char *end;
+  double v = strtod(s, &end);
+  if (end != s && *end == '*') {
+    if (!isfinite(v) || v == 0)
+      return iso__pfail(c, e, "the factor of set entry '%s' must be a finite number other "
+                              "than 0, got %g", s, v);
+    *factor = v;
+    *rest = end + 1;
+  } else if (*s == '-') {
+    *factor = -1;
+    *rest = s + 1;
+  }
   return 0;
 }
 
@@ -72,10 +95,8 @@ static int read_set_entry(iso_pctx *c, const ynode *e, iso_var_int *v, size_t vi
     return -1;
   double sign = 1;
   const char *p = s;
-  if (*p == '-') {
-    sign = -1;
-    p++;
-  }
+  if (set_factor(c, e, s, &sign, &p))
+    return -1;
   const char *dot = strrchr(p, '.');
   if (!dot || dot == p || !dot[1])
     return iso__pfail(c, e, "set entry '%s' must be ISOLATOR.FIELD, e.g. I1.x or *.ky", s);
@@ -143,7 +164,7 @@ static int read_variable(iso_pctx *c, const ynode *n, size_t vi, iso_design *d,
   v->lo = b[0];
   v->hi = b[1];
   const iso_link *l0 = &v->links[0];
-  v->start = l0->sign * iso_model_get_field(m, l0->isolator, l0->field);
+  v->start = iso_model_get_field(m, l0->isolator, l0->field) / l0->factor;
   if ((e = iso__pget(n, "start"))) {
     if (iso__pnumber(c, e, "start", &v->start))
       return -1;
@@ -155,7 +176,7 @@ static int read_variable(iso_pctx *c, const ynode *n, size_t vi, iso_design *d,
                       v->lo, v->hi);
   for (size_t l = 0; l < v->n_links; l++) {
     const iso_link *k = &v->links[l];
-    double lowest = k->sign > 0 ? v->lo : -v->hi; /* smallest field value */
+    double lowest = k->factor * (k->factor > 0 ? v->lo : v->hi); /* smallest field value */
     if (k->field >= ISO_FIELD_KX && k->field <= ISO_FIELD_KZ && lowest < 0)
       return iso__pfail(c, iso__pget(n, "bounds"),
                         "bounds of '%s' allow a negative stiffness (%s.%s = %g)", v->name,
@@ -595,7 +616,8 @@ static int algorithm_unknown(const char *name)
 static int read_optimizer(iso_pctx *c, const ynode *n, iso_optimizer_settings *o)
 {
   static const char *const keys[] = {"algorithm", "local_algorithm", "max_evaluations",
-                                     "max_seconds", "seed", "margin", NULL};
+                                     "max_seconds", "seed", "margin", "max_combinations",
+                                     NULL};
   if (iso__pexpect_map(c, n, "design.optimizer") ||
       iso__pcheck_keys(c, n, "design.optimizer", keys))
     return -1;
@@ -634,6 +656,13 @@ static int read_optimizer(iso_pctx *c, const ynode *n, iso_optimizer_settings *o
     if (v != floor(v) || v < 0 || v > 4294967295.0)
       return iso__pfail(c, e, "seed must be an integer in [0, 2^32), got %g", v);
     o->seed = (unsigned long)v;
+  }
+  if ((e = iso__pget(n, "max_combinations"))) {
+    if (iso__pnumber(c, e, "max_combinations", &v))
+      return -1;
+    if (v != floor(v) || v < 1 || v > 1e9)
+      return iso__pfail(c, e, "max_combinations must be an integer in [1, 1e9], got %g", v);
+    o->max_combinations = (size_t)v;
   }
   if ((e = iso__pget(n, "margin"))) {
     if (iso__pnumber(c, e, "margin", &o->margin))
@@ -731,7 +760,45 @@ static int read_robust(iso_pctx *c, const ynode *n, iso_robust_spec *r)
 
 /* ---- the section --------------------------------------------------------- */
 
-int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design **out)
+/* A variable's name, unique over both kinds. */
+static int name_unique(iso_pctx *c, const ynode *item, const iso_design *d, int discrete)
+{
+  const ynode *e = iso__pget(item, "name");
+  const char *name = discrete ? d->disc[d->n_disc - 1].name : d->var[d->n_var - 1].name;
+  for (size_t j = 0; j + (discrete ? 1 : 0) < d->n_disc; j++)
+    if (strcmp(d->disc[j].name, name) == 0)
+      return iso__pfail(c, e, "duplicate variable name '%s'", name);
+  for (size_t j = 0; discrete && j < d->n_var; j++)
+    if (strcmp(d->var[j].name, name) == 0)
+      return iso__pfail(c, e, "duplicate variable name '%s'", name);
+  return 0;
+}
+
+/* Every variable: `parts:` makes a discrete one (part_read.c). */
+static int read_variables(iso_pctx *c, const ynode *vars, iso_design *d, claim_map *cl,
+                          const iso_model *m, const iso_catalog *cat, size_t *owner)
+{
+  for (size_t i = 0; i < vars->n; i++) {
+    const ynode *item = vars->item[i];
+    int discrete = item->kind == YN_MAP && iso__pget(item, "parts");
+    if (discrete) {
+      if (iso__discrete_read(c, item, d, d->n_disc, cat, m, owner))
+        return -1;
+    } else {
+      size_t vi = d->n_var++;
+      if (read_variable(c, item, vi, d, cl, m))
+        return -1;
+      d->pub[vi] = (iso_variable){d->var[vi].name, d->var[vi].n_links, d->var[vi].links,
+                                  d->var[vi].lo, d->var[vi].hi, d->var[vi].start};
+    }
+    if (name_unique(c, item, d, discrete))
+      return -1;
+  }
+  return 0;
+}
+
+int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, const iso_catalog *cat,
+                     iso_design **out)
 {
   static const char *const keys[] = {"variables", "goals", "objective", "optimizer",
                                      "robust", NULL};
@@ -740,6 +807,7 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
     return -1;
   iso_design *d = calloc(1, sizeof *d);
   claim_map cl = {NULL, NULL};
+  size_t *disc_owner = NULL;
   if (!d)
     return iso__pfail(c, n, "out of memory");
   strcpy(d->opt.algorithm, "auto");
@@ -747,6 +815,7 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
   d->opt.max_seconds = 60;
   d->opt.seed = 1;
   d->opt.margin = 1e-3;
+  d->opt.max_combinations = 256;
   const ynode *vars, *goals, *e;
   if (!(vars = iso__prequire(c, n, "design", "variables")) ||
       iso__pexpect_seq(c, vars, "design.variables"))
@@ -758,18 +827,17 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
   cl.owner = calloc(m->n_iso * ISO_FIELD_COUNT, sizeof *cl.owner);
   d->var = calloc(vars->n, sizeof *d->var);
   d->pub = calloc(vars->n, sizeof *d->pub);
+  d->disc = calloc(vars->n, sizeof *d->disc);
+  d->dpub = calloc(vars->n, sizeof *d->dpub);
+  disc_owner = calloc(m->n_iso ? m->n_iso : 1, sizeof *disc_owner);
   cl.vars = d->var;
-  if (!cl.owner || !d->var || !d->pub) {
+  if (!cl.owner || !d->var || !d->pub || !d->disc || !d->dpub || !disc_owner) {
     iso__pfail(c, n, "out of memory");
     goto fail;
   }
-  for (size_t i = 0; i < vars->n; i++) {
-    d->n_var = i + 1;
-    if (read_variable(c, vars->item[i], i, d, &cl, m))
-      goto fail;
-    d->pub[i] = (iso_variable){d->var[i].name, d->var[i].n_links, d->var[i].links,
-                               d->var[i].lo, d->var[i].hi, d->var[i].start};
-  }
+  if (read_variables(c, vars, d, &cl, m, cat, disc_owner) ||
+      iso__design_catalog_copy(c, n, d, cat))
+    goto fail;
   if (!(goals = iso__prequire(c, n, "design", "goals")) ||
       iso__pexpect_seq(c, goals, "design.goals"))
     goto fail;
@@ -801,10 +869,12 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
         break;
       }
   free(cl.owner);
+  free(disc_owner);
   *out = d;
   return 0;
 fail:
   free(cl.owner);
+  free(disc_owner);
   iso__design_free(d);
   return -1;
 }

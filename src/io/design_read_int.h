@@ -7,8 +7,38 @@
 #include "design_int.h"
 #include "problem_int.h"
 
-/* Reads `design:` against the model (isolator names).  0 or -1. */
-int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design **out);
+/* ---- the catalog (part_read.c; docs/problem-format.md "Catalog") ---------- */
+typedef struct iso_catalog {
+  size_t n;
+  iso_part *part;     /* [n]; names point into the YAML tree (valid while reading) */
+  size_t n_iso;
+  unsigned *own;      /* [n_iso] ISO_PART_* bits of the fields an isolator gives itself */
+  const iso_part **iso_part; /* [n_iso] the part an isolator names (`part:`), or NULL */
+} iso_catalog;
+
+/* `catalog:` (n may be NULL: none); *cat is zeroed first.  0 or -1. */
+int iso__catalog_read(iso_pctx *c, const ynode *n, iso_catalog *cat);
+void iso__catalog_free(iso_catalog *cat);
+/* Room for n_iso isolators' entries.  0 or -1. */
+int iso__catalog_isolators(iso_pctx *c, const ynode *at, iso_catalog *cat, size_t n_iso);
+/* An isolator mapping's `part:` (OUT: *part, NULL without one) and the
+ * part fields it gives itself (*own), with the conflict between them (a
+ * field given where the part sets it) as an error.  0 or -1. */
+int iso__isolator_part(iso_pctx *c, const ynode *map, const iso_catalog *cat,
+                       const iso_part **part, unsigned *own);
+/* One discrete variable (a design variable with `parts:`) into d->disc[k];
+ * owner[n_iso]: the discrete variable (index + 1) that already has the
+ * isolator.  0 or -1. */
+int iso__discrete_read(iso_pctx *c, const ynode *n, iso_design *d, size_t k,
+                       const iso_catalog *cat, const iso_model *m, size_t *owner);
+/* Copies the catalog into the design (its parts, names owned).  0 or -1. */
+int iso__design_catalog_copy(iso_pctx *c, const ynode *at, iso_design *d,
+                             const iso_catalog *cat);
+
+/* Reads `design:` against the model (isolator names) and the catalog.
+ * 0 or -1. */
+int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, const iso_catalog *cat,
+                     iso_design **out);
 /* Ties environment goals to the environments they name and checks what
  * they need (kind, isolator limits, damping).  at: where to report a
  * missing damping section.  0 or -1. */

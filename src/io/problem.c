@@ -189,14 +189,18 @@ static int read_defaults(iso_pctx *c, const ynode *n, defaults *d)
   return 0;
 }
 
-static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso_model *m)
+static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso_model *m,
+                          iso_catalog *cat)
 {
   static const char *const keys[] = {"name",       "position",   "stiffness",    "rotation",
-                                     "rated_load", "sway_space", ISO_MOUNT_KEYS, NULL};
+                                     "rated_load", "sway_space", "part",
+                                     ISO_MOUNT_KEYS, NULL};
   if (iso__pexpect_seq(c, list, "isolators"))
     return -1;
   if (list->n == 0)
     return iso__pfail(c, list, "isolators must list at least one isolator");
+  if (iso__catalog_isolators(c, list, cat, list->n))
+    return -1;
   iso_name_ref *refs = malloc(list->n * sizeof *refs);
   if (!refs)
     return iso__pfail(c, list, "out of memory reading %zu isolators", list->n);
@@ -206,9 +210,12 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
     char what[64];
     snprintf(what, sizeof what, "isolator %zu", i + 1);
     iso_mount_keys own;
+    const iso_part *part;
     if (iso__pexpect_map(c, e, what) || iso__pcheck_keys(c, e, what, keys) ||
-        iso__mount_keys_read(c, e, what, &own))
+        iso__mount_keys_read(c, e, what, &own) ||
+        iso__isolator_part(c, e, cat, &part, &cat->own[i]))
       goto done;
+    cat->iso_part[i] = part;
     iso_isolator iso = {NULL, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     char name[32];
     refs[i].node = e;
@@ -234,7 +241,7 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
         goto done;
     } else if (d->has_k) {
       memcpy(iso.stiffness, d->k, sizeof iso.stiffness);
-    } else {
+    } else if (!(part && (part->fields & ISO_PART_STIFFNESS))) {
       iso__pfail(c, e, "%s has no stiffness (and defaults gives none)", what);
       goto done;
     }
@@ -259,6 +266,10 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
     }
     if (iso__mount_keys_apply(c, &own, &d->mount, iso__pget(e, "rotation") != NULL, m, i))
       goto done;
+    if (part && iso_model_apply_part(m, i, part)) {
+      iso__pfail(c, iso__pget(e, "part"), "%s", iso_model_errmsg(m));
+      goto done;
+    }
     refs[i].name = m->iso[i].name;
     refs[i].index = i;
   }
@@ -434,10 +445,11 @@ static int unknown_units(iso_pctx *c, const ynode *n, const char *s)
 }
 
 static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, iso_model **out,
-                        iso_design **dout, iso_env_set **eout)
+                        iso_design **dout, iso_env_set **eout, iso_catalog *cat)
 {
   static const char *const keys[] = {"name",      "units",   "gravity",      "body",   "defaults",
-                                     "isolators", "damping", "environments", "design", NULL};
+                                     "isolators", "damping", "environments", "design",
+                                     "catalog",   NULL};
   *out = NULL;
   *dout = NULL;
   *eout = NULL;
@@ -487,8 +499,10 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
   memset(&d, 0, sizeof d);
   if ((n = iso__pget(root, "defaults")) && read_defaults(c, n, &d))
     goto fail;
+  if (iso__catalog_read(c, iso__pget(root, "catalog"), cat))
+    goto fail;
   if (!(n = iso__prequire(c, root, "the problem file", "isolators")) ||
-      read_isolators(c, n, &d, m))
+      read_isolators(c, n, &d, m, cat))
     goto fail;
   if ((n = iso__pget(root, "damping")) && read_damping(c, n, m))
     goto fail;
@@ -496,8 +510,13 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
   if ((n = iso__pget(root, "environments")) && iso__env_read(c, n, base_dir, m, eout))
     goto fail;
   if ((n = iso__pget(root, "design"))) {
-    if (iso__design_read(c, n, m, dout) || iso__design_bind(c, *dout, *eout, m, n))
+    if (iso__design_read(c, n, m, cat, dout) || iso__design_bind(c, *dout, *eout, m, n))
       goto fail;
+    /* The model is the layout at the start point: parts, then the rest. */
+    if (iso_design_apply_parts(*dout, NULL, m)) {
+      iso__pfail(c, n, "design start parts: %s", iso_model_errmsg(m));
+      goto fail;
+    }
     /* The model is the layout at the start point. */
     double *x = malloc((*dout)->n_var * sizeof *x);
     if (!x) {
@@ -571,7 +590,9 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   iso_model *m = NULL;
   iso_design *d = NULL;
   iso_env_set *e = NULL;
-  int rc = read_problem(&c, iso__ytree_root(t), base_dir, &m, &d, &e);
+  iso_catalog cat = {0};
+  int rc = read_problem(&c, iso__ytree_root(t), base_dir, &m, &d, &e, &cat);
+  iso__catalog_free(&cat);
   free(base_dir);
   iso__ytree_free(t);
   if (rc) {

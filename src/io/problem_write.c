@@ -159,9 +159,106 @@ static void write_objective(FILE *f, const iso_objective_spec *o)
   fputs("}\n", f);
 }
 
-static void write_design(FILE *f, const iso_design *d, const double *x)
+/* ---- parts ------------------------------------------------------------------ */
+
+static void write_catalog(FILE *f, const iso_design *d)
+{
+  fprintf(f, "catalog:\n");
+  for (size_t i = 0; i < d->n_part; i++) {
+    const iso_part *p = &d->part[i];
+    fprintf(f, "  - {part: ");
+    quote(f, p->name);
+    if (p->fields & ISO_PART_STIFFNESS) {
+      fprintf(f, ", stiffness: ");
+      vec(f, p->stiffness, 3);
+    }
+    if (p->fields & ISO_PART_RATED_LOAD)
+      fprintf(f, ", rated_load: %.17g", p->rated_load);
+    if (p->fields & ISO_PART_SWAY_SPACE)
+      fprintf(f, ", sway_space: %.17g", p->sway_space);
+    if (p->fields & ISO_PART_STATIC_STIFFNESS) {
+      fprintf(f, ", static_stiffness: ");
+      vec(f, p->static_stiffness, 3);
+    }
+    if (p->fields & ISO_PART_DYNAMIC_FACTOR)
+      fprintf(f, ", dynamic_factor: %.17g", p->dynamic_factor);
+    if (p->fields & ISO_PART_LOSS_FACTOR)
+      fprintf(f, ", loss_factor: %.17g", p->loss_factor);
+    fprintf(f, "}\n");
+  }
+}
+
+/* Whether a continuous variable of d drives field f of isolator i. */
+static int driven(const iso_design *d, size_t i, iso_field f)
+{
+  for (size_t v = 0; v < d->n_var; v++)
+    for (size_t l = 0; l < d->var[v].n_links; l++)
+      if (d->var[v].links[l].isolator == i && d->var[v].links[l].field == f)
+        return 1;
+  return 0;
+}
+
+/* The catalog part isolator i is, when every field the part sets holds the
+ * part's value (a stiffness a continuous variable drives excepted: the
+ * variable's start sets it again), so that `part:` reads back to the same
+ * isolator; NULL otherwise (the fields are written instead). */
+static const iso_part *part_of(const iso_design *d, const iso_model *m, size_t i)
+{
+  const iso_mount *mt = &m->iso[i];
+  const iso_part *p = NULL;
+  for (size_t k = 0; d && mt->part[0] && k < d->n_part; k++)
+    if (strcmp(d->part[k].name, mt->part) == 0)
+      p = &d->part[k];
+  if (!p)
+    return NULL;
+  unsigned fl = p->fields;
+  for (int l = 0; l < 3; l++) {
+    if ((fl & ISO_PART_STIFFNESS) && mt->k[l] != p->stiffness[l] &&
+        !driven(d, i, (iso_field)(ISO_FIELD_KX + l)))
+      return NULL;
+    if ((fl & ISO_PART_STATIC_STIFFNESS) && (!mt->has_ks || mt->ks[l] != p->static_stiffness[l]))
+      return NULL;
+  }
+  if (((fl & ISO_PART_RATED_LOAD) && mt->rated_load != p->rated_load) ||
+      ((fl & ISO_PART_SWAY_SPACE) && mt->sway_space != p->sway_space) ||
+      ((fl & ISO_PART_DYNAMIC_FACTOR) && (mt->has_ks || mt->dyn_factor != p->dynamic_factor)) ||
+      ((fl & ISO_PART_LOSS_FACTOR) && mt->loss != p->loss_factor))
+    return NULL;
+  return p;
+}
+
+/* `- {name, parts, set, start}` of each discrete variable; the start is
+ * the part m's isolators are. */
+static void write_discrete(FILE *f, const iso_design *d, const iso_model *m)
+{
+  for (size_t k = 0; k < d->n_disc; k++) {
+    const iso_disc_int *v = &d->disc[k];
+    size_t start = v->start;
+    for (size_t j = 0; j < v->n_parts; j++)
+      if (strcmp(d->part[v->parts[j]].name, m->iso[v->iso[0]].part) == 0)
+        start = j;
+    fprintf(f, "    - {name: ");
+    quote(f, v->name);
+    fprintf(f, ", parts: [");
+    for (size_t j = 0; j < v->n_parts; j++) {
+      fputs(j ? ", " : "", f);
+      quote(f, d->part[v->parts[j]].name);
+    }
+    fprintf(f, "], set: [");
+    for (size_t j = 0; j < v->n_iso; j++) {
+      fputs(j ? ", " : "", f);
+      quote(f, m->iso[v->iso[j]].name);
+    }
+    fprintf(f, "], start: ");
+    quote(f, d->part[v->parts[start]].name);
+    fprintf(f, "}\n");
+  }
+}
+
+static void write_design(FILE *f, const iso_design *d, const double *x, const iso_model *m)
 {
   fprintf(f, "design:\n  variables:\n");
+  write_discrete(f, d, m);
   for (size_t i = 0; i < d->n_var; i++) {
     const iso_var_int *v = &d->var[i];
     fprintf(f, "    - {name: ");
@@ -197,8 +294,11 @@ static void write_design(FILE *f, const iso_design *d, const double *x)
     fprintf(f, ", local_algorithm: ");
     quote(f, o->local_algorithm);
   }
-  fprintf(f, ", max_evaluations: %zu, max_seconds: %.17g, seed: %lu, margin: %.17g}\n",
+  fprintf(f, ", max_evaluations: %zu, max_seconds: %.17g, seed: %lu, margin: %.17g",
           o->max_evaluations, o->max_seconds, o->seed, o->margin);
+  if (d->n_disc)
+    fprintf(f, ", max_combinations: %zu", o->max_combinations ? o->max_combinations : 256);
+  fprintf(f, "}\n");
 }
 
 /* rotation (and rotation_order unless zyx), or axes: the rows of R^T, R
@@ -223,15 +323,16 @@ static void write_orientation(FILE *f, const iso_mount *mt)
   fputc(']', f);
 }
 
-static void write_mount_model(FILE *f, const iso_mount *mt)
+static void write_mount_model(FILE *f, const iso_mount *mt, unsigned part_fields)
 {
-  if (mt->has_ks) {
+  if (part_fields & (ISO_PART_STATIC_STIFFNESS | ISO_PART_DYNAMIC_FACTOR)) {
+  } else if (mt->has_ks) {
     fprintf(f, ", static_stiffness: ");
     vec(f, mt->ks, 3);
   } else if (mt->dyn_factor > 0) {
     fprintf(f, ", dynamic_factor: %.17g", mt->dyn_factor);
   }
-  if (mt->loss > 0)
+  if (mt->loss > 0 && !(part_fields & ISO_PART_LOSS_FACTOR))
     fprintf(f, ", loss_factor: %.17g", mt->loss);
 }
 
@@ -257,20 +358,31 @@ iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d, c
     fprintf(f, "\n  size: ");
     vec(f, m->body_size, 3);
   }
-  fprintf(f, "\nisolators:\n");
+  fputc('\n', f);
+  if (d && d->n_part)
+    write_catalog(f, d);
+  fprintf(f, "isolators:\n");
   for (size_t i = 0; i < m->n_iso; i++) {
     const iso_mount *mt = &m->iso[i];
+    const iso_part *part = part_of(d, m, i);
+    unsigned pf = part ? part->fields : 0;
     fprintf(f, "  - {name: ");
     quote(f, mt->name);
     fprintf(f, ", position: ");
     vec(f, mt->pos, 3);
-    fprintf(f, ", stiffness: ");
-    vec(f, mt->k, 3);
+    if (part) {
+      fprintf(f, ", part: ");
+      quote(f, part->name);
+    }
+    if (!(pf & ISO_PART_STIFFNESS)) {
+      fprintf(f, ", stiffness: ");
+      vec(f, mt->k, 3);
+    }
     write_orientation(f, mt);
-    write_mount_model(f, mt);
-    if (mt->rated_load > 0)
+    write_mount_model(f, mt, pf);
+    if (mt->rated_load > 0 && !(pf & ISO_PART_RATED_LOAD))
       fprintf(f, ", rated_load: %.17g", mt->rated_load);
-    if (mt->sway_space > 0)
+    if (mt->sway_space > 0 && !(pf & ISO_PART_SWAY_SPACE))
       fprintf(f, ", sway_space: %.17g", mt->sway_space);
     fprintf(f, "}\n");
   }
@@ -280,7 +392,7 @@ iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d, c
     fputc('\n', f);
   }
   if (d)
-    write_design(f, d, x);
+    write_design(f, d, x, m);
   return ferror(f) ? ISO_EIO : ISO_OK;
 }
 

@@ -136,7 +136,23 @@ void iso_optimize_summary_json(FILE *f, const iso_design *d, const iso_optimize_
     fprintf(f, ": ");
     iso__json_number(f, r->x[i]);
   }
-  fprintf(f, "}, \"frequencies_hz\": ");
+  fprintf(f, "}");
+  if (r->n_discrete) {
+    fprintf(f, ", \"parts\": {");
+    for (size_t k = 0; k < r->n_discrete; k++) {
+      const iso_discrete *v = iso_design_discrete(d, k);
+      fprintf(f, "%s", k ? ", " : "");
+      iso__json_string(f, v->name);
+      fprintf(f, ": ");
+      iso__json_string(f, iso_design_part(d, v->parts[r->choice[k]])->name);
+    }
+    fprintf(f, "}, \"parts_search\": {\"combinations\": %zu, \"searched\": %zu, "
+               "\"evaluations_per_combination\": %zu, \"relaxed\": %s, "
+               "\"relaxed_evaluations\": %zu}",
+            r->combinations, r->combinations_searched, r->evaluations_per_combination,
+            r->relaxed ? "true" : "false", r->relaxed_evaluations);
+  }
+  fprintf(f, ", \"frequencies_hz\": ");
   iso__json_array(f, r->best.modes.freq_hz, 6);
   fprintf(f, ", \"goals\": [");
   for (size_t g = 0; g < r->best.n_goals; g++) {
@@ -222,15 +238,57 @@ void iso__report_md_modes(FILE *f, const iso_modes *md, const int assign[6])
   fprintf(f, "\n\n");
 }
 
+/* The chosen part of each discrete variable (m: the best layout). */
+static void md_parts(FILE *f, const iso_model *m, const iso_design *d,
+                     const iso_optimize_result *r)
+{
+  if (!r->n_discrete)
+    return;
+  fprintf(f, "\n## Parts\n\n| variable | isolators | start | chosen | parts |\n");
+  fprintf(f, "|---|---|---|---|---|\n");
+  for (size_t k = 0; k < r->n_discrete; k++) {
+    const iso_discrete *v = iso_design_discrete(d, k);
+    fprintf(f, "| %s | ", v->name);
+    for (size_t i = 0; i < v->n_isolators; i++) {
+      iso_isolator iso;
+      iso_model_get_isolator(m, v->isolators[i], &iso);
+      fprintf(f, "%s%s", i ? ", " : "", iso.name);
+    }
+    fprintf(f, " | %s | **%s** | ", iso_design_part(d, v->parts[v->start])->name,
+            iso_design_part(d, v->parts[r->choice[k]])->name);
+    for (size_t j = 0; j < v->n_parts; j++)
+      fprintf(f, "%s%s", j ? ", " : "", iso_design_part(d, v->parts[j])->name);
+    fprintf(f, " |\n");
+  }
+}
+
+/* How the mixed search shared its budget (docs/optimizer.md "Parts"). */
+static void md_parts_search(FILE *f, const iso_optimize_result *r)
+{
+  if (!r->relaxed)
+    fprintf(f, "- parts: all %zu combinations searched (%zu run), each with at most %zu "
+               "evaluations (max_evaluations / combinations)\n",
+            r->combinations, r->combinations_searched, r->evaluations_per_combination);
+  else
+    fprintf(f, "- parts: %zu combinations, more than max_combinations %zu: a relaxed search "
+               "(%zu evaluations, half the budget), its nearest parts and a neighbourhood "
+               "search of %zu combinations, each with at most %zu evaluations\n",
+            r->combinations, r->settings.max_combinations, r->relaxed_evaluations,
+            r->combinations_searched, r->evaluations_per_combination);
+}
+
 static void write_report(FILE *f, const char *path, const iso_model *m, const iso_design *d,
                          const iso_optimize_result *r, int have_damping,
                          const iso_robust_result *ver)
 {
   iso_units u = iso_model_units(m);
   fprintf(f, "# isolayout optimize: %s\n\n", iso_model_name(m)[0] ? iso_model_name(m) : path);
-  fprintf(f, "Problem `%s`: %zu isolators, mass %g %s, units %s; %zu variables, %zu goals.\n\n",
-          path, iso_model_isolator_count(m), iso_model_mass(m), iso_units_mass(u),
-          iso_units_name(u), iso_design_variable_count(d), iso_design_goal_count(d));
+  fprintf(f, "Problem `%s`: %zu isolators, mass %g %s, units %s; %zu variables", path,
+          iso_model_isolator_count(m), iso_model_mass(m), iso_units_mass(u), iso_units_name(u),
+          iso_design_variable_count(d));
+  if (iso_design_discrete_count(d))
+    fprintf(f, " and %zu part variables", iso_design_discrete_count(d));
+  fprintf(f, ", %zu goals.\n\n", iso_design_goal_count(d));
   fprintf(f, "**Result: %s** - objective %.6g after %zu evaluations (%s).\n\n",
           iso_opt_outcome_name(r->outcome), r->objective, r->evaluations, r->message);
   const iso_objective_spec *spec = iso_design_objective(d);
@@ -255,6 +313,7 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
             : (v->hi - r->x[i] <= 1e-9 * (v->hi - v->lo)) ? "upper"
                                                            : "");
   }
+  md_parts(f, m, d, r);
   fprintf(f, "\n## Goals\n\n| # | goal | hard | value | margin | penalty | satisfied |\n");
   fprintf(f, "|---:|---|:---:|---:|---:|---:|:---:|\n");
   for (size_t g = 0; g < r->best.n_goals; g++) {
@@ -289,6 +348,8 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
           r->history_length ? r->history[0] : NAN, r->objective);
   if (first_sat)
     fprintf(f, "- every goal met first at evaluation %zu\n", first_sat);
+  if (r->n_discrete)
+    md_parts_search(f, r);
   fprintf(f, "- wall time: %.2f s\n\n", r->wall_seconds);
   fprintf(f, "![convergence](convergence.svg)\n\n## Pictures\n\n![layout](layout.svg)\n\n");
   if (have_damping)
@@ -501,7 +562,9 @@ iso_status iso_optimize_report_write(iso_outdir *od, const iso_optimize_report *
   iso_model *best = iso_model_clone(iso_problem_model(p));
   if (!best)
     return ISO_ENOMEM;
-  iso_status st = iso_design_apply(d, r->x, best);
+  iso_status st = r->choice ? iso_design_apply_parts(d, r->choice, best) : ISO_OK;
+  if (st == ISO_OK)
+    st = iso_design_apply(d, r->x, best);
   if (st != ISO_OK)
     goto done;
   char best_path[ISO_OUTDIR_PATH_MAX + 16];

@@ -352,10 +352,10 @@ int iso__position_spans(const iso_design *d, size_t n, const double (*pos)[3], i
     for (size_t l = 0; l < var->n_links; l++) {
       const iso_link *k = &var->links[l];
       if (k->isolator >= n || k->field < ISO_FIELD_X || k->field > ISO_FIELD_Z ||
-          !isfinite(k->sign))
+          !isfinite(k->factor))
         continue;
       int a = (int)k->field - (int)ISO_FIELD_X;
-      double p = k->sign * var->lo, q = k->sign * var->hi;
+      double p = k->factor * var->lo, q = k->factor * var->hi;
       double lo = p < q ? p : q, hi = p < q ? q : p;
       iso_span *s = &span[k->isolator];
       if (!s->driven[a]) {

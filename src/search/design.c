@@ -104,12 +104,15 @@ iso_status iso_design_set_settings(iso_design *d, const iso_optimizer_settings *
  * isolator's body-axis stiffness is recomputed once, not once per field. */
 iso_status iso_design_apply(const iso_design *d, const double *x, iso_model *m)
 {
+  for (size_t i = 0; i < d->n_var; i++)
+    if (d->var[i].relax && isfinite(x[i]))
+      iso__design_relax_apply(d, d->var[i].relax - 1, x[i], m);
   for (size_t i = 0; i < d->n_var; i++) {
     if (!isfinite(x[i]))
       return iso__model_error(m, ISO_ERANGE, "variable %s is not finite", d->var[i].name);
     for (size_t l = 0; l < d->var[i].n_links; l++) {
       const iso_link *k = &d->var[i].links[l];
-      double v = k->sign * x[i];
+      double v = k->factor * x[i];
       if (v < 0 && k->field >= ISO_FIELD_KX && k->field <= ISO_FIELD_KZ)
         return iso__model_error(m, ISO_ERANGE, "variable %s gives %s.%s = %g < 0",
                                 d->var[i].name, m->iso[k->isolator].name,
@@ -136,6 +139,7 @@ void iso__design_free(iso_design *d)
   free(d->var);
   free(d->pub);
   free(d->refresh);
+  iso__design_parts_free(d);
   free(d);
 }
 
@@ -166,6 +170,8 @@ iso_design *iso_design_clone(const iso_design *d)
   c->opt = d->opt;
   c->objective = d->objective;
   c->robust = d->robust;
+  if (iso__design_parts_clone(d, c))
+    goto fail;
   if (d->n_var) {
     c->var = calloc(d->n_var, sizeof *c->var);
     c->pub = calloc(d->n_var, sizeof *c->pub);
@@ -179,6 +185,7 @@ iso_design *iso_design_clone(const iso_design *d)
     w->lo = v->lo;
     w->hi = v->hi;
     w->start = v->start;
+    w->relax = v->relax;
     if (!(w->name = dup_text(v->name)))
       goto fail;
     if (v->n_links) {
@@ -219,7 +226,7 @@ int iso__design_bounds_check(const iso_design *d, size_t j, double lo, double hi
   const iso_var_int *v = &d->var[j];
   for (size_t l = 0; l < v->n_links; l++) {
     const iso_link *k = &v->links[l];
-    double lowest = k->sign > 0 ? lo : -hi;
+    double lowest = k->factor * (k->factor > 0 ? lo : hi);
     if (k->field >= ISO_FIELD_KX && k->field <= ISO_FIELD_KZ && lowest < 0) {
       if (link)
         *link = l;

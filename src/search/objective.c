@@ -299,7 +299,7 @@ static void mode_derivatives(iso_objective *o, const iso_modes *md)
     double dK[6][6];
     memset(dK, 0, sizeof dK);
     for (size_t l = 0; l < v->n_links; l++)
-      add_field_derivative(o->m, v->links[l].isolator, v->links[l].field, v->links[l].sign,
+      add_field_derivative(o->m, v->links[l].isolator, v->links[l].field, v->links[l].factor,
                            dK);
     /* Q = Phi K' Phi^T */
     double KP[6][6], Q[6][6];

@@ -38,6 +38,7 @@
 
 #include "design_int.h"
 #include "isolayout/optimize.h"
+#include "optimize_int.h"
 #include "isolayout/robust.h"
 
 typedef struct search {
@@ -760,6 +761,7 @@ void iso_optimize_result_free(iso_optimize_result *res)
   free(res->x_start);
   free(res->history);
   free(res->history_best);
+  free(res->choice);
   memset(res, 0, sizeof *res);
 }
 
@@ -809,8 +811,8 @@ static void ending_text(const search *s, int is_auto)
              iso_optimize_code_name(r->nlopt_code));
 }
 
-iso_status iso_optimize(const iso_model *base, const iso_design *d,
-                        const iso_optimize_options *opt, iso_optimize_result *res)
+iso_status iso__optimize_continuous(const iso_model *base, const iso_design *d,
+                                    const iso_optimize_options *opt, iso_optimize_result *res)
 {
   memset(res, 0, sizeof *res);
   const char *alg = opt->settings.algorithm;

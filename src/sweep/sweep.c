@@ -194,7 +194,7 @@ static void case_bounds(const iso_sweep *s, const iso_design *bd, double *v, dou
       CASE_FAIL(e, "design.%s: bounds [%g, %g] allow a negative stiffness (%s.%s = %g)",
                 var->name, lo[j], hi[j], bm->iso[var->links[l].isolator].name,
                 iso_field_name(var->links[l].field),
-                var->links[l].sign > 0 ? lo[j] : -hi[j]);
+                var->links[l].factor * (var->links[l].factor > 0 ? lo[j] : hi[j]));
     if (bad) {
       lo[j] = var->lo;
       hi[j] = var->hi;

@@ -131,7 +131,7 @@ static void compare_designs(const iso_design *a, const iso_design *b, const char
       violation("round trip: variable differs", NULL, text, len);
     for (size_t l = 0; l < x->n_links; l++)
       if (x->links[l].isolator != y->links[l].isolator ||
-          x->links[l].field != y->links[l].field || x->links[l].sign != y->links[l].sign)
+          x->links[l].field != y->links[l].field || x->links[l].factor != y->links[l].factor)
         violation("round trip: variable link differs", NULL, text, len);
   }
   size_t ng = iso_design_goal_count(a);
