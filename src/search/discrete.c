@@ -22,7 +22,8 @@
  * variable (a continuous search each, on the other half of the budget
  * shared as (max_evaluations / 2) / (1 + 2 * variables)), moves to the
  * best if it beats the current, and ends when no move does, the budget is
- * spent or the caller stops it.
+ * spent or the caller stops it.  Without continuous variables a
+ * combination is one layout: its search is one evaluation.
  */
 #include <math.h>
 #include <stdint.h>
@@ -187,7 +188,7 @@ static int stopped(const mixed *x)
 static iso_status enumerate(mixed *x, size_t n_comb)
 {
   const iso_design *d = x->d;
-  size_t per = x->budget / n_comb;
+  size_t per = d->n_var ? x->budget / n_comb : 1;
   double secs = x->opt->settings.max_seconds > 0 ? x->opt->settings.max_seconds / (double)n_comb
                                                  : 0;
   x->best->evaluations_per_combination = per ? per : 1;
@@ -317,7 +318,7 @@ static iso_status neighbourhood(mixed *x, size_t *c)
   iso_design *r = relaxed_design(d); /* only for its sorted lists */
   if (!r)
     return ISO_ENOMEM;
-  size_t per = (x->budget / 2) / (1 + 2 * d->n_disc);
+  size_t per = d->n_var ? (x->budget / 2) / (1 + 2 * d->n_disc) : 1;
   double secs = x->opt->settings.max_seconds > 0
                     ? x->opt->settings.max_seconds / 2 / (double)(1 + 2 * d->n_disc)
                     : 0;
