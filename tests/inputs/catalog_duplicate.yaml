@@ -1,0 +1,14 @@
+# two parts of one name
+units: SI
+body:
+  mass: 4.5
+  inertia: [0.021, 0.032, 0.038]
+catalog:
+  - {part: G-100, stiffness: [60000, 60000, 90000], rated_load: 25}
+  - {part: G-200, stiffness: [110000, 110000, 160000], rated_load: 45}
+  - {part: G-100, stiffness: [1, 1, 1]}
+isolators:
+  - {name: FL, position: [0.11, 0.07, -0.055], part: G-100}
+  - {name: FR, position: [0.11, -0.07, -0.055], part: G-100}
+  - {name: RL, position: [-0.11, 0.07, -0.055], stiffness: [60000, 60000, 90000]}
+  - {name: RR, position: [-0.11, -0.07, -0.055], stiffness: [60000, 60000, 90000]}
