@@ -340,6 +340,8 @@ static iso_status neighbourhood(mixed *x, size_t *c)
       for (int dir = -1; dir <= 1 && !st; dir += 2) {
         if ((dir < 0 && pos == 0) || (dir > 0 && pos + 1 >= rk->n_parts))
           continue;
+        if (x->used + x->best->evaluations_per_combination > x->budget || stopped(x))
+          break; /* no room for another search */
         memcpy(trial, c, d->n_disc * sizeof *trial);
         for (size_t j = 0; j < d->disc[k].n_parts; j++)
           if (d->disc[k].parts[j] == rk->parts[dir < 0 ? pos - 1 : pos + 1])
@@ -391,7 +393,9 @@ iso_status iso_optimize(const iso_model *base, const iso_design *d,
     goto done;
   /* The whole search's counts, budget and history. */
   res->evaluations = x.used;
-  res->settings = opt->settings;
+  iso_optimizer_settings used = opt->settings; /* with the searches' algorithm name */
+  memcpy(used.algorithm, res->settings.algorithm, sizeof used.algorithm);
+  res->settings = used;
   free(res->history);
   free(res->history_best);
   res->history = x.hist;
