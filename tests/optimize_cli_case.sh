@@ -44,6 +44,28 @@ best_loads_with_long_history)
   "$bin" response "$tmp/o2.yaml" --environment pyro_z --json >"$tmp/b.json"
   [ $? -le 1 ] || fail "response of the original record"
   cmp -s "$tmp/a.json" "$tmp/b.json" || fail "the record written beside best.yaml gives other responses" ;;
+parts_named_everywhere)
+  # The catalog study: the part summary.json names for each part variable is
+  # the one best.yaml's isolators are, its start, report.md's chosen part and
+  # in report.html; best.yaml re-analyzes to the summary's frequencies.
+  "$bin" optimize problems/avionics_catalog_study.yaml --out "$tmp/o" >/dev/null || fail "exit $?"
+  sum="$tmp/o/summary.json" best="$tmp/o/best.yaml"
+  for v in front:FL rear:RL; do
+    var=${v%%:*} iso=${v#*:}
+    part=$(sed 's/.*"parts": {[^}]*"'"$var"'": "\([^"]*\)".*/\1/' "$sum")
+    [ -n "$part" ] && [ "$part" != "$(cat "$sum")" ] || fail "summary.json names no part for $var"
+    grep -q "name: \"$iso\", .*part: \"$part\"" "$best" || fail "best.yaml: $iso is not $part"
+    grep -q "name: \"$var\", parts: .*start: \"$part\"" "$best" || fail "best.yaml: $var does not start at $part"
+    grep -q "^| $var | .* | \*\*$part\*\* |" "$tmp/o/report.md" || fail "report.md: $var is not $part"
+    grep -q "$part" "$tmp/o/report.html" || fail "report.html does not name $part"
+  done
+  "$bin" optimize "$best" --out "$tmp/again" --max-evaluations 16 --json >"$tmp/again.json"
+  [ $? -le 1 ] || fail "best.yaml does not optimize again"
+  want=$(sed 's/.*"frequencies_hz": \(\[[^]]*\]\).*/\1/' "$sum")
+  "$bin" modes "$best" >"$tmp/modes" || fail "modes of best.yaml"
+  for f in $(echo "$want" | tr -d '[],'); do
+    awk -v f="$f" 'BEGIN { ok = 0 } $1 ~ /^[1-6]$/ && NF == 3 { d = $3 - f; if (d < 0) d = -d; if (d <= 1e-4 * f) ok = 1 } END { exit !ok }' "$tmp/modes" || fail "best.yaml's modes miss $f Hz"
+  done ;;
 every_written_problem_loads)
   # Every shipped study's best.yaml loads and re-analyzes (modes, and the
   # responses where it has environments).
