@@ -4,7 +4,10 @@
  *
  * A variable is one scalar x_i in [lo, hi] that drives one or more
  * isolator fields: field = factor * x_i (factor c for a set entry written
- * c*FIELD, -1 for one written with a leading '-', else 1).  A goal scores the modal solution (objective.h).
+ * c*FIELD, -1 for one written with a leading '-', else 1).  A discrete
+ * variable (iso_discrete) chooses one catalog part (model.h iso_part) for
+ * the isolators of its set; parts are applied before the continuous
+ * variables.  A goal scores the modal solution (objective.h).
  *
  * Ownership: a design belongs to the problem it was read with
  * (iso_problem_design()); the pointers returned here stay valid as long as

@@ -72,7 +72,10 @@ ISO_API iso_status iso_problem_find_environment(const iso_problem *p, const char
 /* Writes m (and d, with each variable's start set to x[i]; x may be NULL
  * for the design's own starts) as a complete problem file that
  * iso_problem_load() reads back to the same model.  Numbers are written
- * with 17 significant digits.  Returns ISO_OK or ISO_EIO. */
+ * with 17 significant digits.  With a catalog in d, the catalog too, and
+ * `part:` (not the part's fields) on each isolator that still holds its
+ * part's values; each part variable starts at the part m's isolators are.
+ * Returns ISO_OK or ISO_EIO. */
 ISO_API iso_status iso_problem_write(FILE *f, const iso_model *m, const iso_design *d,
                                      const double *x);
 

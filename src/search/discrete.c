@@ -109,12 +109,16 @@ static void keep_history(mixed *x, const iso_optimize_result *r)
   if (x->hist_n + r->history_length > x->hist_cap) {
     size_t cap = 2 * (x->hist_n + r->history_length) + 64;
     double *h = realloc(x->hist, cap * sizeof *h);
-    if (!h)
+    if (!h) {
+      x->nomem = 1;
       return;
+    }
     x->hist = h;
     double *hb = realloc(x->hist_best, cap * sizeof *hb);
-    if (!hb)
+    if (!hb) {
+      x->nomem = 1;
       return;
+    }
     x->hist_best = hb;
     x->hist_cap = cap;
   }
@@ -389,6 +393,8 @@ iso_status iso_optimize(const iso_model *base, const iso_design *d,
     if (!st)
       st = neighbourhood(&x, x.cur);
   }
+  if (!st && x.nomem)
+    st = ISO_ENOMEM;
   if (st || !x.have)
     goto done;
   /* The whole search's counts, budget and history. */
