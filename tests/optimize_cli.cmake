@@ -1,7 +1,8 @@
 # Command-level checks of `isolayout optimize`.
 foreach(c nested_out_dir json_is_the_summary best_reanalyzes_to_same_modes unmet_exit_1
           bad_input_no_output no_design_section deterministic grms_goal_met_when_reanalyzed
-          best_loads_with_long_history every_written_problem_loads parts_named_everywhere)
+          best_loads_with_long_history every_written_problem_loads parts_named_everywhere
+          sweep_rows_name_parts)
   add_test(NAME optimize_cli.${c}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/optimize_cli_case.sh $<TARGET_FILE:isolayout_cli>
             ${PROJECT_SOURCE_DIR} ${c})

@@ -66,6 +66,25 @@ parts_named_everywhere)
   for f in $(echo "$want" | tr -d '[],'); do
     awk -v f="$f" 'BEGIN { ok = 0 } $1 ~ /^[1-6]$/ && NF == 3 { d = $3 - f; if (d < 0) d = -d; if (d <= 1e-4 * f) ok = 1 } END { exit !ok }' "$tmp/modes" || fail "best.yaml's modes miss $f Hz"
   done ;;
+sweep_rows_name_parts)
+  # An optimize sweep of the catalog study: each row's best.front and
+  # best.rear are catalog parts and the same as its JSON line's parts.
+  sed 's/max_evaluations: 16000/max_evaluations: 800/' problems/avionics_catalog_study.yaml >"$tmp/p.yaml"
+  printf 'base: p.yaml\naction: optimize\nplan: latin_hypercube\nsamples: 3\nseed: 3\nparameters:\n  - {field: body.mass, range: {from: 3.5, to: 6.0}}\n' >"$tmp/s.yaml"
+  "$bin" sweep "$tmp/s.yaml" --out "$tmp/o" >/dev/null 2>"$tmp/err"
+  [ $? -le 1 ] || fail "sweep: $(cat "$tmp/err")"
+  head -1 "$tmp/o/results.csv" | grep -q ',best.kr,best.zp,best.front,best.rear$' || fail "header: $(head -1 "$tmp/o/results.csv")"
+  [ "$(wc -l <"$tmp/o/results.jsonl")" -eq 3 ] || fail "not 3 rows"
+  i=0
+  while [ $i -lt 3 ]; do
+    i=$((i + 1))
+    csv=$(sed -n "$((i + 1))p" "$tmp/o/results.csv" | awk -F, '{ print $(NF-1) " " $NF }')
+    json=$(sed -n "${i}p" "$tmp/o/results.jsonl" | sed 's/.*"parts": {"front": "\([^"]*\)", "rear": "\([^"]*\)"}.*/\1 \2/')
+    [ "$csv" = "$json" ] || fail "row $i: csv '$csv', json '$json'"
+    for part in $csv; do
+      grep -q "part: $part," problems/avionics_catalog_study.yaml || fail "row $i: '$part' is not a catalog part"
+    done
+  done ;;
 every_written_problem_loads)
   # Every shipped study's best.yaml loads and re-analyzes (modes, and the
   # responses where it has environments).

@@ -44,6 +44,13 @@ static void build_header(const iso_sweep *s, iso_sbuf *b)
       iso__sb_putc(b, ',');
       iso__sb_csv_text(b, name);
     }
+    /* the chosen part of each part variable (docs/optimizer.md "Parts") */
+    for (size_t k = 0; k < iso_design_discrete_count(d); k++) {
+      snprintf(name, sizeof name, "best.%s", iso_design_discrete(d, k)->name);
+      iso__clean_text(name);
+      iso__sb_putc(b, ',');
+      iso__sb_csv_text(b, name);
+    }
   }
   if (act == ISO_SWEEP_RESPONSE)
     for (size_t e = 0; e < iso_problem_environment_count(p); e++) {
@@ -174,6 +181,19 @@ iso_status iso_sweep_estimate(const iso_sweep *s, iso_sweep_size *out)
     json += LIT(", \"evaluations\": ") + ev + LIT(", \"variables\": {") + n_var * W + LIT("}");
     for (size_t v = 0; v < n_var; v++)
       json += json_key_len(iso_design_variable(d, v)->name) - (v ? 0 : LIT(", "));
+    size_t n_disc = iso_design_discrete_count(d);
+    if (n_disc)
+      json += LIT(", \"parts\": {") + LIT("}");
+    for (size_t k = 0; k < n_disc; k++) {
+      const iso_discrete *v = iso_design_discrete(d, k);
+      uint64_t longest = 0;
+      for (size_t j = 0; j < v->n_parts; j++) {
+        uint64_t len = json_text_len(iso_design_part(d, v->parts[j])->name);
+        longest = len > longest ? len : longest;
+      }
+      csv += 1 + longest; /* a CSV field is no longer than its JSON string */
+      json += json_key_len(v->name) - (k ? 0 : LIT(", ")) + longest;
+    }
   }
   /* response: per environment max sway, max load and the CG's six values */
   if (act == ISO_SWEEP_RESPONSE) {

@@ -63,6 +63,7 @@ typedef struct case_result {
   int have_x;               /* optimize */
   size_t evaluations;
   double *x;                /* [n_var] */
+  size_t *choice;           /* [n_disc] the chosen part of each part variable */
   int have_env;             /* response */
   double (*env)[8];         /* [n_env]: max sway, max load, cg[6] */
 } case_result;
@@ -72,7 +73,7 @@ struct iso_sweep_worker {
   const iso_problem *p;
   iso_sweep_action action;
   unsigned outputs;    /* ISO__SWEEP_OUT_* */
-  size_t n_col, n_var, n_env;
+  size_t n_col, n_var, n_env, n_disc;
   double *values;      /* [n_col] the case's parameters */
   iso_model *m;        /* the case's layout */
   iso_design *d;       /* the case's design, NULL when the base has none */
@@ -94,6 +95,7 @@ struct iso_sweep_worker {
   iso_modes modes;
   char **json_col;     /* [n_col] ", \"name\": " */
   char **json_var;     /* [n_var] */
+  char **json_disc;    /* [n_disc] */
   char **json_env;     /* [n_env] */
   case_result r;
   iso_sbuf line, json;
@@ -238,8 +240,10 @@ void iso__sweep_worker_free(iso_sweep_worker *w)
   iso_modal_work_free(w->mw);
   free_keys(w->json_col, w->n_col);
   free_keys(w->json_var, w->n_var);
+  free_keys(w->json_disc, w->n_disc);
   free_keys(w->json_env, w->n_env);
   free(w->r.x);
+  free(w->r.choice);
   free(w->r.env);
   iso__sb_free(&w->line);
   iso__sb_free(&w->json);
@@ -260,6 +264,7 @@ iso_sweep_worker *iso__sweep_worker_new(const iso_sweep *s)
   const iso_design *d = iso_problem_design(w->p);
   w->n_col = iso_sweep_column_count(s);
   w->n_var = d ? iso_design_variable_count(d) : 0;
+  w->n_disc = d ? iso_design_discrete_count(d) : 0;
   w->n_env = iso_problem_environment_count(w->p);
   w->values = calloc(w->n_col ? w->n_col : 1, sizeof *w->values);
   w->m = iso_model_clone(iso_problem_model(w->p));
@@ -269,10 +274,15 @@ iso_sweep_worker *iso__sweep_worker_new(const iso_sweep *s)
   w->json_var = calloc(w->n_var ? w->n_var : 1, sizeof *w->json_var);
   w->json_env = calloc(w->n_env ? w->n_env : 1, sizeof *w->json_env);
   w->r.x = calloc(w->n_var ? w->n_var : 1, sizeof *w->r.x);
+  w->r.choice = calloc(w->n_disc ? w->n_disc : 1, sizeof *w->r.choice);
+  w->json_disc = calloc(w->n_disc ? w->n_disc : 1, sizeof *w->json_disc);
   w->r.env = calloc(w->n_env ? w->n_env : 1, sizeof *w->r.env);
   if (!w->values || !w->m || (d && !w->d) || !w->mw || !w->json_col || !w->json_var ||
-      !w->json_env || !w->r.x || !w->r.env)
+      !w->json_env || !w->r.x || !w->r.env || !w->r.choice || !w->json_disc)
     goto fail;
+  for (size_t k = 0; k < w->n_disc; k++)
+    if (!(w->json_disc[k] = json_key(iso_design_discrete(d, k)->name)))
+      goto fail;
   for (size_t c = 0; c < w->n_col; c++)
     if (!(w->json_col[c] = json_key(iso_sweep_column_name(s, c))))
       goto fail;
@@ -454,6 +464,8 @@ static void act_optimize(iso_sweep_worker *w)
   r->have_x = 1;
   r->evaluations = res.evaluations;
   memcpy(r->x, res.x, w->n_var * sizeof *r->x);
+  if (w->n_disc)
+    memcpy(r->choice, res.choice, w->n_disc * sizeof *r->choice);
   if (res.outcome == ISO_OPT_UNSATISFIED) {
     r->outcome = 1;
     reason_unmet(r, w->d);
@@ -534,6 +546,23 @@ static void format_variables(iso_sweep_worker *w)
   iso__sb_puts(&w->json, ", \"variables\": {");
   for (size_t v = 0; v < w->n_var; v++)
     put_number(w, r->have_x ? r->x[v] : NAN, w->json_var[v] + (v ? 0 : 2));
+  iso__sb_putc(&w->json, '}');
+  if (!w->n_disc)
+    return;
+  /* the chosen parts: text columns, null (an empty CSV field) without a result */
+  iso__sb_puts(&w->json, ", \"parts\": {");
+  for (size_t k = 0; k < w->n_disc; k++) {
+    iso__sb_putc(&w->line, ',');
+    iso__sb_puts(&w->json, w->json_disc[k] + (k ? 0 : 2));
+    if (!r->have_x) {
+      iso__sb_puts(&w->json, "null");
+      continue;
+    }
+    const iso_discrete *v = iso_design_discrete(w->d, k);
+    const char *name = iso_design_part(w->d, v->parts[r->choice[k]])->name;
+    iso__sb_csv_text(&w->line, name);
+    iso__sb_json_text(&w->json, name);
+  }
   iso__sb_putc(&w->json, '}');
 }
 
