@@ -88,6 +88,7 @@ add_library(isolayout
   src/core/response.c
   src/core/transient.c
   src/core/environment.c
+  src/core/loads.c
   src/search/design.c
   src/search/objective.c
   src/search/optimize.c

@@ -3,3 +3,7 @@ iso_add_test_program(test_env SOURCES test_env.c CASES
   sine_peak_closed_form static_symmetric static_unrestrained
   static_overflow_is_an_error half_sine_overflow_is_an_error transient_sample_limit
   time_history_long_gap sine_undamped_sweep_is_an_error results_finite_fuzz)
+
+iso_add_test_program(test_loads SOURCES test_loads.c CASES
+  static_torque_symmetric static_force_off_cg static_equilibrium_random
+  sdof_force_transmissibility base_forces_direct)

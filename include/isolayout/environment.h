@@ -48,10 +48,14 @@ typedef enum iso_env_kind {
   ISO_ENV_KIND_COUNT
 } iso_env_kind;
 
+/* What drives an environment: a base acceleration along `axis`, or a load
+ * (force and moment at a point) on the body. */
+typedef enum iso_env_input { ISO_INPUT_BASE = 0, ISO_INPUT_LOAD = 1 } iso_env_input;
+
 typedef struct iso_environment {
   const char *name;
   iso_env_kind kind;
-  int axis;              /* base input axis 0..2 (x, y, z); -1 for static */
+  int axis;              /* base input axis 0..2 (x, y, z); -1 for static and load input */
   size_t n;              /* psd: breakpoints; time_history: samples; sine: frequencies */
   const double *f_hz;    /* psd breakpoints (ascending), sine frequencies (ascending) */
   const double *value;   /* psd: G^2/Hz (> 0); time_history: acceleration, G */
@@ -60,7 +64,13 @@ typedef struct iso_environment {
   double duration_s;     /* half_sine */
   double amplitude_g;    /* sine */
   int sweep;             /* sine: f_hz[0]..f_hz[1] log-swept (n == 2) */
-  double load_g[3];      /* static: load factors along x, y, z, G */
+  double load_g[3];      /* static: load factors along x, y, z, G (0 0 0: none) */
+  iso_env_input input;   /* sine, psd: ISO_INPUT_LOAD when force/moment drive it */
+  int has_load;          /* static, sine, psd: force/moment given */
+  double force[3];       /* model frame, force units (sine: amplitude; psd: per unit of the PSD) */
+  double moment[3];      /* model frame, force x length, likewise */
+  double at[3];          /* where the force acts, model frame (default: the CG) */
+  int has_at;            /* at: given (else at = the CG at analysis time) */
   int line;              /* where it is in the file (1-based) */
 } iso_environment;
 
@@ -81,6 +91,13 @@ typedef struct iso_env_isolator {
   double force[3];      /* k_l * deflection_l; force */
   double sway_fraction; /* max_l |deflection_l| (3 x RMS for psd) / sway_space; NaN: no limit */
   double load_fraction; /* |force| (vector magnitude) / rated_load; NaN: no limit */
+  /* The force the isolator passes into the structure, k (1 + i eta) x in
+   * frf, sine and psd (the hysteretic part included), k x in transients
+   * and k_static x in static; along its local axes and in the model frame.
+   * Signed for static (the force on the structure; the body gets minus
+   * it), RMS for psd, peak |.| otherwise, each component on its own. */
+  double transmitted[3];
+  double transmitted_model[3];
 } iso_env_isolator;
 
 typedef struct iso_env_result {
@@ -103,6 +120,16 @@ typedef struct iso_env_result {
   double *curve[6];        /* [6][n_curve] */
   double *curve_input;     /* [n_curve]: the input (PSD, G; acceleration; amplitude) */
   double max_sway_fraction, max_load_fraction; /* over isolators with limits; NaN if none */
+  iso_env_input input;     /* what drove it: a base acceleration or a load */
+  /* The total force (x, y, z) and moment about the CG (x, y, z) into the
+   * structure: (K + i K_eta + i w C) X for frf, sine and psd (C the modal
+   * viscous damping), K X + C X' for transients, K_static X for static
+   * (it equals the applied load there).  Model frame; RMS, peak |.| per
+   * component or signed, as the isolators' transmitted forces. */
+  double transmitted[6];
+  double max_mount_force;  /* largest |transmitted| over isolators and local axes */
+  double transmitted_force; /* |transmitted[0..2]|, the vector magnitude (static, sine:
+                               of the components' values; an upper bound for dynamic ones) */
 } iso_env_result;
 
 /* Analyzes one environment for a solved layout.  points: n_points offsets
@@ -120,6 +147,25 @@ ISO_API iso_status iso_env_analyze(const iso_model *m, const iso_modes *modes,
                                    const double (*points)[3], size_t n_points,
                                    iso_env_result *res);
 ISO_API void iso_env_result_free(iso_env_result *res);
+
+/* ---- loads on the body --------------------------------------------------- */
+
+/* The load (force, moment at `at`) as a generalized force at the CG:
+ * W = (F, M + (at - cg) x F).  at NULL: the CG. */
+ISO_API void iso_load_at_cg(const iso_model *m, const double force[3], const double moment[3],
+                            const double at[3], double wrench[6]);
+
+/* Steady-state response to a harmonic load W (iso_load_at_cg) on the body
+ * at f_hz, the base held still: the CG displacement X (6: length, rad) per
+ * unit load, and the total force and moment about the CG into the
+ * structure, T = (K + i K_eta + i w C) X (C the modal viscous damping of
+ * zeta, K_eta the loss factors'), solved exactly in the modal coordinates
+ * (q = (Lambda - w^2 + i w c2 + i H)^-1 Phi^T W).  OUT: x_re, x_im, t_re,
+ * t_im [6] (t may be NULL).  ISO_OK, ISO_ERANGE when the system is singular
+ * (an undamped mode at f, a rigid mode at 0 Hz). */
+ISO_API iso_status iso_load_frf(const iso_model *m, const iso_modes *modes, const double zeta[6],
+                                const double wrench[6], double f_hz, double x_re[6],
+                                double x_im[6], double t_re[6], double t_im[6]);
 
 #ifdef __cplusplus
 }

@@ -44,6 +44,7 @@
 
 #include "env_int.h"
 #include "isolayout/response.h"
+#include "loads_int.h"
 #include "model_int.h"
 
 #define PI 3.14159265358979323846
@@ -52,7 +53,7 @@ enum { OUT_ACC = 0, OUT_DISP = 1 };
 
 /* What an output is, for messages: a CG DOF, a point's or an isolator's
  * axis. */
-enum { ROLE_CG = 0, ROLE_POINT = 1, ROLE_ISOLATOR = 2 };
+enum { ROLE_CG = 0, ROLE_POINT = 1, ROLE_ISOLATOR = 2, ROLE_FORCE = 3, ROLE_TOTAL = 4 };
 
 /* One output: c_j, kind, and for acceleration u_d per input axis. */
 typedef struct output {
@@ -60,10 +61,21 @@ typedef struct output {
   double c[6]; /* c_j = P . phi_j */
   int rotation; /* a CG rotation: per length/s^2 of input, not per G */
   int kind;
-  double ud[3]; /* u . e_d for d = x, y, z */
+  double ud[4]; /* u . e_d for d = x, y, z; 0 for a load input (d = 3) */
+  /* A transmitted total (OUT_DISP): the coefficient of q_j is c_j + i (ci_j
+   * + w cv_j) (K_eta and the modal viscous damping), and cv_j q_j' in a
+   * transient.  0 for every other output. */
+  double ci[6], cv[6];
   int role, comp; /* ROLE_*, and the DOF (CG) or axis 0..2 */
   size_t index;   /* the point's or the isolator's index */
 } output;
+
+/* The input index the modal factors take: the base axis, or 3 (no u_d
+ * term) for a load. */
+static int input_index(const iso_environment *env)
+{
+  return env->input == ISO_INPUT_LOAD ? 3 : env->axis;
+}
 
 /* The six CG DOFs (acceleration). */
 static void cg_output(const iso_modes *md, int k, output *o)
@@ -76,6 +88,9 @@ static void cg_output(const iso_modes *md, int k, output *o)
   o->rotation = k >= 3;
   for (int d = 0; d < 3; d++)
     o->ud[d] = k == d;
+  o->ud[3] = 0;
+  memset(o->ci, 0, sizeof o->ci);
+  memset(o->cv, 0, sizeof o->cv);
   o->role = ROLE_CG;
   o->comp = k;
   o->index = 0;
@@ -96,6 +111,9 @@ static void along(const iso_modes *md, const double u[3], const double r[3], int
   o->kind = kind;
   for (int d = 0; d < 3; d++)
     o->ud[d] = u[d];
+  o->ud[3] = 0;
+  memset(o->ci, 0, sizeof o->ci);
+  memset(o->cv, 0, sizeof o->cv);
   o->role = ROLE_POINT;
   o->comp = 0;
   o->index = 0;
@@ -120,12 +138,64 @@ static void isolator_outputs(const iso_model *m, const iso_modes *md, output *o)
   }
 }
 
-/* The output list of an analysis: 6 CG DOFs, 3 per point, 3 per isolator
- * (local-axis deflections).  Returns the count or 0 when out of memory. */
-static output *make_outputs(const iso_model *m, const iso_modes *md, const double (*pts)[3],
-                            size_t n_pts, size_t *count)
+/* The transmitted forces: 3 per isolator (model frame, its force on the
+ * structure), then the 6 totals (force, moment about the CG), loads_int.h.
+ * The static stiffness for a static environment. */
+static void transmitted_outputs(const iso_model *m, const iso_modes *md, const double zeta[6],
+                                int use_static, output *o)
 {
-  size_t n = 6 + 3 * n_pts + 3 * m->n_iso;
+  const double r0[3] = {0, 0, 0};
+  double P[3][6];
+  for (size_t i = 0; i < m->n_iso; i++) {
+    iso__mount_force_rows(m, i, use_static, P);
+    for (int a = 0; a < 3; a++) {
+      output *oa = &o[3 * i + (size_t)a];
+      along(md, r0, r0, OUT_DISP, oa);
+      memcpy(oa->P, P[a], sizeof oa->P);
+      for (int j = 0; j < 6; j++) {
+        oa->c[j] = 0;
+        for (int b = 0; b < 6; b++)
+          oa->c[j] += P[a][b] * md->shape[j][b];
+      }
+      oa->role = ROLE_FORCE;
+      oa->comp = a;
+      oa->index = i;
+    }
+  }
+  double K[6][6], KE[6][6];
+  if (use_static && iso_model_has_static(m))
+    iso_model_static_stiffness_matrix(m, K);
+  else
+    memcpy(K, md->stiffness, sizeof K);
+  iso_model_loss_matrix(m, KE);
+  for (int a = 0; a < 6; a++) {
+    output *oa = &o[3 * m->n_iso + (size_t)a];
+    along(md, r0, r0, OUT_DISP, oa);
+    memcpy(oa->P, K[a], sizeof oa->P);
+    for (int j = 0; j < 6; j++) {
+      double c = 0, ci = 0, mphi = 0;
+      for (int b = 0; b < 6; b++) {
+        c += K[a][b] * md->shape[j][b];
+        ci += KE[a][b] * md->shape[j][b];
+        mphi += md->mass[a][b] * md->shape[j][b];
+      }
+      oa->c[j] = c;
+      /* Static: K_static X alone; K_eta and C X' have no static part. */
+      oa->ci[j] = use_static ? 0.0 : ci;
+      oa->cv[j] = use_static ? 0.0 : mphi * 2.0 * zeta[j] * sqrt(md->lambda[j]);
+    }
+    oa->role = ROLE_TOTAL;
+    oa->comp = a;
+  }
+}
+
+/* The output list of an analysis: 6 CG DOFs, 3 per point, 3 per isolator
+ * (local-axis deflections), then the transmitted forces (3 per isolator, 6
+ * totals).  Returns the count or 0 when out of memory. */
+static output *make_outputs(const iso_model *m, const iso_modes *md, const double zeta[6],
+                            int use_static, const double (*pts)[3], size_t n_pts, size_t *count)
+{
+  size_t n = 6 + 3 * n_pts + 6 * m->n_iso + 6;
   output *o = malloc(n * sizeof *o);
   if (!o)
     return NULL;
@@ -142,6 +212,7 @@ static output *make_outputs(const iso_model *m, const iso_modes *md, const doubl
     }
   }
   isolator_outputs(m, md, o + 6 + 3 * n_pts);
+  transmitted_outputs(m, md, zeta, use_static, o + 6 + 3 * n_pts + 3 * m->n_iso);
   *count = n;
   return o;
 }
@@ -155,7 +226,28 @@ typedef struct damp {
   double zeta[6], grid[6];
   int has_loss;
   double H[6][6];
+  /* The input: a base acceleration (load 0), or with load 1 the modal
+   * forces gload_j = -phi_j . W of a load W at the CG (the sign of
+   * -Gamma_jd, so that q_j = phi_j . W / D_j). */
+  int load;
+  double gload[6];
 } damp;
+
+/* A load input's modal forces into z (nothing for a base input). */
+static void input_of(const iso_model *m, const iso_modes *md, const iso_environment *env,
+                     damp *z)
+{
+  if (env->input != ISO_INPUT_LOAD)
+    return;
+  double W[6];
+  iso__env_wrench(m, env, W);
+  z->load = 1;
+  for (int j = 0; j < 6; j++) {
+    z->gload[j] = 0;
+    for (int k = 0; k < 6; k++)
+      z->gload[j] -= md->shape[j][k] * W[k];
+  }
+}
 
 static void damp_of(const iso_model *m, const iso_modes *md, const double zeta[6], damp *z)
 {
@@ -165,6 +257,8 @@ static void damp_of(const iso_model *m, const iso_modes *md, const double zeta[6
   memcpy(z->zeta, zeta, sizeof z->zeta);
   memcpy(z->grid, zeta, sizeof z->grid);
   z->has_loss = iso_modes_loss_matrix(m, md, z->H);
+  z->load = 0;
+  memset(z->gload, 0, sizeof z->gload);
   if (!z->has_loss)
     return;
   for (int j = 0; j < 6; j++)
@@ -176,6 +270,7 @@ static void damp_of(const iso_model *m, const iso_modes *md, const double zeta[6
  * (ha) and the displacement factor -1 / D_j (hd), both times Gamma_jd. */
 typedef struct modal_factors {
   double ar[6], ai[6], dr[6], di[6];
+  double w; /* rad/s */
 } modal_factors;
 
 /* What the factors need of the modes, computed once per solution. */
@@ -189,7 +284,7 @@ static void modal_consts_of(const iso_modes *md, const damp *z, int d, modal_con
   for (int j = 0; j < 6; j++) {
     mc->lam[j] = md->lambda[j];
     mc->c2[j] = 2.0 * z->zeta[j] * sqrt(md->lambda[j]);
-    mc->g[j] = md->participation[j][d];
+    mc->g[j] = z->load ? z->gload[j] : md->participation[j][d];
   }
   mc->H = z->has_loss ? (const double(*)[6])z->H : NULL;
 }
@@ -201,6 +296,7 @@ static void factors_modal(const modal_consts *mc, double w, modal_factors *mf);
  * (a rigid-body mode at w = 0). */
 static void factors_fast(const modal_consts *mc, double w, modal_factors *mf)
 {
+  mf->w = w;
   if (mc->H && w > 0 &&
       iso_modal_loss_solve(mc->lam, mc->c2, mc->H, mc->g, w, mf->dr, mf->di) == 0) {
     double w2 = w * w;
@@ -216,6 +312,7 @@ static void factors_fast(const modal_consts *mc, double w, modal_factors *mf)
 static void factors_modal(const modal_consts *mc, double w, modal_factors *mf)
 {
   double w2 = w * w;
+  mf->w = w;
   for (int j = 0; j < 6; j++) {
     double re = mc->lam[j] - w2, im = mc->c2[j] * w;
     double den = re * re + im * im;
@@ -282,6 +379,13 @@ static void output_at(const output *o, const modal_factors *mf, int d, double *r
   for (int j = 0; j < 6; j++) {
     yr += o->c[j] * fr[j];
     yi += o->c[j] * fi[j];
+  }
+  for (int j = 0; j < 6; j++) { /* a transmitted total's K_eta and C parts */
+    double b = o->ci[j] + mf->w * o->cv[j];
+    if (b != 0) {
+      yr -= b * fi[j];
+      yi += b * fr[j];
+    }
   }
   *re = yr;
   *im = yi;
@@ -412,13 +516,13 @@ static iso_status psd_mean_squares(const iso_model *m, const iso_modes *md,
     return st;
   memset(ms, 0, n_out * sizeof *ms);
   modal_consts mc;
-  modal_consts_of(md, z, env->axis, &mc);
+  modal_consts_of(md, z, input_index(env), &mc);
   for (size_t k = 0; k < plan->n_nodes; k++) {
     modal_factors mf;
     factors_fast(&mc, 2 * PI * plan->f[k], &mf);
     for (size_t i = 0; i < n_out; i++) {
       double re, im;
-      output_at(&o[i], &mf, env->axis, &re, &im);
+      output_at(&o[i], &mf, input_index(env), &re, &im);
       ms[i] += plan->wS[k] * (re * re + im * im);
     }
   }
@@ -427,11 +531,14 @@ static iso_status psd_mean_squares(const iso_model *m, const iso_modes *md,
 
 /* Physical scale of an output per G of input: translational
  * accelerations are G per G; rotational accelerations and displacements
- * are per length/s^2 and take G in length/s^2. */
-static double output_scale(const output *o, double g_len)
+ * are per length/s^2 and take G in length/s^2.  Per unit of a load
+ * input: translational accelerations in G take 1 / G, the rest 1. */
+static double output_scale(const output *o, const iso_environment *env, double g_len)
 {
-  return o->kind == OUT_DISP || o->rotation ? g_len : 1.0;
+  double s = o->kind == OUT_DISP || o->rotation ? g_len : 1.0;
+  return env->input == ISO_INPUT_LOAD ? s / g_len : s;
 }
+
 
 /* ---- transient ----------------------------------------------------------- */
 
@@ -625,7 +732,7 @@ static void transient_series(const iso_modes *md, const double zeta[6], const ou
     double wq, wqd;
     if (o->kind == OUT_DISP) {
       wq = o->c[j];
-      wqd = 0;
+      wqd = o->cv[j]; /* a transmitted total's C q' (0 otherwise) */
     } else {
       wq = -o->c[j] * md->lambda[j];
       wqd = -o->c[j] * 2.0 * zeta[j] * sqrt(md->lambda[j]);
@@ -657,13 +764,14 @@ static iso_status static_deflection(const iso_model *m, const iso_modes *md,
     iso_model_static_stiffness_matrix(m, (double(*)[6])K);
   else
     memcpy(K, md->stiffness, sizeof K);
-  for (int a = 0; a < 3; a++) {
-    F[a] = md->mass[a][a] * env->load_g[a] * g_len;
+  /* m a on the translations plus the force and moment at `at`. */
+  iso__static_load(m, md, env, g_len, F);
+  for (int a = 0; a < 6; a++)
     if (!isfinite(F[a]))
       return iso__model_error(m, ISO_ENONFINITE,
-                              "the load m a along %c (%g G on the body's mass) overflows",
-                              "xyz"[a], env->load_g[a]);
-  }
+                              a < 3 ? "the load along %c (m a and the force) overflows"
+                                    : "the moment about %c at the CG overflows",
+                              "xyz"[a % 3]);
   lapack_int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'U', 6, 1, K, 6, F, 6); /* K symmetric */
   if (info != 0)
     return iso__model_error(m, ISO_ERANGE,
@@ -832,6 +940,12 @@ static void output_name(const iso_model *m, const iso_environment *env, const ou
              iso_dof_name(o->comp));
   else if (o->role == ROLE_POINT)
     snprintf(buf, len, "the %s of point %zu along %c", q, o->index + 1, "xyz"[o->comp]);
+  else if (o->role == ROLE_FORCE)
+    snprintf(buf, len, "the transmitted force of isolator %s along %c",
+             o->index < m->n_iso ? m->iso[o->index].name : "?", "xyz"[o->comp]);
+  else if (o->role == ROLE_TOTAL)
+    snprintf(buf, len, "the total transmitted %s %c", o->comp < 3 ? "force along" : "moment about",
+             "xyz"[o->comp % 3]);
   else
     snprintf(buf, len, "the %s of isolator %s along its local %c axis", q,
              o->index < m->n_iso ? m->iso[o->index].name : "?", "xyz"[o->comp]);
@@ -902,14 +1016,14 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
                              size_t n_out, double *val)
 {
   const double g_len = iso_model_g(m);
-  const int d = env->axis;
+  const int d = input_index(env);
   iso_status st;
   switch (env->kind) {
   case ISO_ENV_PSD:
     if ((st = psd_mean_squares(m, md, z, env, o, n_out, val, &ws->plan)))
       return st;
     for (size_t i = 0; i < n_out; i++)
-      val[i] = sqrt(val[i]) * output_scale(&o[i], g_len);
+      val[i] = sqrt(val[i]) * output_scale(&o[i], env, g_len);
     return check_values(m, env, o, n_out, val);
   case ISO_ENV_HALF_SINE:
   case ISO_ENV_TIME_HISTORY: {
@@ -962,7 +1076,7 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
     return check_values(m, env, o, n_out, val);
   }
   case ISO_ENV_SINE: {
-    double A = env->amplitude_g;
+    double A = env->input == ISO_INPUT_LOAD ? 1.0 : env->amplitude_g; /* the load is in W */
     if (env->sweep) {
       for (int j = 0; j < 6; j++)
         if (z->grid[j] <= 0 && md->freq_hz[j] >= env->f_hz[0] && md->freq_hz[j] <= env->f_hz[1])
@@ -974,7 +1088,7 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
         return ISO_ENOMEM;
       size_t ng = sine_grid(md, z->grid, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
       for (size_t i = 0; i < n_out; i++)
-        val[i] = A * sweep_peak(md, z, d, &o[i], ws->grid, ng) * output_scale(&o[i], g_len);
+        val[i] = A * sweep_peak(md, z, d, &o[i], ws->grid, ng) * output_scale(&o[i], env, g_len);
     } else {
       for (size_t i = 0; i < n_out; i++) {
         double top = 0;
@@ -984,7 +1098,7 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
           if (isnan(top))
             break;
         }
-        val[i] = A * top * output_scale(&o[i], g_len);
+        val[i] = A * top * output_scale(&o[i], env, g_len);
       }
     }
     return check_values(m, env, o, n_out, val);
@@ -1046,6 +1160,7 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
   }
   damp z;
   damp_of(m, md, zeta, &z);
+  input_of(m, md, env, &z);
   if ((st = env_values(ws, m, md, &z, env, o, n, ws->val)))
     return st;
   const double *v = ws->val;
@@ -1156,6 +1271,39 @@ static iso_status fill_result(const iso_model *m, const iso_environment *env, co
   return ISO_OK;
 }
 
+/* The transmitted forces (environment.h) from the values of the outputs
+ * after the isolators' deflections; fill_result ran first (forces). */
+static iso_status fill_transmitted(const iso_model *m, const iso_environment *env,
+                                   const double *val, size_t n_pts, iso_env_result *res)
+{
+  /* k (1 + i eta) x: the hysteretic part in the frequency domain only. */
+  int freq = env->kind == ISO_ENV_SINE || env->kind == ISO_ENV_PSD;
+  const double *tv = val + 6 + 3 * n_pts + 3 * m->n_iso;
+  res->max_mount_force = 0;
+  for (size_t i = 0; i < m->n_iso; i++) {
+    iso_env_isolator *r = &res->iso[i];
+    double h = freq ? hypot(1.0, m->iso[i].loss) : 1.0;
+    for (int l = 0; l < 3; l++) {
+      r->transmitted[l] = h * r->force[l];
+      r->transmitted_model[l] = h * tv[3 * i + (size_t)l];
+      if (!isfinite(r->transmitted[l]) || !isfinite(r->transmitted_model[l]))
+        return iso__model_error(m, ISO_ENONFINITE,
+                                "the transmitted force of isolator %s is not finite: it "
+                                "overflows double precision",
+                                m->iso[i].name);
+      if (fabs(r->transmitted[l]) > res->max_mount_force)
+        res->max_mount_force = fabs(r->transmitted[l]);
+    }
+  }
+  for (int a = 0; a < 6; a++)
+    res->transmitted[a] = tv[3 * m->n_iso + (size_t)a];
+  res->transmitted_force = force_norm(res->transmitted);
+  if (!isfinite(res->transmitted_force))
+    return iso__model_error(m, ISO_ENONFINITE,
+                            "the total transmitted force overflows double precision");
+  return ISO_OK;
+}
+
 static iso_status alloc_curves(iso_env_result *res, size_t n)
 {
   res->n_curve = n;
@@ -1175,7 +1323,7 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
                              iso_env_result *res)
 {
   const double g_len = iso_model_g(m);
-  const int d = env->axis;
+  const int d = input_index(env);
   iso_status st;
   if (env->kind == ISO_ENV_PSD) {
     size_t nc = 400;
@@ -1199,7 +1347,7 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
       res->curve_x[k] = f;
       res->curve_input[k] = S;
       for (int c = 0; c < 6; c++) {
-        double re, im, sc = output_scale(&o[c], g_len);
+        double re, im, sc = output_scale(&o[c], env, g_len);
         output_at(&o[c], &mf, d, &re, &im);
         res->curve[c][k] = (re * re + im * im) * S * sc * sc;
       }
@@ -1215,11 +1363,12 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
         f = fr <= DBL_MAX ? env->f_hz[0] * pow(fr, t)
                           : exp(log(env->f_hz[0]) + log_ratio(env->f_hz[1], env->f_hz[0]) * t);
       }
+      double A = env->input == ISO_INPUT_LOAD ? 1.0 : env->amplitude_g;
       res->curve_x[k] = f;
-      res->curve_input[k] = env->amplitude_g;
+      res->curve_input[k] = A;
       for (int c = 0; c < 6; c++)
-        res->curve[c][k] = env->amplitude_g * amplitude_at(md, z, d, &o[c], f) *
-                           output_scale(&o[c], g_len);
+        res->curve[c][k] = A * amplitude_at(md, z, d, &o[c], f) *
+                           output_scale(&o[c], env, g_len);
     }
   } else if (env->kind == ISO_ENV_HALF_SINE || env->kind == ISO_ENV_TIME_HISTORY) {
     /* env_values ran the transient just before: ws holds q, q' and the
@@ -1263,24 +1412,31 @@ iso_status iso_env_analyze(const iso_model *m, const iso_modes *md, const double
   memset(res, 0, sizeof *res);
   if (!env || env->kind < 0 || env->kind >= ISO_ENV_KIND_COUNT)
     return iso__model_error(m, ISO_EINVAL, "not an environment");
-  if (env->kind != ISO_ENV_STATIC && (env->axis < 0 || env->axis > 2))
+  if (env->kind != ISO_ENV_STATIC && env->input != ISO_INPUT_LOAD &&
+      (env->axis < 0 || env->axis > 2))
     return iso__model_error(m, ISO_EINVAL, "the environment has no base input axis");
+  if (env->input == ISO_INPUT_LOAD && env->kind != ISO_ENV_SINE && env->kind != ISO_ENV_PSD)
+    return iso__model_error(m, ISO_EINVAL, "a load input drives only sine and psd environments");
   res->kind = env->kind;
+  res->input = env->kind == ISO_ENV_STATIC ? (env->has_load ? ISO_INPUT_LOAD : ISO_INPUT_BASE)
+                                           : env->input;
   res->n_points = n_points;
   res->n_iso = m->n_iso;
   size_t n_out = 0;
+  damp z;
+  damp_of(m, md, zeta, &z);
+  input_of(m, md, env, &z);
   iso_env_ws *ws = iso__env_ws_new();
-  output *o = make_outputs(m, md, points, n_points, &n_out);
+  output *o = make_outputs(m, md, z.zeta, env->kind == ISO_ENV_STATIC, points, n_points, &n_out);
   double *val = calloc(n_out ? n_out : 1, sizeof *val);
   res->point = calloc(n_points ? n_points : 1, sizeof *res->point);
   res->iso = calloc(m->n_iso ? m->n_iso : 1, sizeof *res->iso);
   iso_status st = ISO_ENOMEM;
-  damp z;
-  damp_of(m, md, zeta, &z);
   if (ws && o && val && res->point && res->iso &&
       (st = env_values(ws, m, md, &z, env, o, n_out, val)) == ISO_OK &&
       (st = env_curves(ws, m, md, &z, env, o, res)) == ISO_OK)
-    st = fill_result(m, env, val, n_points, res);
+    if ((st = fill_result(m, env, val, n_points, res)) == ISO_OK)
+      st = fill_transmitted(m, env, val, n_points, res);
   free(o);
   free(val);
   iso__env_ws_free(ws);

@@ -93,10 +93,12 @@ void iso__env_free(iso_env_set *s)
 static const char *const all_keys[] = {"name",   "kind",        "axis",       "psd",
                                        "peak_g", "duration_ms", "duration_s", "file",
                                        "samples", "amplitude_g", "frequency_hz", "sweep",
-                                       "g",      NULL};
+                                       "g",      "force",       "moment",     "at",
+                                       NULL};
 #define K(kind) (1u << (kind))
 #define K_ALL (K(ISO_ENV_PSD) | K(ISO_ENV_HALF_SINE) | K(ISO_ENV_TIME_HISTORY) | K(ISO_ENV_SINE) | K(ISO_ENV_STATIC))
 #define K_MOVING (K_ALL & ~K(ISO_ENV_STATIC))
+#define K_LOAD (K(ISO_ENV_STATIC) | K(ISO_ENV_SINE) | K(ISO_ENV_PSD))
 static const unsigned key_kinds[] = {K_ALL,
                                      K_ALL,
                                      K_MOVING,
@@ -109,11 +111,16 @@ static const unsigned key_kinds[] = {K_ALL,
                                      K(ISO_ENV_SINE),
                                      K(ISO_ENV_SINE),
                                      K(ISO_ENV_SINE),
-                                     K(ISO_ENV_STATIC)};
+                                     K(ISO_ENV_STATIC),
+                                     K_LOAD,
+                                     K_LOAD,
+                                     K_LOAD};
 static const char *const kind_keys[ISO_ENV_KIND_COUNT] = {
-    "name, kind, axis, psd", "name, kind, axis, peak_g, duration_ms (or duration_s)",
-    "name, kind, axis, file (or samples)", "name, kind, axis, amplitude_g, frequency_hz, sweep",
-    "name, kind, g"};
+    "name, kind, axis (or force, moment, at), psd",
+    "name, kind, axis, peak_g, duration_ms (or duration_s)",
+    "name, kind, axis, file (or samples)",
+    "name, kind, axis and amplitude_g (or force, moment, at), frequency_hz, sweep",
+    "name, kind, g, force, moment, at"};
 
 /* Keys valid for some kind but not for this one. */
 static int check_kind_keys(iso_pctx *c, const ynode *map, const char *what, iso_env_kind kind)
@@ -133,6 +140,16 @@ static int check_kind_keys(iso_pctx *c, const ynode *map, const char *what, iso_
     }
   }
   return 0;
+}
+
+/* The key node of key in map (for errors about a key that must not be
+ * there). */
+static const ynode *key_node(const ynode *map, const char *key)
+{
+  for (size_t i = 0; i < map->n; i++)
+    if (strcmp(map->item[2 * i]->text, key) == 0)
+      return map->item[2 * i];
+  return map;
 }
 
 /* ---- numbers ------------------------------------------------------------- */
@@ -603,14 +620,22 @@ static int read_time_history(iso_pctx *c, const ynode *map, const char *what,
 static int read_sine(iso_pctx *c, const ynode *map, const char *what, const iso_model *m,
                      iso_environment *e)
 {
-  const ynode *v = iso__prequire(c, map, what, "amplitude_g");
-  if (!v || iso__pnumber(c, v, "amplitude_g", &e->amplitude_g))
-    return -1;
-  if (!(e->amplitude_g > 0))
-    return iso__pfail(c, v, "amplitude_g must be > 0, got %s", v->text);
-  if (!isfinite(e->amplitude_g * iso_model_g(m)))
-    return iso__pfail(c, v, "amplitude_g %s G overflows when multiplied by G (%g %s/s^2)",
-                      v->text, iso_model_g(m), iso_units_length(iso_model_units(m)));
+  const ynode *v = iso__pget(map, "amplitude_g");
+  if (e->input == ISO_INPUT_LOAD && v)
+    return iso__pfail(c, key_node(map, "amplitude_g"),
+                      "%s is driven by a load: its force and moment are the amplitude, and "
+                      "it takes no amplitude_g",
+                      what);
+  if (e->input == ISO_INPUT_BASE) {
+    v = iso__prequire(c, map, what, "amplitude_g");
+    if (!v || iso__pnumber(c, v, "amplitude_g", &e->amplitude_g))
+      return -1;
+    if (!(e->amplitude_g > 0))
+      return iso__pfail(c, v, "amplitude_g must be > 0, got %s", v->text);
+    if (!isfinite(e->amplitude_g * iso_model_g(m)))
+      return iso__pfail(c, v, "amplitude_g %s G overflows when multiplied by G (%g %s/s^2)",
+                        v->text, iso_model_g(m), iso_units_length(iso_model_units(m)));
+  }
   if (!(v = iso__prequire(c, map, what, "frequency_hz")))
     return -1;
   size_t n = v->kind == YN_SEQ ? v->n : 1;
@@ -651,13 +676,55 @@ static int read_sine(iso_pctx *c, const ynode *map, const char *what, const iso_
   return 0;
 }
 
+/* force: [Fx, Fy, Fz], moment: [Mx, My, Mz], at: [x, y, z] (static, sine,
+ * psd): a load on the body.  Sets e->has_load; the load's products must be
+ * doubles (the moment of the force about the CG, as the analyses form it). */
+static int read_load(iso_pctx *c, const ynode *map, const char *what, const iso_model *m,
+                     iso_environment *e)
+{
+  const ynode *f = iso__pget(map, "force"), *mo = iso__pget(map, "moment");
+  const ynode *at = iso__pget(map, "at");
+  if (!f && !mo) {
+    if (at)
+      return iso__pfail(c, key_node(map, "at"),
+                        "%s: 'at' places a load: it needs a force or a moment", what);
+    return 0;
+  }
+  if ((f && iso__pvector(c, f, "force", 3, e->force)) ||
+      (mo && iso__pvector(c, mo, "moment", 3, e->moment)) ||
+      (at && iso__pvector(c, at, "at", 3, e->at)))
+    return -1;
+  int nonzero = 0;
+  for (int a = 0; a < 3; a++)
+    nonzero |= e->force[a] != 0 || e->moment[a] != 0;
+  if (!nonzero)
+    return iso__pfail(c, f ? f : mo, "%s: the load (force and moment) must not be all zero",
+                      what);
+  e->has_load = 1;
+  e->has_at = at != NULL;
+  double W[6];
+  iso_load_at_cg(m, e->force, e->moment, at ? e->at : NULL, W);
+  for (int a = 3; a < 6; a++)
+    if (!isfinite(W[a]))
+      return iso__pfail(c, at ? at : mo ? mo : f,
+                        "%s: the load's moment about the CG overflows double precision", what);
+  return 0;
+}
+
 static int read_static(iso_pctx *c, const ynode *map, const char *what, const iso_model *m,
                        iso_environment *e)
 {
-  const ynode *v = iso__prequire(c, map, what, "g");
-  if (!v || iso__pvector(c, v, "g", 3, e->load_g))
+  if (read_load(c, map, what, m, e))
     return -1;
-  if (e->load_g[0] == 0 && e->load_g[1] == 0 && e->load_g[2] == 0)
+  const ynode *v = iso__pget(map, "g");
+  if (!v && e->has_load)
+    return 0; /* a load alone */
+  if (!v)
+    return iso__pfail(c, map, "%s is missing the required key 'g' (or a load: force, moment)",
+                      what);
+  if (iso__pvector(c, v, "g", 3, e->load_g))
+    return -1;
+  if (e->load_g[0] == 0 && e->load_g[1] == 0 && e->load_g[2] == 0 && !e->has_load)
     return iso__pfail(c, v, "g must not be all zero: a static load needs a direction");
   /* The load on the body, m a, as the analysis forms it (mass in consistent
    * units, times the factor, times G). */
@@ -707,7 +774,15 @@ static int read_env(iso_pctx *c, const ynode *n, size_t i, const char *base_dir,
   e->kind = (iso_env_kind)k;
   if (check_kind_keys(c, n, what, e->kind))
     return -1;
-  if (e->kind != ISO_ENV_STATIC) {
+  if (e->kind == ISO_ENV_SINE || e->kind == ISO_ENV_PSD) {
+    if (read_load(c, n, what, m, e))
+      return -1;
+    e->input = e->has_load ? ISO_INPUT_LOAD : ISO_INPUT_BASE;
+    if (e->has_load && (v = iso__pget(n, "axis")))
+      return iso__pfail(c, key_node(n, "axis"),
+                        "%s is driven by a load (force, moment) and takes no axis", what);
+  }
+  if (e->kind != ISO_ENV_STATIC && e->input == ISO_INPUT_BASE) {
     if (!(v = iso__prequire(c, n, what, "axis")) || read_axis(c, v, &e->axis))
       return -1;
   }

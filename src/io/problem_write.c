@@ -358,13 +358,25 @@ static iso_status write_history_csv(iso_outdir *od, const iso_environment *e, ch
   return iso_outfile_end(of, 1);
 }
 
+/* force, moment and at of a load (static, sine, psd), when it has one. */
+static void write_load(FILE *f, const iso_environment *e)
+{
+  if (!e->has_load)
+    return;
+  fprintf(f, "    force: [%.17g, %.17g, %.17g]\n", e->force[0], e->force[1], e->force[2]);
+  fprintf(f, "    moment: [%.17g, %.17g, %.17g]\n", e->moment[0], e->moment[1], e->moment[2]);
+  if (e->has_at)
+    fprintf(f, "    at: [%.17g, %.17g, %.17g]\n", e->at[0], e->at[1], e->at[2]);
+}
+
 static void write_env(FILE *f, const iso_environment *e, const char *history_file)
 {
   fputs("  - name: ", f);
   quote(f, e->name);
   fprintf(f, "\n    kind: %s\n", iso_env_kind_name(e->kind));
-  if (e->kind != ISO_ENV_STATIC && e->axis >= 0 && e->axis < 3)
+  if (e->kind != ISO_ENV_STATIC && e->input == ISO_INPUT_BASE && e->axis >= 0 && e->axis < 3)
     fprintf(f, "    axis: %c\n", "xyz"[e->axis]);
+  write_load(f, e);
   double ms;
   switch (e->kind) {
   case ISO_ENV_PSD:
@@ -386,7 +398,9 @@ static void write_env(FILE *f, const iso_environment *e, const char *history_fil
       write_pairs(f, "samples", e->t_s, e->value, e->n);
     break;
   case ISO_ENV_SINE:
-    fprintf(f, "    amplitude_g: %.17g\n    frequency_hz: [", e->amplitude_g);
+    if (e->input == ISO_INPUT_BASE)
+      fprintf(f, "    amplitude_g: %.17g\n", e->amplitude_g);
+    fputs("    frequency_hz: [", f);
     for (size_t i = 0; i < e->n; i++)
       fprintf(f, "%s%.17g", i ? ", " : "", e->f_hz[i]);
     fputs("]\n", f);
@@ -394,7 +408,8 @@ static void write_env(FILE *f, const iso_environment *e, const char *history_fil
       fputs("    sweep: false\n", f);
     break;
   case ISO_ENV_STATIC:
-    fprintf(f, "    g: [%.17g, %.17g, %.17g]\n", e->load_g[0], e->load_g[1], e->load_g[2]);
+    if (!e->has_load || e->load_g[0] != 0 || e->load_g[1] != 0 || e->load_g[2] != 0)
+      fprintf(f, "    g: [%.17g, %.17g, %.17g]\n", e->load_g[0], e->load_g[1], e->load_g[2]);
     break;
   case ISO_ENV_KIND_COUNT:
     break;

@@ -1,0 +1,14 @@
+# a moment on a time_history
+units: in-lbf
+body:
+  mass: 35
+  inertia: [804, 1213, 1035]
+defaults:
+  stiffness: [1200, 1600, 1200]
+isolators:
+  - {name: I1, position: [5, -3.9, -5.3]}
+  - {name: I2, position: [5, -3.9, 5.3]}
+  - {name: I3, position: [-5, -3.9, 5.3]}
+  - {name: I4, position: [-5, -3.9, -5.3]}
+environments:
+  - {name: rec, kind: time_history, axis: y, samples: [[0, 0], [0.01, 1]], moment: [0, 10, 0]}
