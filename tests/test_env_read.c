@@ -157,6 +157,11 @@ static void expect_same_env(const iso_environment *a, const iso_environment *b)
           b->amplitude_g);
   if (a->sweep != b->sweep)
     FAILF("'%s': sweep %d vs %d", w, a->sweep, b->sweep);
+  if (a->input != b->input || a->has_load != b->has_load || a->has_at != b->has_at ||
+      memcmp(a->force, b->force, sizeof a->force) ||
+      memcmp(a->moment, b->moment, sizeof a->moment) || memcmp(a->at, b->at, sizeof a->at))
+    FAILF("'%s': loads differ (input %d/%d, has_load %d/%d, has_at %d/%d)", w, (int)a->input,
+          (int)b->input, a->has_load, b->has_load, a->has_at, b->has_at);
 }
 
 static iso_problem *round_trip(const iso_problem *p, char **text_out);
@@ -682,11 +687,17 @@ static void test_round_trip(void)
       "  - {name: one, kind: sine, axis: z, amplitude_g: 7, frequency_hz: 33.333333333333336}\n"
       "  - {name: landing, kind: static, g: [-0.0, -3, 1.5e-310]}\n"
       "  - {name: 'null', kind: static, g: [1, 0, 0]}\n"
-      "  - {name: \"true\", kind: static, g: [0, 0, 1]}\n";
+      "  - {name: \"true\", kind: static, g: [0, 0, 1]}\n"
+      "  - {name: torque, kind: static, moment: [0, 0.1, -1e-300]}\n"
+      "  - {name: push, kind: static, g: [0, -1, 0], force: [0.30000000000000004, 0, 2], "
+      "at: [1, -2, 3]}\n"
+      "  - {name: idle, kind: sine, moment: [0, 0, 40], frequency_hz: [20, 60]}\n"
+      "  - {name: road, kind: psd, force: [0, 1, 0], at: [5, -3.9, 5.3], psd: [[5, 2], [50, "
+      "0.5]]}\n";
   iso_problem *p = load_ok("trip.yaml", text);
   if (!p)
     return;
-  ASSERT_EQ_INT(iso_problem_environment_count(p), 10);
+  ASSERT_EQ_INT(iso_problem_environment_count(p), 14);
   const iso_environment *h = iso_problem_environment(p, 1);
   ASSERT_TRUE(h && strcmp(h->name, "q\"uo\\te\ttab\x01\x7f\xc2\x85\xe2\x80\xa8\xef\xbb\xbf "
                                     "\xc3\xa9 #: [x]") == 0);

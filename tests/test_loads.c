@@ -404,7 +404,59 @@ static void base_forces_direct(void)
   }
 }
 
+/* A flat force PSD S (N^2/Hz along y) on the SDOF: RMS of the force into
+ * the structure = sqrt(integral |TR|^2 S df) and of the deflection sqrt(
+ * integral |1 / (k - m w^2 + i c w)|^2 S df), Simpson's rule on a fine log
+ * grid here. */
+static void psd_load_sdof(void)
+{
+  const double k[3] = {31000, 47000, 39000}, mass = 12.5, S = 3.7;
+  for (int v = 0; v < 2; v++) {
+    double zeta = v == 0 ? 0.05 : 0.01, eta = v == 0 ? 0 : 0.2;
+    iso_model *m = plane_layout(mass, k, zeta);
+    for (size_t i = 0; i < 4; i++)
+      iso_model_set_isolator_loss_factor(m, i, eta);
+    iso_modes md;
+    solve(m, &md);
+    double K = 4 * k[1], c = 2 * zeta * sqrt(K * mass);
+    double fn = sqrt(K / mass) / (2 * PI);
+    const double f[2] = {fn / 20, fn * 20}, val[2] = {S, S};
+    iso_environment e;
+    memset(&e, 0, sizeof e);
+    e.name = "road";
+    e.kind = ISO_ENV_PSD;
+    e.axis = -1;
+    e.input = ISO_INPUT_LOAD;
+    e.has_load = 1;
+    e.force[1] = 1;
+    e.n = 2;
+    e.f_hz = f;
+    e.value = val;
+    iso_env_result r;
+    ASSERT_EQ_INT(iso_env_analyze(m, &md, (double[6]){zeta, zeta, zeta, zeta, zeta, zeta}, &e,
+                                  NULL, 0, &r),
+                  ISO_OK);
+    const size_t n = 400000; /* even */
+    double la = log(f[0]), lb = log(f[1]), h = (lb - la) / (double)n, st = 0, sx = 0;
+    for (size_t q = 0; q <= n; q++) {
+      double fq = exp(la + h * (double)q), w = 2 * PI * fq;
+      double complex kc = K * (1 + I * eta) + I * c * w, den = kc - mass * w * w;
+      double wt = (q == 0 || q == n) ? 1 : q % 2 ? 4 : 2;
+      st += wt * fq * S * creal(kc * conj(kc)) / creal(den * conj(den));
+      sx += wt * fq * S / creal(den * conj(den));
+    }
+    st *= h / 3;
+    sx *= h / 3;
+    ASSERT_REL(r.transmitted[1], sqrt(st), 1e-8);
+    ASSERT_REL(r.iso[0].deflection[1], sqrt(sx), 1e-8);
+    ASSERT_REL(r.iso[0].transmitted[1], k[1] * hypot(1, eta) * sqrt(sx), 1e-8);
+    iso_env_result_free(&r);
+    iso_model_free(m);
+  }
+}
+
 static const test_case cases[] = {
+    {"psd_load_sdof", psd_load_sdof},
     {"static_torque_symmetric", static_torque_symmetric},
     {"static_force_off_cg", static_force_off_cg},
     {"static_equilibrium_random", static_equilibrium_random},
