@@ -126,14 +126,47 @@ static const char *defl_kind(iso_env_kind k)
   return k == ISO_ENV_PSD ? "RMS" : k == ISO_ENV_STATIC ? "static" : "peak";
 }
 
+/* The forces into the structure: each isolator's (model frame, with the
+ * hysteretic part) and the total force and moment about the CG. */
+static void print_transmitted(const iso_model *m, const iso_environment *e,
+                              const iso_env_result *r)
+{
+  iso_units u = iso_model_units(m);
+  printf("  transmitted into the structure (%s, model frame, %s; moment %s-%s about the CG):\n",
+         defl_kind(e->kind), iso_units_force(u), iso_units_force(u), iso_units_length(u));
+  printf("  %-10s %11s %11s %11s\n", "name", "Fx", "Fy", "Fz");
+  for (size_t i = 0; i < r->n_iso; i++) {
+    iso_isolator iso;
+    iso_model_get_isolator(m, i, &iso);
+    printf("  %-10.10s %11.4g %11.4g %11.4g\n", iso.name, r->iso[i].transmitted_model[0],
+           r->iso[i].transmitted_model[1], r->iso[i].transmitted_model[2]);
+  }
+  printf("  %-10s %11.4g %11.4g %11.4g   M %11.4g %11.4g %11.4g\n", "total", r->transmitted[0],
+         r->transmitted[1], r->transmitted[2], r->transmitted[3], r->transmitted[4],
+         r->transmitted[5]);
+  printf("  largest isolator force %.5g %s (local axis), total force %.5g %s\n",
+         r->max_mount_force, iso_units_force(u), r->transmitted_force, iso_units_force(u));
+}
+
 static void print_text(const iso_model *m, const iso_environment *e, const resp_args *a,
                        const iso_env_result *r)
 {
   iso_units u = iso_model_units(m);
   char b1[32], b2[32], p1[32], p2[32];
   printf("Environment %s (%s", e->name, iso_env_kind_name(e->kind));
-  if (e->axis >= 0)
+  if (e->axis >= 0 && e->input == ISO_INPUT_BASE)
     printf(", base input along %s", iso_dof_name(e->axis));
+  if (e->has_load) {
+    printf(", load input: force [%g, %g, %g] %s, moment [%g, %g, %g] %s-%s", e->force[0],
+           e->force[1], e->force[2], iso_units_force(u), e->moment[0], e->moment[1],
+           e->moment[2], iso_units_force(u), iso_units_length(u));
+    if (e->has_at)
+      printf(" at (%g, %g, %g)", e->at[0], e->at[1], e->at[2]);
+    else
+      printf(" at the CG");
+    if (e->kind == ISO_ENV_PSD)
+      printf(", per unit of the PSD");
+  }
   printf(")\n");
   printf("  CG: translations %s, rotations %s\n", value_unit(e->kind, 0, u, b1, sizeof b1),
          value_unit(e->kind, 1, u, b2, sizeof b2));
@@ -173,6 +206,7 @@ static void print_text(const iso_model *m, const iso_environment *e, const resp_
       printf("  OVER LIMIT");
     printf("\n");
   }
+  print_transmitted(m, e, r);
   if (!isnan(r->max_sway_fraction) || !isnan(r->max_load_fraction)) {
     printf("  limits: ");
     if (!isnan(r->max_sway_fraction))
@@ -195,7 +229,8 @@ static void json_env(FILE *f, const iso_model *m, const iso_environment *e, cons
 {
   fprintf(f, "{\"name\": ");
   cli_json_string(f, e->name);
-  fprintf(f, ", \"kind\": \"%s\", \"cg\": {", iso_env_kind_name(e->kind));
+  fprintf(f, ", \"kind\": \"%s\", \"input\": \"%s\", \"cg\": {", iso_env_kind_name(e->kind),
+          r->input == ISO_INPUT_LOAD ? "load" : "base");
   for (int k = 0; k < 6; k++) {
     fprintf(f, "%s\"%s\": ", k ? ", " : "", iso_dof_name(k));
     cli_json_number(f, r->cg[k]);
@@ -222,12 +257,24 @@ static void json_env(FILE *f, const iso_model *m, const iso_environment *e, cons
     cli_json_number(f, r->iso[i].sway_fraction);
     fprintf(f, ", \"load_fraction\": ");
     cli_json_number(f, r->iso[i].load_fraction);
+    fprintf(f, ", \"transmitted\": ");
+    cli_json_array(f, r->iso[i].transmitted, 3);
+    fprintf(f, ", \"transmitted_model\": ");
+    cli_json_array(f, r->iso[i].transmitted_model, 3);
     fprintf(f, "}");
   }
   fprintf(f, "], \"max_sway_fraction\": ");
   cli_json_number(f, r->max_sway_fraction);
   fprintf(f, ", \"max_load_fraction\": ");
   cli_json_number(f, r->max_load_fraction);
+  fprintf(f, ", \"transmitted\": {\"force\": ");
+  cli_json_array(f, r->transmitted, 3);
+  fprintf(f, ", \"moment\": ");
+  cli_json_array(f, r->transmitted + 3, 3);
+  fprintf(f, "}, \"max_mount_force\": ");
+  cli_json_number(f, r->max_mount_force);
+  fprintf(f, ", \"transmitted_force\": ");
+  cli_json_number(f, r->transmitted_force);
   fprintf(f, "}");
 }
 
