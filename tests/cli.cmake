@@ -12,6 +12,10 @@ set(ISO_CLI_CASES
   usage_missing_input
   usage_input_w
   usage_input_rotation
+  usage_load_at_without_load
+  usage_load_at_two_numbers
+  frf_load_json
+  frf_forces_csv
   usage_input_no_value
   usage_fmax_below_fmin
   usage_fmin_zero

@@ -19,6 +19,21 @@ json_shape)
            '"load_fraction": ' '"max_sway_fraction": '; do
     grep -q "$k" "$tmp/r.json" || fail "JSON lacks $k"
   done ;;
+loads_json)
+  # Load-driven environments: the input kind and the forces into the structure.
+  "$bin" response tests/loads_powertrain.yaml --json >"$tmp/r.json" || fail "exit $?"
+  for k in '"name": "torque", "kind": "static", "input": "load"' \
+           '"name": "vib", "kind": "sine", "input": "base"' \
+           '"name": "road", "kind": "psd", "input": "load"' '"transmitted": \[' \
+           '"transmitted_model": \[' '"transmitted": {"force": \[' '"moment": \[' \
+           '"max_mount_force": ' '"transmitted_force": '; do
+    grep -q "$k" "$tmp/r.json" || fail "JSON lacks $k"
+  done
+  "$bin" response tests/loads_powertrain.yaml --environment idle >"$tmp/out" || fail "exit $?"
+  grep -q '^Environment idle (sine, load input: force \[0, 0, 0\] N, moment \[0, 0, 40\] N-m at the CG)' \
+    "$tmp/out" || fail "no load-input header: $(head -n 1 "$tmp/out")"
+  grep -q '^  transmitted into the structure (peak, model frame, N' "$tmp/out" ||
+    fail "no transmitted-force table" ;;
 one_environment)
   "$bin" response $p --environment crash >"$tmp/out" || fail "exit $?"
   grep -q '^Environment crash (static)' "$tmp/out" || fail "no crash section"

@@ -190,6 +190,32 @@ case $case_name in
   usage_input_rotation)
     expect_usage_error "'rx'" frf "$seed" --input rx
     ;;
+  usage_load_at_without_load)
+    expect_usage_error "--load-at" frf "$seed" --input y --load-at 1,2,3
+    ;;
+  usage_load_at_two_numbers)
+    expect_usage_error "--load-at" frf "$seed" --input fx --load-at 1,2
+    ;;
+  frf_load_json)
+    # A unit force: the body's response per unit load and the forces into the
+    # structure; at 0.001 Hz the force transmissibility is 1.
+    run frf "$seed" --input fy --load-at 1,2,3 --points 3 --fmin 0.001 --fmax 100 --json
+    expect_rc 0
+    for k in '"input": "fy"' '"input_kind": "load"' '"load_at": \[1, 2, 3\]' \
+             '"transmitted": {"transmissibility": {"Fx": ' '"isolators": \[{"name": '; do
+      grep -q "$k" "$out" || fail "JSON lacks $k"
+    done
+    fy=$(sed 's/.*"transmitted": {"transmissibility": {"Fx": \[[^]]*\], "Fy": \[\([^,]*\),.*/\1/' "$out")
+    awk -v v="$fy" 'BEGIN { exit !(v > 0.999999 && v < 1.000001) }' ||
+      fail "force transmissibility at 0.001 Hz is $fy, expected 1"
+    ;;
+  frf_forces_csv)
+    # --forces adds the totals and each isolator's force (per G) to base input.
+    run frf "$seed" --input z --csv --points 4 --forces
+    expect_rc 0
+    head -n 1 "$out" | grep -q ',Fx_mag,Fx_phase_deg,.*,Mz_mag,Mz_phase_deg,.*_Fx_mag,' ||
+      fail "header lacks the force columns: $(head -n 1 "$out")"
+    ;;
   usage_input_no_value)
     expect_usage_error "--input" frf "$seed" --input
     ;;

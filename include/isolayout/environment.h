@@ -167,6 +167,20 @@ ISO_API iso_status iso_load_frf(const iso_model *m, const iso_modes *modes, cons
                                 const double wrench[6], double f_hz, double x_re[6],
                                 double x_im[6], double t_re[6], double t_im[6]);
 
+/* The same for a base acceleration along axis (0..2) at f_hz > 0: X is
+ * the body's displacement relative to the base per unit base acceleration
+ * (length/s^2; times G for "per G"), T the force and moment into the
+ * structure (-M times the body's absolute acceleration). */
+ISO_API iso_status iso_base_frf(const iso_model *m, const iso_modes *modes, const double zeta[6],
+                                int axis, double f_hz, double x_re[6], double x_im[6],
+                                double t_re[6], double t_im[6]);
+
+/* Isolator i's force into the structure (model frame) for a complex
+ * relative displacement X of the CG: (1 + i eta_i) R diag(k) R^T (t +
+ * theta x r_i).  OUT: f_re[3], f_im[3]. */
+ISO_API void iso_isolator_force(const iso_model *m, size_t i, const double x_re[6],
+                                const double x_im[6], double f_re[3], double f_im[3]);
+
 #ifdef __cplusplus
 }
 #endif

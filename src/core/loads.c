@@ -89,28 +89,24 @@ void iso__mount_force_rows(const iso_model *m, size_t i, int use_static, double 
   }
 }
 
-iso_status iso_load_frf(const iso_model *m, const iso_modes *md, const double zeta[6],
-                        const double W[6], double f_hz, double x_re[6], double x_im[6],
-                        double t_re[6], double t_im[6])
+/* The steady state at f_hz of the modal system driven by g (the solve
+ * takes q = -A^-1 g): X = Phi q and T = (K + i K_eta + i w C) X. */
+static iso_status input_frf(const iso_model *m, const iso_modes *md, const double zeta[6],
+                            const double g[6], double f_hz, double x_re[6], double x_im[6],
+                            double t_re[6], double t_im[6])
 {
-  if (!m || !md || !W || !(f_hz >= 0) || !isfinite(f_hz))
-    return ISO_EINVAL;
   static const double none[6] = {0, 0, 0, 0, 0, 0};
   if (!zeta)
     zeta = none;
   const double w = 2 * PI * f_hz;
-  double H[6][6], c2[6], g[6], qr[6], qi[6];
+  double H[6][6], c2[6], qr[6], qi[6];
   if (!iso_modes_loss_matrix(m, md, H))
     memset(H, 0, sizeof H);
-  for (int j = 0; j < 6; j++) {
+  for (int j = 0; j < 6; j++)
     c2[j] = 2.0 * zeta[j] * sqrt(md->lambda[j]);
-    g[j] = 0; /* the solve takes q = -A^-1 g: g = -Phi^T W */
-    for (int k = 0; k < 6; k++)
-      g[j] -= md->shape[j][k] * W[k];
-  }
   if (iso_modal_loss_solve(md->lambda, c2, (const double(*)[6])H, g, w, qr, qi))
     return iso__model_error(m, ISO_ERANGE,
-                            "the load response at %g Hz is singular (an undamped mode there, "
+                            "the response at %g Hz is singular (an undamped mode there, "
                             "or a rigid-body mode at 0 Hz)",
                             f_hz);
   for (int k = 0; k < 6; k++) {
@@ -143,4 +139,49 @@ iso_status iso_load_frf(const iso_model *m, const iso_modes *md, const double ze
     t_im[a] = im;
   }
   return ISO_OK;
+}
+
+iso_status iso_load_frf(const iso_model *m, const iso_modes *md, const double zeta[6],
+                        const double W[6], double f_hz, double x_re[6], double x_im[6],
+                        double t_re[6], double t_im[6])
+{
+  if (!m || !md || !W || !(f_hz >= 0) || !isfinite(f_hz))
+    return ISO_EINVAL;
+  double g[6];
+  for (int j = 0; j < 6; j++) {
+    g[j] = 0; /* -Phi^T W */
+    for (int k = 0; k < 6; k++)
+      g[j] -= md->shape[j][k] * W[k];
+  }
+  return input_frf(m, md, zeta, g, f_hz, x_re, x_im, t_re, t_im);
+}
+
+iso_status iso_base_frf(const iso_model *m, const iso_modes *md, const double zeta[6],
+                        int axis, double f_hz, double x_re[6], double x_im[6], double t_re[6],
+                        double t_im[6])
+{
+  if (!m || !md || axis < 0 || axis > 2 || !(f_hz > 0) || !isfinite(f_hz))
+    return ISO_EINVAL;
+  double g[6];
+  for (int j = 0; j < 6; j++)
+    g[j] = md->participation[j][axis];
+  return input_frf(m, md, zeta, g, f_hz, x_re, x_im, t_re, t_im);
+}
+
+void iso_isolator_force(const iso_model *m, size_t i, const double x_re[6],
+                        const double x_im[6], double f_re[3], double f_im[3])
+{
+  double P[3][6];
+  iso__mount_force_rows(m, i, 0, P);
+  double eta = m->iso[i].loss;
+  for (int a = 0; a < 3; a++) {
+    double re = 0, im = 0;
+    for (int b = 0; b < 6; b++) {
+      re += P[a][b] * x_re[b];
+      im += P[a][b] * x_im[b];
+    }
+    /* (1 + i eta)(re + i im) */
+    f_re[a] = re - eta * im;
+    f_im[a] = im + eta * re;
+  }
 }
