@@ -16,8 +16,10 @@ static const command commands[] = {
     {"modes", cmd_modes, "modes FILE [--json] [--out DIR]  natural frequencies, mode shapes, KED (DIR: report.md, report.html)"},
     {"check", cmd_check, "check FILE                  validate a problem file only"},
     {"frf", cmd_frf,
-     "frf FILE --input x|y|z [--fmin F] [--fmax F] [--points N] [--at X,Y,Z]... [--csv|--json]\n"
-     "                              acceleration transmissibility for base input"},
+     "frf FILE --input x|y|z|fx|fy|fz|mx|my|mz [--load-at X,Y,Z] [--forces] [--fmin F]\n"
+     "                  [--fmax F] [--points N] [--at X,Y,Z]... [--csv|--json]\n"
+     "                              acceleration transmissibility for base input, the response\n"
+     "                              per unit load, the forces into the structure"},
     {"optimize", cmd_optimize,
      "optimize FILE [--out DIR] [--json] [--algorithm NAME] [--max-evaluations N]\n"
      "                  [--seed S] [--max-seconds T] [--force] [--restart]\n"
