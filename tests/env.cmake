@@ -6,4 +6,4 @@ iso_add_test_program(test_env SOURCES test_env.c CASES
 
 iso_add_test_program(test_loads SOURCES test_loads.c CASES
   static_torque_symmetric static_force_off_cg static_equilibrium_random
-  sdof_force_transmissibility base_forces_direct psd_load_sdof)
+  sdof_force_transmissibility base_forces_direct psd_load_sdof goals_mount_and_transmitted)

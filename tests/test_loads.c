@@ -455,7 +455,92 @@ static void psd_load_sdof(void)
   }
 }
 
+/* mount_force and transmitted_force goals: their values against the
+ * closed forms of the symmetric layout (a torque Mz: each isolator takes
+ * Mz / (4 a) along y; a force and gravity: the total is their sum), then
+ * the goals written and read back. */
+static const char goal_problem[] =
+    "units: SI\n"
+    "body: {mass: 12.5, inertia: [2.385, 3.17, 2.71]}\n"
+    "defaults: {stiffness: [31000, 47000, 39000]}\n"
+    "isolators:\n"
+    "  - {name: I1, position: [0.31, 0, 0.23]}\n"
+    "  - {name: I2, position: [0.31, 0, -0.23]}\n"
+    "  - {name: I3, position: [-0.31, 0, 0.23]}\n"
+    "  - {name: I4, position: [-0.31, 0, -0.23]}\n"
+    "damping: {ratio: 0.05}\n"
+    "environments:\n"
+    "  - {name: torque, kind: static, moment: [0, 0, 40]}\n"
+    "  - {name: push, kind: static, g: [0, -1, 0], force: [100, 0, 0], at: [0, 0.137, 0]}\n"
+    "design:\n"
+    "  variables:\n"
+    "    - {name: ky, set: [\"*.ky\"], bounds: [20000, 90000], start: 47000}\n"
+    "  goals:\n"
+    "    - mount_force: {environment: torque, max: 100}\n"
+    "    - mount_force: {environment: torque, isolator: I3, axis: x, max: 100}\n"
+    "    - transmitted_force: {environment: push, max: 1000}\n";
+
+static void goal_values(const iso_problem *p, double v[3])
+{
+  const iso_design *d = iso_problem_design(p);
+  iso_objective *o = iso_objective_new(iso_problem_model(p), d, 0);
+  ASSERT_TRUE(o != NULL);
+  if (!o)
+    return;
+  double x = 47000;
+  iso_evaluation ev;
+  iso_objective_eval(o, &x, NULL, &ev);
+  ASSERT_EQ_INT(ev.n_goals, 3);
+  for (size_t g = 0; g < 3 && g < ev.n_goals; g++)
+    v[g] = ev.goal[g].value;
+  iso_objective_free(o);
+}
+
+static void goals_mount_and_transmitted(void)
+{
+  iso_problem *p = NULL;
+  iso_diag diag;
+  ASSERT_EQ_INT(iso_problem_load_string("goals.yaml", goal_problem, strlen(goal_problem), &p,
+                                        &diag),
+                ISO_OK);
+  if (!p)
+    return;
+  double v[3] = {0, 0, 0};
+  goal_values(p, v);
+  ASSERT_REL(v[0], 40 / (4 * A_), 1e-12);
+  ASSERT_NEAR(v[1], 0, 1e-12); /* a torque about z bends no x spring */
+  ASSERT_REL(v[2], hypot(100, 12.5 * 9.80665), 1e-12);
+  /* written and read back: the same goals, the same values */
+  char *buf = NULL;
+  size_t len = 0;
+  FILE *f = open_memstream(&buf, &len);
+  ASSERT_TRUE(f != NULL);
+  if (!f) {
+    iso_problem_free(p);
+    return;
+  }
+  ASSERT_EQ_INT(iso_problem_write(f, iso_problem_model(p), iso_problem_design(p), NULL), ISO_OK);
+  ASSERT_EQ_INT(iso_problem_write_environments(f, p), ISO_OK);
+  fclose(f);
+  iso_problem *q = NULL;
+  ASSERT_EQ_INT(iso_problem_load_string("written.yaml", buf, len, &q, &diag), ISO_OK);
+  if (q) {
+    ASSERT_TRUE(strstr(buf, "isolator: \"I3\", axis: x") != NULL ||
+                strstr(buf, "isolator: I3, axis: x") != NULL);
+    double w[3] = {1, 1, 1};
+    goal_values(q, w);
+    for (int g = 0; g < 3; g++)
+      ASSERT_REL(w[g], v[g], 0);
+    iso_problem_free(q);
+  } else {
+    fprintf(stderr, "%s\n", buf);
+  }
+  free(buf);
+  iso_problem_free(p);
+}
+
 static const test_case cases[] = {
+    {"goals_mount_and_transmitted", goals_mount_and_transmitted},
     {"psd_load_sdof", psd_load_sdof},
     {"static_torque_symmetric", static_torque_symmetric},
     {"static_force_off_cg", static_force_off_cg},

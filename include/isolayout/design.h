@@ -50,6 +50,8 @@ typedef enum iso_goal_kind {
   ISO_GOAL_ISOLATOR_LOAD,     /* static: largest isolator load / rated load */
   ISO_GOAL_STATIC_DEFLECTION, /* static: a CG DOF, or the largest isolator deflection */
   ISO_GOAL_TRANSMISSIBILITY,  /* |T| of a CG DOF or a point at one frequency */
+  ISO_GOAL_MOUNT_FORCE,       /* the largest isolator force into the structure (local axes) */
+  ISO_GOAL_TRANSMITTED_FORCE, /* the total force into the structure, |F| */
   ISO_GOAL_KIND_COUNT
 } iso_goal_kind;
 
@@ -74,6 +76,8 @@ typedef struct iso_goal {
   double max;            /* the limit: GRMS, G, fraction, length, |T| */
   int input;             /* transmissibility: base input axis 0..2 */
   double at_hz;          /* transmissibility: frequency */
+  char isolator[64];     /* mount_force: one isolator's name ("" = every isolator) */
+  int iso_index;         /* mount_force: its index, bound by the loader; -1 = every one */
   int line, col;         /* where the goal is in the file (1-based) */
   int env_line, env_col; /* where its environment name is */
 } iso_goal;

@@ -42,13 +42,17 @@ typedef enum iso_env_quantity {
   ISO_EQ_POINT,     /* largest |value| of the point's translations (dof = axis or -1) */
   ISO_EQ_SWAY,      /* largest sway fraction over isolators with a sway space */
   ISO_EQ_LOAD,      /* largest load fraction over isolators with a rated load */
-  ISO_EQ_DEFLECTION /* largest |deflection| of an isolator along its local axes */
+  ISO_EQ_DEFLECTION, /* largest |deflection| of an isolator along its local axes */
+  ISO_EQ_MOUNT_FORCE, /* largest |force into the structure| along local axes (dof: one
+                         axis or -1; iso: one isolator or -1) */
+  ISO_EQ_TRANSMITTED  /* |total force into the structure| (environment.h transmitted_force) */
 } iso_env_quantity;
 
 typedef struct iso_env_query {
   iso_env_quantity what;
   int dof;
   double at[3]; /* model frame */
+  long iso;     /* ISO_EQ_MOUNT_FORCE: the isolator, -1 = every one */
 } iso_env_query;
 
 typedef struct iso_env_ws iso_env_ws;

@@ -1141,12 +1141,20 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
                           const iso_env_query *qr, double *value)
 {
   /* Only the outputs the query needs. */
-  size_t n = qr->what == ISO_EQ_CG ? 1 : qr->what == ISO_EQ_POINT ? 3 : 3 * m->n_iso;
+  size_t n = qr->what == ISO_EQ_CG             ? 1
+             : qr->what == ISO_EQ_POINT        ? 3
+             : qr->what == ISO_EQ_TRANSMITTED ? 3 * m->n_iso + 6
+                                               : 3 * m->n_iso;
   iso_status st = reserve_outputs(ws, n ? n : 1);
   if (st)
     return st;
   output *o = ws->out;
-  if (qr->what == ISO_EQ_CG) {
+  damp z;
+  damp_of(m, md, zeta, &z);
+  input_of(m, md, env, &z);
+  if (qr->what == ISO_EQ_TRANSMITTED) {
+    transmitted_outputs(m, md, z.zeta, env->kind == ISO_ENV_STATIC, o);
+  } else if (qr->what == ISO_EQ_CG) {
     cg_output(md, qr->dof, &o[0]);
   } else if (qr->what == ISO_EQ_POINT) {
     double r[3] = {qr->at[0] - m->cg[0], qr->at[1] - m->cg[1], qr->at[2] - m->cg[2]};
@@ -1158,9 +1166,6 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
   } else if (qr->what != ISO_EQ_CG) {
     isolator_outputs(m, md, o);
   }
-  damp z;
-  damp_of(m, md, zeta, &z);
-  input_of(m, md, env, &z);
   if ((st = env_values(ws, m, md, &z, env, o, n, ws->val)))
     return st;
   const double *v = ws->val;
@@ -1174,6 +1179,32 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
       if ((qr->dof < 0 || qr->dof == l) && fabs(v[l]) > best)
         best = fabs(v[l]);
     break;
+  case ISO_EQ_TRANSMITTED:
+    best = force_norm(v + 3 * m->n_iso);
+    if (!isfinite(best))
+      return iso__model_error(m, ISO_ENONFINITE,
+                              "the total transmitted force overflows double precision");
+    break;
+  case ISO_EQ_MOUNT_FORCE: {
+    int freq = env->kind == ISO_ENV_SINE || env->kind == ISO_ENV_PSD;
+    for (size_t i = 0; i < m->n_iso; i++) {
+      if (qr->iso >= 0 && (size_t)qr->iso != i)
+        continue;
+      double h = freq ? hypot(1.0, m->iso[i].loss) : 1.0; /* k (1 + i eta) x */
+      for (int l = 0; l < 3; l++) {
+        if (qr->dof >= 0 && qr->dof != l)
+          continue;
+        double f = fabs(h * spring_rate(&m->iso[i], env, l) * v[3 * i + (size_t)l]);
+        if (!isfinite(f))
+          return iso__model_error(m, ISO_ENONFINITE,
+                                  "the transmitted force of isolator %s is not finite: it "
+                                  "overflows double precision",
+                                  m->iso[i].name);
+        best = f > best ? f : best;
+      }
+    }
+    break;
+  }
   case ISO_EQ_SWAY:
   case ISO_EQ_LOAD:
   case ISO_EQ_DEFLECTION: {

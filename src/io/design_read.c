@@ -254,6 +254,30 @@ static int read_output(iso_pctx *c, const ynode *p, const char *what, iso_goal *
   return 0;
 }
 
+/* mount_force: `isolator: NAME` (bound to its index by bind_goal) and
+ * `axis: x|y|z` (a local axis), both optional. */
+static int read_mount_selection(iso_pctx *c, const ynode *p, iso_goal *g)
+{
+  const ynode *e;
+  const char *s;
+  g->iso_index = -1;
+  if ((e = iso__pget(p, "isolator"))) {
+    if (iso__pstring(c, e, "isolator", &s))
+      return -1;
+    if (!s[0] || strlen(s) >= sizeof g->isolator)
+      return iso__pfail(c, e, "isolator must be an isolator's name");
+    strcpy(g->isolator, s);
+    g->iso_index = -2; /* bound later */
+  }
+  if ((e = iso__pget(p, "axis"))) {
+    if (read_dof(c, e, &g->axis))
+      return -1;
+    if (g->axis > 2)
+      return iso__pfail(c, e, "axis is an isolator's local axis: x, y or z");
+  }
+  return 0;
+}
+
 static int read_env_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g,
                          int need_limit)
 {
@@ -290,6 +314,8 @@ static int read_env_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal
     if (!(e = iso__prequire(c, p, what, "at_hz")) || positive(c, e, "at_hz", &g->at_hz))
       return -1;
     return read_output(c, p, what, g, 1);
+  case ISO_GOAL_MOUNT_FORCE:
+    return read_mount_selection(c, p, g);
   default:
     return 0;
   }
@@ -323,6 +349,14 @@ static int bind_goal(iso_pctx *c, iso_goal *g, const iso_env_set *envs, const is
                         iso_goal_kind_name(g->kind), iso_env_kind_name(k), env->name);
     g->env = env;
   }
+  if (g->kind == ISO_GOAL_MOUNT_FORCE && g->isolator[0]) {
+    g->iso_index = -1;
+    for (size_t k = 0; k < m->n_iso && g->iso_index < 0; k++)
+      if (m->iso[k].name && strcmp(m->iso[k].name, g->isolator) == 0)
+        g->iso_index = (int)k;
+    if (g->iso_index < 0)
+      return iso__pfail(c, &gpos, "a mount_force goal names no isolator '%s'", g->isolator);
+  }
   if (g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD) {
     int any = 0;
     for (size_t k = 0; k < m->n_iso; k++)
@@ -355,13 +389,15 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
   static const char *const kinds[] = {"band",          "target",           "decoupling",
                                       "separation",    "grms",             "peak_acceleration",
                                       "sway",          "isolator_load",    "static_deflection",
-                                      "transmissibility", NULL};
+                                      "transmissibility", "mount_force",   "transmitted_force",
+                                      NULL};
   if (iso__pexpect_map(c, n, "a goal") || iso__pcheck_keys(c, n, "a goal", kinds))
     return -1;
   if (n->n != 1)
     return iso__pfail(c, n, "a goal is a mapping with exactly one kind (band, target, "
                             "decoupling, separation, grms, peak_acceleration, sway, "
-                            "isolator_load, static_deflection, transmissibility)");
+                            "isolator_load, static_deflection, transmissibility, mount_force, "
+                            "transmitted_force)");
   const ynode *key = n->item[0], *p = n->item[1], *e;
   memset(g, 0, sizeof *g);
   g->weight = 1;
@@ -381,9 +417,12 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
   static const char *const frac_keys[] = {"environment", "max_fraction", "weight", "hard", NULL};
   static const char *const defl_keys[] = {"environment", "dof", "max", "weight", "hard", NULL};
   static const char *const tr_keys[] = {"input", "dof", "at", "axis", "at_hz", "max", "weight", "hard", NULL};
+  static const char *const mount_keys[] = {"environment", "isolator", "axis", "max", "weight",
+                                           "hard", NULL};
+  static const char *const total_keys[] = {"environment", "max", "weight", "hard", NULL};
   static const char *const *const keysets[] = {band_keys, target_keys, dec_keys,  sep_keys,
                                                grms_keys, peak_keys,   frac_keys, frac_keys,
-                                               defl_keys, tr_keys};
+                                               defl_keys, tr_keys,     mount_keys, total_keys};
   char what[32];
   snprintf(what, sizeof what, "%s goal", key->text);
   if (iso__pexpect_map(c, p, what) || iso__pcheck_keys(c, p, what, keysets[g->kind]))
@@ -452,6 +491,8 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
   case ISO_GOAL_ISOLATOR_LOAD:
   case ISO_GOAL_STATIC_DEFLECTION:
   case ISO_GOAL_TRANSMISSIBILITY:
+  case ISO_GOAL_MOUNT_FORCE:
+  case ISO_GOAL_TRANSMITTED_FORCE:
     return read_env_goal(c, p, what, g, 1);
   case ISO_GOAL_KIND_COUNT:
     break;

@@ -133,6 +133,19 @@ static void write_goal_keys(FILE *f, const iso_goal *g, int limit)
                   : "max",
               g->max);
     break;
+  case ISO_GOAL_MOUNT_FORCE:
+  case ISO_GOAL_TRANSMITTED_FORCE:
+    fprintf(f, "environment: ");
+    quote(f, g->environment);
+    if (g->isolator[0]) {
+      fprintf(f, ", isolator: ");
+      quote(f, g->isolator);
+    }
+    if (g->axis >= 0)
+      fprintf(f, ", axis: %s", iso_dof_name(g->axis));
+    if (limit)
+      fprintf(f, ", max: %.17g", g->max);
+    break;
   case ISO_GOAL_KIND_COUNT:
     break;
   }

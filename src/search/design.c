@@ -15,7 +15,8 @@
 
 static const char *const goal_names[ISO_GOAL_KIND_COUNT] = {
     "band", "target", "decoupling", "separation", "grms", "peak_acceleration", "sway",
-    "isolator_load", "static_deflection", "transmissibility"};
+    "isolator_load", "static_deflection", "transmissibility", "mount_force",
+    "transmitted_force"};
 
 const char *iso_goal_kind_name(iso_goal_kind k)
 {
@@ -71,6 +72,12 @@ const char *iso_goal_describe(const iso_goal *g, char *buf, size_t n)
                g->max);
     break;
   }
+  case ISO_GOAL_MOUNT_FORCE:
+  case ISO_GOAL_TRANSMITTED_FORCE:
+    snprintf(buf, n, "%s%s%s%s%s in %s <= %g", iso_goal_kind_name(g->kind),
+             g->isolator[0] ? " of " : "", g->isolator, g->axis >= 0 ? " along local " : "",
+             g->axis >= 0 ? iso_dof_name(g->axis) : "", g->environment, g->max);
+    break;
   case ISO_GOAL_KIND_COUNT:
     buf[0] = 0;
     break;

@@ -504,7 +504,7 @@ static iso_status env_goal_value(iso_objective *o, const iso_goal *g, const iso_
       }
     return ISO_OK;
   }
-  iso_env_query q = {ISO_EQ_CG, g->dof, {g->at[0], g->at[1], g->at[2]}};
+  iso_env_query q = {ISO_EQ_CG, g->dof, {g->at[0], g->at[1], g->at[2]}, -1};
   switch (g->kind) {
   case ISO_GOAL_GRMS:
   case ISO_GOAL_PEAK_ACCELERATION:
@@ -522,6 +522,14 @@ static iso_status env_goal_value(iso_objective *o, const iso_goal *g, const iso_
   case ISO_GOAL_STATIC_DEFLECTION:
     if (g->dof < 0)
       q.what = ISO_EQ_DEFLECTION;
+    break;
+  case ISO_GOAL_MOUNT_FORCE:
+    q.what = ISO_EQ_MOUNT_FORCE;
+    q.dof = g->axis;
+    q.iso = g->isolator[0] ? g->iso_index : -1; /* "" selects every isolator */
+    break;
+  case ISO_GOAL_TRANSMITTED_FORCE:
+    q.what = ISO_EQ_TRANSMITTED;
     break;
   default:
     return ISO_EINVAL;
@@ -586,7 +594,8 @@ typedef void (*score_fn)(scorer *, const iso_goal *, const iso_evaluation *,
                          iso_goal_result *);
 static const score_fn scorers[ISO_GOAL_KIND_COUNT] = {
     score_band, score_target, score_decoupling, score_separation, score_env,
-    score_env,  score_env,    score_env,        score_env,        score_env};
+    score_env,  score_env,    score_env,        score_env,        score_env,
+    score_env,  score_env};
 
 /* Solves at x and scores every goal.  With grad, fills df/dx (objective) or,
  * for only_goal >= 0, the constraint's gradient.  Returns f or c. */
