@@ -328,25 +328,29 @@ static void write_environments(FILE *f, report_run *run, const iso_problem *p,
   fprintf(f, "Responses of the best layout (`isolayout response best.yaml` prints the full "
              "tables).  CG values: GRMS (psd), peak G (shock), amplitude G (sine) or "
              "deflection in %s (static); sway and load are the largest isolator's, as "
-             "fractions of its sway space and rated load (3 sigma for psd).\n\n",
-             iso_units_length(u));
-  fprintf(f, "| environment | kind | x | y | z | largest sway | largest load | limits |\n");
-  fprintf(f, "|---|---|---:|---:|---:|---:|---:|:---:|\n");
+             "fractions of its sway space and rated load (3 sigma for psd); mount force is "
+             "the largest force an isolator passes into the structure, total the magnitude "
+             "of the total force into it, in %s (RMS for psd, docs/environments.md).\n\n",
+             iso_units_length(u), iso_units_force(u));
+  fprintf(f, "| environment | kind | x | y | z | mount force | total force | largest sway | "
+             "largest load | limits |\n");
+  fprintf(f, "|---|---|---:|---:|---:|---:|---:|---:|---:|:---:|\n");
   for (size_t e = 0; e < n; e++) {
     const iso_environment *env = iso_problem_environment(p, e);
     iso_env_result res;
     if (env->kind != ISO_ENV_STATIC && !damped) {
-      fprintf(f, "| %s | %s | (no damping section) | | | | | |\n", env->name,
+      fprintf(f, "| %s | %s | (no damping section) | | | | | | | |\n", env->name,
               iso_env_kind_name(env->kind));
       continue;
     }
     if (iso_env_analyze(best, &r->best.modes, zeta, env, NULL, 0, &res) != ISO_OK) {
-      fprintf(f, "| %s | %s | (no response: unrestrained or undamped) | | | | | |\n",
+      fprintf(f, "| %s | %s | (no response: unrestrained or undamped) | | | | | | | |\n",
               env->name, iso_env_kind_name(env->kind));
       continue;
     }
     fprintf(f, "| %s | %s | %.4g | %.4g | %.4g |", env->name, iso_env_kind_name(env->kind),
             res.cg[0], res.cg[1], res.cg[2]);
+    fprintf(f, " %.4g | %.4g |", res.max_mount_force, res.transmitted_force);
     double fr[2] = {res.max_sway_fraction, res.max_load_fraction};
     for (int k = 0; k < 2; k++) {
       if (isnan(fr[k]))

@@ -954,7 +954,7 @@ iso_status iso_plot_environment(const char *path, const iso_model *m, const iso_
     if ((res->n_iso > 0 && !res->iso) || res->n_iso != iso_model_isolator_count(m))
       return ISO_EINVAL;
   } else {
-    if (env->axis < 0 || env->axis > 2)
+    if (env->input != ISO_INPUT_LOAD && (env->axis < 0 || env->axis > 2))
       return ISO_EINVAL;
     if (res->n_curve > 0 && (!res->curve_x || !res->curve_input))
       return ISO_EINVAL;
@@ -1001,10 +1001,17 @@ iso_status iso_plot_environment(const char *path, const iso_model *m, const iso_
   if (kind == ISO_ENV_STATIC)
     snprintf(title, sizeof title, "%s: static, load factors (%.3g, %.3g, %.3g) G", name,
              env->load_g[0], env->load_g[1], env->load_g[2]);
+  else if (env->input == ISO_INPUT_LOAD)
+    snprintf(title, sizeof title, "%s: %s, load input: force (%.3g, %.3g, %.3g), moment (%.3g, "
+             "%.3g, %.3g)", name, kind_text(kind), env->force[0], env->force[1], env->force[2],
+             env->moment[0], env->moment[1], env->moment[2]);
   else
     snprintf(title, sizeof title, "%s: %s, base input along %s", name, kind_text(kind),
              axis_name[env->axis]);
   input_line(&E, sub, sizeof sub);
+  if (env->input == ISO_INPUT_LOAD) /* the input curve is the load's scale, not G */
+    snprintf(sub, sizeof sub, "%s", kind == ISO_ENV_PSD ? "the load times a random scalar "
+             "of the PSD given (1/Hz)" : "the load's amplitude at each frequency");
 
   iso_picture pic;
   iso_status st = iso__pic_begin(&pic, 900, kind == ISO_ENV_STATIC ? 600 : 860);

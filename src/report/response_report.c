@@ -26,11 +26,37 @@ static void fraction(FILE *f, double x)
     fprintf(f, " %.1f %% |", 100 * x);
 }
 
+/* The forces into the structure beside the accelerations: each isolator's
+ * in the model frame, the total force and moment about the CG. */
+static void md_transmitted(FILE *f, const iso_model *m, const iso_environment *e,
+                           const iso_env_result *r)
+{
+  iso_units u = iso_model_units(m);
+  fprintf(f, "| into the structure | Fx | Fy | Fz | Mx | My | Mz |\n");
+  fprintf(f, "|---|---:|---:|---:|---:|---:|---:|\n");
+  for (size_t i = 0; i < r->n_iso; i++) {
+    iso_isolator iso;
+    iso_model_get_isolator(m, i, &iso);
+    fprintf(f, "| %s | %.4g | %.4g | %.4g | | | |\n", iso.name, r->iso[i].transmitted_model[0],
+            r->iso[i].transmitted_model[1], r->iso[i].transmitted_model[2]);
+  }
+  fprintf(f, "| total |");
+  for (int a = 0; a < 6; a++)
+    fprintf(f, " %.4g |", r->transmitted[a]);
+  fprintf(f, "\n\nForces into the structure (%s, model frame; the isolators' with the "
+             "hysteretic part in sine and psd), %s; the total moment about the CG, %s-%s; "
+             "largest isolator force %.4g %s, total force %.4g %s.\n\n",
+          e->kind == ISO_ENV_PSD ? "RMS" : e->kind == ISO_ENV_STATIC ? "static" : "peak",
+          iso_units_force(u), iso_units_force(u), iso_units_length(u), r->max_mount_force,
+          iso_units_force(u), r->transmitted_force, iso_units_force(u));
+}
+
 static void md_environment(FILE *f, const iso_model *m, const iso_environment *e,
                            const iso_env_result *r)
 {
   iso_units u = iso_model_units(m);
-  fprintf(f, "## Environment %s (%s)\n\n", e->name, iso_env_kind_name(e->kind));
+  fprintf(f, "## Environment %s (%s, %s input)\n\n", e->name, iso_env_kind_name(e->kind),
+          r->input == ISO_INPUT_LOAD ? "load" : "base");
   fprintf(f, "| CG | x | y | z | rx | ry | rz |\n|---|---:|---:|---:|---:|---:|---:|\n| %s |",
           e->kind == ISO_ENV_PSD ? "GRMS" : e->kind == ISO_ENV_STATIC ? "deflection" : "peak G");
   for (int k = 0; k < 6; k++)
@@ -55,6 +81,7 @@ static void md_environment(FILE *f, const iso_model *m, const iso_environment *e
                                                                     ? "static"
                                                                     : "peak",
           iso_units_force(u), e->kind == ISO_ENV_PSD ? " (3 sigma)" : "");
+  md_transmitted(f, m, e, r);
 }
 
 iso_status iso_response_report_write(iso_outdir *od, const iso_response_report *in)
