@@ -741,7 +741,14 @@ static void response_columns(void)
                iso_problem_environment(p, e)->name);
       if (!strstr(head, col))
         FAILF("the header has no %s: %s", col, head);
+      const char *en = iso_problem_environment(p, e)->name;
+      snprintf(col, sizeof col, ",%s.cg_rz,%s.mount_force,%s.transmitted_force", en, en, en);
+      if (!strstr(head, col))
+        FAILF("the header has no %s: %s", col, head);
     }
+    size_t head_fields = 1;
+    for (const char *q = head; q && *q; q++)
+      head_fields += *q == ',';
     free(head);
     iso_sweep_run_stats st;
     ASSERT_EQ_INT(run_sweep(s, out, 2, 0, &st), ISO_OK);
@@ -751,7 +758,25 @@ static void response_columns(void)
     size_t len;
     char *j = read_all(jp, &len);
     ASSERT_TRUE(j && strstr(j, "\"environments\": {\"") && !strstr(j, "\"cg\": [null"));
+    ASSERT_TRUE(j && strstr(j, "], \"mount_force\": ") && strstr(j, ", \"transmitted_force\": ") &&
+                !strstr(j, "\"transmitted_force\": null"));
     free(j);
+    /* every CSV row has the header's fields */
+    path_of(jp, sizeof jp, out, "results.csv");
+    char *csv = read_all(jp, &len);
+    ASSERT_TRUE(csv != NULL);
+    for (char *line = csv; csv && *line;) {
+      char *end = strchr(line, '\n');
+      size_t fields = 1;
+      int quoted = 0; /* the reason may hold commas inside its quotes */
+      for (char *q = line; q < (end ? end : line + strlen(line)); q++) {
+        quoted ^= *q == '"';
+        fields += *q == ',' && !quoted;
+      }
+      ASSERT_EQ_INT(fields, head_fields);
+      line = end ? end + 1 : line + strlen(line);
+    }
+    free(csv);
   }
   iso_sweep_free(s);
   tmp_clean();

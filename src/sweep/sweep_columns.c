@@ -48,9 +48,11 @@ static void build_header(const iso_sweep *s, iso_sbuf *b)
   if (act == ISO_SWEEP_RESPONSE)
     for (size_t e = 0; e < iso_problem_environment_count(p); e++) {
       const char *en = iso_problem_environment(p, e)->name;
-      static const char *const what[2] = {"max_sway", "max_load"};
-      for (int k = 0; k < 8; k++) {
-        snprintf(name, sizeof name, "%s.%s", en, k < 2 ? what[k] : cg_names[k - 2]);
+      static const char *const what[4] = {"max_sway", "max_load", "mount_force",
+                                          "transmitted_force"};
+      for (int k = 0; k < 10; k++) {
+        snprintf(name, sizeof name, "%s.%s", en,
+                 k < 2 ? what[k] : k < 8 ? cg_names[k - 2] : what[k - 6]);
         iso__clean_text(name);
         iso__sb_putc(b, ',');
         iso__sb_csv_text(b, name);
@@ -180,10 +182,11 @@ iso_status iso_sweep_estimate(const iso_sweep *s, iso_sweep_size *out)
     size_t n_env = iso_problem_environment_count(p);
     json += LIT(", \"environments\": {") + LIT("}");
     for (size_t e = 0; e < n_env; e++) {
-      csv += 8 * (1 + W);
+      csv += 10 * (1 + W);
       json += json_key_len(iso_problem_environment(p, e)->name) - (e ? 0 : LIT(", ")) +
               LIT("{\"max_sway\": ") + W + LIT(", \"max_load\": ") + W + LIT(", \"cg\": [") +
-              6 * W + 5 * LIT(", ") + LIT("]}");
+              6 * W + 5 * LIT(", ") + LIT("]") + LIT(", \"mount_force\": ") + W +
+              LIT(", \"transmitted_force\": ") + W + LIT("}");
     }
   }
   json += LIT("}");

@@ -64,7 +64,8 @@ typedef struct case_result {
   size_t evaluations;
   double *x;                /* [n_var] */
   int have_env;             /* response */
-  double (*env)[8];         /* [n_env]: max sway, max load, cg[6] */
+  double (*env)[10];        /* [n_env]: max sway, max load, cg[6], max mount force, total
+                               transmitted force */
 } case_result;
 
 struct iso_sweep_worker {
@@ -410,6 +411,8 @@ static void act_response(iso_sweep_worker *w)
     r->env[e][0] = res.max_sway_fraction;
     r->env[e][1] = res.max_load_fraction;
     memcpy(&r->env[e][2], res.cg, sizeof res.cg);
+    r->env[e][8] = res.max_mount_force;
+    r->env[e][9] = res.transmitted_force;
     iso_env_result_free(&res);
     if (r->env[e][0] > 1 || r->env[e][1] > 1) {
       if (r->outcome == 0)
@@ -551,7 +554,10 @@ static void format_environments(iso_sweep_worker *w)
     put_number(w, ok ? v[1] : NAN, ", \"max_load\": ");
     for (int k = 0; k < 6; k++)
       put_number(w, ok ? v[2 + k] : NAN, k ? ", " : ", \"cg\": [");
-    iso__sb_puts(&w->json, "]}");
+    iso__sb_puts(&w->json, "]");
+    put_number(w, ok ? v[8] : NAN, ", \"mount_force\": ");
+    put_number(w, ok ? v[9] : NAN, ", \"transmitted_force\": ");
+    iso__sb_puts(&w->json, "}");
   }
   iso__sb_putc(&w->json, '}');
 }
