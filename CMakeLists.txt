@@ -89,6 +89,7 @@ add_library(isolayout
   src/core/transient.c
   src/core/environment.c
   src/core/loads.c
+  src/core/env_outputs.c
   src/search/design.c
   src/search/objective.c
   src/search/optimize.c

@@ -23,6 +23,9 @@
  * golden-section search.  static: K u = F with F the body's inertial load
  * m a on the translations.
  *
+ * The outputs and their modal factors are in env_outputs.c (env_out_int.h);
+ * loads on the body and the isolators' transmitted forces in loads.c.
+ *
  * No non-finite number leaves this file as a result.  Every analysis checks
  * its outputs (values, isolator forces and fractions, curves) and returns
  * ISO_ENONFINITE, with the environment's quantity named in the model's
@@ -43,353 +46,12 @@
 #include <lapacke.h>
 
 #include "env_int.h"
+#include "env_out_int.h"
 #include "isolayout/response.h"
 #include "loads_int.h"
 #include "model_int.h"
 
 #define PI 3.14159265358979323846
-
-enum { OUT_ACC = 0, OUT_DISP = 1 };
-
-/* What an output is, for messages: a CG DOF, a point's or an isolator's
- * axis. */
-enum { ROLE_CG = 0, ROLE_POINT = 1, ROLE_ISOLATOR = 2, ROLE_FORCE = 3, ROLE_TOTAL = 4 };
-
-/* One output: c_j, kind, and for acceleration u_d per input axis. */
-typedef struct output {
-  double P[6]; /* the output is P . (t, theta): P = (u, r x u) */
-  double c[6]; /* c_j = P . phi_j */
-  int rotation; /* a CG rotation: per length/s^2 of input, not per G */
-  int kind;
-  double ud[4]; /* u . e_d for d = x, y, z; 0 for a load input (d = 3) */
-  /* A transmitted total (OUT_DISP): the coefficient of q_j is c_j + i (ci_j
-   * + w cv_j) (K_eta and the modal viscous damping), and cv_j q_j' in a
-   * transient.  0 for every other output. */
-  double ci[6], cv[6];
-  int role, comp; /* ROLE_*, and the DOF (CG) or axis 0..2 */
-  size_t index;   /* the point's or the isolator's index */
-} output;
-
-/* The input index the modal factors take: the base axis, or 3 (no u_d
- * term) for a load. */
-static int input_index(const iso_environment *env)
-{
-  return env->input == ISO_INPUT_LOAD ? 3 : env->axis;
-}
-
-/* The six CG DOFs (acceleration). */
-static void cg_output(const iso_modes *md, int k, output *o)
-{
-  for (int j = 0; j < 6; j++) {
-    o->P[j] = j == k;
-    o->c[j] = md->shape[j][k];
-  }
-  o->kind = OUT_ACC;
-  o->rotation = k >= 3;
-  for (int d = 0; d < 3; d++)
-    o->ud[d] = k == d;
-  o->ud[3] = 0;
-  memset(o->ci, 0, sizeof o->ci);
-  memset(o->cv, 0, sizeof o->cv);
-  o->role = ROLE_CG;
-  o->comp = k;
-  o->index = 0;
-}
-
-/* Motion along unit u (body axes) of the body point at offset r. */
-static void along(const iso_modes *md, const double u[3], const double r[3], int kind,
-                  output *o)
-{
-  double P[6] = {u[0], u[1], u[2], r[1] * u[2] - r[2] * u[1], r[2] * u[0] - r[0] * u[2],
-                 r[0] * u[1] - r[1] * u[0]};
-  memcpy(o->P, P, sizeof P);
-  o->rotation = 0;
-  for (int j = 0; j < 6; j++) {
-    const double *p = md->shape[j];
-    o->c[j] = P[0] * p[0] + P[1] * p[1] + P[2] * p[2] + P[3] * p[3] + P[4] * p[4] + P[5] * p[5];
-  }
-  o->kind = kind;
-  for (int d = 0; d < 3; d++)
-    o->ud[d] = u[d];
-  o->ud[3] = 0;
-  memset(o->ci, 0, sizeof o->ci);
-  memset(o->cv, 0, sizeof o->cv);
-  o->role = ROLE_POINT;
-  o->comp = 0;
-  o->index = 0;
-}
-
-/* Each isolator's deflection along its three local axes: o[3 i + l]. */
-static void isolator_outputs(const iso_model *m, const iso_modes *md, output *o)
-{
-  for (size_t i = 0; i < m->n_iso; i++) {
-    const iso_mount *mt = &m->iso[i];
-    double r[3] = {mt->pos[0] - m->cg[0], mt->pos[1] - m->cg[1], mt->pos[2] - m->cg[2]};
-    double R[3][3];
-    iso__mount_rotation(mt, R);
-    for (int l = 0; l < 3; l++) {
-      double u[3] = {R[0][l], R[1][l], R[2][l]};
-      output *ol = &o[3 * i + (size_t)l];
-      along(md, u, r, OUT_DISP, ol);
-      ol->role = ROLE_ISOLATOR;
-      ol->comp = l;
-      ol->index = i;
-    }
-  }
-}
-
-/* The transmitted forces: 3 per isolator (model frame, its force on the
- * structure), then the 6 totals (force, moment about the CG), loads_int.h.
- * The static stiffness for a static environment. */
-static void transmitted_outputs(const iso_model *m, const iso_modes *md, const double zeta[6],
-                                int use_static, output *o)
-{
-  const double r0[3] = {0, 0, 0};
-  double P[3][6];
-  for (size_t i = 0; i < m->n_iso; i++) {
-    iso__mount_force_rows(m, i, use_static, P);
-    for (int a = 0; a < 3; a++) {
-      output *oa = &o[3 * i + (size_t)a];
-      along(md, r0, r0, OUT_DISP, oa);
-      memcpy(oa->P, P[a], sizeof oa->P);
-      for (int j = 0; j < 6; j++) {
-        oa->c[j] = 0;
-        for (int b = 0; b < 6; b++)
-          oa->c[j] += P[a][b] * md->shape[j][b];
-      }
-      oa->role = ROLE_FORCE;
-      oa->comp = a;
-      oa->index = i;
-    }
-  }
-  double K[6][6], KE[6][6];
-  if (use_static && iso_model_has_static(m))
-    iso_model_static_stiffness_matrix(m, K);
-  else
-    memcpy(K, md->stiffness, sizeof K);
-  iso_model_loss_matrix(m, KE);
-  for (int a = 0; a < 6; a++) {
-    output *oa = &o[3 * m->n_iso + (size_t)a];
-    along(md, r0, r0, OUT_DISP, oa);
-    memcpy(oa->P, K[a], sizeof oa->P);
-    for (int j = 0; j < 6; j++) {
-      double c = 0, ci = 0, mphi = 0;
-      for (int b = 0; b < 6; b++) {
-        c += K[a][b] * md->shape[j][b];
-        ci += KE[a][b] * md->shape[j][b];
-        mphi += md->mass[a][b] * md->shape[j][b];
-      }
-      oa->c[j] = c;
-      /* Static: K_static X alone; K_eta and C X' have no static part. */
-      oa->ci[j] = use_static ? 0.0 : ci;
-      oa->cv[j] = use_static ? 0.0 : mphi * 2.0 * zeta[j] * sqrt(md->lambda[j]);
-    }
-    oa->role = ROLE_TOTAL;
-    oa->comp = a;
-  }
-}
-
-/* The output list of an analysis: 6 CG DOFs, 3 per point, 3 per isolator
- * (local-axis deflections), then the transmitted forces (3 per isolator, 6
- * totals).  Returns the count or 0 when out of memory. */
-static output *make_outputs(const iso_model *m, const iso_modes *md, const double zeta[6],
-                            int use_static, const double (*pts)[3], size_t n_pts, size_t *count)
-{
-  size_t n = 6 + 3 * n_pts + 6 * m->n_iso + 6;
-  output *o = malloc(n * sizeof *o);
-  if (!o)
-    return NULL;
-  for (int k = 0; k < 6; k++)
-    cg_output(md, k, &o[k]);
-  for (size_t p = 0; p < n_pts; p++) {
-    double r[3] = {pts[p][0] - m->cg[0], pts[p][1] - m->cg[1], pts[p][2] - m->cg[2]};
-    for (int l = 0; l < 3; l++) {
-      double u[3] = {l == 0, l == 1, l == 2};
-      output *ol = &o[6 + 3 * p + (size_t)l];
-      along(md, u, r, OUT_ACC, ol);
-      ol->comp = l;
-      ol->index = p;
-    }
-  }
-  isolator_outputs(m, md, o + 6 + 3 * n_pts);
-  transmitted_outputs(m, md, zeta, use_static, o + 6 + 3 * n_pts + 3 * m->n_iso);
-  *count = n;
-  return o;
-}
-
-/* The damping of an analysis: the modal viscous ratios, and with loss
- * factors the hysteretic H = Phi^T K_eta Phi (response.h).  grid[] are
- * the ratios the frequency grids, windows and undamped-mode checks use:
- * zeta_j plus the mode's equivalent H_jj / (2 lambda_j) (eta / 2 of an
- * SDOF); zeta itself without loss factors. */
-typedef struct damp {
-  double zeta[6], grid[6];
-  int has_loss;
-  double H[6][6];
-  /* The input: a base acceleration (load 0), or with load 1 the modal
-   * forces gload_j = -phi_j . W of a load W at the CG (the sign of
-   * -Gamma_jd, so that q_j = phi_j . W / D_j). */
-  int load;
-  double gload[6];
-} damp;
-
-/* A load input's modal forces into z (nothing for a base input). */
-static void input_of(const iso_model *m, const iso_modes *md, const iso_environment *env,
-                     damp *z)
-{
-  if (env->input != ISO_INPUT_LOAD)
-    return;
-  double W[6];
-  iso__env_wrench(m, env, W);
-  z->load = 1;
-  for (int j = 0; j < 6; j++) {
-    z->gload[j] = 0;
-    for (int k = 0; k < 6; k++)
-      z->gload[j] -= md->shape[j][k] * W[k];
-  }
-}
-
-static void damp_of(const iso_model *m, const iso_modes *md, const double zeta[6], damp *z)
-{
-  static const double none[6] = {0, 0, 0, 0, 0, 0};
-  if (!zeta) /* static analyses need no damping */
-    zeta = none;
-  memcpy(z->zeta, zeta, sizeof z->zeta);
-  memcpy(z->grid, zeta, sizeof z->grid);
-  z->has_loss = iso_modes_loss_matrix(m, md, z->H);
-  z->load = 0;
-  memset(z->gload, 0, sizeof z->gload);
-  if (!z->has_loss)
-    return;
-  for (int j = 0; j < 6; j++)
-    if (md->lambda[j] > 0 && z->H[j][j] > 0)
-      z->grid[j] = zeta[j] + z->H[j][j] / (2 * md->lambda[j]);
-}
-
-/* Gamma_jd H_j at w for every mode: the acceleration factor w^2 / D_j
- * (ha) and the displacement factor -1 / D_j (hd), both times Gamma_jd. */
-typedef struct modal_factors {
-  double ar[6], ai[6], dr[6], di[6];
-  double w; /* rad/s */
-} modal_factors;
-
-/* What the factors need of the modes, computed once per solution. */
-typedef struct modal_consts {
-  double lam[6], c2[6], g[6]; /* w_j^2, 2 zeta_j w_j, Gamma_jd */
-  const double (*H)[6];       /* hysteretic H, or NULL */
-} modal_consts;
-
-static void modal_consts_of(const iso_modes *md, const damp *z, int d, modal_consts *mc)
-{
-  for (int j = 0; j < 6; j++) {
-    mc->lam[j] = md->lambda[j];
-    mc->c2[j] = 2.0 * z->zeta[j] * sqrt(md->lambda[j]);
-    mc->g[j] = z->load ? z->gload[j] : md->participation[j][d];
-  }
-  mc->H = z->has_loss ? (const double(*)[6])z->H : NULL;
-}
-
-static void factors_modal(const modal_consts *mc, double w, modal_factors *mf);
-
-/* With loss factors: the exact complex solve of the modal equations
- * (response.h), q = -A^-1 Gamma_d; the modal formula where A is singular
- * (a rigid-body mode at w = 0). */
-static void factors_fast(const modal_consts *mc, double w, modal_factors *mf)
-{
-  mf->w = w;
-  if (mc->H && w > 0 &&
-      iso_modal_loss_solve(mc->lam, mc->c2, mc->H, mc->g, w, mf->dr, mf->di) == 0) {
-    double w2 = w * w;
-    for (int j = 0; j < 6; j++) {
-      mf->ar[j] = -w2 * mf->dr[j];
-      mf->ai[j] = -w2 * mf->di[j];
-    }
-    return;
-  }
-  factors_modal(mc, w, mf);
-}
-
-static void factors_modal(const modal_consts *mc, double w, modal_factors *mf)
-{
-  double w2 = w * w;
-  mf->w = w;
-  for (int j = 0; j < 6; j++) {
-    double re = mc->lam[j] - w2, im = mc->c2[j] * w;
-    double den = re * re + im * im;
-    if (den > 0 && den <= DBL_MAX) {
-      /* -1/D = -(re - i im)/den */
-      double gi = mc->g[j] / den;
-      mf->dr[j] = -gi * re;
-      mf->di[j] = gi * im;
-      mf->ar[j] = -w2 * mf->dr[j];
-      mf->ai[j] = -w2 * mf->di[j];
-    } else if (re == 0 && im == 0 && w == 0) { /* a rigid mode at w = 0 */
-      mf->dr[j] = mf->di[j] = 0;
-      mf->ar[j] = -mc->g[j];
-      mf->ai[j] = 0;
-    } else if (mc->lam[j] == 0 && im == 0) {
-      /* A rigid mode below w ~ 1e-77 rad/s, where w^4 underflows: D = -w^2,
-       * so w^2 / D = -1 exactly and -1 / D = 1 / w^2 (infinite when w^2
-       * underflows too: the output checks report it). */
-      mf->dr[j] = w2 > 0 ? mc->g[j] / w2 : mc->g[j] == 0 ? 0.0 : copysign(INFINITY, mc->g[j]);
-      mf->di[j] = 0;
-      mf->ar[j] = -mc->g[j];
-      mf->ai[j] = 0;
-    } else if (re == 0 && im == 0) {
-      /* An undamped mode exactly at w: the response is infinite, and the
-       * output checks report it. */
-      mf->dr[j] = mf->ar[j] = INFINITY;
-      mf->di[j] = mf->ai[j] = 0;
-    } else {
-      /* |D|^2 under- or overflows: -1/D by Smith's method. */
-      double r, t, xr, xi;
-      if (fabs(re) >= fabs(im)) {
-        r = im / re;
-        t = re + im * r;
-        xr = -1.0 / t;
-        xi = r / t;
-      } else {
-        r = re / im;
-        t = im + re * r;
-        xr = -r / t;
-        xi = 1.0 / t;
-      }
-      mf->dr[j] = mc->g[j] * xr;
-      mf->di[j] = mc->g[j] * xi;
-      mf->ar[j] = -w2 * mf->dr[j];
-      mf->ai[j] = -w2 * mf->di[j];
-    }
-  }
-}
-
-static void factors_at(const iso_modes *md, const damp *z, int d, double w,
-                       modal_factors *mf)
-{
-  modal_consts mc;
-  modal_consts_of(md, z, d, &mc);
-  factors_fast(&mc, w, mf);
-}
-
-/* Y of an output per unit base acceleration (length/s^2). */
-static void output_at(const output *o, const modal_factors *mf, int d, double *re, double *im)
-{
-  const double *fr = o->kind == OUT_ACC ? mf->ar : mf->dr;
-  const double *fi = o->kind == OUT_ACC ? mf->ai : mf->di;
-  double yr = o->kind == OUT_ACC ? o->ud[d] : 0.0, yi = 0;
-  for (int j = 0; j < 6; j++) {
-    yr += o->c[j] * fr[j];
-    yi += o->c[j] * fi[j];
-  }
-  for (int j = 0; j < 6; j++) { /* a transmitted total's K_eta and C parts */
-    double b = o->ci[j] + mf->w * o->cv[j];
-    if (b != 0) {
-      yr -= b * fi[j];
-      yi += b * fr[j];
-    }
-  }
-  *re = yr;
-  *im = yi;
-}
 
 /* ---- psd ----------------------------------------------------------------- */
 
@@ -516,28 +178,19 @@ static iso_status psd_mean_squares(const iso_model *m, const iso_modes *md,
     return st;
   memset(ms, 0, n_out * sizeof *ms);
   modal_consts mc;
-  modal_consts_of(md, z, input_index(env), &mc);
+  iso__env_modal_consts(md, z, iso__env_input_index(env), &mc);
   for (size_t k = 0; k < plan->n_nodes; k++) {
     modal_factors mf;
-    factors_fast(&mc, 2 * PI * plan->f[k], &mf);
+    iso__env_factors_fast(&mc, 2 * PI * plan->f[k], &mf);
     for (size_t i = 0; i < n_out; i++) {
       double re, im;
-      output_at(&o[i], &mf, input_index(env), &re, &im);
+      iso__env_output_at(&o[i], &mf, iso__env_input_index(env), &re, &im);
       ms[i] += plan->wS[k] * (re * re + im * im);
     }
   }
   return ISO_OK;
 }
 
-/* Physical scale of an output per G of input: translational
- * accelerations are G per G; rotational accelerations and displacements
- * are per length/s^2 and take G in length/s^2.  Per unit of a load
- * input: translational accelerations in G take 1 / G, the rest 1. */
-static double output_scale(const output *o, const iso_environment *env, double g_len)
-{
-  double s = o->kind == OUT_DISP || o->rotation ? g_len : 1.0;
-  return env->input == ISO_INPUT_LOAD ? s / g_len : s;
-}
 
 
 /* ---- transient ----------------------------------------------------------- */
@@ -788,9 +441,9 @@ static double amplitude_at(const iso_modes *md, const damp *z, int d, const outp
                            double f_hz)
 {
   modal_factors mf;
-  factors_at(md, z, d, 2 * PI * f_hz, &mf);
+  iso__env_factors_at(md, z, d, 2 * PI * f_hz, &mf);
   double re, im;
-  output_at(o, &mf, d, &re, &im);
+  iso__env_output_at(o, &mf, d, &re, &im);
   return hypot(re, im);
 }
 
@@ -1016,14 +669,14 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
                              size_t n_out, double *val)
 {
   const double g_len = iso_model_g(m);
-  const int d = input_index(env);
+  const int d = iso__env_input_index(env);
   iso_status st;
   switch (env->kind) {
   case ISO_ENV_PSD:
     if ((st = psd_mean_squares(m, md, z, env, o, n_out, val, &ws->plan)))
       return st;
     for (size_t i = 0; i < n_out; i++)
-      val[i] = sqrt(val[i]) * output_scale(&o[i], env, g_len);
+      val[i] = sqrt(val[i]) * iso__env_output_scale(&o[i], env, g_len);
     return check_values(m, env, o, n_out, val);
   case ISO_ENV_HALF_SINE:
   case ISO_ENV_TIME_HISTORY: {
@@ -1088,7 +741,8 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
         return ISO_ENOMEM;
       size_t ng = sine_grid(md, z->grid, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
       for (size_t i = 0; i < n_out; i++)
-        val[i] = A * sweep_peak(md, z, d, &o[i], ws->grid, ng) * output_scale(&o[i], env, g_len);
+        val[i] = A * sweep_peak(md, z, d, &o[i], ws->grid, ng) *
+                 iso__env_output_scale(&o[i], env, g_len);
     } else {
       for (size_t i = 0; i < n_out; i++) {
         double top = 0;
@@ -1098,7 +752,7 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
           if (isnan(top))
             break;
         }
-        val[i] = A * top * output_scale(&o[i], env, g_len);
+        val[i] = A * top * iso__env_output_scale(&o[i], env, g_len);
       }
     }
     return check_values(m, env, o, n_out, val);
@@ -1150,21 +804,21 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
     return st;
   output *o = ws->out;
   damp z;
-  damp_of(m, md, zeta, &z);
-  input_of(m, md, env, &z);
+  iso__env_damp_of(m, md, zeta, &z);
+  iso__env_input_of(m, md, env, &z);
   if (qr->what == ISO_EQ_TRANSMITTED) {
-    transmitted_outputs(m, md, z.zeta, env->kind == ISO_ENV_STATIC, o);
+    iso__env_transmitted_outputs(m, md, z.zeta, env->kind == ISO_ENV_STATIC, o);
   } else if (qr->what == ISO_EQ_CG) {
-    cg_output(md, qr->dof, &o[0]);
+    iso__env_cg_output(md, qr->dof, &o[0]);
   } else if (qr->what == ISO_EQ_POINT) {
     double r[3] = {qr->at[0] - m->cg[0], qr->at[1] - m->cg[1], qr->at[2] - m->cg[2]};
     for (int l = 0; l < 3; l++) {
       double u[3] = {l == 0, l == 1, l == 2};
-      along(md, u, r, OUT_ACC, &o[l]);
+      iso__env_along(md, u, r, OUT_ACC, &o[l]);
       o[l].comp = l;
     }
   } else if (qr->what != ISO_EQ_CG) {
-    isolator_outputs(m, md, o);
+    iso__env_isolator_outputs(m, md, o);
   }
   if ((st = env_values(ws, m, md, &z, env, o, n, ws->val)))
     return st;
@@ -1354,7 +1008,7 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
                              iso_env_result *res)
 {
   const double g_len = iso_model_g(m);
-  const int d = input_index(env);
+  const int d = iso__env_input_index(env);
   iso_status st;
   if (env->kind == ISO_ENV_PSD) {
     size_t nc = 400;
@@ -1374,12 +1028,12 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
       if (!(S <= DBL_MAX)) /* (f/f_s)^alpha alone overflows: in logs */
         S = exp(log(env->value[s]) + alpha * log_ratio(f, env->f_hz[s]));
       modal_factors mf;
-      factors_at(md, z, d, 2 * PI * f, &mf);
+      iso__env_factors_at(md, z, d, 2 * PI * f, &mf);
       res->curve_x[k] = f;
       res->curve_input[k] = S;
       for (int c = 0; c < 6; c++) {
-        double re, im, sc = output_scale(&o[c], env, g_len);
-        output_at(&o[c], &mf, d, &re, &im);
+        double re, im, sc = iso__env_output_scale(&o[c], env, g_len);
+        iso__env_output_at(&o[c], &mf, d, &re, &im);
         res->curve[c][k] = (re * re + im * im) * S * sc * sc;
       }
     }
@@ -1399,7 +1053,7 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
       res->curve_input[k] = A;
       for (int c = 0; c < 6; c++)
         res->curve[c][k] = A * amplitude_at(md, z, d, &o[c], f) *
-                           output_scale(&o[c], env, g_len);
+                           iso__env_output_scale(&o[c], env, g_len);
     }
   } else if (env->kind == ISO_ENV_HALF_SINE || env->kind == ISO_ENV_TIME_HISTORY) {
     /* env_values ran the transient just before: ws holds q, q' and the
@@ -1455,10 +1109,11 @@ iso_status iso_env_analyze(const iso_model *m, const iso_modes *md, const double
   res->n_iso = m->n_iso;
   size_t n_out = 0;
   damp z;
-  damp_of(m, md, zeta, &z);
-  input_of(m, md, env, &z);
+  iso__env_damp_of(m, md, zeta, &z);
+  iso__env_input_of(m, md, env, &z);
   iso_env_ws *ws = iso__env_ws_new();
-  output *o = make_outputs(m, md, z.zeta, env->kind == ISO_ENV_STATIC, points, n_points, &n_out);
+  output *o = iso__env_make_outputs(m, md, z.zeta, env->kind == ISO_ENV_STATIC, points,
+                                    n_points, &n_out);
   double *val = calloc(n_out ? n_out : 1, sizeof *val);
   res->point = calloc(n_points ? n_points : 1, sizeof *res->point);
   res->iso = calloc(m->n_iso ? m->n_iso : 1, sizeof *res->iso);
