@@ -91,6 +91,8 @@ add_library(isolayout
   src/core/response.c
   src/core/transient.c
   src/core/environment.c
+  src/core/loads.c
+  src/core/env_outputs.c
   src/search/design.c
   src/search/design_parts.c
   src/search/discrete.c

@@ -23,6 +23,9 @@
  * golden-section search.  static: K u = F with F the body's inertial load
  * m a on the translations.
  *
+ * The outputs and their modal factors are in env_outputs.c (env_out_int.h);
+ * loads on the body and the isolators' transmitted forces in loads.c.
+ *
  * No non-finite number leaves this file as a result.  Every analysis checks
  * its outputs (values, isolator forces and fractions, curves) and returns
  * ISO_ENONFINITE, with the environment's quantity named in the model's
@@ -43,249 +46,12 @@
 #include <lapacke.h>
 
 #include "env_int.h"
+#include "env_out_int.h"
 #include "isolayout/response.h"
+#include "loads_int.h"
 #include "model_int.h"
 
 #define PI 3.14159265358979323846
-
-enum { OUT_ACC = 0, OUT_DISP = 1 };
-
-/* What an output is, for messages: a CG DOF, a point's or an isolator's
- * axis. */
-enum { ROLE_CG = 0, ROLE_POINT = 1, ROLE_ISOLATOR = 2 };
-
-/* One output: c_j, kind, and for acceleration u_d per input axis. */
-typedef struct output {
-  double P[6]; /* the output is P . (t, theta): P = (u, r x u) */
-  double c[6]; /* c_j = P . phi_j */
-  int rotation; /* a CG rotation: per length/s^2 of input, not per G */
-  int kind;
-  double ud[3]; /* u . e_d for d = x, y, z */
-  int role, comp; /* ROLE_*, and the DOF (CG) or axis 0..2 */
-  size_t index;   /* the point's or the isolator's index */
-} output;
-
-/* The six CG DOFs (acceleration). */
-static void cg_output(const iso_modes *md, int k, output *o)
-{
-  for (int j = 0; j < 6; j++) {
-    o->P[j] = j == k;
-    o->c[j] = md->shape[j][k];
-  }
-  o->kind = OUT_ACC;
-  o->rotation = k >= 3;
-  for (int d = 0; d < 3; d++)
-    o->ud[d] = k == d;
-  o->role = ROLE_CG;
-  o->comp = k;
-  o->index = 0;
-}
-
-/* Motion along unit u (body axes) of the body point at offset r. */
-static void along(const iso_modes *md, const double u[3], const double r[3], int kind,
-                  output *o)
-{
-  double P[6] = {u[0], u[1], u[2], r[1] * u[2] - r[2] * u[1], r[2] * u[0] - r[0] * u[2],
-                 r[0] * u[1] - r[1] * u[0]};
-  memcpy(o->P, P, sizeof P);
-  o->rotation = 0;
-  for (int j = 0; j < 6; j++) {
-    const double *p = md->shape[j];
-    o->c[j] = P[0] * p[0] + P[1] * p[1] + P[2] * p[2] + P[3] * p[3] + P[4] * p[4] + P[5] * p[5];
-  }
-  o->kind = kind;
-  for (int d = 0; d < 3; d++)
-    o->ud[d] = u[d];
-  o->role = ROLE_POINT;
-  o->comp = 0;
-  o->index = 0;
-}
-
-/* Each isolator's deflection along its three local axes: o[3 i + l]. */
-static void isolator_outputs(const iso_model *m, const iso_modes *md, output *o)
-{
-  for (size_t i = 0; i < m->n_iso; i++) {
-    const iso_mount *mt = &m->iso[i];
-    double r[3] = {mt->pos[0] - m->cg[0], mt->pos[1] - m->cg[1], mt->pos[2] - m->cg[2]};
-    double R[3][3];
-    iso__mount_rotation(mt, R);
-    for (int l = 0; l < 3; l++) {
-      double u[3] = {R[0][l], R[1][l], R[2][l]};
-      output *ol = &o[3 * i + (size_t)l];
-      along(md, u, r, OUT_DISP, ol);
-      ol->role = ROLE_ISOLATOR;
-      ol->comp = l;
-      ol->index = i;
-    }
-  }
-}
-
-/* The output list of an analysis: 6 CG DOFs, 3 per point, 3 per isolator
- * (local-axis deflections).  Returns the count or 0 when out of memory. */
-static output *make_outputs(const iso_model *m, const iso_modes *md, const double (*pts)[3],
-                            size_t n_pts, size_t *count)
-{
-  size_t n = 6 + 3 * n_pts + 3 * m->n_iso;
-  output *o = malloc(n * sizeof *o);
-  if (!o)
-    return NULL;
-  for (int k = 0; k < 6; k++)
-    cg_output(md, k, &o[k]);
-  for (size_t p = 0; p < n_pts; p++) {
-    double r[3] = {pts[p][0] - m->cg[0], pts[p][1] - m->cg[1], pts[p][2] - m->cg[2]};
-    for (int l = 0; l < 3; l++) {
-      double u[3] = {l == 0, l == 1, l == 2};
-      output *ol = &o[6 + 3 * p + (size_t)l];
-      along(md, u, r, OUT_ACC, ol);
-      ol->comp = l;
-      ol->index = p;
-    }
-  }
-  isolator_outputs(m, md, o + 6 + 3 * n_pts);
-  *count = n;
-  return o;
-}
-
-/* The damping of an analysis: the modal viscous ratios, and with loss
- * factors the hysteretic H = Phi^T K_eta Phi (response.h).  grid[] are
- * the ratios the frequency grids, windows and undamped-mode checks use:
- * zeta_j plus the mode's equivalent H_jj / (2 lambda_j) (eta / 2 of an
- * SDOF); zeta itself without loss factors. */
-typedef struct damp {
-  double zeta[6], grid[6];
-  int has_loss;
-  double H[6][6];
-} damp;
-
-static void damp_of(const iso_model *m, const iso_modes *md, const double zeta[6], damp *z)
-{
-  static const double none[6] = {0, 0, 0, 0, 0, 0};
-  if (!zeta) /* static analyses need no damping */
-    zeta = none;
-  memcpy(z->zeta, zeta, sizeof z->zeta);
-  memcpy(z->grid, zeta, sizeof z->grid);
-  z->has_loss = iso_modes_loss_matrix(m, md, z->H);
-  if (!z->has_loss)
-    return;
-  for (int j = 0; j < 6; j++)
-    if (md->lambda[j] > 0 && z->H[j][j] > 0)
-      z->grid[j] = zeta[j] + z->H[j][j] / (2 * md->lambda[j]);
-}
-
-/* Gamma_jd H_j at w for every mode: the acceleration factor w^2 / D_j
- * (ha) and the displacement factor -1 / D_j (hd), both times Gamma_jd. */
-typedef struct modal_factors {
-  double ar[6], ai[6], dr[6], di[6];
-} modal_factors;
-
-/* What the factors need of the modes, computed once per solution. */
-typedef struct modal_consts {
-  double lam[6], c2[6], g[6]; /* w_j^2, 2 zeta_j w_j, Gamma_jd */
-  const double (*H)[6];       /* hysteretic H, or NULL */
-} modal_consts;
-
-static void modal_consts_of(const iso_modes *md, const damp *z, int d, modal_consts *mc)
-{
-  for (int j = 0; j < 6; j++) {
-    mc->lam[j] = md->lambda[j];
-    mc->c2[j] = 2.0 * z->zeta[j] * sqrt(md->lambda[j]);
-    mc->g[j] = md->participation[j][d];
-  }
-  mc->H = z->has_loss ? (const double(*)[6])z->H : NULL;
-}
-
-static void factors_modal(const modal_consts *mc, double w, modal_factors *mf);
-
-/* With loss factors: the exact complex solve of the modal equations
- * (response.h), q = -A^-1 Gamma_d; the modal formula where A is singular
- * (a rigid-body mode at w = 0). */
-static void factors_fast(const modal_consts *mc, double w, modal_factors *mf)
-{
-  if (mc->H && w > 0 &&
-      iso_modal_loss_solve(mc->lam, mc->c2, mc->H, mc->g, w, mf->dr, mf->di) == 0) {
-    double w2 = w * w;
-    for (int j = 0; j < 6; j++) {
-      mf->ar[j] = -w2 * mf->dr[j];
-      mf->ai[j] = -w2 * mf->di[j];
-    }
-    return;
-  }
-  factors_modal(mc, w, mf);
-}
-
-static void factors_modal(const modal_consts *mc, double w, modal_factors *mf)
-{
-  double w2 = w * w;
-  for (int j = 0; j < 6; j++) {
-    double re = mc->lam[j] - w2, im = mc->c2[j] * w;
-    double den = re * re + im * im;
-    if (den > 0 && den <= DBL_MAX) {
-      /* -1/D = -(re - i im)/den */
-      double gi = mc->g[j] / den;
-      mf->dr[j] = -gi * re;
-      mf->di[j] = gi * im;
-      mf->ar[j] = -w2 * mf->dr[j];
-      mf->ai[j] = -w2 * mf->di[j];
-    } else if (re == 0 && im == 0 && w == 0) { /* a rigid mode at w = 0 */
-      mf->dr[j] = mf->di[j] = 0;
-      mf->ar[j] = -mc->g[j];
-      mf->ai[j] = 0;
-    } else if (mc->lam[j] == 0 && im == 0) {
-      /* A rigid mode below w ~ 1e-77 rad/s, where w^4 underflows: D = -w^2,
-       * so w^2 / D = -1 exactly and -1 / D = 1 / w^2 (infinite when w^2
-       * underflows too: the output checks report it). */
-      mf->dr[j] = w2 > 0 ? mc->g[j] / w2 : mc->g[j] == 0 ? 0.0 : copysign(INFINITY, mc->g[j]);
-      mf->di[j] = 0;
-      mf->ar[j] = -mc->g[j];
-      mf->ai[j] = 0;
-    } else if (re == 0 && im == 0) {
-      /* An undamped mode exactly at w: the response is infinite, and the
-       * output checks report it. */
-      mf->dr[j] = mf->ar[j] = INFINITY;
-      mf->di[j] = mf->ai[j] = 0;
-    } else {
-      /* |D|^2 under- or overflows: -1/D by Smith's method. */
-      double r, t, xr, xi;
-      if (fabs(re) >= fabs(im)) {
-        r = im / re;
-        t = re + im * r;
-        xr = -1.0 / t;
-        xi = r / t;
-      } else {
-        r = re / im;
-        t = im + re * r;
-        xr = -r / t;
-        xi = 1.0 / t;
-      }
-      mf->dr[j] = mc->g[j] * xr;
-      mf->di[j] = mc->g[j] * xi;
-      mf->ar[j] = -w2 * mf->dr[j];
-      mf->ai[j] = -w2 * mf->di[j];
-    }
-  }
-}
-
-static void factors_at(const iso_modes *md, const damp *z, int d, double w,
-                       modal_factors *mf)
-{
-  modal_consts mc;
-  modal_consts_of(md, z, d, &mc);
-  factors_fast(&mc, w, mf);
-}
-
-/* Y of an output per unit base acceleration (length/s^2). */
-static void output_at(const output *o, const modal_factors *mf, int d, double *re, double *im)
-{
-  const double *fr = o->kind == OUT_ACC ? mf->ar : mf->dr;
-  const double *fi = o->kind == OUT_ACC ? mf->ai : mf->di;
-  double yr = o->kind == OUT_ACC ? o->ud[d] : 0.0, yi = 0;
-  for (int j = 0; j < 6; j++) {
-    yr += o->c[j] * fr[j];
-    yi += o->c[j] * fi[j];
-  }
-  *re = yr;
-  *im = yi;
-}
 
 /* ---- psd ----------------------------------------------------------------- */
 
@@ -412,26 +178,20 @@ static iso_status psd_mean_squares(const iso_model *m, const iso_modes *md,
     return st;
   memset(ms, 0, n_out * sizeof *ms);
   modal_consts mc;
-  modal_consts_of(md, z, env->axis, &mc);
+  iso__env_modal_consts(md, z, iso__env_input_index(env), &mc);
   for (size_t k = 0; k < plan->n_nodes; k++) {
     modal_factors mf;
-    factors_fast(&mc, 2 * PI * plan->f[k], &mf);
+    iso__env_factors_fast(&mc, 2 * PI * plan->f[k], &mf);
     for (size_t i = 0; i < n_out; i++) {
       double re, im;
-      output_at(&o[i], &mf, env->axis, &re, &im);
+      iso__env_output_at(&o[i], &mf, iso__env_input_index(env), &re, &im);
       ms[i] += plan->wS[k] * (re * re + im * im);
     }
   }
   return ISO_OK;
 }
 
-/* Physical scale of an output per G of input: translational
- * accelerations are G per G; rotational accelerations and displacements
- * are per length/s^2 and take G in length/s^2. */
-static double output_scale(const output *o, double g_len)
-{
-  return o->kind == OUT_DISP || o->rotation ? g_len : 1.0;
-}
+
 
 /* ---- transient ----------------------------------------------------------- */
 
@@ -625,7 +385,7 @@ static void transient_series(const iso_modes *md, const double zeta[6], const ou
     double wq, wqd;
     if (o->kind == OUT_DISP) {
       wq = o->c[j];
-      wqd = 0;
+      wqd = o->cv[j]; /* a transmitted total's C q' (0 otherwise) */
     } else {
       wq = -o->c[j] * md->lambda[j];
       wqd = -o->c[j] * 2.0 * zeta[j] * sqrt(md->lambda[j]);
@@ -657,13 +417,14 @@ static iso_status static_deflection(const iso_model *m, const iso_modes *md,
     iso_model_static_stiffness_matrix(m, (double(*)[6])K);
   else
     memcpy(K, md->stiffness, sizeof K);
-  for (int a = 0; a < 3; a++) {
-    F[a] = md->mass[a][a] * env->load_g[a] * g_len;
+  /* m a on the translations plus the force and moment at `at`. */
+  iso__static_load(m, md, env, g_len, F);
+  for (int a = 0; a < 6; a++)
     if (!isfinite(F[a]))
       return iso__model_error(m, ISO_ENONFINITE,
-                              "the load m a along %c (%g G on the body's mass) overflows",
-                              "xyz"[a], env->load_g[a]);
-  }
+                              a < 3 ? "the load along %c (m a and the force) overflows"
+                                    : "the moment about %c at the CG overflows",
+                              "xyz"[a % 3]);
   lapack_int info = LAPACKE_dposv(LAPACK_COL_MAJOR, 'U', 6, 1, K, 6, F, 6); /* K symmetric */
   if (info != 0)
     return iso__model_error(m, ISO_ERANGE,
@@ -680,9 +441,9 @@ static double amplitude_at(const iso_modes *md, const damp *z, int d, const outp
                            double f_hz)
 {
   modal_factors mf;
-  factors_at(md, z, d, 2 * PI * f_hz, &mf);
+  iso__env_factors_at(md, z, d, 2 * PI * f_hz, &mf);
   double re, im;
-  output_at(o, &mf, d, &re, &im);
+  iso__env_output_at(o, &mf, d, &re, &im);
   return hypot(re, im);
 }
 
@@ -832,6 +593,12 @@ static void output_name(const iso_model *m, const iso_environment *env, const ou
              iso_dof_name(o->comp));
   else if (o->role == ROLE_POINT)
     snprintf(buf, len, "the %s of point %zu along %c", q, o->index + 1, "xyz"[o->comp]);
+  else if (o->role == ROLE_FORCE)
+    snprintf(buf, len, "the transmitted force of isolator %s along %c",
+             o->index < m->n_iso ? m->iso[o->index].name : "?", "xyz"[o->comp]);
+  else if (o->role == ROLE_TOTAL)
+    snprintf(buf, len, "the total transmitted %s %c", o->comp < 3 ? "force along" : "moment about",
+             "xyz"[o->comp % 3]);
   else
     snprintf(buf, len, "the %s of isolator %s along its local %c axis", q,
              o->index < m->n_iso ? m->iso[o->index].name : "?", "xyz"[o->comp]);
@@ -902,14 +669,14 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
                              size_t n_out, double *val)
 {
   const double g_len = iso_model_g(m);
-  const int d = env->axis;
+  const int d = iso__env_input_index(env);
   iso_status st;
   switch (env->kind) {
   case ISO_ENV_PSD:
     if ((st = psd_mean_squares(m, md, z, env, o, n_out, val, &ws->plan)))
       return st;
     for (size_t i = 0; i < n_out; i++)
-      val[i] = sqrt(val[i]) * output_scale(&o[i], g_len);
+      val[i] = sqrt(val[i]) * iso__env_output_scale(&o[i], env, g_len);
     return check_values(m, env, o, n_out, val);
   case ISO_ENV_HALF_SINE:
   case ISO_ENV_TIME_HISTORY: {
@@ -962,7 +729,7 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
     return check_values(m, env, o, n_out, val);
   }
   case ISO_ENV_SINE: {
-    double A = env->amplitude_g;
+    double A = env->input == ISO_INPUT_LOAD ? 1.0 : env->amplitude_g; /* the load is in W */
     if (env->sweep) {
       for (int j = 0; j < 6; j++)
         if (z->grid[j] <= 0 && md->freq_hz[j] >= env->f_hz[0] && md->freq_hz[j] <= env->f_hz[1])
@@ -974,7 +741,8 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
         return ISO_ENOMEM;
       size_t ng = sine_grid(md, z->grid, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
       for (size_t i = 0; i < n_out; i++)
-        val[i] = A * sweep_peak(md, z, d, &o[i], ws->grid, ng) * output_scale(&o[i], g_len);
+        val[i] = A * sweep_peak(md, z, d, &o[i], ws->grid, ng) *
+                 iso__env_output_scale(&o[i], env, g_len);
     } else {
       for (size_t i = 0; i < n_out; i++) {
         double top = 0;
@@ -984,7 +752,7 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
           if (isnan(top))
             break;
         }
-        val[i] = A * top * output_scale(&o[i], g_len);
+        val[i] = A * top * iso__env_output_scale(&o[i], env, g_len);
       }
     }
     return check_values(m, env, o, n_out, val);
@@ -1027,25 +795,31 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
                           const iso_env_query *qr, double *value)
 {
   /* Only the outputs the query needs. */
-  size_t n = qr->what == ISO_EQ_CG ? 1 : qr->what == ISO_EQ_POINT ? 3 : 3 * m->n_iso;
+  size_t n = qr->what == ISO_EQ_CG             ? 1
+             : qr->what == ISO_EQ_POINT        ? 3
+             : qr->what == ISO_EQ_TRANSMITTED ? 3 * m->n_iso + 6
+                                               : 3 * m->n_iso;
   iso_status st = reserve_outputs(ws, n ? n : 1);
   if (st)
     return st;
   output *o = ws->out;
-  if (qr->what == ISO_EQ_CG) {
-    cg_output(md, qr->dof, &o[0]);
+  damp z;
+  iso__env_damp_of(m, md, zeta, &z);
+  iso__env_input_of(m, md, env, &z);
+  if (qr->what == ISO_EQ_TRANSMITTED) {
+    iso__env_transmitted_outputs(m, md, z.zeta, env->kind == ISO_ENV_STATIC, o);
+  } else if (qr->what == ISO_EQ_CG) {
+    iso__env_cg_output(md, qr->dof, &o[0]);
   } else if (qr->what == ISO_EQ_POINT) {
     double r[3] = {qr->at[0] - m->cg[0], qr->at[1] - m->cg[1], qr->at[2] - m->cg[2]};
     for (int l = 0; l < 3; l++) {
       double u[3] = {l == 0, l == 1, l == 2};
-      along(md, u, r, OUT_ACC, &o[l]);
+      iso__env_along(md, u, r, OUT_ACC, &o[l]);
       o[l].comp = l;
     }
   } else if (qr->what != ISO_EQ_CG) {
-    isolator_outputs(m, md, o);
+    iso__env_isolator_outputs(m, md, o);
   }
-  damp z;
-  damp_of(m, md, zeta, &z);
   if ((st = env_values(ws, m, md, &z, env, o, n, ws->val)))
     return st;
   const double *v = ws->val;
@@ -1059,6 +833,32 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
       if ((qr->dof < 0 || qr->dof == l) && fabs(v[l]) > best)
         best = fabs(v[l]);
     break;
+  case ISO_EQ_TRANSMITTED:
+    best = force_norm(v + 3 * m->n_iso);
+    if (!isfinite(best))
+      return iso__model_error(m, ISO_ENONFINITE,
+                              "the total transmitted force overflows double precision");
+    break;
+  case ISO_EQ_MOUNT_FORCE: {
+    int freq = env->kind == ISO_ENV_SINE || env->kind == ISO_ENV_PSD;
+    for (size_t i = 0; i < m->n_iso; i++) {
+      if (qr->iso >= 0 && (size_t)qr->iso != i)
+        continue;
+      double h = freq ? hypot(1.0, m->iso[i].loss) : 1.0; /* k (1 + i eta) x */
+      for (int l = 0; l < 3; l++) {
+        if (qr->dof >= 0 && qr->dof != l)
+          continue;
+        double f = fabs(h * spring_rate(&m->iso[i], env, l) * v[3 * i + (size_t)l]);
+        if (!isfinite(f))
+          return iso__model_error(m, ISO_ENONFINITE,
+                                  "the transmitted force of isolator %s is not finite: it "
+                                  "overflows double precision",
+                                  m->iso[i].name);
+        best = f > best ? f : best;
+      }
+    }
+    break;
+  }
   case ISO_EQ_SWAY:
   case ISO_EQ_LOAD:
   case ISO_EQ_DEFLECTION: {
@@ -1156,6 +956,39 @@ static iso_status fill_result(const iso_model *m, const iso_environment *env, co
   return ISO_OK;
 }
 
+/* The transmitted forces (environment.h) from the values of the outputs
+ * after the isolators' deflections; fill_result ran first (forces). */
+static iso_status fill_transmitted(const iso_model *m, const iso_environment *env,
+                                   const double *val, size_t n_pts, iso_env_result *res)
+{
+  /* k (1 + i eta) x: the hysteretic part in the frequency domain only. */
+  int freq = env->kind == ISO_ENV_SINE || env->kind == ISO_ENV_PSD;
+  const double *tv = val + 6 + 3 * n_pts + 3 * m->n_iso;
+  res->max_mount_force = 0;
+  for (size_t i = 0; i < m->n_iso; i++) {
+    iso_env_isolator *r = &res->iso[i];
+    double h = freq ? hypot(1.0, m->iso[i].loss) : 1.0;
+    for (int l = 0; l < 3; l++) {
+      r->transmitted[l] = h * r->force[l];
+      r->transmitted_model[l] = h * tv[3 * i + (size_t)l];
+      if (!isfinite(r->transmitted[l]) || !isfinite(r->transmitted_model[l]))
+        return iso__model_error(m, ISO_ENONFINITE,
+                                "the transmitted force of isolator %s is not finite: it "
+                                "overflows double precision",
+                                m->iso[i].name);
+      if (fabs(r->transmitted[l]) > res->max_mount_force)
+        res->max_mount_force = fabs(r->transmitted[l]);
+    }
+  }
+  for (int a = 0; a < 6; a++)
+    res->transmitted[a] = tv[3 * m->n_iso + (size_t)a];
+  res->transmitted_force = force_norm(res->transmitted);
+  if (!isfinite(res->transmitted_force))
+    return iso__model_error(m, ISO_ENONFINITE,
+                            "the total transmitted force overflows double precision");
+  return ISO_OK;
+}
+
 static iso_status alloc_curves(iso_env_result *res, size_t n)
 {
   res->n_curve = n;
@@ -1175,7 +1008,7 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
                              iso_env_result *res)
 {
   const double g_len = iso_model_g(m);
-  const int d = env->axis;
+  const int d = iso__env_input_index(env);
   iso_status st;
   if (env->kind == ISO_ENV_PSD) {
     size_t nc = 400;
@@ -1195,12 +1028,12 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
       if (!(S <= DBL_MAX)) /* (f/f_s)^alpha alone overflows: in logs */
         S = exp(log(env->value[s]) + alpha * log_ratio(f, env->f_hz[s]));
       modal_factors mf;
-      factors_at(md, z, d, 2 * PI * f, &mf);
+      iso__env_factors_at(md, z, d, 2 * PI * f, &mf);
       res->curve_x[k] = f;
       res->curve_input[k] = S;
       for (int c = 0; c < 6; c++) {
-        double re, im, sc = output_scale(&o[c], g_len);
-        output_at(&o[c], &mf, d, &re, &im);
+        double re, im, sc = iso__env_output_scale(&o[c], env, g_len);
+        iso__env_output_at(&o[c], &mf, d, &re, &im);
         res->curve[c][k] = (re * re + im * im) * S * sc * sc;
       }
     }
@@ -1215,11 +1048,12 @@ static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes
         f = fr <= DBL_MAX ? env->f_hz[0] * pow(fr, t)
                           : exp(log(env->f_hz[0]) + log_ratio(env->f_hz[1], env->f_hz[0]) * t);
       }
+      double A = env->input == ISO_INPUT_LOAD ? 1.0 : env->amplitude_g;
       res->curve_x[k] = f;
-      res->curve_input[k] = env->amplitude_g;
+      res->curve_input[k] = A;
       for (int c = 0; c < 6; c++)
-        res->curve[c][k] = env->amplitude_g * amplitude_at(md, z, d, &o[c], f) *
-                           output_scale(&o[c], g_len);
+        res->curve[c][k] = A * amplitude_at(md, z, d, &o[c], f) *
+                           iso__env_output_scale(&o[c], env, g_len);
     }
   } else if (env->kind == ISO_ENV_HALF_SINE || env->kind == ISO_ENV_TIME_HISTORY) {
     /* env_values ran the transient just before: ws holds q, q' and the
@@ -1263,24 +1097,32 @@ iso_status iso_env_analyze(const iso_model *m, const iso_modes *md, const double
   memset(res, 0, sizeof *res);
   if (!env || env->kind < 0 || env->kind >= ISO_ENV_KIND_COUNT)
     return iso__model_error(m, ISO_EINVAL, "not an environment");
-  if (env->kind != ISO_ENV_STATIC && (env->axis < 0 || env->axis > 2))
+  if (env->kind != ISO_ENV_STATIC && env->input != ISO_INPUT_LOAD &&
+      (env->axis < 0 || env->axis > 2))
     return iso__model_error(m, ISO_EINVAL, "the environment has no base input axis");
+  if (env->input == ISO_INPUT_LOAD && env->kind != ISO_ENV_SINE && env->kind != ISO_ENV_PSD)
+    return iso__model_error(m, ISO_EINVAL, "a load input drives only sine and psd environments");
   res->kind = env->kind;
+  res->input = env->kind == ISO_ENV_STATIC ? (env->has_load ? ISO_INPUT_LOAD : ISO_INPUT_BASE)
+                                           : env->input;
   res->n_points = n_points;
   res->n_iso = m->n_iso;
   size_t n_out = 0;
+  damp z;
+  iso__env_damp_of(m, md, zeta, &z);
+  iso__env_input_of(m, md, env, &z);
   iso_env_ws *ws = iso__env_ws_new();
-  output *o = make_outputs(m, md, points, n_points, &n_out);
+  output *o = iso__env_make_outputs(m, md, z.zeta, env->kind == ISO_ENV_STATIC, points,
+                                    n_points, &n_out);
   double *val = calloc(n_out ? n_out : 1, sizeof *val);
   res->point = calloc(n_points ? n_points : 1, sizeof *res->point);
   res->iso = calloc(m->n_iso ? m->n_iso : 1, sizeof *res->iso);
   iso_status st = ISO_ENOMEM;
-  damp z;
-  damp_of(m, md, zeta, &z);
   if (ws && o && val && res->point && res->iso &&
       (st = env_values(ws, m, md, &z, env, o, n_out, val)) == ISO_OK &&
       (st = env_curves(ws, m, md, &z, env, o, res)) == ISO_OK)
-    st = fill_result(m, env, val, n_points, res);
+    if ((st = fill_result(m, env, val, n_points, res)) == ISO_OK)
+      st = fill_transmitted(m, env, val, n_points, res);
   free(o);
   free(val);
   iso__env_ws_free(ws);
