@@ -92,6 +92,7 @@ add_library(isolayout
   src/search/objective.c
   src/search/optimize.c
   src/search/robust.c
+  src/search/pareto.c
   src/io/yaml.c
   src/io/problem_read.c
   src/io/problem.c
@@ -111,6 +112,8 @@ add_library(isolayout
   src/report/plot_env.c
   src/report/sweep_report.c
   src/report/plot_sweep.c
+  src/report/plot_pareto.c
+  src/report/pareto_report.c
   src/report/report_text.c
   src/report/optimize_report.c
   src/report/modes_report.c
@@ -168,6 +171,7 @@ add_executable(isolayout_cli
   src/cli/cmd_frf.c
   src/cli/cmd_bench.c
   src/cli/cmd_optimize.c
+  src/cli/cmd_pareto.c
   src/cli/cmd_response.c
   src/cli/cmd_sweep.c
 )

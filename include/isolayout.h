@@ -14,6 +14,7 @@
 #include "isolayout/design.h"
 #include "isolayout/objective.h"
 #include "isolayout/optimize.h"
+#include "isolayout/pareto.h"
 #include "isolayout/robust.h"
 #include "isolayout/environment.h"
 #include "isolayout/report.h"

@@ -138,6 +138,12 @@ ISO_API const iso_goal *iso_design_goal(const iso_design *d, size_t i);
 ISO_API const iso_optimizer_settings *iso_design_settings(const iso_design *d);
 /* The design's objective (kind ISO_OBJ_NONE when it has none). */
 ISO_API const iso_objective_spec *iso_design_objective(const iso_design *d);
+/* How many objectives `objective:` gives: 0 (none), 1 (a mapping) or 2
+ * (a list of two, the trade-off `isolayout pareto` draws;
+ * iso_design_objective() is then the first).  _at(): objective i, NULL
+ * past the count. */
+ISO_API size_t iso_design_objective_count(const iso_design *d);
+ISO_API const iso_objective_spec *iso_design_objective_at(const iso_design *d, size_t i);
 /* The design's tolerances (enabled 0 when it has no robust section). */
 ISO_API const iso_robust_spec *iso_design_robust(const iso_design *d);
 /* A copy the caller owns (free with iso_design_free(), which accepts

@@ -118,6 +118,34 @@ typedef struct iso_response_report {
  * environment's curves) into od.  Status as iso_optimize_report_write(). */
 ISO_API iso_status iso_response_report_write(iso_outdir *od, const iso_response_report *in);
 
+/* ---- the report of `isolayout pareto` --------------------------------- */
+
+struct iso_pareto_result;
+
+typedef struct iso_pareto_report {
+  const char *problem_path;          /* as given on the command line */
+  const struct iso_problem *problem; /* the problem searched */
+  const iso_design *design;          /* its design section (two objectives) */
+  const struct iso_pareto_result *result; /* what iso_pareto() found */
+  const iso_optimizer_settings *settings; /* the settings every search ran with */
+  iso_report_warn_fn *warn;          /* NULL: warnings are dropped */
+  void *warn_user;
+} iso_pareto_report;
+
+/* Writes a trade-off's files into od, in this order: best_KK.yaml for
+ * every point K searched (01, 02, ...; the problem at that layout, both
+ * objectives kept), pareto.csv (one row per point: its role, limit, both
+ * objectives, whether it meets every goal, is dominated, is on the front,
+ * its evaluations and variables), pareto.svg, report.md and report.html
+ * (report.md's text, the trade-off curve, the layout of the front's
+ * middle point in 3D).  Status as iso_optimize_report_write(); od stays
+ * open. */
+ISO_API iso_status iso_pareto_report_write(iso_outdir *od, const iso_pareto_report *in);
+
+/* "maximize decoupling", "minimize grms of CG z in random", ... into
+ * buf[n]; returns buf.  The label every pareto file uses. */
+ISO_API const char *iso_objective_describe(const iso_objective_spec *o, char *buf, size_t n);
+
 /* The summary of r as one JSON object and a newline (summary.json, and
  * `optimize --json`); best_file is the path shown for best.yaml; ver (may
  * be NULL) the independent yield check of a robust design. */

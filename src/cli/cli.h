@@ -80,6 +80,7 @@ int cmd_check(int argc, char **argv);
 int cmd_frf(int argc, char **argv);
 int cmd_bench(int argc, char **argv);
 int cmd_optimize(int argc, char **argv);
+int cmd_pareto(int argc, char **argv);
 int cmd_response(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_tolerance(int argc, char **argv);

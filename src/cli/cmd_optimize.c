@@ -146,6 +146,15 @@ int cmd_optimize(int argc, char **argv)
     iso_problem_free(p);
     return CLI_BAD_INPUT;
   }
+  if (iso_design_objective_count(d) == 2) {
+    const iso_objective_spec *o0 = iso_design_objective_at(d, 0);
+    fprintf(stderr, "%s:%d:%d: error: design.objective lists two objectives and optimize "
+                    "searches one: use isolayout pareto %s --points N for their trade-off, "
+                    "or keep one objective (a mapping)\n",
+            a.path, o0->measure.line, o0->measure.col, a.path);
+    iso_problem_free(p);
+    return CLI_BAD_INPUT;
+  }
   iso_optimize_options o = {*iso_design_settings(d), &cli_stop_flag, NULL, NULL, 0.25, 0};
   if (a.algorithm) {
     if (strlen(a.algorithm) >= sizeof o.settings.algorithm ||

@@ -22,6 +22,10 @@ static const command commands[] = {
      "optimize FILE [--out DIR] [--json] [--algorithm NAME] [--max-evaluations N]\n"
      "                  [--seed S] [--max-seconds T] [--force] [--restart]\n"
      "                              search the design section"},
+    {"pareto", cmd_pareto,
+     "pareto FILE --points N [--out DIR] [--algorithm NAME] [--max-evaluations N]\n"
+     "                  [--seed S] [--max-seconds T] [--force] [--restart]\n"
+     "                              the trade-off between two objectives (epsilon-constraint)"},
     {"response", cmd_response,
      "response FILE [--environment NAME] [--at X,Y,Z]... [--json] [--out DIR]\n"
      "                  [--force] [--restart]\n"

@@ -347,6 +347,10 @@ int iso__design_bind(iso_pctx *c, iso_design *d, const iso_env_set *envs, const 
       return -1;
   if (d->objective.kind == ISO_OBJ_MEASURE && bind_goal(c, &d->objective.measure, envs, m, at))
     return -1;
+  for (size_t i = 0; i < d->n_objectives; i++)
+    if (d->objectives[i].kind == ISO_OBJ_MEASURE &&
+        bind_goal(c, &d->objectives[i].measure, envs, m, at))
+      return -1;
   return 0;
 }
 
@@ -575,6 +579,31 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, in
   return read_env_goal(c, n, what, g, 0);
 }
 
+/* `objective:` is one mapping, or a list of two for the trade-off of
+ * `isolayout pareto` (docs/optimizer.md "Two objectives"): the design
+ * then searches the first when it is used as one objective. */
+static int read_objectives(iso_pctx *c, const ynode *n, iso_design *d)
+{
+  if (n->kind != YN_SEQ) {
+    if (read_objective(c, n, &d->objective, d->robust.enabled))
+      return -1;
+    d->objectives[0] = d->objective;
+    d->n_objectives = 1;
+    return 0;
+  }
+  if (n->n != 2)
+    return iso__pfail(c, n, "design.objective lists %zu objective%s: a trade-off "
+                            "(isolayout pareto) takes exactly two, and one objective is "
+                            "a mapping, {maximize: ...} or {minimize: ...}",
+                      n->n, n->n == 1 ? "" : "s");
+  for (size_t i = 0; i < 2; i++)
+    if (read_objective(c, n->item[i], &d->objectives[i], d->robust.enabled))
+      return -1;
+  d->objective = d->objectives[0];
+  d->n_objectives = 2;
+  return 0;
+}
+
 static int read_name(iso_pctx *c, const ynode *e, char *dst, size_t size, const char *what)
 {
   const char *s;
@@ -784,7 +813,7 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, iso_design
   }
   if ((e = iso__pget(n, "robust")) && read_robust(c, e, &d->robust))
     goto fail;
-  if ((e = iso__pget(n, "objective")) && read_objective(c, e, &d->objective, d->robust.enabled))
+  if ((e = iso__pget(n, "objective")) && read_objectives(c, e, d))
     goto fail;
   if ((e = iso__pget(n, "optimizer")) && read_optimizer(c, e, &d->opt))
     goto fail;

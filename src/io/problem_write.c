@@ -146,9 +146,9 @@ static void write_goal(FILE *f, const iso_goal *g)
 }
 
 /* `objective: {maximize|minimize: QUANTITY, keys}`: the reader's form. */
-static void write_objective(FILE *f, const iso_objective_spec *o)
+static void write_objective(FILE *f, const iso_objective_spec *o, const char *lead)
 {
-  fprintf(f, "  objective: {%s: %s", o->maximize ? "maximize" : "minimize", o->quantity);
+  fprintf(f, "%s{%s: %s", lead, o->maximize ? "maximize" : "minimize", o->quantity);
   const iso_goal *g = &o->measure;
   int keys = o->kind == ISO_OBJ_MEASURE && g->kind != ISO_GOAL_SEPARATION &&
              !(g->kind == ISO_GOAL_DECOUPLING && g->dofs == 0x3f);
@@ -181,8 +181,13 @@ static void write_design(FILE *f, const iso_design *d, const double *x)
   fprintf(f, "  goals:\n");
   for (size_t g = 0; g < d->n_goal; g++)
     write_goal(f, &d->goal[g]);
-  if (d->objective.kind != ISO_OBJ_NONE)
-    write_objective(f, &d->objective);
+  if (d->n_objectives == 2) {
+    fputs("  objective:\n", f);
+    for (size_t i = 0; i < 2; i++)
+      write_objective(f, &d->objectives[i], "    - ");
+  } else if (d->objective.kind != ISO_OBJ_NONE) {
+    write_objective(f, &d->objective, "  objective: ");
+  }
   const iso_robust_spec *r = &d->robust;
   if (r->enabled)
     fprintf(f, "  robust: {stiffness: %.17g, mass: %.17g, cg: %.17g, distribution: %s, "

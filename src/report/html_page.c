@@ -432,6 +432,24 @@ static void data_sweep(FILE *f, const iso__html_sweep *sw)
   fputs("]}", f);
 }
 
+/* A trade-off's points: objective 1 and 2, on the front or not. */
+static void data_pareto(FILE *f, const iso__html_pareto *pa)
+{
+  fputs(", \"pareto\": {\"names\": [", f);
+  iso__json_string(f, pa->name[0]);
+  fputs(", ", f);
+  iso__json_string(f, pa->name[1]);
+  fputs("], \"points\": [", f);
+  for (size_t i = 0; i < pa->n; i++) {
+    fprintf(f, "%s{\"point\": %zu, \"a\": ", i ? ", " : "", pa->label[i]);
+    iso__json_number(f, pa->v[0][i]);
+    fputs(", \"b\": ", f);
+    iso__json_number(f, pa->v[1][i]);
+    fprintf(f, ", \"front\": %d}", pa->front[i] ? 1 : 0);
+  }
+  fputs("]}", f);
+}
+
 static void page_data(FILE *f, const iso__html_page *pg)
 {
   const iso_model *m = pg->model;
@@ -472,6 +490,8 @@ static void page_data(FILE *f, const iso__html_page *pg)
   fputs("]", f);
   if (pg->sweep)
     data_sweep(f, pg->sweep);
+  if (pg->pareto)
+    data_pareto(f, pg->pareto);
   fputs("}", f);
 }
 
@@ -502,6 +522,8 @@ static const char page_view[] =
     "<div id=\"env-plots\"></div></section>\n"
     "<section id=\"sweep\" class=\"js\" hidden><h2>Cases</h2>"
     "<div id=\"sweep-plots\"></div></section>\n"
+    "<section id=\"tradeoff\" class=\"js\" hidden><h2>Trade-off</h2>"
+    "<div id=\"tradeoff-plot\" class=\"plot\"></div></section>\n"
     "<noscript><p>The 3D view, the mode animation and the curves need JavaScript; the "
     "tables below are plain HTML.</p></noscript>\n";
 

@@ -74,7 +74,7 @@ iso_status iso_modes_report_write(iso_outdir *od, const iso_modes_report *in)
     const char *name = iso_model_name(m);
     snprintf(title, sizeof title, "isolayout modes: %s", name[0] ? name : in->problem_path);
     iso__html_page pg = {title,     md,     m, iso_problem_design(in->problem), in->modes, assign,
-                         0,         NULL,   NULL, NULL};
+                         0,         NULL,   NULL, NULL, NULL};
     st = iso__html_page_write(od, "report.html", &pg);
   }
   free(md);

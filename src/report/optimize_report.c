@@ -421,7 +421,7 @@ static iso_status write_page(iso_outdir *od, const iso_optimize_report *in,
     char title[256];
     snprintf(title, sizeof title, "isolayout optimize: %s", name[0] ? name : in->problem_path);
     iso__html_page pg = {title, md,  best, in->design, &r->best.modes, r->best.assignment,
-                         k,     env, ptr,  NULL};
+                         k,     env, ptr,  NULL, NULL};
     st = iso__html_page_write(od, "report.html", &pg);
     for (size_t e = 0; e < k; e++)
       iso_env_result_free(&res[e]);

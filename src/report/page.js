@@ -392,6 +392,21 @@
     });
   }
 
+  /* a trade-off's points (pareto): objective 2 against objective 1, the
+   * front joined by a line, dominated points apart */
+  function drawTradeoff() {
+    var pa = data.pareto, host = el('tradeoff-plot');
+    if (!pa || !host) return;
+    el('tradeoff').hidden = false;
+    var pts = pa.points.filter(function (p) { return p.a !== null && p.b !== null; });
+    pts.sort(function (p, q) { return p.a - q.a; });
+    if (!pts.length) return;
+    plot(host, pts.map(function (p) { return p.a; }), [
+      { y: pts.map(function (p) { return p.front ? p.b : null; }), name: 'front', color: COLORS[2] },
+      { y: pts.map(function (p) { return p.front ? null : p.b; }), name: 'dominated', color: '#999' }
+    ], { points: true, xlabel: pa.names[0] + '; vertical: ' + pa.names[1] });
+  }
+
   /* ---- controls and start -------------------------------------------------- */
   function wire() {
     Array.prototype.forEach.call(document.querySelectorAll('button[data-view]'), function (b) {
@@ -458,6 +473,7 @@
     else { el('curves').hidden = true; el('mode-info').hidden = true; el('play').parentNode.hidden = true; el('mode-buttons').parentNode.hidden = true; }
     drawEnvironments();
     drawSweep();
+    drawTradeoff();
     if (three) buildScene();
     else text(el('scene'), 'The 3D view was not built in (no three.js when isolayout was built).');
   } catch (e) {

@@ -97,6 +97,15 @@ iso_status iso__plot_sweep_histograms(const char *path, const double *const f[6]
 iso_status iso__plot_sweep_scatter(const char *path, const double *x, const double *const f[6],
                                    size_t n, const char *xlabel, size_t max_points);
 
+/* ---- the trade-off picture (plot_pareto.c) ---- */
+
+/* Objective 2 (v2) against objective 1 (v1) for n points: kind[i] 1 on
+ * the front, 0 dominated, -1 not drawn (goals not met); label[i] the
+ * number written beside each point; name1, name2 the axes (raw text). */
+iso_status iso__plot_pareto(const char *path, const double *v1, const double *v2,
+                            const int *kind, const size_t *label, size_t n,
+                            const char *name1, const char *name2);
+
 /* The box each isolator's position can take: per axis [lo, hi] and whether
  * a variable drives it. */
 typedef struct iso_span {

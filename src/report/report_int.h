@@ -44,6 +44,17 @@ typedef struct iso__html_sweep {
   const double *const *param;   /* [n_param][n_rows] */
 } iso__html_sweep;
 
+/* A trade-off's points for the page's curve (pareto_report.c): v[k][i]
+ * objective k of point i, front[i] 1 on the front, 0 dominated (points
+ * that do not meet every goal are left out by the caller). */
+typedef struct iso__html_pareto {
+  size_t n;
+  const char *name[2];   /* the objectives' axis labels */
+  const double *v[2];    /* [2][n] */
+  const int *front;      /* [n] */
+  const size_t *label;   /* [n] the point numbers (1-based) */
+} iso__html_pareto;
+
 typedef struct iso__html_page {
   const char *title;        /* the page's title (user text: escaped) */
   const char *markdown;     /* report.md's text */
@@ -55,6 +66,7 @@ typedef struct iso__html_page {
   const iso_environment *const *env;  /* [n_env] */
   const iso_env_result *const *env_res; /* [n_env], their results */
   const iso__html_sweep *sweep; /* NULL, or a sweep's cases (summary pages) */
+  const iso__html_pareto *pareto; /* NULL, or a trade-off's points (pareto) */
 } iso__html_page;
 
 /* Writes DIR/name.  ISO_OK or ISO_EIO (iso_outdir_message() says why). */

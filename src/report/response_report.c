@@ -96,7 +96,7 @@ iso_status iso_response_report_write(iso_outdir *od, const iso_response_report *
   char title[256];
   snprintf(title, sizeof title, "isolayout response: %s",
            iso_model_name(m)[0] ? iso_model_name(m) : in->problem_path);
-  iso__html_page pg = {title, md, m, iso_problem_design(p), in->modes, assign, n, env, res, NULL};
+  iso__html_page pg = {title, md, m, iso_problem_design(p), in->modes, assign, n, env, res, NULL, NULL};
   st = iso__html_page_write(od, "report.html", &pg);
 done:
   free(md);

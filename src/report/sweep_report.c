@@ -693,7 +693,7 @@ static iso_status write_page(iso_outdir *od, const iso_sweep *s, const table *t,
   const char *name = iso_model_name(m);
   snprintf(title, sizeof title, "Sweep summary%s%s", name[0] ? ": " : "", name);
   iso__html_page pg = {title, md,   m,    iso_problem_design(base), NULL, NULL,
-                       0,     NULL, NULL, have_f ? &sw : NULL};
+                       0,     NULL, NULL, have_f ? &sw : NULL, NULL};
   iso_status st = iso__html_page_write(od, "report.html", &pg);
   free(col);
   free(param);

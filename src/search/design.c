@@ -91,6 +91,11 @@ const iso_goal *iso_design_goal(const iso_design *d, size_t i)
 const iso_optimizer_settings *iso_design_settings(const iso_design *d) { return &d->opt; }
 const iso_objective_spec *iso_design_objective(const iso_design *d) { return &d->objective; }
 const iso_robust_spec *iso_design_robust(const iso_design *d) { return &d->robust; }
+size_t iso_design_objective_count(const iso_design *d) { return d->n_objectives; }
+const iso_objective_spec *iso_design_objective_at(const iso_design *d, size_t i)
+{
+  return i < d->n_objectives ? &d->objectives[i] : NULL;
+}
 
 iso_status iso_design_set_settings(iso_design *d, const iso_optimizer_settings *s)
 {
@@ -165,6 +170,8 @@ iso_design *iso_design_clone(const iso_design *d)
   c->n_goal = d->n_goal;
   c->opt = d->opt;
   c->objective = d->objective;
+  c->n_objectives = d->n_objectives;
+  memcpy(c->objectives, d->objectives, sizeof c->objectives);
   c->robust = d->robust;
   if (d->n_var) {
     c->var = calloc(d->n_var, sizeof *c->var);

@@ -22,7 +22,9 @@ struct iso_design {
   size_t n_goal;
   iso_goal goal[ISO_MAX_GOALS];
   iso_optimizer_settings opt;
-  iso_objective_spec objective;
+  iso_objective_spec objective; /* the one searched: objectives[0] under a list */
+  size_t n_objectives;          /* 0, 1, or 2 for a list (isolayout pareto) */
+  iso_objective_spec objectives[2];
   iso_robust_spec robust;
   size_t n_refresh;
   size_t *refresh; /* isolators whose stiffness or rotation a variable drives */
