@@ -34,7 +34,7 @@ case $kind in
       { cat "$tmp/stdout"; fail "optimize $study"; } ;;
   modes | response) src="problems/$study.yaml" ;;
   hostile) src="tests/html/$study.yaml" ;;
-  sweep) src="results/$study" ;; # the committed page (results.STUDY checks it is current)
+  sweep | pareto) src="results/$study" ;; # the committed page (results.STUDY checks it is current)
   *) fail "unknown kind $kind" ;;
 esac
 if [ "$kind" = response ]; then
@@ -43,6 +43,9 @@ if [ "$kind" = response ]; then
   [ $? -le 1 ] || { cat "$tmp/stdout"; fail "response $study"; }
 elif [ "$kind" = sweep ]; then
   mkdir -p "$tmp/out" && cp "$root/results/$study/report.html" "$root/results/$study/summary.md" "$tmp/out/"
+elif [ "$kind" = pareto ]; then
+  mkdir -p "$tmp/out" && cp "$root/results/$study/report.html" "$tmp/out/" &&
+    cp "$root/results/$study/report.md" "$tmp/out/summary.md"
 elif [ "$kind" != optimize ]; then
   (cd "$root" && "$bin" modes "$src" --out "$tmp/out") >"$tmp/stdout" 2>&1 ||
     { cat "$tmp/stdout"; fail "modes $study"; }
@@ -91,12 +94,18 @@ grep -q '^no_webgl' "$tmp/result" && fail "no WebGL (SwiftShader)"
 colours=$(awk '$1 == "colours" { print $2 }' "$tmp/result")
 [ "${colours:-0}" -ge 50 ] || fail "the 3D view is blank: $colours distinct colours"
 grep -q '^paused_same 1$' "$tmp/result" || fail "a paused instant drawn twice differs"
+if [ "$kind" = pareto ]; then
+  # the trade-off curve: every point that meets its goals, drawn (two series)
+  want=$(awk -F, 'NR > 1 && $6 == 1 { n++ } END { print n + 0 }' "$root/results/$study/pareto.csv")
+  grep -q "^tradeoff $want shown 2\$" "$tmp/result" ||
+    fail "the trade-off curve: '$(grep '^tradeoff' "$tmp/result")', expected $want points shown"
+fi
 if [ "$kind" != sweep ]; then
   grep -q '^animated_differs 1$' "$tmp/result" || fail "two instants of the animation look the same"
 fi
 
-# 3s. sweep: every table row of summary.md is in the page, cell for cell
-if [ "$kind" = sweep ]; then
+# 3s. sweep (and pareto: report.md): every table row of summary.md is in the page, cell for cell
+if [ "$kind" = sweep ] || [ "$kind" = pareto ]; then
   awk '/^## / { sec = substr($0, 4); gsub(/[ \t]+/, "_", sec) }
     /^\|/ && !/^\|[-:|]+\|$/ { if (prev !~ /^\|/) { prev = $0; next }  # the header row
       n = split($0, c, "|"); line = "row " sec
@@ -106,7 +115,7 @@ if [ "$kind" = sweep ]; then
   grep '^row ' "$tmp/result" >"$tmp/got_rows"
   [ -s "$tmp/want_rows" ] || fail "summary.md has no tables"
   cmp -s "$tmp/want_rows" "$tmp/got_rows" || { diff "$tmp/want_rows" "$tmp/got_rows" | head; fail "the page's tables differ from summary.md"; }
-  echo "report.html of $study (sweep, $size bytes): ok"
+  echo "report.html of $study ($kind, $size bytes): ok"
   exit 0
 fi
 

@@ -1,13 +1,15 @@
 #!/bin/sh
-# results_match.sh BIN ROOT STUDY [sweep] - re-runs a shipped study and
-# compares every file with the committed results/STUDY/.
+# results_match.sh BIN ROOT STUDY [sweep | pareto N] - re-runs a shipped
+# study and compares every file with the committed results/STUDY/.
 #   design study (optimize): every file; only the wall time (summary.json
 #     wall_seconds, report.md "wall time") and the path of best.yaml may
 #     differ.  Regenerate with scripts/regen-results.sh.
 #   sweep: summary.md and the pictures (the row files are not committed).
 #     Regenerate with scripts/regen-sweep-results.sh.
+#   pareto N: `isolayout pareto --points N`, every file (none holds a
+#     time).  Regenerate with scripts/regen-results.sh (results/PARETO).
 set -u
-bin=$1 root=$2 study=$3 kind=${4:-optimize}
+bin=$1 root=$2 study=$3 kind=${4:-optimize} points=${5:-}
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
 committed="$root/results/$study"
@@ -20,6 +22,12 @@ if [ "$kind" = sweep ]; then
     echo "sweep $study exited $st"; cat "$tmp/stderr"; exit 1
   fi
   rm -f "$tmp/out/results.csv" "$tmp/out/results.jsonl" "$tmp/out/journal" "$tmp/out/sweep.id"
+elif [ "$kind" = pareto ]; then
+  (cd "$root" && "$bin" pareto "problems/$study.yaml" --points "$points" --out "$tmp/out") >"$tmp/stdout" 2>"$tmp/stderr"
+  st=$?
+  if [ $st -ne 0 ]; then
+    echo "pareto $study exited $st (the shipped trade-offs must have a front)"; cat "$tmp/stderr"; exit 1
+  fi
 else
   (cd "$root" && "$bin" optimize "problems/$study.yaml" --out "$tmp/out") >"$tmp/stdout" 2>"$tmp/stderr"
   st=$?

@@ -522,8 +522,6 @@ static const char page_view[] =
     "<div id=\"env-plots\"></div></section>\n"
     "<section id=\"sweep\" class=\"js\" hidden><h2>Cases</h2>"
     "<div id=\"sweep-plots\"></div></section>\n"
-    "<section id=\"tradeoff\" class=\"js\" hidden><h2>Trade-off</h2>"
-    "<div id=\"tradeoff-plot\" class=\"plot\"></div></section>\n"
     "<noscript><p>The 3D view, the mode animation and the curves need JavaScript; the "
     "tables below are plain HTML.</p></noscript>\n";
 
@@ -544,6 +542,10 @@ iso_status iso__html_page_write(iso_outdir *od, const char *name, const iso__htm
   raw(f, iso__page_css, iso__page_css_len);
   fputs("</style>\n</head>\n<body>\n", f);
   fputs(page_view, f);
+  if (pg->pareto)
+    fputs("<section id=\"tradeoff\" class=\"js\" hidden><h2>Trade-off</h2>"
+          "<div id=\"tradeoff-plot\" class=\"plot\"></div></section>\n",
+          f);
   fputs("<main id=\"report\">\n", f);
   md_to_html(f, pg->markdown);
   fputs("</main>\n<pre id=\"selftest-result\" hidden></pre>\n", f);

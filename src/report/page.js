@@ -459,6 +459,7 @@
         out.push('row ' + sec.replace(/\s+/g, '_') + ' ' + cells.join(' '));
       });
     });
+    if (data.pareto) out.push('tradeoff ' + data.pareto.points.length + ' ' + (el('tradeoff').hidden ? 'hidden' : 'shown') + ' ' + el('tradeoff-plot').querySelectorAll('path').length);
     errors.forEach(function (e) { out.push('error ' + e); });
     out.push('done');
     var res = el('selftest-result');
