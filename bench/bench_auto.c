@@ -15,7 +15,9 @@
  *                z and rx, or maximize margin, alternately); every
  *                algorithm runs max_seconds 0 and the budget; "as good" is
  *                auto's value within 1e-6 (relative) of the best single
- *                algorithm's among those that met every goal
+ *                algorithm's among those that met every goal (also counted
+ *                within 1e-3, the search's default margin; the shortfalls
+ *                are listed on stderr)
  *
  * The random class: seeded random design problems around hidden feasible layouts:
  * a random body (mass, inertia with products, CG offset) on 6-10 random
@@ -337,6 +339,7 @@ typedef struct class_stats {
   int auto_missed;      /* some single algorithm met every goal, auto did not */
   int with_objective;   /* objective problems where some algorithm met every goal */
   int auto_as_good;     /* ... and auto's objective was at least the best single one's */
+  int auto_within;      /* ... or within 1e-3 of it (relative; the search's margin) */
   double worst_gap;     /* the largest relative shortfall of auto's objective */
 } class_stats;
 
@@ -373,7 +376,16 @@ static void run_problem(const bench_class *c, const iso_problem *p, int na, int 
     cs->with_objective++;
     double gap = sat[0] ? (best - val[0]) / fmax(fabs(best), 1e-300) : INFINITY;
     cs->auto_as_good += gap <= 1e-6;
+    cs->auto_within += gap <= 1e-3;
     cs->worst_gap = gap > cs->worst_gap ? gap : cs->worst_gap;
+    if (gap > 1e-6) { /* which algorithm did better, on stderr */
+      fprintf(stderr, "\n  problem %d (%s): auto %.9g", made + 1,
+              iso_design_objective(iso_problem_design(p))->quantity, val[0]);
+      for (int a = 1; a < na; a++)
+        if (sat[a] && val[a] > val[0] * (1 + 1e-6))
+          fprintf(stderr, ", %s %.9g", c->algs[a], val[a]);
+      fputc('\n', stderr);
+    }
   }
 }
 
@@ -422,8 +434,8 @@ static void run_class(const bench_class *c, int n_prob)
          made);
   if (c->kind == 2)
     printf("objective: auto at least as good as the best single algorithm on %d of %d "
-           "(worst shortfall %.3g relative)\n",
-           cs.auto_as_good, cs.with_objective, cs.worst_gap);
+           "(within 1e-3 relative: %d; worst shortfall %.3g relative)\n",
+           cs.auto_as_good, cs.with_objective, cs.auto_within, cs.worst_gap);
   fflush(stdout);
 }
 

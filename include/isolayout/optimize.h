@@ -10,7 +10,10 @@
  * Hard goals enter its penalties weighted by ISO_HARD_WEIGHT, and a layout
  * that meets every hard goal always beats one that does not.  With an
  * objective (design.h), once every goal is met, LN_COBYLA runs improve it
- * with every goal as a constraint, until three in a row bring nothing.
+ * with every goal as a constraint, until three in a row bring nothing (or
+ * half the budget left is used), then LN_SBPLX runs on the objective and
+ * the goals' shifted penalties, each followed by COBYLA runs again when it
+ * improved (docs/optimizer.md "Search").
  *
  * Any other name is an NLopt algorithm ("LN_BOBYQA", "LD_MMA",
  * "GN_ISRES", "G_MLSL_LDS", "AUGLAG", ...), looked up with

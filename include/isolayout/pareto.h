@@ -46,7 +46,7 @@ typedef struct iso_pareto_point {
   int anchor;             /* 1: objective 1 alone, 2: objective 2 alone, 0: limited */
   int satisfied;          /* every goal of the design met at x */
   int dominated;          /* another satisfied point dominates it */
-  iso_opt_outcome outcome; /* of its search */
+  iso_opt_outcome outcome; /* of its search (ISO_OPT_FAILED: not searched) */
   size_t evaluations;     /* of its search */
   double objective;       /* the penalties at x (iso_optimize_result.objective) */
 } iso_pareto_point;
@@ -61,8 +61,9 @@ typedef struct iso_pareto_result {
   size_t n_unsatisfied;
   size_t evaluations;     /* over every search */
   double wall_seconds;
-  int interrupted;        /* stopped by opt->stop: the points after it not searched
-                             (n_points counts those searched) */
+  int interrupted;        /* stopped by opt->stop: the points after it are not
+                             searched (outcome ISO_OPT_FAILED, values NAN, x the
+                             design's start, 0 evaluations) */
 } iso_pareto_result;
 
 /* Whether objective o can be the limited one (anything but margin and

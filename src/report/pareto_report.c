@@ -128,6 +128,29 @@ static void md_list(FILE *f, const iso_pareto_result *r, int kind, const char *w
   fputs(" (removed from the front).\n", f);
 }
 
+/* The front's middle point by objective 1 (the page's 3D view), or the
+ * first point when there is no front. */
+static size_t shown_point(const iso_pareto_result *r)
+{
+  size_t nf = 0, want, k = 0;
+  for (size_t i = 0; i < r->n_points; i++)
+    nf += point_kind(&r->point[i]) == 1;
+  if (!nf)
+    return 0;
+  want = nf / 2;
+  for (size_t i = 0; i < r->n_points; i++) {
+    if (point_kind(&r->point[i]) != 1)
+      continue;
+    size_t rank = 0;
+    for (size_t j = 0; j < r->n_points; j++)
+      rank += point_kind(&r->point[j]) == 1 && r->point[j].value[0] < r->point[i].value[0];
+    if (rank == want)
+      return i;
+    k = i;
+  }
+  return k;
+}
+
 static void write_md(FILE *f, const iso_pareto_report *in, const char names[2][160])
 {
   const iso_pareto_result *r = in->result;
@@ -148,6 +171,8 @@ static void write_md(FILE *f, const iso_pareto_report *in, const char names[2][1
           r->interrupted ? "  Interrupted: the points after it were not searched." : "");
   md_list(f, r, 0, "dominated");
   md_list(f, r, -1, "not meeting every goal");
+  fprintf(f, "\nreport.html shows point %zu (the middle of the front by objective 1) in 3D.\n",
+          shown_point(r) + 1);
   fputs("\n![trade-off](pareto.svg)\n\n## Points\n\n", f);
   fputs("| point | role | limit | objective 1 | objective 2 | front | evaluations | file |\n", f);
   fputs("|---|---|---|---|---|---|---|---|\n", f);
@@ -178,29 +203,6 @@ static void write_md(FILE *f, const iso_pareto_report *in, const char names[2][1
 }
 
 /* ---- report.html --------------------------------------------------------- */
-
-/* The front's middle point by objective 1 (the page's 3D view), or the
- * first point when there is no front. */
-static size_t shown_point(const iso_pareto_result *r)
-{
-  size_t nf = 0, want, k = 0;
-  for (size_t i = 0; i < r->n_points; i++)
-    nf += point_kind(&r->point[i]) == 1;
-  if (!nf)
-    return 0;
-  want = nf / 2;
-  for (size_t i = 0; i < r->n_points; i++) {
-    if (point_kind(&r->point[i]) != 1)
-      continue;
-    size_t rank = 0;
-    for (size_t j = 0; j < r->n_points; j++)
-      rank += point_kind(&r->point[j]) == 1 && r->point[j].value[0] < r->point[i].value[0];
-    if (rank == want)
-      return i;
-    k = i;
-  }
-  return k;
-}
 
 static iso_status write_page(iso_outdir *od, const iso_pareto_report *in, iso_model *m,
                              const char *md, const char names[2][160])

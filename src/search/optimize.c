@@ -459,12 +459,15 @@ static double nlopt_constraint(unsigned n, const double *u, double *grad, void *
 
 /* One bounded local run from u (unit cube), at most maxeval: LN_BOBYQA on
  * the current mode's function (stopping at 0), or with goals LN_COBYLA
- * under every goal as a constraint (the objective's phase). */
-static int polish(search *s, double *u, size_t maxeval, double step)
+ * under every goal as a constraint (the objective's phase), or alg (the
+ * objective phase's subplex run) when it is not NLOPT_NUM_ALGORITHMS. */
+static int polish_with(search *s, nlopt_algorithm alg, double *u, size_t maxeval, double step)
 {
   size_t n = s->n;
   int cobyla = s->mode == MODE_SCORE && s->constrained;
-  nlopt_opt o = nlopt_create(cobyla ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA, (unsigned)n);
+  if (alg == NLOPT_NUM_ALGORITHMS)
+    alg = cobyla ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA;
+  nlopt_opt o = nlopt_create(alg, (unsigned)n);
   if (!o)
     return -1;
   hard_ctx *hc = NULL;
@@ -511,6 +514,11 @@ static int polish(search *s, double *u, size_t maxeval, double step)
   return 0;
 }
 
+static int polish(search *s, double *u, size_t maxeval, double step)
+{
+  return polish_with(s, NLOPT_NUM_ALGORITHMS, u, maxeval, step);
+}
+
 /* The unit-cube point of the best layout. */
 static void best_unit(const search *s, double *u)
 {
@@ -534,8 +542,16 @@ static int push(search *s, double *u, size_t maxeval)
  * as a constraint kept the margin inside, from the best point with
  * shrinking first steps and then from the global stage's next candidates
  * that met the goals, until MAX_STALLED runs in a row bring no
- * improvement or the budget is spent. */
+ * improvement, the budget is spent or, before the first subplex run, half
+ * of the budget the phase started with is used.  Then one LN_SBPLX run,
+ * with half of what is left, from the best point on the objective plus
+ * 1e4 times the shifted penalties: COBYLA's linear models stall at the
+ * kink of an objective that is a smallest value (decoupling: the smallest
+ * KED share of several modes), where a subplex search still moves.  When
+ * it improves, the COBYLA runs start again from its answer (MAX_SUBPLEX
+ * subplex runs at most). */
 #define MAX_STALLED 3
+#define MAX_SUBPLEX 2
 static void objective_phase(search *s, const double *cand_u, const candidate *c, size_t have)
 {
   size_t n = s->n;
@@ -545,9 +561,26 @@ static void objective_phase(search *s, const double *cand_u, const candidate *c,
     return;
   s->mode = MODE_SCORE;
   s->constrained = 1;
-  size_t stalled = 0, next = 0, runs = 0;
+  size_t stalled = 0, next = 0, runs = 0, subplex = 0;
+  size_t e0 = r->evaluations, half = (s->budget - e0) / 2;
   double step = 0.1;
-  while (!s->stopping && stalled < MAX_STALLED) {
+  while (!s->stopping) {
+    if (stalled >= MAX_STALLED || (subplex == 0 && r->evaluations - e0 >= half)) {
+      size_t left = s->budget - r->evaluations, share = left / 2;
+      if (subplex >= MAX_SUBPLEX || share < 40 * n)
+        break;
+      double before = s->best_score;
+      best_unit(s, u);
+      s->constrained = 0;
+      int rc = polish_with(s, NLOPT_LN_SBPLX, u, share, 0.05);
+      s->constrained = 1;
+      subplex++;
+      if (rc || !(s->best_score < before))
+        break;
+      stalled = 0;
+      step = 0.1;
+      continue;
+    }
     double before = s->best_score;
     if (runs % 2 == 0 || next >= have) {
       best_unit(s, u);

@@ -201,8 +201,6 @@ static iso_status run_points(const iso_model *base, const iso_design *d, size_t 
   if ((st = search_point(base, d, S, NULL, opt, a)) != ISO_OK)
     return st;
   score_point(sc, a);
-  b->value[0] = b->value[1] = NAN;
-  b->outcome = ISO_OPT_FAILED;
   if (!stopped(opt)) {
     if ((st = search_point(base, d, L, NULL, opt, b)) != ISO_OK)
       return st;
@@ -212,13 +210,8 @@ static iso_status run_points(const iso_model *base, const iso_design *d, size_t 
   for (size_t k = 1; k + 1 < n_points; k++) {
     iso_pareto_point *p = &res->point[k];
     p->epsilon = la + (lb - la) * (double)k / (double)(n_points - 1);
-    if (stopped(opt) || !isfinite(p->epsilon)) {
-      /* Not searched: an interruption, or an anchor without a value. */
-      memcpy(p->x, b->x, res->n * sizeof *p->x);
-      p->outcome = ISO_OPT_FAILED;
-      p->value[0] = p->value[1] = NAN;
-      continue;
-    }
+    if (stopped(opt) || !isfinite(p->epsilon))
+      continue; /* not searched: an interruption, or an anchor without a value */
     iso_goal lim = limit_goal(&d->objectives[L], p->epsilon);
     if ((st = search_point(base, d, S, &lim, opt, p)) != ISO_OK)
       return st;
@@ -290,8 +283,12 @@ iso_status iso_pareto(const iso_model *base, const iso_design *d, size_t n_point
     st = ISO_ENOMEM;
   for (size_t i = 0; st == ISO_OK && i < n_points; i++) {
     res->point[i].epsilon = NAN;
+    res->point[i].value[0] = res->point[i].value[1] = NAN;
+    res->point[i].outcome = ISO_OPT_FAILED; /* until searched */
     if (!(res->point[i].x = calloc(d->n_var ? d->n_var : 1, sizeof(double))))
       st = ISO_ENOMEM;
+    for (size_t v = 0; st == ISO_OK && v < d->n_var; v++)
+      res->point[i].x[v] = d->var[v].start; /* a point not searched keeps the start */
   }
   res->n_points = res->point ? n_points : 0;
   double t0 = iso__now_seconds();
