@@ -28,3 +28,9 @@ foreach(line IN LISTS pareto_lines)
                    $<TARGET_FILE:isolayout_cli> ${dir} ${file})
   set_tests_properties(pareto_inputs.${case} PROPERTIES TIMEOUT 60 LABELS pareto)
 endforeach()
+
+# A real run with dominated points (tests/pareto_run_case.sh).
+add_test(NAME pareto_cli.dominated_removed
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/pareto_run_case.sh $<TARGET_FILE:isolayout_cli>
+                 ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(pareto_cli.dominated_removed PROPERTIES TIMEOUT 120 LABELS pareto)

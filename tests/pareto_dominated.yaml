@@ -1,0 +1,23 @@
+# Two stiffness variables (kz, kx) on a symmetric four-mount body: minimize the
+# frequency of DOF z (kz alone), maximize that of DOF x.  The anchor that
+# minimizes f_z alone leaves kx wherever its search ended, so a limited point
+# at the same kz (the lower bound) with a larger f_x dominates it
+# (tests/pareto_run_case.sh).
+units: SI
+body: {mass: 2.385, inertia: [0.021, 0.033, 0.041], cg: [0, 0, 0]}
+defaults: {stiffness: [40000, 45000, 60000]}
+isolators:
+  - {name: A, position: [0.12, 0.08, 0]}
+  - {name: B, position: [0.12, -0.08, 0]}
+  - {name: C, position: [-0.12, 0.08, 0]}
+  - {name: D, position: [-0.12, -0.08, 0]}
+environments:
+  - {name: up, kind: static, g: [0, 0, 1]}
+design:
+  variables:
+    - {name: kz, set: ["*.kz"], bounds: [20000, 200000]}
+    - {name: kx, set: ["*.kx"], bounds: [20000, 200000]}
+  goals:
+    - band: {modes: all, min_hz: 1, max_hz: 1000}
+  objective: [{minimize: frequency, dof: z}, {maximize: frequency, dof: x}]
+  optimizer: {max_evaluations: 400, max_seconds: 0}
