@@ -9,11 +9,10 @@
  * every goal is satisfied, the budget is spent or the caller stops it.
  * Hard goals enter its penalties weighted by ISO_HARD_WEIGHT, and a layout
  * that meets every hard goal always beats one that does not.  With an
- * objective (design.h), once every goal is met, LN_COBYLA runs improve it
- * with every goal as a constraint, until three in a row bring nothing (or
- * half the budget left is used), then LN_SBPLX runs on the objective and
- * the goals' shifted penalties, each followed by COBYLA runs again when it
- * improved (docs/optimizer.md "Search").
+ * objective (design.h), once every goal is met, an LN_SBPLX run on the
+ * objective and the goals' shifted penalties, then LN_COBYLA runs with
+ * every goal as a constraint until three in a row bring nothing, and once
+ * more both when the COBYLA runs improved (docs/optimizer.md "Search").
  *
  * Any other name is an NLopt algorithm ("LN_BOBYQA", "LD_MMA",
  * "GN_ISRES", "G_MLSL_LDS", "AUGLAG", ...), looked up with

@@ -538,18 +538,17 @@ static int push(search *s, double *u, size_t maxeval)
 }
 
 /* The objective's phase of auto, from a layout that meets every goal:
+ * first an LN_SBPLX run, with three quarters of what is left, from the
+ * best point on the objective plus 1e4 times the shifted penalties; then
  * LN_COBYLA runs maximizing (or minimizing) the objective with every goal
  * as a constraint kept the margin inside, from the best point with
  * shrinking first steps and then from the global stage's next candidates
  * that met the goals, until MAX_STALLED runs in a row bring no
- * improvement, the budget is spent or, before the first subplex run, half
- * of the budget the phase started with is used.  Then one LN_SBPLX run,
- * with half of what is left, from the best point on the objective plus
- * 1e4 times the shifted penalties: COBYLA's linear models stall at the
+ * improvement or the budget is spent; then, when those runs improved on
+ * the subplex answer, one more subplex run and COBYLA runs again
+ * (MAX_SUBPLEX subplex runs in all).  COBYLA's linear models stall at the
  * kink of an objective that is a smallest value (decoupling: the smallest
- * KED share of several modes), where a subplex search still moves.  When
- * it improves, the COBYLA runs start again from its answer (MAX_SUBPLEX
- * subplex runs at most). */
+ * KED share of several modes), where a subplex search still moves. */
 #define MAX_STALLED 3
 #define MAX_SUBPLEX 2
 static void objective_phase(search *s, const double *cand_u, const candidate *c, size_t have)
@@ -561,21 +560,22 @@ static void objective_phase(search *s, const double *cand_u, const candidate *c,
     return;
   s->mode = MODE_SCORE;
   s->constrained = 1;
-  size_t stalled = 0, next = 0, runs = 0, subplex = 0;
-  size_t e0 = r->evaluations, half = (s->budget - e0) / 2;
-  double step = 0.1;
+  size_t stalled = MAX_STALLED, next = 0, runs = 0, subplex = 0;
+  double step = 0.1, after_subplex = s->best_score;
   while (!s->stopping) {
-    if (stalled >= MAX_STALLED || (subplex == 0 && r->evaluations - e0 >= half)) {
-      size_t left = s->budget - r->evaluations, share = left / 2;
-      if (subplex >= MAX_SUBPLEX || share < 40 * n)
+    if (stalled >= MAX_STALLED) {
+      size_t left = s->budget - r->evaluations, share = left / 4 * 3;
+      /* another subplex run only when the COBYLA runs moved its answer */
+      if (subplex >= MAX_SUBPLEX || share < 40 * n ||
+          (subplex > 0 && !(s->best_score < after_subplex)))
         break;
-      double before = s->best_score;
       best_unit(s, u);
       s->constrained = 0;
       int rc = polish_with(s, NLOPT_LN_SBPLX, u, share, 0.05);
       s->constrained = 1;
       subplex++;
-      if (rc || !(s->best_score < before))
+      after_subplex = s->best_score;
+      if (rc)
         break;
       stalled = 0;
       step = 0.1;
