@@ -432,6 +432,24 @@ static void data_sweep(FILE *f, const iso__html_sweep *sw)
   fputs("]}", f);
 }
 
+/* A trade-off's points: objective 1 and 2, on the front or not. */
+static void data_pareto(FILE *f, const iso__html_pareto *pa)
+{
+  fputs(", \"pareto\": {\"names\": [", f);
+  iso__json_string(f, pa->name[0]);
+  fputs(", ", f);
+  iso__json_string(f, pa->name[1]);
+  fputs("], \"points\": [", f);
+  for (size_t i = 0; i < pa->n; i++) {
+    fprintf(f, "%s{\"point\": %zu, \"a\": ", i ? ", " : "", pa->label[i]);
+    iso__json_number(f, pa->v[0][i]);
+    fputs(", \"b\": ", f);
+    iso__json_number(f, pa->v[1][i]);
+    fprintf(f, ", \"front\": %d}", pa->front[i] ? 1 : 0);
+  }
+  fputs("]}", f);
+}
+
 static void page_data(FILE *f, const iso__html_page *pg)
 {
   const iso_model *m = pg->model;
@@ -484,6 +502,8 @@ static void page_data(FILE *f, const iso__html_page *pg)
   fputs("]", f);
   if (pg->sweep)
     data_sweep(f, pg->sweep);
+  if (pg->pareto)
+    data_pareto(f, pg->pareto);
   fputs("}", f);
 }
 
@@ -535,6 +555,10 @@ iso_status iso__html_page_write(iso_outdir *od, const char *name, const iso__htm
   raw(f, iso__page_css, iso__page_css_len);
   fputs("</style>\n</head>\n<body>\n", f);
   fputs(page_view, f);
+  if (pg->pareto)
+    fputs("<section id=\"tradeoff\" class=\"js\" hidden><h2>Trade-off</h2>"
+          "<div id=\"tradeoff-plot\" class=\"plot\"></div></section>\n",
+          f);
   fputs("<main id=\"report\">\n", f);
   md_to_html(f, pg->markdown);
   fputs("</main>\n<pre id=\"selftest-result\" hidden></pre>\n", f);

@@ -460,12 +460,15 @@ static double nlopt_constraint(unsigned n, const double *u, double *grad, void *
 
 /* One bounded local run from u (unit cube), at most maxeval: LN_BOBYQA on
  * the current mode's function (stopping at 0), or with goals LN_COBYLA
- * under every goal as a constraint (the objective's phase). */
-static int polish(search *s, double *u, size_t maxeval, double step)
+ * under every goal as a constraint (the objective's phase), or alg (the
+ * objective phase's subplex run) when it is not NLOPT_NUM_ALGORITHMS. */
+static int polish_with(search *s, nlopt_algorithm alg, double *u, size_t maxeval, double step)
 {
   size_t n = s->n;
   int cobyla = s->mode == MODE_SCORE && s->constrained;
-  nlopt_opt o = nlopt_create(cobyla ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA, (unsigned)n);
+  if (alg == NLOPT_NUM_ALGORITHMS)
+    alg = cobyla ? NLOPT_LN_COBYLA : NLOPT_LN_BOBYQA;
+  nlopt_opt o = nlopt_create(alg, (unsigned)n);
   if (!o)
     return -1;
   hard_ctx *hc = NULL;
@@ -512,6 +515,11 @@ static int polish(search *s, double *u, size_t maxeval, double step)
   return 0;
 }
 
+static int polish(search *s, double *u, size_t maxeval, double step)
+{
+  return polish_with(s, NLOPT_NUM_ALGORITHMS, u, maxeval, step);
+}
+
 /* The unit-cube point of the best layout. */
 static void best_unit(const search *s, double *u)
 {
@@ -531,12 +539,19 @@ static int push(search *s, double *u, size_t maxeval)
 }
 
 /* The objective's phase of auto, from a layout that meets every goal:
+ * first an LN_SBPLX run, with three quarters of what is left, from the
+ * best point on the objective plus 1e4 times the shifted penalties; then
  * LN_COBYLA runs maximizing (or minimizing) the objective with every goal
  * as a constraint kept the margin inside, from the best point with
  * shrinking first steps and then from the global stage's next candidates
  * that met the goals, until MAX_STALLED runs in a row bring no
- * improvement or the budget is spent. */
+ * improvement or the budget is spent; then, when those runs improved on
+ * the subplex answer, one more subplex run and COBYLA runs again
+ * (MAX_SUBPLEX subplex runs in all).  COBYLA's linear models stall at the
+ * kink of an objective that is a smallest value (decoupling: the smallest
+ * KED share of several modes), where a subplex search still moves. */
 #define MAX_STALLED 3
+#define MAX_SUBPLEX 2
 static void objective_phase(search *s, const double *cand_u, const candidate *c, size_t have)
 {
   size_t n = s->n;
@@ -546,9 +561,27 @@ static void objective_phase(search *s, const double *cand_u, const candidate *c,
     return;
   s->mode = MODE_SCORE;
   s->constrained = 1;
-  size_t stalled = 0, next = 0, runs = 0;
-  double step = 0.1;
-  while (!s->stopping && stalled < MAX_STALLED) {
+  size_t stalled = MAX_STALLED, next = 0, runs = 0, subplex = 0;
+  double step = 0.1, after_subplex = s->best_score;
+  while (!s->stopping) {
+    if (stalled >= MAX_STALLED) {
+      size_t left = s->budget - r->evaluations, share = left / 4 * 3;
+      /* another subplex run only when the COBYLA runs moved its answer */
+      if (subplex >= MAX_SUBPLEX || share < 40 * n ||
+          (subplex > 0 && !(s->best_score < after_subplex)))
+        break;
+      best_unit(s, u);
+      s->constrained = 0;
+      int rc = polish_with(s, NLOPT_LN_SBPLX, u, share, 0.05);
+      s->constrained = 1;
+      subplex++;
+      after_subplex = s->best_score;
+      if (rc)
+        break;
+      stalled = 0;
+      step = 0.1;
+      continue;
+    }
     double before = s->best_score;
     if (runs % 2 == 0 || next >= have) {
       best_unit(s, u);
