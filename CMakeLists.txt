@@ -109,7 +109,11 @@ add_library(isolayout
   src/sweep/sweep_run.c
   src/report/plot.c
   src/report/plot_env.c
+  src/report/sweep_baseline.c
+  src/report/sweep_page.c
   src/report/sweep_report.c
+  src/report/sweep_stats.c
+  src/report/sweep_table.c
   src/report/plot_sweep.c
   src/report/report_text.c
   src/report/optimize_report.c
