@@ -266,53 +266,66 @@ static void dof_text(char *out, size_t cap, const env_pic *E, int dof, const cha
 
 /* ---- psd and sine: log-log panels ------------------------------------------- */
 
-/* One panel: DOFs first..first+2 and, for the translations, the input. */
-static void log_panel(env_pic *E, int first, PLFLT vy0, PLFLT vy1, const char *ylabel,
-                      const char *title, int with_input, double wlo, double whi)
+/* The panel's curves as log10 values into E->y[0..nc): DOFs first..first+2
+ * and, with nc 4, the input.  An amplitude at most ZERO_REL of the
+ * reference is zero (PSDs are squares). */
+static void log_values(env_pic *E, int first, int nc, int psd)
 {
   const iso_env_result *R = E->res;
-  const size_t n = E->n;
-  const int psd = E->kind == ISO_ENV_PSD;
-  /* zero: an amplitude at most ZERO_REL of the reference; PSDs are squares */
   double zero_amp = ZERO_REL * E->ref[first >= 3];
   double floor_value = psd ? zero_amp * zero_amp : zero_amp;
-  int nc = with_input ? 4 : 3;
   for (int k = 0; k < nc; k++) {
     const double *src = k < 3 ? R->curve[first + k] : R->curve_input;
-    for (size_t i = 0; i < n; i++)
+    for (size_t i = 0; i < E->n; i++)
       E->y[k][i] = isfinite(E->x[i]) ? iso__log_value(src[i], floor_value) : NAN;
   }
-  double ylo = -1.0, yhi = 1.0, top = -INFINITY;
+}
+
+/* The panel's decades: the range of all the curves, within 8 (PSD) or 6
+ * decades of the top; [-1, 1] with nothing finite. */
+static void log_yrange(const env_pic *E, int nc, int psd, double *ylo, double *yhi)
+{
+  const size_t n = E->n;
+  double top = -INFINITY;
+  *ylo = -1.0;
+  *yhi = 1.0;
   for (int k = 0; k < nc; k++)
     for (size_t i = 0; i < n; i++)
       if (isfinite(E->y[k][i]) && E->y[k][i] > top)
         top = E->y[k][i];
-  if (isfinite(top)) { /* the range of all the curves, within max decades of the top */
+  if (isfinite(top)) {
     double lo = INFINITY, span = psd ? 8.0 : 6.0;
     for (int k = 0; k < nc; k++)
       for (size_t i = 0; i < n; i++)
         if (isfinite(E->y[k][i]) && E->y[k][i] >= top - span && E->y[k][i] < lo)
           lo = E->y[k][i];
     double two[2] = {lo, top};
-    iso__log_range(two, 2, span, &ylo, &yhi);
+    iso__log_range(two, 2, span, ylo, yhi);
   }
-  plvpor(0.11, 0.65, vy0, vy1);
-  plwind(wlo, whi, ylo, yhi);
-  freq_axes(wlo, whi, "bclnstv");
-  iso__mtext("l", 4.0, 0.5, 0.5, ylabel);
-  iso__mtext("t", 0.8, 0.5, 0.5, title);
+}
 
+/* What each curve k holds, for its legend: shown (a value in the range),
+ * zero (an exact zero), fin (a finite value). */
+typedef struct curve_flags {
+  int shown[4], zero[4], fin[4];
+} curve_flags;
+
+/* Draws the curves, the input first, under the responses; a sine at a
+ * few frequencies as dots.  Returns whether a response is shown. */
+static int log_curves(env_pic *E, int nc, double ylo, double yhi, curve_flags *cf)
+{
+  const size_t n = E->n;
   int dots = E->kind == ISO_ENV_SINE && (!E->env->sweep || n < 20) && n <= 200;
-  int shown[4], zero[4], fin[4], any_shown = 0;
-  for (int k = nc - 1; k >= 0; k--) { /* the input first, under the responses */
-    shown[k] = zero[k] = fin[k] = 0;
+  int any_shown = 0;
+  for (int k = nc - 1; k >= 0; k--) {
+    cf->shown[k] = cf->zero[k] = cf->fin[k] = 0;
     for (size_t i = 0; i < n; i++) {
-      shown[k] |= isfinite(E->y[k][i]) && E->y[k][i] >= ylo;
-      zero[k] |= E->y[k][i] == -INFINITY;
-      fin[k] |= isfinite(E->y[k][i]);
+      cf->shown[k] |= isfinite(E->y[k][i]) && E->y[k][i] >= ylo;
+      cf->zero[k] |= E->y[k][i] == -INFINITY;
+      cf->fin[k] |= isfinite(E->y[k][i]);
     }
     if (k < 3)
-      any_shown |= shown[k];
+      any_shown |= cf->shown[k];
     plcol0(k < 3 ? dof_colour[k] : C_BLACK);
     plwidth(k < 3 ? 1.6 : 1.2);
     pllsty(k < 3 ? 1 : 2);
@@ -330,19 +343,14 @@ static void log_panel(env_pic *E, int first, PLFLT vy0, PLFLT vy1, const char *y
   }
   plwidth(1.0);
   plcol0(C_BLACK);
-  if (!any_shown) {
-    int any_fin = 0, any_zero = 0;
-    for (int k = 0; k < 3; k++) {
-      any_fin |= fin[k];
-      any_zero |= zero[k];
-    }
-    plptex(0.5 * (wlo + whi), 0.5 * (ylo + yhi), 1.0, 0.0, 0.5,
-           n == 0     ? "no curve"
-           : any_fin  ? "below the range of the input"
-           : any_zero ? "zero (below 1e-12 of the input) everywhere"
-                      : "no finite values");
-  }
+  return any_shown;
+}
 
+/* The legend: the input (its GRMS or peak) and each DOF, with why a DOF
+ * is not seen when others are. */
+static void log_legend(env_pic *E, int first, int with_input, int psd, const curve_flags *cf,
+                       int any_shown)
+{
   legend g = {0};
   if (with_input) {
     char t[96], v[32];
@@ -351,48 +359,86 @@ static void log_panel(env_pic *E, int first, PLFLT vy0, PLFLT vy1, const char *y
       fmt_value(v, sizeof v, sqrt(ms), 0.0);
       snprintf(t, sizeof t, isfinite(ms) ? "input: %s GRMS" : "input", v);
     } else {
-      fmt_value(v, sizeof v, finite_max_abs(R->curve_input, n), 0.0);
+      fmt_value(v, sizeof v, finite_max_abs(E->res->curve_input, E->n), 0.0);
       snprintf(t, sizeof t, "input: %s G", v);
     }
     legend_add(&g, C_BLACK, 2, 1.2, t);
   }
   for (int k = 0; k < 3; k++) {
     char t[96];
-    const char *why = shown[k] || !any_shown ? NULL
-                      : fin[k]               ? "off scale"
-                      : zero[k]              ? "zero"
-                                             : "no data";
+    const char *why = cf->shown[k] || !any_shown ? NULL
+                      : cf->fin[k]               ? "off scale"
+                      : cf->zero[k]              ? "zero"
+                                                 : "no data";
     dof_text(t, sizeof t, E, first + k, why);
     legend_add(&g, dof_colour[k], 1, 1.6, t);
   }
   legend_draw(&g);
 }
 
+/* One panel: DOFs first..first+2 and, for the translations, the input:
+ * values, range, frame, curves, a note when no response shows, legend. */
+static void log_panel(env_pic *E, int first, PLFLT vy0, PLFLT vy1, const char *ylabel,
+                      const char *title, int with_input, double wlo, double whi)
+{
+  const int psd = E->kind == ISO_ENV_PSD;
+  int nc = with_input ? 4 : 3;
+  log_values(E, first, nc, psd);
+  double ylo, yhi;
+  log_yrange(E, nc, psd, &ylo, &yhi);
+  plvpor(0.11, 0.65, vy0, vy1);
+  plwind(wlo, whi, ylo, yhi);
+  freq_axes(wlo, whi, "bclnstv");
+  iso__mtext("l", 4.0, 0.5, 0.5, ylabel);
+  iso__mtext("t", 0.8, 0.5, 0.5, title);
+  curve_flags cf;
+  int any_shown = log_curves(E, nc, ylo, yhi, &cf);
+  if (!any_shown) {
+    int any_fin = 0, any_zero = 0;
+    for (int k = 0; k < 3; k++) {
+      any_fin |= cf.fin[k];
+      any_zero |= cf.zero[k];
+    }
+    plptex(0.5 * (wlo + whi), 0.5 * (ylo + yhi), 1.0, 0.0, 0.5,
+           E->n == 0  ? "no curve"
+           : any_fin  ? "below the range of the input"
+           : any_zero ? "zero (below 1e-12 of the input) everywhere"
+                      : "no finite values");
+  }
+  log_legend(E, first, with_input, psd, &cf, any_shown);
+}
+
 /* ---- half_sine and time_history: linear panels ---------------------------- */
 
-static void linear_panel(env_pic *E, int first, PLFLT vy0, PLFLT vy1, const char *what,
-                         const char *unit, const char *title, int with_input, double xlo,
-                         double xhi)
+/* The panel's curves into E->y[0..nc) (DOFs first..first+2, then the
+ * input), with which have finite values (fin) and which are round-off
+ * only (zero: not drawn).  Returns 1 when every response is zero. */
+static int linear_values(env_pic *E, int first, int nc, double zero_amp, int zero[4], int fin[4])
 {
   const iso_env_result *R = E->res;
-  const size_t n = E->n;
-  double zero_amp = ZERO_REL * E->ref[first >= 3];
-  int nc = with_input ? 4 : 3;
-  int zero[4], fin[4], all_zero = 1;
+  int all_zero = 1;
   for (int k = 0; k < nc; k++) {
     const double *src = k < 3 ? R->curve[first + k] : R->curve_input;
     fin[k] = 0;
-    for (size_t i = 0; i < n; i++) {
+    for (size_t i = 0; i < E->n; i++) {
       E->y[k][i] = isfinite(E->x[i]) ? src[i] : NAN;
       fin[k] |= isfinite(E->y[k][i]);
     }
     /* a response of round-off only (an exact zero) is not drawn */
-    zero[k] = fin[k] && !(finite_max_abs(E->y[k], n) > zero_amp);
+    zero[k] = fin[k] && !(finite_max_abs(E->y[k], E->n) > zero_amp);
     if (k < 3 && fin[k] && !zero[k])
       all_zero = 0;
   }
-  /* the range of what is drawn, with zero, in units of 10^p (p a multiple
-   * of 3) so that the tick labels stay short */
+  return all_zero;
+}
+
+/* The range of what is drawn, with zero, in units of 10^p (p a multiple
+ * of 3) so that the tick labels stay short: scales E->y by 10^-p, sets
+ * [*ylo, *yhi] and returns p. */
+static int linear_scale(env_pic *E, int nc, const int zero[4], double zero_amp, double *ylo,
+                        double *yhi)
+{
+  const size_t n = E->n;
   double lo = 0.0, hi = 0.0;
   for (int k = 0; k < nc; k++) {
     if (k < 3 && zero[k])
@@ -408,15 +454,56 @@ static void linear_panel(env_pic *E, int first, PLFLT vy0, PLFLT vy1, const char
   if (big > zero_amp && isfinite(big) && (big >= 1000.0 || big < 0.1))
     p = 3 * (int)floor(log10(big) / 3.0 + 1e-9);
   double mult = pow(10.0, -p);
-  double ylo = -1.0, yhi = 1.0;
+  *ylo = -1.0;
+  *yhi = 1.0;
   if (big > zero_amp && isfinite(big)) {
     double pad = 0.06 * (hi - lo);
-    ylo = (lo - pad) * mult;
-    yhi = (hi + pad) * mult;
+    *ylo = (lo - pad) * mult;
+    *yhi = (hi + pad) * mult;
   }
   for (int k = 0; k < nc; k++)
     for (size_t i = 0; i < n && p != 0; i++)
       E->y[k][i] *= mult;
+  return p;
+}
+
+/* The legend: the input's peak and each DOF, with why one is not drawn. */
+static void linear_legend(env_pic *E, int first, int with_input, const int zero[4],
+                          const int fin[4])
+{
+  const size_t n = E->n;
+  legend g = {0};
+  if (with_input) {
+    char t[96], v[32];
+    double peak = E->kind == ISO_ENV_HALF_SINE && isfinite(E->env->peak_g)
+                      ? fabs(E->env->peak_g)
+                      : finite_max_abs(E->res->curve_input, n);
+    fmt_value(v, sizeof v, peak, 0.0);
+    snprintf(t, sizeof t, "input: peak %s G", v);
+    legend_add(&g, C_BLACK, 2, 1.2, t);
+  }
+  for (int k = 0; k < 3; k++) {
+    char t[96];
+    const char *why = n == 0 ? NULL : !fin[k] ? "no data" : zero[k] ? "zero" : NULL;
+    dof_text(t, sizeof t, E, first + k, why);
+    legend_add(&g, dof_colour[k], 1, 1.4, t);
+  }
+  legend_draw(&g);
+}
+
+/* One panel against time: values, scale, frame, curves (the input first,
+ * under the responses), a note when nothing moves, legend. */
+static void linear_panel(env_pic *E, int first, PLFLT vy0, PLFLT vy1, const char *what,
+                         const char *unit, const char *title, int with_input, double xlo,
+                         double xhi)
+{
+  const size_t n = E->n;
+  double zero_amp = ZERO_REL * E->ref[first >= 3];
+  int nc = with_input ? 4 : 3;
+  int zero[4], fin[4];
+  int all_zero = linear_values(E, first, nc, zero_amp, zero, fin);
+  double ylo, yhi;
+  int p = linear_scale(E, nc, zero, zero_amp, &ylo, &yhi);
   char ylabel[96];
   if (p)
     snprintf(ylabel, sizeof ylabel, "%s (10#u%d#d %s)", what, p, unit);
@@ -428,7 +515,7 @@ static void linear_panel(env_pic *E, int first, PLFLT vy0, PLFLT vy1, const char
   iso__axes("bcnst", "bcnstv");
   iso__mtext("l", 4.0, 0.5, 0.5, ylabel);
   iso__mtext("t", 0.8, 0.5, 0.5, title);
-  for (int k = nc - 1; k >= 0; k--) { /* the input first, under the responses */
+  for (int k = nc - 1; k >= 0; k--) {
     if (k < 3 && zero[k])
       continue;
     plcol0(k < 3 ? dof_colour[k] : C_BLACK);
@@ -444,33 +531,18 @@ static void linear_panel(env_pic *E, int first, PLFLT vy0, PLFLT vy1, const char
   else if (all_zero)
     plptex(0.5 * (xlo + xhi), 0.5 * (ylo + yhi) + 0.08 * (yhi - ylo), 1.0, 0.0, 0.5,
            "zero (below 1e-12 of the input) throughout");
-
-  legend g = {0};
-  if (with_input) {
-    char t[96], v[32];
-    double peak = E->kind == ISO_ENV_HALF_SINE && isfinite(E->env->peak_g)
-                      ? fabs(E->env->peak_g)
-                      : finite_max_abs(R->curve_input, n);
-    fmt_value(v, sizeof v, peak, 0.0);
-    snprintf(t, sizeof t, "input: peak %s G", v);
-    legend_add(&g, C_BLACK, 2, 1.2, t);
-  }
-  for (int k = 0; k < 3; k++) {
-    char t[96];
-    const char *why = n == 0 ? NULL : !fin[k] ? "no data" : zero[k] ? "zero" : NULL;
-    dof_text(t, sizeof t, E, first + k, why);
-    legend_add(&g, dof_colour[k], 1, 1.4, t);
-  }
-  legend_draw(&g);
+  linear_legend(E, first, with_input, zero, fin);
 }
 
 /* ---- curves: the two panels ------------------------------------------------ */
 
-static void curve_picture(env_pic *E)
+/* The abscissa of every sample into E->x: time (in ms when the record
+ * is shorter than a second) or log10 frequency; OUT: its window
+ * [*xlo, *xhi], padded when it is empty or a single value. */
+static void curve_abscissa(env_pic *E, int transient, double *xlo_out, double *xhi_out)
 {
   const iso_env_result *R = E->res;
   const size_t n = E->n;
-  const int transient = E->kind == ISO_ENV_HALF_SINE || E->kind == ISO_ENV_TIME_HISTORY;
   double xlo = INFINITY, xhi = -INFINITY;
   for (size_t i = 0; i < n; i++) {
     double v = R->curve_x[i];
@@ -503,9 +575,17 @@ static void curve_picture(env_pic *E)
     xlo -= pad;
     xhi += pad;
   }
+  *xlo_out = xlo;
+  *xhi_out = xhi;
+}
 
-  /* zero is judged against the input's amplitude (for rotations, times G
-   * over the layout's size); failing that, against the panel's largest */
+/* What zero is judged against: the input's amplitude (for rotations,
+ * times G over the layout's size); failing that, the panel's largest.
+ * Sets E->ref and E->ref_cg (a PSD's CG values against its GRMS). */
+static void curve_references(env_pic *E)
+{
+  const iso_env_result *R = E->res;
+  const size_t n = E->n;
   double in = finite_max_abs(R->curve_input, n);
   if (E->kind == ISO_ENV_PSD)
     in = sqrt(in);
@@ -528,6 +608,15 @@ static void curve_picture(env_pic *E)
     E->ref_cg[0] = grms;
     E->ref_cg[1] = grms * lever;
   }
+}
+
+/* The two panels: translations with the input above, rotations below. */
+static void curve_picture(env_pic *E)
+{
+  const int transient = E->kind == ISO_ENV_HALF_SINE || E->kind == ISO_ENV_TIME_HISTORY;
+  double xlo, xhi;
+  curve_abscissa(E, transient, &xlo, &xhi);
+  curve_references(E);
 
   if (E->kind == ISO_ENV_PSD) {
     log_panel(E, 0, 0.53, 0.88, "PSD (G#u2#d/Hz)", "input and CG translations", 1, xlo, xhi);
@@ -678,15 +767,32 @@ typedef struct bar_work {
   PLFLT *px, *py;
 } bar_work;
 
-static void static_picture(const env_pic *E, const bar_work *W)
+/* The static picture's state, step to step: the series, the names'
+ * layout, the scales. */
+typedef struct static_pic {
+  const env_pic *E;
+  size_t n;                         /* isolators */
+  double *frac, *defl, *other;      /* [n] sway fraction, deflection, others' deflection */
+  PLFLT *px, *py;                   /* [2 n + 4] outline scratch */
+  int n_frac, n_other;              /* isolators with a sway fraction; the others */
+  double fmax, dmax, dmax_other;    /* largest fraction, deflection, others' deflection */
+  size_t worst;                     /* the isolator of fmax, or n */
+  double ph, slot_mm, label_disp;   /* page height (mm), a bar's slot (mm), x label offset */
+  PLFLT vy0;                        /* viewport bottom */
+  int vertical;                     /* names upright */
+  size_t step;                      /* every step-th name */
+  double ytop, dscale, oscale;      /* world top; deflection and others' scales */
+  int values;                       /* values above the bars */
+} static_pic;
+
+/* Each isolator's largest local-axis |deflection| and sway fraction;
+ * without a sway space, an isolator's deflection goes on the second
+ * scale when others have one. */
+static void static_series(static_pic *S)
 {
-  const iso_env_result *R = E->res;
-  const size_t n = R->n_iso;
-  double *frac = W->frac, *defl = W->defl, *other = W->other;
-  PLFLT *px = W->px, *py = W->py;
-  int n_frac = 0, n_other = 0;
-  double fmax = 0.0, dmax_other = 0.0, dmax = 0.0;
-  size_t worst = n;
+  const iso_env_result *R = S->E->res;
+  const size_t n = S->n;
+  S->worst = n;
   for (size_t i = 0; i < n; i++) {
     double d = NAN;
     for (int l = 0; l < 3; l++) {
@@ -694,171 +800,192 @@ static void static_picture(const env_pic *E, const bar_work *W)
       if (isfinite(v) && !(v <= d))
         d = v;
     }
-    defl[i] = d;
+    S->defl[i] = d;
     double f = R->iso[i].sway_fraction;
-    frac[i] = isfinite(f) && f >= 0.0 ? f : NAN;
-    if (!isnan(frac[i])) {
-      n_frac++;
-      if (worst == n || frac[i] > fmax) {
-        fmax = frac[i];
-        worst = i;
+    S->frac[i] = isfinite(f) && f >= 0.0 ? f : NAN;
+    if (!isnan(S->frac[i])) {
+      S->n_frac++;
+      if (S->worst == n || S->frac[i] > S->fmax) {
+        S->fmax = S->frac[i];
+        S->worst = i;
       }
     }
-    if (isfinite(d) && d > dmax)
-      dmax = d;
+    if (isfinite(d) && d > S->dmax)
+      S->dmax = d;
   }
   for (size_t i = 0; i < n; i++) {
-    other[i] = n_frac && isnan(frac[i]) ? defl[i] : NAN;
-    if (!isnan(other[i])) {
-      n_other++;
-      dmax_other = other[i] > dmax_other ? other[i] : dmax_other;
+    S->other[i] = S->n_frac && isnan(S->frac[i]) ? S->defl[i] : NAN;
+    if (!isnan(S->other[i])) {
+      S->n_other++;
+      S->dmax_other = S->other[i] > S->dmax_other ? S->other[i] : S->dmax_other;
     }
   }
+}
 
-  /* the names: across when they fit under their bars, else upright and
-   * every step-th; the bottom margin makes room for them */
+/* The names: across when they fit under their bars, else upright and
+ * every step-th; the bottom margin makes room for them.  Sets the
+ * viewport. */
+static void static_names_layout(static_pic *S)
+{
+  const size_t n = S->n;
   PLFLT s0, s1, s2, s3;
   plgspa(&s0, &s1, &s2, &s3);
-  double pw = s1 - s0, ph = s3 - s2;
-  PLFLT vx0 = 0.11, vx1 = n_other ? 0.86 : 0.94;
-  double width_mm = (vx1 - vx0) * pw, slot_mm = width_mm / (double)(n ? n : 1);
+  double pw = s1 - s0;
+  S->ph = s3 - s2;
+  PLFLT vx0 = 0.11, vx1 = S->n_other ? 0.86 : 0.94;
+  double width_mm = (vx1 - vx0) * pw;
+  S->slot_mm = width_mm / (double)(n ? n : 1);
   double ht_h = char_mm(NAME_SCALE_H), ht_v = char_mm(NAME_SCALE_V), ht_l = char_mm(0.8);
   char t[160];
   size_t widest = 0;
   for (size_t i = 0; i < n && n <= NAME_MAX_HORIZONTAL; i++) {
-    size_t c = bar_name(E->m, i, NAME_CUT_H, t, sizeof t);
+    size_t c = bar_name(S->E->m, i, NAME_CUT_H, t, sizeof t);
     widest = c > widest ? c : widest;
   }
-  int vertical = n > NAME_MAX_HORIZONTAL || (double)widest * GLYPH_WIDTH * ht_h > 0.92 * slot_mm;
-  size_t step = 1;
-  if (vertical) {
+  S->vertical =
+      n > NAME_MAX_HORIZONTAL || (double)widest * GLYPH_WIDTH * ht_h > 0.92 * S->slot_mm;
+  S->step = 1;
+  if (S->vertical) {
     size_t most = (size_t)(width_mm / (1.5 * ht_v));
     most = most < 1 ? 1 : most;
-    step = n > most ? (n + most - 1) / most : 1;
+    S->step = n > most ? (n + most - 1) / most : 1;
     widest = 0;
-    for (size_t i = 0; i < n; i += step) {
-      size_t c = bar_name(E->m, i, NAME_CUT_V, t, sizeof t);
+    for (size_t i = 0; i < n; i += S->step) {
+      size_t c = bar_name(S->E->m, i, NAME_CUT_V, t, sizeof t);
       widest = c > widest ? c : widest;
     }
   }
-  double names_mm = vertical ? (0.6 + GLYPH_WIDTH * (double)widest) * ht_v : 2.4 * ht_h;
-  double label_disp = vertical ? names_mm / ht_l + 1.4 : 3.0;
-  PLFLT vy0 = (names_mm + 2.8 * ht_l) / ph + 0.02;
-  vy0 = vy0 < 0.14 ? 0.14 : vy0 > 0.5 ? 0.5 : vy0;
+  double names_mm = S->vertical ? (0.6 + GLYPH_WIDTH * (double)widest) * ht_v : 2.4 * ht_h;
+  S->label_disp = S->vertical ? names_mm / ht_l + 1.4 : 3.0;
+  PLFLT vy0 = (names_mm + 2.8 * ht_l) / S->ph + 0.02;
+  S->vy0 = vy0 < 0.14 ? 0.14 : vy0 > 0.5 ? 0.5 : vy0;
   plschr(0.0, 0.8);
-  plvpor(vx0, vx1, vy0, 0.86);
+  plvpor(vx0, vx1, S->vy0, 0.86);
+}
 
-  /* scales: fractions (left) with the others' deflections on the right,
-   * their tallest at 0.75 so that none reaches the sway-space line; or
-   * the deflections alone */
-  double ytop, dscale = 1.0, oscale = 1.0, omult = 1.0;
+/* Scales: fractions (left) with the others' deflections on the right,
+ * their tallest at 0.75 so that none reaches the sway-space line; or the
+ * deflections alone.  Draws the window, grid and axes. */
+static void static_axes(static_pic *S)
+{
+  double omult = 1.0;
   char ylabel[96], olabel[96];
-  if (n_frac) {
-    ytop = fmax * 1.1 > 1.15 ? fmax * 1.1 : 1.15;
+  S->dscale = 1.0;
+  S->oscale = 1.0;
+  if (S->n_frac) {
+    S->ytop = S->fmax * 1.1 > 1.15 ? S->fmax * 1.1 : 1.15;
     snprintf(ylabel, sizeof ylabel, "max |deflection| / sway space");
-    oscale = dmax_other > 0.0 ? 0.75 / dmax_other : 1.0;
-    omult = length_axis(dmax_other, E->len_unit, "max |deflection|, no sway space", olabel,
-                        sizeof olabel);
+    S->oscale = S->dmax_other > 0.0 ? 0.75 / S->dmax_other : 1.0;
+    omult = length_axis(S->dmax_other, S->E->len_unit, "max |deflection|, no sway space",
+                        olabel, sizeof olabel);
   } else {
-    dscale = length_axis(dmax, E->len_unit, "max |deflection|", ylabel, sizeof ylabel);
-    ytop = dmax > 0.0 ? dmax * dscale * 1.1 : 1.0;
+    S->dscale = length_axis(S->dmax, S->E->len_unit, "max |deflection|", ylabel, sizeof ylabel);
+    S->ytop = S->dmax > 0.0 ? S->dmax * S->dscale * 1.1 : 1.0;
   }
-  double xhi = n ? (double)n : 1.0;
-  plwind(0.0, xhi, 0.0, ytop);
+  double xhi = S->n ? (double)S->n : 1.0;
+  plwind(0.0, xhi, 0.0, S->ytop);
   plcol0(C_GRID); /* a grid across only: the bars are the x axis */
   plwidth(0.5);
   plbox("", 0.0, 0, "g", 0.0, 0);
   plcol0(C_BLACK);
   plwidth(1.0);
   plbox("bc", 0.0, 0, "bcnstv", 0.0, 0);
-  if (n_other) { /* the second scale on the right */
-    plwind(0.0, xhi, 0.0, ytop / oscale * omult);
+  if (S->n_other) { /* the second scale on the right */
+    plwind(0.0, xhi, 0.0, S->ytop / S->oscale * omult);
     plcol0(C_BLACK);
     plbox("", 0.0, 0, "cmstv", 0.0, 0);
     iso__mtext("r", 4.6, 0.5, 0.5, olabel);
-    plwind(0.0, xhi, 0.0, ytop);
+    plwind(0.0, xhi, 0.0, S->ytop);
   }
   iso__mtext("l", 4.0, 0.5, 0.5, ylabel);
+}
 
-  if (n_frac)
-    bars(frac, n, 1.0, 1.0, C_BAR, C_BAR_OVER, px, py);
-  else
-    bars(defl, n, dscale, NAN, C_BAR, C_BAR_OVER, px, py);
-  if (n_other)
-    bars(other, n, oscale, NAN, C_BAR_OTHER, C_BAR_OTHER, px, py);
+/* The sway-space limit at 1, labelled at the rightmost place (quarter-slot
+ * steps) where the label clears every bar and value; the right end when
+ * there is none. */
+static void static_limit(const static_pic *S, double vh)
+{
+  const size_t n = S->n;
+  double xhi = n ? (double)n : 1.0, ytop = S->ytop;
+  plcol0(C_BLACK);
+  plwidth(1.2);
+  pllsty(2);
+  iso__line2(0.0, 1.0, xhi, 1.0);
+  pllsty(1);
+  plwidth(1.0);
+  static const char label[] = "sway space";
+  double w = ((double)(sizeof label - 1) * GLYPH_WIDTH * char_mm(0.65) + 2.0) / S->slot_mm;
+  double margin = 0.01 * xhi, *top = S->px; /* px is free again: the bars are drawn */
+  for (size_t i = 0; i < n; i++) {
+    double y = !isnan(S->frac[i])        ? S->frac[i]
+               : isfinite(S->other[i]) ? S->other[i] * S->oscale
+                                       : 0.0;
+    top[i] = y + (S->values ? 0.015 * ytop + 1.2 * vh : 0.0);
+  }
+  double at = xhi - margin - w; /* left end of the label */
+  int found = 0;
+  for (double x = xhi - margin - w; x >= margin - 1e-9 && !found; x -= 0.25) {
+    size_t i0 = x > 0.0 ? (size_t)x : 0, i1 = (size_t)ceil(x + w);
+    int clear = 1;
+    for (size_t i = i0; i < i1 && i < n && clear; i++)
+      clear = top[i] <= 1.0;
+    if (clear) {
+      at = x;
+      found = 1;
+    }
+  }
+  if (!found || w > xhi - 2.0 * margin)
+    at = xhi - margin - w;
+  plschr(0.0, 0.65);
+  plptex(at + w, 1.0 + 0.012 * ytop, 1.0, 0.0, 1.0, label);
+}
 
-  int values = n <= 24 && !vertical; /* their values above the bars */
-  double vh = char_mm(0.55) / ((0.86 - vy0) * ph) * ytop; /* a value's height, world */
-  if (n_frac) { /* the limit, labelled where nothing drawn reaches above it */
-    plcol0(C_BLACK);
-    plwidth(1.2);
-    pllsty(2);
-    iso__line2(0.0, 1.0, xhi, 1.0);
-    pllsty(1);
-    plwidth(1.0);
-    static const char label[] = "sway space";
-    double w = ((double)(sizeof label - 1) * GLYPH_WIDTH * char_mm(0.65) + 2.0) / slot_mm;
-    double margin = 0.01 * xhi, *top = px; /* px is free again: the bars are drawn */
-    for (size_t i = 0; i < n; i++) {
-      double y = !isnan(frac[i]) ? frac[i] : isfinite(other[i]) ? other[i] * oscale : 0.0;
-      top[i] = y + (values ? 0.015 * ytop + 1.2 * vh : 0.0);
+/* Each bar's value above it: a fraction, or a deflection with its unit. */
+static void static_values(const static_pic *S)
+{
+  const char *unit = S->E->len_unit;
+  plschr(0.0, 0.55);
+  plcol0(C_BLACK);
+  for (size_t i = 0; i < S->n; i++) {
+    double v, y;
+    char v_text[48];
+    if (!S->n_frac || !isnan(S->frac[i])) {
+      v = S->n_frac ? S->frac[i] : S->defl[i];
+      y = S->n_frac ? v : v * S->dscale;
+      if (S->n_frac)
+        snprintf(v_text, sizeof v_text, "%.2f", v);
+      else
+        snprintf(v_text, sizeof v_text, "%.3g %s", v, unit);
+    } else {
+      v = S->other[i];
+      y = v * S->oscale;
+      snprintf(v_text, sizeof v_text, "%.3g %s", v, unit);
     }
-    /* the rightmost place (quarter-slot steps) where the label clears
-     * every bar and value; the right end when there is none */
-    double at = xhi - margin - w; /* left end of the label */
-    int found = 0;
-    for (double x = xhi - margin - w; x >= margin - 1e-9 && !found; x -= 0.25) {
-      size_t i0 = x > 0.0 ? (size_t)x : 0, i1 = (size_t)ceil(x + w);
-      int clear = 1;
-      for (size_t i = i0; i < i1 && i < n && clear; i++)
-        clear = top[i] <= 1.0;
-      if (clear) {
-        at = x;
-        found = 1;
-      }
+    if (!isfinite(v)) {
+      snprintf(v_text, sizeof v_text, "n/a");
+      y = 0.0;
     }
-    if (!found || w > xhi - 2.0 * margin)
-      at = xhi - margin - w;
-    plschr(0.0, 0.65);
-    plptex(at + w, 1.0 + 0.012 * ytop, 1.0, 0.0, 1.0, label);
+    iso__text_at((PLFLT)i + 0.5, y + 0.015 * S->ytop, 0.5, v_text);
   }
   plschr(0.0, 0.8);
-  if (values) {
-    plschr(0.0, 0.55);
-    plcol0(C_BLACK);
-    for (size_t i = 0; i < n; i++) {
-      double v, y;
-      char v_text[48];
-      if (!n_frac || !isnan(frac[i])) {
-        v = n_frac ? frac[i] : defl[i];
-        y = n_frac ? v : v * dscale;
-        if (n_frac)
-          snprintf(v_text, sizeof v_text, "%.2f", v);
-        else
-          snprintf(v_text, sizeof v_text, "%.3g %s", v, E->len_unit);
-      } else {
-        v = other[i];
-        y = v * oscale;
-        snprintf(v_text, sizeof v_text, "%.3g %s", v, E->len_unit);
-      }
-      if (!isfinite(v)) {
-        snprintf(v_text, sizeof v_text, "n/a");
-        y = 0.0;
-      }
-      iso__text_at((PLFLT)i + 0.5, y + 0.015 * ytop, 0.5, v_text);
-    }
-    plschr(0.0, 0.8);
-  }
+}
+
+/* The isolators' names under their bars (or "no isolators") and the x
+ * axis's label. */
+static void static_names(const static_pic *S)
+{
+  const size_t n = S->n, step = S->step;
+  char t[160];
   plcol0(C_BLACK);
   if (n == 0) {
-    plptex(0.5 * xhi, 0.5 * ytop, 1.0, 0.0, 0.5, "no isolators");
+    plptex(0.5, 0.5 * S->ytop, 1.0, 0.0, 0.5, "no isolators"); /* x from 0 to 1 */
   } else {
-    plschr(0.0, vertical ? NAME_SCALE_V : NAME_SCALE_H);
+    plschr(0.0, S->vertical ? NAME_SCALE_V : NAME_SCALE_H);
     for (size_t i = 0; i < n; i += step) {
-      if (bar_name(E->m, i, vertical ? NAME_CUT_V : NAME_CUT_H, t, sizeof t) == 0 || !t[0])
+      if (bar_name(S->E->m, i, S->vertical ? NAME_CUT_V : NAME_CUT_H, t, sizeof t) == 0 || !t[0])
         continue;
       PLFLT pos = ((PLFLT)i + 0.5) / (PLFLT)n;
-      if (vertical)
+      if (S->vertical)
         plmtex("bv", 0.6, pos, 1.0, t);
       else
         plmtex("b", 1.4, pos, 0.5, t);
@@ -874,16 +1001,20 @@ static void static_picture(const env_pic *E, const bar_work *W)
                                                   : "th");
   else
     snprintf(xl, sizeof xl, "isolator");
-  iso__mtext("b", label_disp, 0.5, 0.5, xl);
+  iso__mtext("b", S->label_disp, 0.5, 0.5, xl);
+}
 
+/* The line over the bars: the most used isolator. */
+static void static_subtitle(const static_pic *S)
+{
   char sub[400];
-  if (n_frac && worst < n) {
+  if (S->n_frac && S->worst < S->n) {
     char esc[160];
-    bar_name(E->m, worst, 24, esc, sizeof esc);
+    bar_name(S->E->m, S->worst, 24, esc, sizeof esc);
     snprintf(sub, sizeof sub,
              "largest local-axis |deflection| per isolator; most used: %s, %.2f of its sway "
              "space",
-             esc, fmax);
+             esc, S->fmax);
   } else {
     snprintf(sub, sizeof sub,
              "largest local-axis |deflection| per isolator; no isolator has a sway space");
@@ -891,6 +1022,37 @@ static void static_picture(const env_pic *E, const bar_work *W)
   plschr(0.0, 0.7);
   iso__mtext("t", 0.8, 0.5, 0.5, sub);
   plschr(0.0, 0.8);
+}
+
+/* A bar per isolator: the series, the names' room, the scales and axes,
+ * the bars, the sway-space limit, the values, the names, the subtitle. */
+static void static_picture(const env_pic *E, const bar_work *W)
+{
+  static_pic S = {.E = E,
+                  .n = E->res->n_iso,
+                  .frac = W->frac,
+                  .defl = W->defl,
+                  .other = W->other,
+                  .px = W->px,
+                  .py = W->py};
+  static_series(&S);
+  static_names_layout(&S);
+  static_axes(&S);
+  if (S.n_frac)
+    bars(S.frac, S.n, 1.0, 1.0, C_BAR, C_BAR_OVER, S.px, S.py);
+  else
+    bars(S.defl, S.n, S.dscale, NAN, C_BAR, C_BAR_OVER, S.px, S.py);
+  if (S.n_other)
+    bars(S.other, S.n, S.oscale, NAN, C_BAR_OTHER, C_BAR_OTHER, S.px, S.py);
+  S.values = S.n <= 24 && !S.vertical; /* their values above the bars */
+  double vh = char_mm(0.55) / ((0.86 - S.vy0) * S.ph) * S.ytop; /* a value's height, world */
+  if (S.n_frac)
+    static_limit(&S, vh);
+  plschr(0.0, 0.8);
+  if (S.values)
+    static_values(&S);
+  static_names(&S);
+  static_subtitle(&S);
 }
 
 /* ---- the picture ------------------------------------------------------------- */
@@ -943,26 +1105,73 @@ static void input_line(const env_pic *E, char *out, size_t cap)
              R->max_sway_fraction, E->kind == ISO_ENV_PSD ? " (3 sigma)" : "");
 }
 
+/* 1 when the result can be drawn for the environment: a static result
+ * with a row per isolator, or curves with every array present. */
+static int plot_args_ok(const iso_model *m, const iso_environment *env, const iso_env_result *res)
+{
+  if (res->kind < 0 || res->kind >= ISO_ENV_KIND_COUNT || res->kind != env->kind)
+    return 0;
+  if (res->kind == ISO_ENV_STATIC)
+    return !((res->n_iso > 0 && !res->iso) || res->n_iso != iso_model_isolator_count(m));
+  if (env->axis < 0 || env->axis > 2)
+    return 0;
+  if (res->n_curve > 0 && (!res->curve_x || !res->curve_input))
+    return 0;
+  for (int k = 0; k < 6; k++)
+    if (res->n_curve > 0 && !res->curve[k])
+      return 0;
+  return 1;
+}
+
+/* All the scratch up front, so nothing is allocated while drawing: 7
+ * arrays of cells (curves: x, 2 scratch, 4 curves; static: 3 series, px,
+ * py) handed out to E or W.  Returns the block to free, or NULL. */
+static double *plot_work(env_pic *E, bar_work *W)
+{
+  const iso_env_result *res = E->res;
+  size_t cells = (E->kind == ISO_ENV_STATIC ? res->n_iso : res->n_curve);
+  cells = cells ? cells : 1;
+  if (cells > ((size_t)-1) / (8 * sizeof(double)))
+    return NULL;
+  double *work = malloc((7 * cells + 8) * sizeof *work);
+  if (!work)
+    return NULL;
+  if (E->kind == ISO_ENV_STATIC) {
+    W->frac = work;
+    W->defl = work + cells;
+    W->other = work + 2 * cells;
+    W->px = work + 3 * cells;
+    W->py = work + 5 * cells + 4;
+  } else {
+    E->n = res->n_curve;
+    E->x = work;
+    E->tx = work + cells;
+    E->ty = work + 2 * cells;
+    for (int k = 0; k < 4; k++)
+      E->y[k] = work + (size_t)(3 + k) * cells;
+  }
+  return work;
+}
+
+/* The picture's title: the environment's name and kind. */
+static void plot_title(const iso_environment *env, iso_env_kind kind, char *title, size_t cap)
+{
+  char name[200];
+  snprintf(name, sizeof name, "%s", env->name && *env->name ? env->name : "environment");
+  if (kind == ISO_ENV_STATIC)
+    snprintf(title, cap, "%s: static, load factors (%.3g, %.3g, %.3g) G", name, env->load_g[0],
+             env->load_g[1], env->load_g[2]);
+  else
+    snprintf(title, cap, "%s: %s, base input along %s", name, kind_text(kind),
+             axis_name[env->axis]);
+}
+
 iso_status iso_plot_environment(const char *path, const iso_model *m, const iso_environment *env,
                                 const iso_env_result *res)
 {
-  if (!path || !*path || !m || !env || !res || res->kind < 0 ||
-      res->kind >= ISO_ENV_KIND_COUNT || res->kind != env->kind)
+  if (!path || !*path || !m || !env || !res || !plot_args_ok(m, env, res))
     return ISO_EINVAL;
   iso_env_kind kind = res->kind;
-  if (kind == ISO_ENV_STATIC) {
-    if ((res->n_iso > 0 && !res->iso) || res->n_iso != iso_model_isolator_count(m))
-      return ISO_EINVAL;
-  } else {
-    if (env->axis < 0 || env->axis > 2)
-      return ISO_EINVAL;
-    if (res->n_curve > 0 && (!res->curve_x || !res->curve_input))
-      return ISO_EINVAL;
-    for (int k = 0; k < 6; k++)
-      if (res->n_curve > 0 && !res->curve[k])
-        return ISO_EINVAL;
-  }
-
   env_pic E;
   memset(&E, 0, sizeof E);
   E.m = m;
@@ -970,40 +1179,14 @@ iso_status iso_plot_environment(const char *path, const iso_model *m, const iso_
   E.res = res;
   E.kind = kind;
   E.len_unit = iso_units_length(iso_model_units(m));
-  /* all the scratch up front: nothing is allocated while drawing */
   bar_work W;
   memset(&W, 0, sizeof W);
-  size_t cells = (kind == ISO_ENV_STATIC ? res->n_iso : res->n_curve);
-  cells = cells ? cells : 1;
-  /* 7 arrays of cells: x, 2 scratch, 4 curves; static: 3 series, px, py */
-  if (cells > ((size_t)-1) / (8 * sizeof(double)))
-    return ISO_ENOMEM;
-  double *work = malloc((7 * cells + 8) * sizeof *work);
+  double *work = plot_work(&E, &W);
   if (!work)
     return ISO_ENOMEM;
-  if (kind == ISO_ENV_STATIC) {
-    W.frac = work;
-    W.defl = work + cells;
-    W.other = work + 2 * cells;
-    W.px = work + 3 * cells;
-    W.py = work + 5 * cells + 4;
-  } else {
-    E.n = res->n_curve;
-    E.x = work;
-    E.tx = work + cells;
-    E.ty = work + 2 * cells;
-    for (int k = 0; k < 4; k++)
-      E.y[k] = work + (size_t)(3 + k) * cells;
-  }
 
-  char title[320], name[200], sub[240];
-  snprintf(name, sizeof name, "%s", env->name && *env->name ? env->name : "environment");
-  if (kind == ISO_ENV_STATIC)
-    snprintf(title, sizeof title, "%s: static, load factors (%.3g, %.3g, %.3g) G", name,
-             env->load_g[0], env->load_g[1], env->load_g[2]);
-  else
-    snprintf(title, sizeof title, "%s: %s, base input along %s", name, kind_text(kind),
-             axis_name[env->axis]);
+  char title[320], sub[240];
+  plot_title(env, kind, title, sizeof title);
   input_line(&E, sub, sizeof sub);
 
   iso_picture pic;
@@ -1021,11 +1204,10 @@ iso_status iso_plot_environment(const char *path, const iso_model *m, const iso_
   if (sub[0] && kind != ISO_ENV_STATIC)
     iso__text_at(0.5, 0.935, 0.5, sub);
   plschr(0.0, 0.8);
-  if (kind == ISO_ENV_STATIC) {
+  if (kind == ISO_ENV_STATIC)
     static_picture(&E, &W);
-  } else {
+  else
     curve_picture(&E);
-  }
   st = iso__pic_end(&pic, path);
   free(work);
   return st;

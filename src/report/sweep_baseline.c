@@ -88,80 +88,81 @@ iso_status iso_sweep_baseline_check(const iso_sweep *s, const char *baseline_dir
   return ISO_OK;
 }
 
-iso_status iso__sweep_baseline_write(FILE *md, iso_outdir *od, const iso_sweep *s,
-                                     const char *bdir, const iso__sweep_table *t,
-                                     iso_sweep_summary *sum, char *msg, size_t msz)
+/* The section's head in summary.md: which baseline, its size, and the
+ * warning when it is not this sweep's. */
+static void section_head(FILE *md, const char *bdir, size_t b_rows, size_t t_rows,
+                         const iso_sweep_baseline *id)
 {
-  iso__sweep_table b;
-  iso_status st = iso__sweep_table_load(bdir, &b, msg, msz);
-  if (st != ISO_OK)
-    return st;
-  sum->have_baseline = 1;
-  iso_sweep_baseline id;
-  baseline_identity(s, bdir, b.n_rows, &id);
-  /* Both tables are in case order; walk them together. */
-  iso_outfile *of;
-  st = iso_outdir_begin(od, "baseline_changes.csv", &of);
-  if (st != ISO_OK) {
-    iso__sweep_table_free(&b);
-    snprintf(msg, msz, "%s", iso_outdir_message(od));
-    return st;
-  }
-  FILE *f = iso_outfile_stream(of);
-  fprintf(f, "case,baseline,now,reason\n");
-  size_t moved[3][3] = {{0}};
   fprintf(md, "## Against the baseline\n\n");
   fprintf(md, "Baseline: `");
   iso__md_cell(md, bdir);
-  fprintf(md, "` (%zu cases; this run %zu).\n\n", b.n_rows, t->n_rows);
-  if (!id.same) {
+  fprintf(md, "` (%zu cases; this run %zu).\n\n", b_rows, t_rows);
+  if (!id->same) {
     fprintf(md, "**Warning:** ");
-    iso__md_cell(md, id.warning);
+    iso__md_cell(md, id->warning);
     fprintf(md, ".\n\n");
   }
+}
+
+/* One case that changed outcome: its row of baseline_changes.csv (the
+ * reason always quoted) and, among the first LIST_CHANGED, of summary.md.
+ * listed counts the changes so far, this one included. */
+static void change_row(FILE *csv, FILE *md, size_t idx, int was, int now, const char *reason,
+                       size_t listed)
+{
+  fprintf(csv, "%zu,%s,%s,", idx, iso__sweep_outcome_name(was), iso__sweep_outcome_name(now));
+  const char *r = reason ? reason : "";
+  fputc('"', csv);
+  for (const char *q = r; *q; q++) {
+    if (*q == '"')
+      fputc('"', csv);
+    fputc(*q, csv);
+  }
+  fputs("\"\n", csv);
+  if (listed == 1)
+    fprintf(md, "| case | baseline | now | reason now |\n|---:|---|---|---|\n");
+  if (listed <= LIST_CHANGED) {
+    fprintf(md, "| %zu | %s | %s | ", idx, iso__sweep_outcome_name(was),
+            iso__sweep_outcome_name(now));
+    iso__md_cell(md, r);
+    fprintf(md, " |\n");
+  }
+}
+
+/* Walks both tables (each in case order) together: a case in one only is
+ * missing, a case in both moves from its baseline outcome to its outcome
+ * now (moved[was][now]).  Returns how many changed. */
+static size_t compare(FILE *csv, FILE *md, const iso__sweep_table *t, const iso__sweep_table *b,
+                      iso_sweep_summary *sum, size_t moved[3][3])
+{
   size_t i = 0, k = 0, listed = 0;
-  while (i < t->n_rows || k < b.n_rows) {
-    if (k >= b.n_rows || (i < t->n_rows && t->idx[i] < b.idx[k])) {
+  while (i < t->n_rows || k < b->n_rows) {
+    if (k >= b->n_rows || (i < t->n_rows && t->idx[i] < b->idx[k])) {
       sum->baseline_missing++;
       i++;
       continue;
     }
-    if (i >= t->n_rows || b.idx[k] < t->idx[i]) {
+    if (i >= t->n_rows || b->idx[k] < t->idx[i]) {
       sum->baseline_missing++;
       k++;
       continue;
     }
-    int was = b.outcome[k], now = t->outcome[i];
+    int was = b->outcome[k], now = t->outcome[i];
     moved[was][now]++;
     if (was != now) {
       sum->baseline_changed++;
-      fprintf(f, "%zu,%s,%s,", t->idx[i], iso__sweep_outcome_name(was),
-              iso__sweep_outcome_name(now));
-      const char *r = t->reason[i] ? t->reason[i] : "";
-      fputc('"', f);
-      for (const char *q = r; *q; q++) {
-        if (*q == '"')
-          fputc('"', f);
-        fputc(*q, f);
-      }
-      fputs("\"\n", f);
-      if (listed++ == 0)
-        fprintf(md, "| case | baseline | now | reason now |\n|---:|---|---|---|\n");
-      if (listed <= LIST_CHANGED) {
-        fprintf(md, "| %zu | %s | %s | ", t->idx[i], iso__sweep_outcome_name(was),
-                iso__sweep_outcome_name(now));
-        iso__md_cell(md, r);
-        fprintf(md, " |\n");
-      }
+      change_row(csv, md, t->idx[i], was, now, t->reason[i], ++listed);
     }
     i++;
     k++;
   }
-  if ((st = iso_outfile_end(of, 1)) != ISO_OK) {
-    iso__sweep_table_free(&b);
-    snprintf(msg, msz, "%s", iso_outdir_message(od));
-    return st;
-  }
+  return listed;
+}
+
+/* The section's closing lines: the count of changes and the moves. */
+static void section_tail(FILE *md, const iso_sweep_summary *sum, size_t moved[3][3],
+                         size_t listed)
+{
   if (listed > LIST_CHANGED)
     fprintf(md, "\n(%zu more in baseline_changes.csv.)\n", listed - LIST_CHANGED);
   if (listed)
@@ -181,6 +182,34 @@ iso_status iso__sweep_baseline_write(FILE *md, iso_outdir *od, const iso_sweep *
         any = 1;
       }
   fprintf(md, "%s\n\n", any ? "." : " none.");
+}
+
+iso_status iso__sweep_baseline_write(FILE *md, iso_outdir *od, const iso_sweep *s,
+                                     const char *bdir, const iso__sweep_table *t,
+                                     iso_sweep_summary *sum, char *msg, size_t msz)
+{
+  iso__sweep_table b;
+  iso_status st = iso__sweep_table_load(bdir, &b, msg, msz);
+  if (st != ISO_OK)
+    return st;
+  sum->have_baseline = 1;
+  iso_sweep_baseline id;
+  baseline_identity(s, bdir, b.n_rows, &id);
+  iso_outfile *of;
+  if ((st = iso_outdir_begin(od, "baseline_changes.csv", &of)) != ISO_OK)
+    goto fail;
+  FILE *csv = iso_outfile_stream(of);
+  fprintf(csv, "case,baseline,now,reason\n");
+  section_head(md, bdir, b.n_rows, t->n_rows, &id);
+  size_t moved[3][3] = {{0}};
+  size_t listed = compare(csv, md, t, &b, sum, moved);
+  if ((st = iso_outfile_end(of, 1)) != ISO_OK)
+    goto fail;
+  section_tail(md, sum, moved, listed);
   iso__sweep_table_free(&b);
   return ISO_OK;
+fail:
+  iso__sweep_table_free(&b);
+  snprintf(msg, msz, "%s", iso_outdir_message(od));
+  return st;
 }

@@ -112,6 +112,69 @@ iso_status iso_sweep_report(const iso_sweep *s, const char *dir, const char *bas
   return st;
 }
 
+/* The outcome counts and the yield with its interval, into sum. */
+static void count_outcomes(const iso_sweep *s, const iso__sweep_table *t, iso_sweep_summary *sum)
+{
+  for (size_t r = 0; r < t->n_rows; r++) {
+    sum->ok += t->outcome[r] == 0;
+    sum->unmet += t->outcome[r] == 1;
+    sum->failed += t->outcome[r] == 2;
+  }
+  sum->cases = t->n_rows;
+  sum->tolerance = iso_sweep_is_tolerance(s);
+  sum->yield = t->n_rows ? (double)sum->ok / (double)t->n_rows : NAN;
+  iso_wilson_interval(sum->ok, t->n_rows, Z95, &sum->yield_lo, &sum->yield_hi);
+}
+
+/* The outcomes' table and, for a tolerance study, the yield. */
+static void outcomes(FILE *f, const iso__sweep_table *t, const iso_sweep_summary *sum)
+{
+  fprintf(f, "## Outcomes\n\n| outcome | cases | share |\n|---|---:|---:|\n");
+  size_t counts[3] = {sum->ok, sum->unmet, sum->failed};
+  for (int o = 0; o < 3; o++)
+    fprintf(f, "| %s | %zu | %.2f %% |\n", iso__sweep_outcome_name(o), counts[o],
+            t->n_rows ? 100.0 * (double)counts[o] / (double)t->n_rows : 0.0);
+  fprintf(f, "\nok: every goal met (or no goals) and no isolator over a limit; unmet: some "
+             "goal or limit missed; failed: the case could not be evaluated (reason in the "
+             "row).\n\n");
+  if (sum->tolerance) {
+    fprintf(f, "## Yield\n\n**%.2f %%** of the cases meet every goal (%zu of %zu); Wilson "
+               "95 %% interval **%.2f %% - %.2f %%**.\n\n",
+            100 * sum->yield, sum->ok, t->n_rows, 100 * sum->yield_lo, 100 * sum->yield_hi);
+  }
+}
+
+/* summary.md's text, section by section, into f (baseline_dir may be
+ * NULL).  ISO_OK, or the baseline's failure (message says why). */
+static iso_status summary(FILE *f, iso_outdir *od, const iso_sweep *s, const iso__sweep_table *t,
+                          const char *baseline_dir, iso_sweep_summary *sum, double *scratch,
+                          char *message, size_t message_size)
+{
+  header(f, s, t);
+  outcomes(f, t, sum);
+  goals_list(f, s);
+  iso__sweep_worst_case(f, t, sum);
+  if (t->n_param) {
+    fprintf(f, "## Parameters\n\n");
+    iso__sweep_stats_table(f, t, 0, t->n_param, scratch);
+  }
+  fprintf(f, "## Outputs\n\nOver the cases that have the value (failed cases have none); "
+             "frequencies in Hz, ascending per case (f1 is each case's lowest mode).\n\n");
+  iso__sweep_stats_table(f, t, t->n_param, t->n_num, scratch);
+  iso__sweep_outcome_by_parameter(f, t);
+  iso__sweep_common_reasons(f, t);
+  if (baseline_dir) {
+    iso_status st =
+        iso__sweep_baseline_write(f, od, s, baseline_dir, t, sum, message, message_size);
+    if (st != ISO_OK)
+      return st;
+  }
+  iso__sweep_pictures(f, od, t);
+  return ISO_OK;
+}
+
+/* Validate, read results.csv back, count, write summary.md into memory
+ * (report.html shows the same text), then summary.md and report.html. */
 static iso_status report_locked(iso_outdir *od, const iso_sweep *s, const char *dir,
                                 const char *baseline_dir, iso_sweep_summary *sum_out,
                                 char *message, size_t message_size)
@@ -138,17 +201,8 @@ static iso_status report_locked(iso_outdir *od, const iso_sweep *s, const char *
    * frequency columns has no "f1" to end them). */
   size_t np = iso_sweep_column_count(s);
   t.n_param = np < t.n_num ? np : t.n_num;
-  for (size_t r = 0; r < t.n_rows; r++) {
-    sum->ok += t.outcome[r] == 0;
-    sum->unmet += t.outcome[r] == 1;
-    sum->failed += t.outcome[r] == 2;
-  }
-  sum->cases = t.n_rows;
-  sum->tolerance = iso_sweep_is_tolerance(s);
-  sum->yield = t.n_rows ? (double)sum->ok / (double)t.n_rows : NAN;
-  iso_wilson_interval(sum->ok, t.n_rows, Z95, &sum->yield_lo, &sum->yield_hi);
+  count_outcomes(s, &t, sum);
 
-  /* summary.md is written into memory first: report.html shows the same text */
   double *scratch = malloc((t.n_rows ? t.n_rows : 1) * sizeof *scratch);
   char *md = NULL;
   size_t md_len = 0;
@@ -158,44 +212,13 @@ static iso_status report_locked(iso_outdir *od, const iso_sweep *s, const char *
     snprintf(message, message_size, "out of memory");
     goto done;
   }
-  header(f, s, &t);
-  fprintf(f, "## Outcomes\n\n| outcome | cases | share |\n|---|---:|---:|\n");
-  size_t counts[3] = {sum->ok, sum->unmet, sum->failed};
-  for (int o = 0; o < 3; o++)
-    fprintf(f, "| %s | %zu | %.2f %% |\n", iso__sweep_outcome_name(o), counts[o],
-            t.n_rows ? 100.0 * (double)counts[o] / (double)t.n_rows : 0.0);
-  fprintf(f, "\nok: every goal met (or no goals) and no isolator over a limit; unmet: some "
-             "goal or limit missed; failed: the case could not be evaluated (reason in the "
-             "row).\n\n");
-  if (sum->tolerance) {
-    fprintf(f, "## Yield\n\n**%.2f %%** of the cases meet every goal (%zu of %zu); Wilson "
-               "95 %% interval **%.2f %% - %.2f %%**.\n\n",
-            100 * sum->yield, sum->ok, t.n_rows, 100 * sum->yield_lo, 100 * sum->yield_hi);
-  }
-  goals_list(f, s);
-  iso__sweep_worst_case(f, &t, sum);
-  if (t.n_param) {
-    fprintf(f, "## Parameters\n\n");
-    iso__sweep_stats_table(f, &t, 0, t.n_param, scratch);
-  }
-  fprintf(f, "## Outputs\n\nOver the cases that have the value (failed cases have none); "
-             "frequencies in Hz, ascending per case (f1 is each case's lowest mode).\n\n");
-  iso__sweep_stats_table(f, &t, t.n_param, t.n_num, scratch);
-  iso__sweep_outcome_by_parameter(f, &t);
-  iso__sweep_common_reasons(f, &t);
-  if (baseline_dir) {
-    st = iso__sweep_baseline_write(f, od, s, baseline_dir, &t, sum, message, message_size);
-    if (st != ISO_OK) {
-      fclose(f);
-      goto done;
-    }
-  }
-  iso__sweep_pictures(f, od, &t);
-  if (fclose(f) != 0) {
+  st = summary(f, od, s, &t, baseline_dir, sum, scratch, message, message_size);
+  if (fclose(f) != 0 && st == ISO_OK) {
     st = ISO_ENOMEM;
     snprintf(message, message_size, "out of memory");
-    goto done;
   }
+  if (st != ISO_OK)
+    goto done;
   if ((st = iso__report_text_write(od, "summary.md", md, md_len)) != ISO_OK ||
       (st = iso__sweep_page_write(od, s, &t, md)) != ISO_OK)
     snprintf(message, message_size, "%s",
