@@ -48,20 +48,11 @@ static double bench_normal(uint64_t *s)
 #define ROBUST_SAMPLES 64
 #define ROBUST_BLOCKS 40 /* each timing is the best of this many blocks */
 
-/* The robust evaluation of m (see the file comment): the nominal solve,
- * iso_modal_basis_set() and ROBUST_SAMPLES near solves, against the same
- * samples solved by LAPACK, both in units of one bare solve of the nominal.
- * The samples' K are assembled beforehand (the same for either way). */
-static int bench_robust(const iso_model *m, size_t n, int json)
+/* The samples' stiffness matrices Ks[ROBUST_SAMPLES]: every isolator
+ * stiffness of m times (1 + 0.1 / 3 N(0, 1)), fixed seed, on the scratch
+ * model sm.  0, or -1 when a stiffness is refused. */
+static int robust_samples(const iso_model *m, iso_model *sm, double (*Ks)[6][6])
 {
-  double M[6][6], K[6][6], (*Ks)[6][6] = malloc(ROBUST_SAMPLES * sizeof *Ks);
-  iso_model *sm = iso_model_clone(m);
-  iso_modal_work *w = iso_modal_work_new();
-  int rc = CLI_FAILED;
-  if (!Ks || !sm || !w)
-    goto done;
-  iso_model_mass_matrix(m, M);
-  iso_model_stiffness_matrix(m, K);
   uint64_t seed = 0x9e37ab1e5eedULL;
   size_t n_iso = iso_model_isolator_count(m);
   for (int s = 0; s < ROBUST_SAMPLES; s++) {
@@ -70,75 +61,92 @@ static int bench_robust(const iso_model *m, size_t n, int json)
         iso_field f = (iso_field)(ISO_FIELD_KX + a);
         double k = iso_model_get_field(m, i, f) * (1 + 0.1 / 3 * bench_normal(&seed));
         if (iso_model_set_field(sm, i, f, k > 0 ? k : 0) != ISO_OK)
-          goto done;
+          return -1;
       }
     iso_model_stiffness_matrix(sm, Ks[s]);
   }
-  double g = iso_model_gravity(m);
-  iso_modes nominal, r;
+  return 0;
+}
+
+/* The nominal layout's matrices, its samples and the work the timed
+ * loops share. */
+typedef struct robust_bench {
+  double M[6][6], K[6][6], g;
+  double (*Ks)[6][6];        /* [ROBUST_SAMPLES] */
+  iso_modal_work *w;
+  iso_modes nominal;
   iso_modal_basis b;
+  size_t n_bare, n_rob;      /* bare solves and robust evaluations per block */
+} robust_bench;
+
+/* The four timings, each the best block's, per solve or evaluation. */
+typedef struct robust_times {
+  double bare, setup, fast, lapack;
+  double checksum;
+  int fallbacks, sweeps;     /* of the first block's first evaluation */
+} robust_times;
+
+/* One block: bare solves, the nominal solve with its basis, the samples
+ * on the basis path (or its fallback), the same samples by LAPACK; each
+ * timing kept when it is the best so far.  0, or -1 when a solve fails. */
+static int robust_block(robust_bench *B, int first, robust_times *T)
+{
+  iso_modes r;
   iso_modal_near_info info;
-  if (iso_modal_solve_matrices(w, M, K, g, &nominal) != ISO_OK ||
-      iso_modal_basis_set(&b, &nominal) != ISO_OK)
-    goto done;
-  /* Short blocks, the four timings interleaved, and the best block of
-   * each: on a shared machine a slow moment then spoils a block, not a
-   * timing.  About n / 2 bare-solve equivalents in all (n / 200 bare
-   * solves and n / 12800 robust evaluations per block). */
-  size_t n_bare = n / 200 + 1, n_rob = n / 12800 + 1;
-  double t_bare = INFINITY, t_setup = INFINITY, t_fast = INFINITY, t_lapack = INFINITY;
-  double checksum = 0;
-  int fallbacks = 0, sweeps = 0;
-  for (int blk = 0; blk < ROBUST_BLOCKS; blk++) {
-    double t0 = now_seconds();
-    for (size_t e = 0; e < n_bare; e++) {
-      if (iso_modal_solve_matrices(w, M, K, g, &r) != ISO_OK)
-        goto done;
-      checksum += r.freq_hz[0];
-    }
-    /* the nominal solve and the basis a robust evaluation starts from */
-    double t1 = now_seconds();
-    for (size_t e = 0; e < n_rob; e++) {
-      if (iso_modal_solve_matrices(w, M, K, g, &nominal) != ISO_OK ||
-          iso_modal_basis_set(&b, &nominal) != ISO_OK)
-        goto done;
-      checksum += nominal.freq_hz[0];
-    }
-    /* the samples on the basis path (or its fallback) */
-    double t2 = now_seconds();
-    for (size_t e = 0; e < n_rob; e++)
-      for (int s = 0; s < ROBUST_SAMPLES; s++) {
-        if (iso_modal_solve_near(w, &b, M, Ks[s], g, &r, &info) != ISO_OK)
-          goto done;
-        checksum += r.freq_hz[0];
-        if (blk == 0 && e == 0) {
-          fallbacks += info.path == ISO_MODAL_PATH_LAPACK;
-          sweeps += info.sweeps;
-        }
-      }
-    /* the same samples, each a LAPACK solve */
-    double t3 = now_seconds();
-    for (size_t e = 0; e < n_rob; e++)
-      for (int s = 0; s < ROBUST_SAMPLES; s++) {
-        if (iso_modal_solve_matrices(w, M, Ks[s], g, &r) != ISO_OK)
-          goto done;
-        checksum += r.freq_hz[0];
-      }
-    double t4 = now_seconds();
-    t_bare = fmin(t_bare, (t1 - t0) / (double)n_bare);
-    t_setup = fmin(t_setup, (t2 - t1) / (double)n_rob);
-    t_fast = fmin(t_fast, (t3 - t2) / (double)n_rob);
-    t_lapack = fmin(t_lapack, (t4 - t3) / (double)n_rob);
+  double t0 = now_seconds();
+  for (size_t e = 0; e < B->n_bare; e++) {
+    if (iso_modal_solve_matrices(B->w, B->M, B->K, B->g, &r) != ISO_OK)
+      return -1;
+    T->checksum += r.freq_hz[0];
   }
-  double t_total = t_setup + t_fast;
+  /* the nominal solve and the basis a robust evaluation starts from */
+  double t1 = now_seconds();
+  for (size_t e = 0; e < B->n_rob; e++) {
+    if (iso_modal_solve_matrices(B->w, B->M, B->K, B->g, &B->nominal) != ISO_OK ||
+        iso_modal_basis_set(&B->b, &B->nominal) != ISO_OK)
+      return -1;
+    T->checksum += B->nominal.freq_hz[0];
+  }
+  /* the samples on the basis path (or its fallback) */
+  double t2 = now_seconds();
+  for (size_t e = 0; e < B->n_rob; e++)
+    for (int s = 0; s < ROBUST_SAMPLES; s++) {
+      if (iso_modal_solve_near(B->w, &B->b, B->M, B->Ks[s], B->g, &r, &info) != ISO_OK)
+        return -1;
+      T->checksum += r.freq_hz[0];
+      if (first && e == 0) {
+        T->fallbacks += info.path == ISO_MODAL_PATH_LAPACK;
+        T->sweeps += info.sweeps;
+      }
+    }
+  /* the same samples, each a LAPACK solve */
+  double t3 = now_seconds();
+  for (size_t e = 0; e < B->n_rob; e++)
+    for (int s = 0; s < ROBUST_SAMPLES; s++) {
+      if (iso_modal_solve_matrices(B->w, B->M, B->Ks[s], B->g, &r) != ISO_OK)
+        return -1;
+      T->checksum += r.freq_hz[0];
+    }
+  double t4 = now_seconds();
+  T->bare = fmin(T->bare, (t1 - t0) / (double)B->n_bare);
+  T->setup = fmin(T->setup, (t2 - t1) / (double)B->n_rob);
+  T->fast = fmin(T->fast, (t3 - t2) / (double)B->n_rob);
+  T->lapack = fmin(T->lapack, (t4 - t3) / (double)B->n_rob);
+  return 0;
+}
+
+static void print_robust(const robust_times *T, int json)
+{
+  double t_bare = T->bare, t_fast = T->fast, t_lapack = T->lapack;
+  double t_total = T->setup + t_fast;
   if (json)
     printf(", \"bare_solve_seconds\": %.9f, \"robust_samples\": %d, "
            "\"robust_samples_seconds\": %.9f, \"robust_samples_bare_solves\": %.2f, "
            "\"robust_setup_seconds\": %.9f, \"robust_seconds\": %.9f, "
            "\"robust_bare_solves\": %.2f, \"robust_fallbacks\": %d, "
            "\"robust_lapack_seconds\": %.9f, \"robust_lapack_bare_solves\": %.2f",
-           t_bare, ROBUST_SAMPLES, t_fast, t_fast / t_bare, t_setup, t_total,
-           t_total / t_bare, fallbacks, t_lapack, t_lapack / t_bare);
+           t_bare, ROBUST_SAMPLES, t_fast, t_fast / t_bare, T->setup, t_total,
+           t_total / t_bare, T->fallbacks, t_lapack, t_lapack / t_bare);
   else
     printf("robust evaluation, %d stiffness samples (3 sigma 10 %%), best of %d blocks: "
            "basis path %.1f us = %.2f bare solves (%.1f us = %.2f with the nominal solve and "
@@ -146,16 +154,48 @@ static int bench_robust(const iso_model *m, size_t n, int json)
            "= %.2f bare solves; per sample %.2f us against %.2f us (%.1fx); bare solve %.2f us "
            "(checksum %.6g)\n",
            ROBUST_SAMPLES, ROBUST_BLOCKS, 1e6 * t_fast, t_fast / t_bare, 1e6 * t_total,
-           t_total / t_bare, fallbacks, (double)sweeps / ROBUST_SAMPLES, 1e6 * t_lapack,
+           t_total / t_bare, T->fallbacks, (double)T->sweeps / ROBUST_SAMPLES, 1e6 * t_lapack,
            t_lapack / t_bare, 1e6 * t_fast / ROBUST_SAMPLES, 1e6 * t_lapack / ROBUST_SAMPLES,
-           t_lapack / t_fast, 1e6 * t_bare, checksum);
+           t_lapack / t_fast, 1e6 * t_bare, T->checksum);
+}
+
+/* The robust evaluation of m (see the file comment): the nominal solve,
+ * iso_modal_basis_set() and ROBUST_SAMPLES near solves, against the same
+ * samples solved by LAPACK, both in units of one bare solve of the nominal.
+ * The samples' K are assembled beforehand (the same for either way). */
+static int bench_robust(const iso_model *m, size_t n, int json)
+{
+  robust_bench B = {.Ks = malloc(ROBUST_SAMPLES * sizeof *B.Ks), .w = iso_modal_work_new()};
+  iso_model *sm = iso_model_clone(m);
+  int rc = CLI_FAILED;
+  if (!B.Ks || !sm || !B.w)
+    goto done;
+  iso_model_mass_matrix(m, B.M);
+  iso_model_stiffness_matrix(m, B.K);
+  if (robust_samples(m, sm, B.Ks) != 0)
+    goto done;
+  B.g = iso_model_gravity(m);
+  if (iso_modal_solve_matrices(B.w, B.M, B.K, B.g, &B.nominal) != ISO_OK ||
+      iso_modal_basis_set(&B.b, &B.nominal) != ISO_OK)
+    goto done;
+  /* Short blocks, the four timings interleaved, and the best block of
+   * each: on a shared machine a slow moment then spoils a block, not a
+   * timing.  About n / 2 bare-solve equivalents in all (n / 200 bare
+   * solves and n / 12800 robust evaluations per block). */
+  B.n_bare = n / 200 + 1;
+  B.n_rob = n / 12800 + 1;
+  robust_times T = {INFINITY, INFINITY, INFINITY, INFINITY, 0, 0, 0};
+  for (int blk = 0; blk < ROBUST_BLOCKS; blk++)
+    if (robust_block(&B, blk == 0, &T) != 0)
+      goto done;
+  print_robust(&T, json);
   rc = CLI_OK;
 done:
   if (rc != CLI_OK)
     fprintf(stderr, "isolayout bench: error: the robust evaluation failed\n");
-  iso_modal_work_free(w);
+  iso_modal_work_free(B.w);
   iso_model_free(sm);
-  free(Ks);
+  free(B.Ks);
   return rc;
 }
 

@@ -130,6 +130,105 @@ static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p
   return -1;
 }
 
+/* The search's options: the design's settings with the command line's
+ * overrides.  CLI_OK, or a usage error (an unknown algorithm, or one that
+ * needs a gradient the objective does not have). */
+static int search_options(const opt_args *a, const iso_design *d, iso_optimize_options *o)
+{
+  *o = (iso_optimize_options){*iso_design_settings(d), &cli_stop_flag, NULL, NULL, 0.25, 0};
+  if (a->algorithm) {
+    if (strlen(a->algorithm) >= sizeof o->settings.algorithm ||
+        (strcmp(a->algorithm, "auto") && iso_optimize_algorithm_known(a->algorithm) == 0))
+      return cli_usage_error("optimize", "unknown algorithm '%s'", a->algorithm);
+    strcpy(o->settings.algorithm, a->algorithm);
+  }
+  if (iso_design_objective(d)->kind != ISO_OBJ_NONE && o->settings.algorithm[1] == 'D')
+    return cli_usage_error("optimize", "the design's objective has no gradient for %s: use "
+                                       "auto or a derivative-free algorithm (LN_COBYLA, "
+                                       "GN_ISRES, ...)",
+                           o->settings.algorithm);
+  if (a->has_max_evals)
+    o->settings.max_evaluations = a->max_evals;
+  if (a->has_seed)
+    o->settings.seed = a->seed;
+  if (a->has_max_seconds)
+    o->settings.max_seconds = a->max_seconds;
+  return CLI_OK;
+}
+
+/* The output directory is taken before the search: a path that cannot
+ * hold the results, or a directory in use or holding other files, is
+ * refused now, not after an hour of search.  OUT: dir[n] its path. */
+static int take_outdir(const opt_args *a, char *dir, size_t n, iso_outdir **od)
+{
+  if (a->out)
+    snprintf(dir, n, "%s", a->out);
+  else
+    default_out(a->path, dir, n);
+  unsigned flags = ISO_OUTDIR_REPLACE | (a->force ? ISO_OUTDIR_FORCE : 0) |
+                   (a->restart ? ISO_OUTDIR_RESTART : 0);
+  return cli_open_outdir("optimize", dir, flags, od);
+}
+
+/* The search, then (robust designs) the answer's yield on an independent
+ * sample (docs/optimizer.md).  CLI_OK with *r to free and *verp NULL or
+ * ver; else the exit status, the error printed and nothing to free. */
+static int search(const iso_problem *p, const iso_design *d, iso_optimize_options *o,
+                  iso_optimize_result *r, iso_robust_result *ver, iso_robust_result **verp)
+{
+  int tty = isatty(STDERR_FILENO);
+  if (tty)
+    o->progress = show_progress;
+  iso_status st = iso_optimize(iso_problem_model(p), d, o, r);
+  if (tty)
+    fprintf(stderr, "\n");
+  if (st) {
+    fprintf(stderr, "isolayout optimize: error: %s\n", iso_strerror(st));
+    return st == ISO_EINVAL ? CLI_BAD_INPUT : CLI_FAILED;
+  }
+  *verp = NULL;
+  if (iso_design_robust(d)->enabled) {
+    st = iso_robust_verify(iso_problem_model(p), d, iso_design_robust(d), r->x, ver);
+    if (st) {
+      fprintf(stderr, "isolayout optimize: error: the yield check: %s\n", iso_strerror(st));
+      iso_optimize_result_free(r);
+      return CLI_FAILED;
+    }
+    *verp = ver;
+  }
+  return CLI_OK;
+}
+
+/* The answer on stdout: the --json summary, or a few lines. */
+static void print_result(const opt_args *a, const iso_design *d, const iso_optimize_result *r,
+                         const iso_robust_result *ver, const char *dir)
+{
+  if (a->json) {
+    char best_path[ISO_OUTDIR_PATH_MAX + 32];
+    snprintf(best_path, sizeof best_path, "%s/best.yaml", dir);
+    iso_optimize_summary_json(stdout, d, r, best_path, ver);
+    return;
+  }
+  printf("%s: %s\n", a->path, r->message);
+  printf("objective %.6g; goals met %zu of %zu%s\n", r->objective, r->best.n_satisfied,
+         r->best.n_goals, r->interrupted ? " (interrupted: best so far written)" : "");
+  printf("frequencies (Hz):");
+  for (int j = 0; j < 6; j++)
+    printf(" %.3f", r->best.modes.freq_hz[j]);
+  printf("\nvariables:");
+  for (size_t i = 0; i < r->n; i++)
+    printf(" %s=%.6g", iso_design_variable(d, i)->name, r->x[i]);
+  if (ver)
+    printf("\nyield %.2f %% of %zu independent draws (95 %% interval %.2f %% - %.2f %%); "
+           "%.2f %% of the search's %zu samples",
+           100 * ver->yield, ver->samples, 100 * ver->lo, 100 * ver->hi, 100 * r->robust.yield,
+           r->robust.samples);
+  printf("\nwrote %s/best.yaml, report.md, report.html, history.csv, summary.json and "
+         "pictures\n",
+         dir);
+}
+
+/* Parse, load, options, take DIR, search, write, print. */
 int cmd_optimize(int argc, char **argv)
 {
   opt_args a;
@@ -146,110 +245,38 @@ int cmd_optimize(int argc, char **argv)
     iso_problem_free(p);
     return CLI_BAD_INPUT;
   }
-  iso_optimize_options o = {*iso_design_settings(d), &cli_stop_flag, NULL, NULL, 0.25, 0};
-  if (a.algorithm) {
-    if (strlen(a.algorithm) >= sizeof o.settings.algorithm ||
-        (strcmp(a.algorithm, "auto") && iso_optimize_algorithm_known(a.algorithm) == 0)) {
-      iso_problem_free(p);
-      return cli_usage_error("optimize", "unknown algorithm '%s'", a.algorithm);
-    }
-    strcpy(o.settings.algorithm, a.algorithm);
-  }
-  if (iso_design_objective(d)->kind != ISO_OBJ_NONE && o.settings.algorithm[1] == 'D') {
-    iso_problem_free(p);
-    return cli_usage_error("optimize", "the design's objective has no gradient for %s: use "
-                                       "auto or a derivative-free algorithm (LN_COBYLA, "
-                                       "GN_ISRES, ...)",
-                           o.settings.algorithm);
-  }
-  if (a.has_max_evals)
-    o.settings.max_evaluations = a.max_evals;
-  if (a.has_seed)
-    o.settings.seed = a.seed;
-  if (a.has_max_seconds)
-    o.settings.max_seconds = a.max_seconds;
-  /* The output directory is taken before the search: a path that cannot
-   * hold the results, or a directory in use or holding other files, is
-   * refused now, not after an hour of search. */
+  iso_optimize_options o;
   char dir[ISO_OUTDIR_PATH_MAX + 8];
-  if (a.out)
-    snprintf(dir, sizeof dir, "%s", a.out);
-  else
-    default_out(a.path, dir, sizeof dir);
   iso_outdir *od = NULL;
-  unsigned flags = ISO_OUTDIR_REPLACE | (a.force ? ISO_OUTDIR_FORCE : 0) |
-                   (a.restart ? ISO_OUTDIR_RESTART : 0);
-  if ((rc = cli_open_outdir("optimize", dir, flags, &od)) != CLI_OK) {
+  if ((rc = search_options(&a, d, &o)) != CLI_OK ||
+      (rc = take_outdir(&a, dir, sizeof dir, &od)) != CLI_OK) {
     iso_problem_free(p);
     return rc;
   }
-  int tty = isatty(STDERR_FILENO);
-  if (tty)
-    o.progress = show_progress;
   /* SIGINT and SIGTERM stop the search; the best layout so far is still
    * written (and the signals stay caught while it is, so no temporary
    * file is left half-written). */
   cli_stop_saved saved;
   cli_catch_stop(&saved);
   iso_optimize_result r;
-  iso_status st = iso_optimize(iso_problem_model(p), d, &o, &r);
-  if (tty)
-    fprintf(stderr, "\n");
-  if (st) {
+  iso_robust_result ver, *verp = NULL;
+  if ((rc = search(p, d, &o, &r, &ver, &verp)) != CLI_OK) {
     cli_release_stop(&saved);
-    fprintf(stderr, "isolayout optimize: error: %s\n", iso_strerror(st));
     iso_outdir_close(od, 0, NULL, 0);
     iso_problem_free(p);
-    return st == ISO_EINVAL ? CLI_BAD_INPUT : CLI_FAILED;
-  }
-  /* The answer's yield on an independent sample (docs/optimizer.md). */
-  iso_robust_result ver, *verp = NULL;
-  if (iso_design_robust(d)->enabled) {
-    st = iso_robust_verify(iso_problem_model(p), d, iso_design_robust(d), r.x, &ver);
-    if (st) {
-      cli_release_stop(&saved);
-      fprintf(stderr, "isolayout optimize: error: the yield check: %s\n", iso_strerror(st));
-      iso_outdir_close(od, 0, NULL, 0);
-      iso_optimize_result_free(&r);
-      iso_problem_free(p);
-      return CLI_FAILED;
-    }
-    verp = &ver;
+    return rc;
   }
   int wrote = write_outputs(&a, od, p, d, &r, verp) == 0;
   int closed = cli_close_outdir("optimize", od, wrote);
   cli_release_stop(&saved);
-  if (!wrote || closed != CLI_OK) {
+  if (!wrote || closed != CLI_OK)
     rc = CLI_FAILED;
-    goto done;
+  else {
+    print_result(&a, d, &r, verp, dir);
+    rc = r.outcome == ISO_OPT_SATISFIED     ? CLI_OK
+         : r.outcome == ISO_OPT_UNSATISFIED ? CLI_UNMET
+                                            : CLI_FAILED;
   }
-  if (a.json) {
-    char best_path[sizeof dir + 16];
-    snprintf(best_path, sizeof best_path, "%s/best.yaml", dir);
-    iso_optimize_summary_json(stdout, d, &r, best_path, verp);
-  } else {
-    printf("%s: %s\n", a.path, r.message);
-    printf("objective %.6g; goals met %zu of %zu%s\n", r.objective, r.best.n_satisfied,
-           r.best.n_goals, r.interrupted ? " (interrupted: best so far written)" : "");
-    printf("frequencies (Hz):");
-    for (int j = 0; j < 6; j++)
-      printf(" %.3f", r.best.modes.freq_hz[j]);
-    printf("\nvariables:");
-    for (size_t i = 0; i < r.n; i++)
-      printf(" %s=%.6g", iso_design_variable(d, i)->name, r.x[i]);
-    if (verp)
-      printf("\nyield %.2f %% of %zu independent draws (95 %% interval %.2f %% - %.2f %%); "
-             "%.2f %% of the search's %zu samples",
-             100 * ver.yield, ver.samples, 100 * ver.lo, 100 * ver.hi, 100 * r.robust.yield,
-             r.robust.samples);
-    printf("\nwrote %s/best.yaml, report.md, report.html, history.csv, summary.json and "
-           "pictures\n",
-           dir);
-  }
-  rc = r.outcome == ISO_OPT_SATISFIED ? CLI_OK
-       : r.outcome == ISO_OPT_UNSATISFIED ? CLI_UNMET
-                                          : CLI_FAILED;
-done:
   iso_optimize_result_free(&r);
   iso_problem_free(p);
   return rc;

@@ -323,6 +323,88 @@ static int write_out(const resp_args *a, const iso_problem *p, size_t only,
   return ok ? rc : CLI_FAILED;
 }
 
+/* Which environments to analyze (every one, or only the one --environment
+ * names: *only) and the modal damping they need (zero when only static
+ * ones are analyzed and the file has none).  CLI_OK or CLI_BAD_INPUT, the
+ * reason printed. */
+static int pick_environments(const resp_args *a, const iso_problem *p, size_t *only,
+                             double zeta[6])
+{
+  size_t n_env = iso_problem_environment_count(p);
+  *only = (size_t)-1;
+  if (n_env == 0) {
+    fprintf(stderr, "%s:1:1: error: response needs an 'environments' section\n", a->path);
+    return CLI_BAD_INPUT;
+  }
+  if (a->env_name && iso_problem_find_environment(p, a->env_name, only) != ISO_OK) {
+    fprintf(stderr, "isolayout response: error: %s has no environment named '%s'\n", a->path,
+            a->env_name);
+    return CLI_BAD_INPUT;
+  }
+  int needs_damping = 0;
+  for (size_t e = 0; e < n_env; e++)
+    if ((*only == (size_t)-1 || e == *only) &&
+        iso_problem_environment(p, e)->kind != ISO_ENV_STATIC)
+      needs_damping = 1;
+  if (iso_model_get_damping(iso_problem_model(p), zeta) != ISO_OK) {
+    if (needs_damping) {
+      fprintf(stderr, "%s:1:1: error: response needs a 'damping' section for dynamic environments\n",
+              a->path);
+      return CLI_BAD_INPUT;
+    }
+    memset(zeta, 0, 6 * sizeof *zeta);
+  }
+  return CLI_OK;
+}
+
+/* The modal solve, then each picked environment's analysis into res[e].
+ * CLI_OK, or the exit status with the reason printed. */
+static int analyze(const resp_args *a, const iso_problem *p, size_t only, const double zeta[6],
+                   iso_modal_work *w, iso_modes *md, iso_env_result *res)
+{
+  const iso_model *m = iso_problem_model(p);
+  iso_status st = iso_modal_solve(w, m, md);
+  if (st) {
+    fprintf(stderr, "%s:1:1: error: modal solution failed: %s\n", a->path, iso_strerror(st));
+    return CLI_FAILED;
+  }
+  cli_warn_rigid(a->path, md);
+  for (size_t e = 0; e < iso_problem_environment_count(p); e++) {
+    if (only != (size_t)-1 && e != only)
+      continue;
+    const iso_environment *env = iso_problem_environment(p, e);
+    st = iso_env_analyze(m, md, zeta, env, (const double(*)[3])a->at, a->n_at, &res[e]);
+    if (st)
+      return env_error(a->path, m, env, st);
+  }
+  return CLI_OK;
+}
+
+/* The results on stdout: JSON or text. */
+static void print_results(const resp_args *a, const iso_problem *p, size_t only,
+                          const iso_env_result *res, const iso_sanity *san)
+{
+  const iso_model *m = iso_problem_model(p);
+  size_t n_env = iso_problem_environment_count(p);
+  if (a->json) {
+    printf("{\"environments\": [");
+    for (size_t e = 0, k = 0; e < n_env; e++)
+      if (only == (size_t)-1 || e == only) {
+        printf("%s", k++ ? ", " : "");
+        json_env(stdout, m, iso_problem_environment(p, e), a, &res[e]);
+      }
+    printf("]");
+    cli_json_warnings(stdout, san);
+    printf("}\n");
+  } else {
+    for (size_t e = 0; e < n_env; e++)
+      if (only == (size_t)-1 || e == only)
+        print_text(m, iso_problem_environment(p, e), a, &res[e]);
+  }
+}
+
+/* Parse, load, pick, analyze, write --out, print; exceeded limits are a
+ * result the engineer must see in the status too (CLI_UNMET). */
 int cmd_response(int argc, char **argv)
 {
   resp_args a;
@@ -333,55 +415,18 @@ int cmd_response(int argc, char **argv)
   if (!p)
     return CLI_BAD_INPUT;
   const iso_model *m = iso_problem_model(p);
-  size_t n_env = iso_problem_environment_count(p), only = (size_t)-1;
+  size_t n_env = iso_problem_environment_count(p), only;
   iso_modal_work *w = NULL;
   iso_env_result *res = NULL;
   double zeta[6];
   iso_modes md;
-  rc = CLI_BAD_INPUT;
-  if (n_env == 0) {
-    fprintf(stderr, "%s:1:1: error: response needs an 'environments' section\n", a.path);
+  if ((rc = pick_environments(&a, p, &only, zeta)) != CLI_OK)
     goto done;
-  }
-  if (a.env_name && iso_problem_find_environment(p, a.env_name, &only) != ISO_OK) {
-    fprintf(stderr, "isolayout response: error: %s has no environment named '%s'\n", a.path,
-            a.env_name);
-    goto done;
-  }
-  int needs_damping = 0;
-  for (size_t e = 0; e < n_env; e++)
-    if ((only == (size_t)-1 || e == only) &&
-        iso_problem_environment(p, e)->kind != ISO_ENV_STATIC)
-      needs_damping = 1;
-  if (iso_model_get_damping(m, zeta) != ISO_OK) {
-    if (needs_damping) {
-      fprintf(stderr, "%s:1:1: error: response needs a 'damping' section for dynamic environments\n",
-              a.path);
-      goto done;
-    }
-    memset(zeta, 0, sizeof zeta);
-  }
   rc = CLI_FAILED;
   w = iso_modal_work_new();
   res = calloc(n_env, sizeof *res);
-  if (!w || !res)
+  if (!w || !res || (rc = analyze(&a, p, only, zeta, w, &md, res)) != CLI_OK)
     goto done;
-  iso_status st = iso_modal_solve(w, m, &md);
-  if (st) {
-    fprintf(stderr, "%s:1:1: error: modal solution failed: %s\n", a.path, iso_strerror(st));
-    goto done;
-  }
-  cli_warn_rigid(a.path, &md);
-  for (size_t e = 0; e < n_env; e++) {
-    if (only != (size_t)-1 && e != only)
-      continue;
-    const iso_environment *env = iso_problem_environment(p, e);
-    st = iso_env_analyze(m, &md, zeta, env, (const double(*)[3])a.at, a.n_at, &res[e]);
-    if (st) {
-      rc = env_error(a.path, m, env, st);
-      goto done;
-    }
-  }
   /* Warnings with results only: an error stays the one line on stderr. */
   iso_sanity san;
   cli_warn_sanity(a.path, m, &md, &san);
@@ -397,23 +442,8 @@ int cmd_response(int argc, char **argv)
     if (rc != CLI_OK)
       goto done;
   }
-  if (a.json) {
-    printf("{\"environments\": [");
-    for (size_t e = 0, k = 0; e < n_env; e++)
-      if (only == (size_t)-1 || e == only) {
-        printf("%s", k++ ? ", " : "");
-        json_env(stdout, m, iso_problem_environment(p, e), &a, &res[e]);
-      }
-    printf("]");
-    cli_json_warnings(stdout, &san);
-    printf("}\n");
-  } else {
-    for (size_t e = 0; e < n_env; e++)
-      if (only == (size_t)-1 || e == only)
-        print_text(m, iso_problem_environment(p, e), &a, &res[e]);
-  }
+  print_results(&a, p, only, res, &san);
   rc = CLI_OK;
-  /* Exceeded limits are a result the engineer must see in the status too. */
   for (size_t e = 0; e < n_env; e++)
     if (res[e].max_sway_fraction > 1 || res[e].max_load_fraction > 1)
       rc = CLI_UNMET;

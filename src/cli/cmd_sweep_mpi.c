@@ -150,56 +150,61 @@ int iso_cli_mpi_refuse(const char *cmd)
   return size > 1 ? CLI_BAD_INPUT : -1;
 }
 
-int iso_cli_sweep_mpi(const char *path, const char *out, int restart, int force, size_t jobs,
-                      const char *baseline, int yes, uint64_t max_bytes)
+/* Starts MPI when the launcher announces more than one rank.  1: running
+ * on *size > 1 ranks, this one *rank; 0: the caller returns *rc (-1: not
+ * under MPI, or one rank: the threaded runner, with --jobs; else an exit
+ * status, the reason printed). */
+static int start_ranks(int *rank, int *size, int *rc)
 {
   long announced = launcher_size();
-  if (announced == SRUN_WITHOUT_MPI)
-    return refuse_srun("sweep");
+  *rc = -1;
+  if (announced == SRUN_WITHOUT_MPI) {
+    *rc = refuse_srun("sweep");
+    return 0;
+  }
   if (announced < 0 || announced == 1)
-    return -1;
+    return 0;
   if (MPI_Init(NULL, NULL) != MPI_SUCCESS) {
     fprintf(stderr, "isolayout sweep: error: MPI_Init failed\n");
-    return CLI_FAILED;
+    *rc = CLI_FAILED;
+    return 0;
   }
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
-  if (size == 1) {
+  *rank = 0;
+  *size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, rank);
+  MPI_Comm_size(MPI_COMM_WORLD, size);
+  if (*size == 1) {
     MPI_Finalize();
-    return -1; /* one rank: the threaded runner, with --jobs */
+    return 0;
   }
+  return 1;
+}
 
-  /* Every rank loads the sweep; if one cannot, every rank stops. */
-  iso_sweep *s = NULL;
+/* Every rank loads the sweep; if one cannot, every rank stops (rank 0
+ * says why).  CLI_OK or CLI_BAD_INPUT. */
+static int load_everywhere(const char *path, int rank, int size, iso_sweep **s)
+{
   iso_diag d;
   memset(&d, 0, sizeof d);
-  iso_status ls = iso_sweep_load(path, &s, &d);
+  iso_status ls = iso_sweep_load(path, s, &d);
   int mine = ls == ISO_OK ? size : rank, first = size;
   MPI_Allreduce(&mine, &first, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
-  int rc = CLI_OK;
-  if (first < size) {
-    if (rank == 0 && ls != ISO_OK)
-      cli_print_diag(&d);
-    else if (rank == 0)
-      fprintf(stderr, "isolayout sweep: error: MPI rank %d cannot load %s (is it on a "
-                      "filesystem every node sees?)\n",
-              first, path);
-    rc = CLI_BAD_INPUT;
-    goto done;
-  }
-  /* Rank 0 checks what the threaded command checks before a run: the size
-   * it will write and the baseline; every rank stops on its verdict. */
-  if (rank == 0 && !(rc = cli_sweep_check_baseline_of("sweep", s, baseline)))
-    rc = cli_sweep_check_size("sweep", path, s, yes, max_bytes, 0, CLI_SWEEP_SMALLER);
-  MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
-  if (rc)
-    goto done;
-  if (rank == 0 && jobs > 1)
-    fprintf(stderr, "isolayout sweep: note: --jobs is ignored under MPI (%d ranks: rank 0 "
-                    "coordinates, each other rank runs one case at a time)\n",
-            size);
+  if (first == size)
+    return CLI_OK;
+  if (rank == 0 && ls != ISO_OK)
+    cli_print_diag(&d);
+  else if (rank == 0)
+    fprintf(stderr, "isolayout sweep: error: MPI rank %d cannot load %s (is it on a "
+                    "filesystem every node sees?)\n",
+            first, path);
+  return CLI_BAD_INPUT;
+}
 
+/* The run on every rank, with Ctrl-C and SIGTERM caught and rank 0's
+ * progress on stderr.  Returns the runner's status; OUT: *st. */
+static iso_status run_ranks(const iso_sweep *s, const char *out, int restart, int force,
+                            int rank, iso_sweep_mpi_stats *st)
+{
   cli_stop_saved saved;
   cli_catch_stop(&saved);
   progress_state ps = {isatty(STDERR_FILENO), 0};
@@ -212,12 +217,37 @@ int iso_cli_sweep_mpi(const char *path, const char *out, int restart, int force,
   o.user = &ps;
   o.progress_interval = 0.2;
   int tty = rank == 0 && ps.tty;
-  iso_sweep_mpi_stats st;
-  iso_status rs = iso_sweep_run_mpi(s, out, &o, &st);
+  iso_status rs = iso_sweep_run_mpi(s, out, &o, st);
   cli_release_stop(&saved);
   if (tty && rs != ISO_EINVAL && rs != ISO_EBUSY && rs != ISO_EEXIST)
     fputc('\n', stderr);
+  return rs;
+}
 
+/* Start, load on every rank, rank 0's checks (the size it will write and
+ * the baseline, as the threaded command checks them; every rank stops on
+ * its verdict), the run, rank 0's report; every rank ends with rank 0's
+ * exit status. */
+int iso_cli_sweep_mpi(const char *path, const char *out, int restart, int force, size_t jobs,
+                      const char *baseline, int yes, uint64_t max_bytes)
+{
+  int rank, size, rc;
+  if (!start_ranks(&rank, &size, &rc))
+    return rc;
+  iso_sweep *s = NULL;
+  if ((rc = load_everywhere(path, rank, size, &s)) != CLI_OK)
+    goto done;
+  if (rank == 0 && !(rc = cli_sweep_check_baseline_of("sweep", s, baseline)))
+    rc = cli_sweep_check_size("sweep", path, s, yes, max_bytes, 0, CLI_SWEEP_SMALLER);
+  MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  if (rc)
+    goto done;
+  if (rank == 0 && jobs > 1)
+    fprintf(stderr, "isolayout sweep: note: --jobs is ignored under MPI (%d ranks: rank 0 "
+                    "coordinates, each other rank runs one case at a time)\n",
+            size);
+  iso_sweep_mpi_stats st;
+  iso_status rs = run_ranks(s, out, restart, force, rank, &st);
   if (rank == 0) {
     rc = cli_sweep_status("sweep", rs, st.done, st.total, st.message);
     if (rc == CLI_OK)

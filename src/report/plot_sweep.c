@@ -157,62 +157,65 @@ static void world_per_mm(double *wx, double *wy)
   *wy = (w3 - w2) / ((v3 - v2) * (s3 - s2));
 }
 
-iso_status iso__plot_sweep_scatter(const char *path, const double *x, const double *const f[6],
-                                   size_t n, const char *xlabel, size_t max_points)
+/* The range of the drawn cases (every step-th with a finite x and some
+ * finite frequency): OUT: the window before widening, how many are drawn
+ * and how many left out. */
+typedef struct scatter_range {
+  double xlo, xhi, ylo, yhi;
+  size_t drawn, left_out;
+} scatter_range;
+
+static scatter_range scatter_extent(const double *x, const double *const f[6], size_t n,
+                                    size_t step)
 {
-  if (!path || !*path || !x || !f || max_points == 0)
-    return ISO_EINVAL;
-  size_t step = (n + max_points - 1) / max_points;
-  step = step ? step : 1;
-  double xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
-  size_t drawn = 0, left_out = 0;
+  scatter_range r = {INFINITY, -INFINITY, INFINITY, -INFINITY, 0, 0};
   for (size_t i = 0; i < n; i += step) {
     if (!isfinite(x[i])) {
-      left_out++;
+      r.left_out++;
       continue;
     }
     int any = 0;
     for (int j = 0; j < 6; j++)
       if (isfinite(f[j][i])) {
-        ylo = f[j][i] < ylo ? f[j][i] : ylo;
-        yhi = f[j][i] > yhi ? f[j][i] : yhi;
+        r.ylo = f[j][i] < r.ylo ? f[j][i] : r.ylo;
+        r.yhi = f[j][i] > r.yhi ? f[j][i] : r.yhi;
         any = 1;
       }
     if (!any) {
-      left_out++;
+      r.left_out++;
       continue;
     }
-    xlo = x[i] < xlo ? x[i] : xlo;
-    xhi = x[i] > xhi ? x[i] : xhi;
-    drawn++;
+    r.xlo = x[i] < r.xlo ? x[i] : r.xlo;
+    r.xhi = x[i] > r.xhi ? x[i] : r.xhi;
+    r.drawn++;
   }
-  if (drawn == 0)
-    xlo = xhi = ylo = yhi = 0;
-  widen(&xlo, &xhi);
-  widen(&ylo, &yhi);
-  double xm = 0.03 * (xhi - xlo), ym = 0.05 * (yhi - ylo);
-  iso_picture pic;
-  iso_status st = iso__pic_begin(&pic, 900, 600);
-  if (st != ISO_OK)
-    return st;
-  extra_colours();
-  plvpor(0.10, 0.84, 0.12, 0.88);
-  plwind(xlo - xm, xhi + xm, ylo - ym, yhi + ym);
-  iso__axes("bcnst", "bcnstv");
+  if (r.drawn == 0)
+    r.xlo = r.xhi = r.ylo = r.yhi = 0;
+  return r;
+}
+
+/* The frame's axis labels and title (how many cases, which were left out). */
+static void scatter_labels(const char *xlabel, const scatter_range *r, size_t n, size_t step)
+{
   char t[512], lab[200];
   iso__pl_escape(lab, sizeof lab, xlabel);
   iso__mtext("b", 3.0, 0.5, 0.5, lab);
   iso__mtext("l", 4.0, 0.5, 0.5, "natural frequency (Hz)");
   if (step > 1)
-    snprintf(t, sizeof t, "Frequencies against %s: %zu of %zu cases (every %zu-th)", lab, drawn,
-             n, step);
+    snprintf(t, sizeof t, "Frequencies against %s: %zu of %zu cases (every %zu-th)", lab,
+             r->drawn, n, step);
   else
-    snprintf(t, sizeof t, "Frequencies against %s: %zu cases", lab, drawn);
-  if (left_out)
-    snprintf(t + strlen(t), sizeof t - strlen(t), ", %zu failed", left_out);
+    snprintf(t, sizeof t, "Frequencies against %s: %zu cases", lab, r->drawn);
+  if (r->left_out)
+    snprintf(t + strlen(t), sizeof t - strlen(t), ", %zu failed", r->left_out);
   plschr(0.0, 1.0);
   iso__mtext("t", 1.5, 0.5, 0.5, t);
   plschr(0.0, 0.8);
+}
+
+/* The points: a 0.9 mm square per case and mode, in the mode's colour. */
+static void scatter_points(const double *x, const double *const f[6], size_t n, size_t step)
+{
   double wx, wy;
   world_per_mm(&wx, &wy);
   double hx = 0.45 * wx, hy = 0.45 * wy; /* half a 0.9 mm square */
@@ -226,7 +229,12 @@ iso_status iso__plot_sweep_scatter(const char *path, const double *x, const doub
       plfill(4, bx, by);
     }
   }
-  /* legend, right of the frame */
+}
+
+/* The legend, right of the frame: a swatch per mode. */
+static void scatter_legend(void)
+{
+  char t[16];
   plvpor(0.86, 0.99, 0.12, 0.88);
   plwind(0.0, 1.0, 0.0, 1.0);
   for (int j = 0; j < 6; j++) {
@@ -238,5 +246,29 @@ iso_status iso__plot_sweep_scatter(const char *path, const double *x, const doub
     snprintf(t, sizeof t, "f%d", j + 1);
     plptex(0.22, y - 0.01, 1.0, 0.0, 0.0, t);
   }
+}
+
+iso_status iso__plot_sweep_scatter(const char *path, const double *x, const double *const f[6],
+                                   size_t n, const char *xlabel, size_t max_points)
+{
+  if (!path || !*path || !x || !f || max_points == 0)
+    return ISO_EINVAL;
+  size_t step = (n + max_points - 1) / max_points;
+  step = step ? step : 1;
+  scatter_range r = scatter_extent(x, f, n, step);
+  widen(&r.xlo, &r.xhi);
+  widen(&r.ylo, &r.yhi);
+  double xm = 0.03 * (r.xhi - r.xlo), ym = 0.05 * (r.yhi - r.ylo);
+  iso_picture pic;
+  iso_status st = iso__pic_begin(&pic, 900, 600);
+  if (st != ISO_OK)
+    return st;
+  extra_colours();
+  plvpor(0.10, 0.84, 0.12, 0.88);
+  plwind(r.xlo - xm, r.xhi + xm, r.ylo - ym, r.yhi + ym);
+  iso__axes("bcnst", "bcnstv");
+  scatter_labels(xlabel, &r, n, step);
+  scatter_points(x, f, n, step);
+  scatter_legend();
   return iso__pic_end(&pic, path);
 }
