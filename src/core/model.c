@@ -17,6 +17,7 @@
 
 #include "isolayout/environment.h"
 #include "model_int.h"
+#include "util_int.h"
 
 static const char *const field_names[ISO_FIELD_COUNT] = {
     "x", "y", "z", "kx", "ky", "kz", "rx", "ry", "rz"};
@@ -32,15 +33,6 @@ iso_status iso__model_error(const iso_model *m, iso_status status,
   vsnprintf(mm->errmsg, sizeof mm->errmsg, fmt, ap);
   va_end(ap);
   return status;
-}
-
-static char *dup_string(const char *s)
-{
-  size_t n = strlen(s) + 1;
-  char *d = malloc(n);
-  if (d)
-    memcpy(d, s, n);
-  return d;
 }
 
 static int all_finite(const double *v, size_t n)
@@ -83,7 +75,7 @@ iso_model *iso_model_clone(const iso_model *m)
   c->name = NULL;
   c->iso = NULL;
   c->n_iso = c->cap_iso = 0;
-  if (m->name && !(c->name = dup_string(m->name)))
+  if (m->name && !(c->name = iso__strdup(m->name)))
     goto fail;
   if (m->n_iso) {
     c->iso = malloc(m->n_iso * sizeof *c->iso);
@@ -92,7 +84,7 @@ iso_model *iso_model_clone(const iso_model *m)
     c->cap_iso = m->n_iso;
     for (size_t i = 0; i < m->n_iso; i++) {
       c->iso[i] = m->iso[i];
-      if (!(c->iso[i].name = dup_string(m->iso[i].name)))
+      if (!(c->iso[i].name = iso__strdup(m->iso[i].name)))
         goto fail;
       c->n_iso = i + 1;
     }
@@ -111,7 +103,7 @@ iso_units iso_model_units(const iso_model *m) { return m->units; }
 
 iso_status iso_model_set_name(iso_model *m, const char *name)
 {
-  char *d = dup_string(name ? name : "");
+  char *d = iso__strdup(name ? name : "");
   if (!d)
     return ISO_ENOMEM;
   free(m->name);
@@ -243,7 +235,7 @@ iso_status iso_model_add_isolator(iso_model *m, const iso_isolator *iso)
   char buf[32];
   if (!iso->name)
     snprintf(buf, sizeof buf, "I%zu", m->n_iso + 1);
-  mt->name = dup_string(iso->name ? iso->name : buf);
+  mt->name = iso__strdup(iso->name ? iso->name : buf);
   if (!mt->name)
     return iso__model_error(m, ISO_ENOMEM, "out of memory adding isolator");
   memcpy(mt->pos, iso->position, sizeof mt->pos);
@@ -310,6 +302,11 @@ double iso_model_get_field(const iso_model *m, size_t i, iso_field f)
   return *iso__field_slot(&((iso_model *)m)->iso[i], f);
 }
 
+int iso__field_negative(iso_field f, double value)
+{
+  return f >= ISO_FIELD_KX && f <= ISO_FIELD_KZ && value < 0;
+}
+
 iso_status iso_model_set_field(iso_model *m, size_t i, iso_field f, double value)
 {
   if (i >= m->n_iso)
@@ -319,7 +316,7 @@ iso_status iso_model_set_field(iso_model *m, size_t i, iso_field f, double value
   if (!isfinite(value))
     return iso__model_error(m, ISO_ERANGE, "%s of %s must be finite",
                             field_names[f], m->iso[i].name);
-  if (f >= ISO_FIELD_KX && f <= ISO_FIELD_KZ && value < 0)
+  if (iso__field_negative(f, value))
     return iso__model_error(m, ISO_ERANGE, "%s of %s must be >= 0, got %g",
                             field_names[f], m->iso[i].name, value);
   iso_mount *mt = &m->iso[i];

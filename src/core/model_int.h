@@ -44,6 +44,10 @@ struct iso_model {
 iso_status iso__model_error(const iso_model *m, iso_status status,
                             const char *fmt, ...) ISO_PRINTF(3, 4);
 
+/* The rule on a field's value that every setter and reader applies: a
+ * stiffness (kx, ky, kz) is never negative.  1 when value breaks it. */
+int iso__field_negative(iso_field f, double value);
+
 /* The storage of one field of an isolator. */
 double *iso__field_slot(iso_mount *mt, iso_field f);
 

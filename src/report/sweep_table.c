@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "sweep_report_int.h"
+#include "util_int.h"
 
 void iso__sweep_table_free(iso__sweep_table *t)
 {
@@ -116,7 +117,7 @@ static iso_status read_header(const char **p, const char *end, iso__sweep_table 
       t->names = q;
       cap *= 2;
     }
-    if (!(t->names[t->n_cols] = strdup(field)))
+    if (!(t->names[t->n_cols] = iso__strdup(field)))
       return ISO_ENOMEM;
     t->n_cols++;
   }
@@ -186,7 +187,7 @@ static iso_status read_row(const char **p, const char *end, iso__sweep_table *t,
         break;
       t->outcome[r] = (unsigned char)o;
     } else if (c == 2) {
-      if (field[0] && !(t->reason[r] = strdup(field)))
+      if (field[0] && !(t->reason[r] = iso__strdup(field)))
         return ISO_ENOMEM;
     } else if (c < t->n_cols) {
       double v = strtod(field, &e);

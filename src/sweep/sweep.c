@@ -269,7 +269,7 @@ static int target_value_ok(const target *tg, const iso_model *m, double val, cas
       CASE_FAIL(e, "%s of %s must be finite", fn, in);
       return 0;
     }
-    if (tg->sub >= ISO_FIELD_KX && tg->sub <= ISO_FIELD_KZ && val < 0) {
+    if (iso__field_negative((iso_field)tg->sub, val)) {
       CASE_FAIL(e, "%s of %s must be >= 0, got %g", fn, in, val);
       return 0;
     }

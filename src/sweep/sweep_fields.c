@@ -12,6 +12,7 @@
 #include "problem_int.h"
 #include "sweep_def_int.h"
 #include "sweep_int.h"
+#include "util_int.h"
 
 static const char *const body_paths[] = {
     "body.mass",        "body.cg.x",        "body.cg.y",         "body.cg.z",
@@ -203,15 +204,15 @@ char *iso__sweep_target_name(const iso_sweep *s, const target *t)
   const char *pre = NULL, *suf = NULL;
   switch (t->kind) {
   case T_MASS:
-    return strdup("body.mass");
+    return iso__strdup("body.mass");
   case T_CG:
     snprintf(buf, sizeof buf, "body.cg.%c", "xyz"[t->sub]);
-    return strdup(buf);
+    return iso__strdup(buf);
   case T_INERTIA:
     snprintf(buf, sizeof buf, "body.inertia.%s", inertia_names[t->sub]);
-    return strdup(buf);
+    return iso__strdup(buf);
   case T_DAMPING:
-    return strdup("damping.ratio");
+    return iso__strdup("damping.ratio");
   case T_ISO:
     pre = m->iso[t->index].name;
     suf = iso_field_name((iso_field)t->sub);

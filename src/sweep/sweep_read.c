@@ -19,6 +19,7 @@
 #include "rng_int.h"
 #include "sweep_def_int.h"
 #include "sweep_int.h"
+#include "util_int.h"
 
 /* ---- reading ------------------------------------------------------------- */
 
@@ -153,7 +154,7 @@ static int read_parameter(iso_pctx *c, const ynode *n, size_t pi, iso_sweep *s,
     return -1;
   if ((values != NULL) + (range != NULL) + (tol != NULL) != 1)
     return iso__pfail(c, n, "a parameter takes exactly one of values, range or tolerance");
-  if (!(p->label = strdup(path)))
+  if (!(p->label = iso__strdup(path)))
     return iso__pfail(c, f, "out of memory");
   if (iso__sweep_read_path(c, f, path, s->base, p))
     return -1;
@@ -241,7 +242,7 @@ static int make_columns(iso_pctx *c, const ynode *params, iso_sweep *s)
     const param *p = &s->p[i];
     size_t k = p->kind == P_TOLERANCE ? p->n_target : 1;
     for (size_t j = 0; j < k && !rc; j++) {
-      s->col[p->col + j] = p->kind == P_TOLERANCE ? iso__sweep_target_name(s, &p->t[j]) : strdup(p->label);
+      s->col[p->col + j] = p->kind == P_TOLERANCE ? iso__sweep_target_name(s, &p->t[j]) : iso__strdup(p->label);
       owner[p->col + j] = i;
       if (!s->col[p->col + j])
         rc = iso__pfail(c, params, "out of memory");

@@ -108,7 +108,7 @@ struct iso_sweep_worker {
 static char *json_key(const char *name)
 {
   iso_sbuf b = {0};
-  char *t = strdup(name ? name : "");
+  char *t = iso__strdup(name ? name : "");
   if (!t)
     return NULL;
   iso__clean_text(t);

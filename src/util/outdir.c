@@ -42,6 +42,7 @@
 
 #include "isolayout/outdir.h"
 #include "outdir_int.h"
+#include "util_int.h"
 
 #define LOCK_NAME ".lock"
 #define MANIFEST_NAME ".isolayout"
@@ -131,7 +132,7 @@ static int list_add(strlist *l, const char *s)
     l->v = v;
     l->cap = cap;
   }
-  char *c = strdup(s);
+  char *c = iso__strdup(s);
   if (!c)
     return -1;
   l->v[l->n++] = c;
@@ -676,7 +677,7 @@ iso_status iso_outdir_stem(iso_outdir *od, const char *raw, char *out, size_t si
     }
   }
   if (st == ISO_OK) {
-    char *r = strdup(raw), *c = strdup(cand);
+    char *r = iso__strdup(raw), *c = iso__strdup(cand);
     if (!r || !c) {
       free(r);
       free(c);

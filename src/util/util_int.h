@@ -1,6 +1,7 @@
 /*
  * util_int.h - the small helpers every module may use: the monotonic clock,
- * the FNV-1a hash, messages, and the linear-time sort of doubles (sort.c).
+ * the FNV-1a hash, messages, the string copy, the whole-file read
+ * (file.c) and the linear-time sort of doubles (sort.c).
  */
 #ifndef ISOLAYOUT_UTIL_INT_H
 #define ISOLAYOUT_UTIL_INT_H
@@ -9,6 +10,8 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "isolayout/export.h"
@@ -47,6 +50,18 @@ static inline iso_status iso__set_message(char *msg, size_t n, iso_status st, co
     va_end(ap);
   }
   return st;
+}
+
+/* A malloc'ed copy of s (free() it), or NULL without memory.  The one
+ * string copy of the library: through malloc, so allocation-failure tests
+ * see it (strdup is POSIX, not C11). */
+static inline char *iso__strdup(const char *s)
+{
+  size_t n = strlen(s) + 1;
+  char *d = malloc(n);
+  if (d)
+    memcpy(d, s, n);
+  return d;
 }
 
 /* Sorts v[n] ascending (no NaN) in O(n): a least-significant-digit radix
