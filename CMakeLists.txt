@@ -75,6 +75,7 @@ endforeach()
 
 add_library(isolayout
   src/util/status.c
+  src/util/file.c
   src/util/outdir.c
   src/util/sort.c
   src/util/text.c

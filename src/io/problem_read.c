@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "problem_int.h"
+#include "util_int.h"
 
 static const char *kind_name(const ynode *n)
 {
@@ -257,28 +258,16 @@ iso_status iso__read_file(const char *path, const char *what, char **text, size_
     return read_fail(diag, ISO_EPARSE, "the file is larger than the 64 MiB limit", NULL);
   }
   size_t size = (size_t)st.st_size;
-  char *buf = malloc(size + 1);
-  if (!buf) {
-    close(fd);
-    return read_fail(diag, ISO_ENOMEM, "out of memory reading the file", NULL);
-  }
-  size_t got = 0;
-  while (got < size) {
-    ssize_t k = read(fd, buf + got, size - got);
-    if (k < 0 && errno == EINTR)
-      continue;
-    if (k <= 0)
-      break;
-    got += (size_t)k;
-  }
+  iso_status rs = iso__read_all(fd, size, text, len);
   close(fd);
-  if (got != size) {
-    free(buf);
+  if (rs == ISO_ENOMEM)
+    return read_fail(diag, ISO_ENOMEM, "out of memory reading the file", NULL);
+  if (rs != ISO_OK || *len != size) {
+    free(*text);
+    *text = NULL;
+    *len = 0;
     return read_fail(diag, ISO_EIO, "cannot read the file (it changed while read?)", NULL);
   }
-  buf[size] = '\0';
-  *text = buf;
-  *len = size;
   return ISO_OK;
 }
 

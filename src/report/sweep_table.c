@@ -7,10 +7,13 @@
  * earlier run's directory.
  */
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "sweep_report_int.h"
 #include "util_int.h"
@@ -66,36 +69,27 @@ static int csv_field(const char **p, const char *end, char *out, size_t cap)
   return last;
 }
 
+/* The whole file at path (util_int.h's read), or NULL with errno set:
+ * a directory is EISDIR, another file that is not a regular one EINVAL. */
 static char *read_file(const char *path, size_t *len)
 {
-  FILE *f = fopen(path, "rb");
-  if (!f)
+  int fd = open(path, O_RDONLY | O_CLOEXEC);
+  if (fd < 0)
     return NULL;
-  size_t cap = 1 << 16, n = 0;
-  char *buf = malloc(cap);
-  while (buf) {
-    if (n == cap) {
-      char *q = realloc(buf, cap * 2);
-      if (!q) {
-        free(buf);
-        buf = NULL;
-        break;
-      }
-      buf = q;
-      cap *= 2;
-    }
-    size_t r = fread(buf + n, 1, cap - n, f);
-    n += r;
-    if (r == 0)
-      break;
+  struct stat sb;
+  char *text = NULL;
+  int err = 0;
+  if (fstat(fd, &sb) != 0)
+    err = errno;
+  else if (!S_ISREG(sb.st_mode))
+    err = S_ISDIR(sb.st_mode) ? EISDIR : EINVAL;
+  else {
+    iso_status st = iso__read_all(fd, (size_t)sb.st_size, &text, len);
+    err = st == ISO_OK ? 0 : st == ISO_ENOMEM ? ENOMEM : errno;
   }
-  if (buf && ferror(f)) {
-    free(buf);
-    buf = NULL;
-  }
-  fclose(f);
-  *len = n;
-  return buf;
+  close(fd);
+  errno = err;
+  return text;
 }
 
 #define FIELD_MAX 4096 /* bytes of one CSV field kept (longer ones are cut) */

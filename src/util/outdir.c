@@ -305,23 +305,16 @@ static iso_status read_manifest(iso_outdir *od)
     return set_msg(od, ISO_EEXIST, "%s/%s is not an isolayout manifest", od->path,
                    MANIFEST_NAME);
   }
-  size_t len = (size_t)sb.st_size;
-  char *buf = malloc(len + 1);
-  if (!buf) {
-    close(fd);
-    return ISO_ENOMEM;
-  }
-  size_t got = 0;
-  while (got < len) {
-    ssize_t r = read(fd, buf + got, len - got);
-    if (r < 0 && errno == EINTR)
-      continue;
-    if (r <= 0)
-      break;
-    got += (size_t)r;
-  }
+  char *buf;
+  size_t got;
+  iso_status rs = iso__read_all(fd, (size_t)sb.st_size, &buf, &got);
+  int read_errno = errno;
   close(fd);
-  buf[got] = '\0';
+  if (rs == ISO_EIO)
+    return set_msg(od, ISO_EIO, "cannot read %s/%s: %s", od->path, MANIFEST_NAME,
+                   strerror(read_errno));
+  if (rs != ISO_OK)
+    return rs;
   size_t hl = strlen(MANIFEST_HEAD);
   iso_status st = ISO_OK;
   if (got < hl || memcmp(buf, MANIFEST_HEAD, hl) != 0) {
@@ -831,29 +824,10 @@ iso_status iso_outdir_read(iso_outdir *od, const char *name, size_t max, char **
     st = set_msg(od, ISO_EIO, "cannot read %s/%s: not a regular file", od->path, name);
   else if ((size_t)sb.st_size > max)
     st = ISO_ERANGE;
-  char *buf = st == ISO_OK ? malloc((size_t)sb.st_size + 1) : NULL;
-  if (st == ISO_OK && !buf)
-    st = ISO_ENOMEM;
-  size_t got = 0;
-  while (st == ISO_OK && got < (size_t)sb.st_size) {
-    ssize_t r = read(fd, buf + got, (size_t)sb.st_size - got);
-    if (r < 0 && errno == EINTR)
-      continue;
-    if (r < 0)
-      st = set_msg(od, ISO_EIO, "cannot read %s/%s: %s", od->path, name, strerror(errno));
-    if (r <= 0)
-      break;
-    got += (size_t)r;
-  }
+  if (st == ISO_OK && (st = iso__read_all(fd, (size_t)sb.st_size, data, len)) == ISO_EIO)
+    st = set_msg(od, ISO_EIO, "cannot read %s/%s: %s", od->path, name, strerror(errno));
   close(fd);
-  if (st != ISO_OK) {
-    free(buf);
-    return st;
-  }
-  buf[got] = '\0';
-  *data = buf;
-  *len = got;
-  return ISO_OK;
+  return st;
 }
 
 iso_status iso_outdir_remove(iso_outdir *od, const char *name)

@@ -64,6 +64,13 @@ static inline char *iso__strdup(const char *s)
   return d;
 }
 
+/* Reads the open file fd up to size bytes (its size from fstat: the
+ * caller has checked it is a regular file and not too large) into a
+ * malloc'ed buffer with a NUL after them.  OUT: *text (free() it) and
+ * *len, the bytes read: less than size when the file shrank meanwhile.
+ * ISO_OK; ISO_ENOMEM; ISO_EIO on a read error (errno says which). */
+iso_status iso__read_all(int fd, size_t size, char **text, size_t *len);
+
 /* Sorts v[n] ascending (no NaN) in O(n): a least-significant-digit radix
  * sort of the values' bit patterns turned into ordered unsigned keys.
  * With rows (may be NULL), rows[] is permuted along, and equal values keep
