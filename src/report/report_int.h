@@ -33,7 +33,7 @@ void iso__report_md_modes(FILE *f, const iso_modes *md, const int assign[6]);
 /* report.html (html_page.c): markdown is the report's text exactly as
  * written to report.md; the page shows it as HTML beside a 3D view of
  * model, the modes animating and the transmissibility curves. */
-/* A sweep's cases for the page's histograms and scatters (sweep_report.c):
+/* A sweep's cases for the page's histograms and scatters (sweep_page.c):
  * f[j][r] the frequency j+1 of row r (NaN for a failed case), param[c][r]
  * the value of parameter c. */
 typedef struct iso__html_sweep {
