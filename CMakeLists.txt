@@ -110,6 +110,7 @@ add_library(isolayout
   src/sweep/sweep_run.c
   src/report/plot.c
   src/report/plot_env.c
+  src/report/plot_static.c
   src/report/sweep_baseline.c
   src/report/sweep_page.c
   src/report/sweep_report.c
