@@ -122,7 +122,12 @@ add_library(isolayout
   src/report/plot_layout.c
   src/report/plot_curves.c
   src/report/plot_env.c
+  src/report/plot_static.c
+  src/report/sweep_baseline.c
+  src/report/sweep_page.c
   src/report/sweep_report.c
+  src/report/sweep_stats.c
+  src/report/sweep_table.c
   src/report/plot_sweep.c
   src/report/plot_pareto.c
   src/report/pareto_report.c

@@ -1,8 +1,12 @@
 /*
- * files.c - writing files safely, below the output directories (outdir.c):
- * every write through a fresh temporary name (O_EXCL | O_NOFOLLOW),
- * synced and renamed into place; the temporary names and their owners;
- * mkdir -p (outdir_int.h).
+ * files.c - files below the output directories (outdir.c): every write
+ * through a fresh temporary name (O_EXCL | O_NOFOLLOW), synced and renamed
+ * into place; the temporary names and their owners; mkdir -p
+ * (outdir_int.h); and the whole-file read the readers share (util_int.h):
+ * the bytes of an open file, read to its known size into one
+ * NUL-terminated buffer.  What a caller checks first (a regular file, a
+ * size limit, a path not followed through a link) and how it words a
+ * failure stay its own.
  */
 #include <dirent.h>
 #include <errno.h>
@@ -22,6 +26,7 @@
 
 #include "isolayout/outdir.h"
 #include "outdir_int.h"
+#include "util_int.h"
 
 int iso__write_all(int fd, const void *data, size_t n)
 {
@@ -166,4 +171,34 @@ int iso__make_dirs(const char *dir)
   if (mkdir(buf, 0777) == 0)
     return 1;
   return errno == EEXIST ? 0 : -1;
+}
+
+iso_status iso__read_all(int fd, size_t size, char **text, size_t *len)
+{
+  *text = NULL;
+  *len = 0;
+  if (size == (size_t)-1)
+    return ISO_ENOMEM;
+  char *buf = malloc(size + 1);
+  if (!buf)
+    return ISO_ENOMEM;
+  size_t got = 0;
+  while (got < size) {
+    ssize_t r = read(fd, buf + got, size - got);
+    if (r < 0 && errno == EINTR)
+      continue;
+    if (r < 0) {
+      int e = errno;
+      free(buf);
+      errno = e;
+      return ISO_EIO;
+    }
+    if (r == 0)
+      break;
+    got += (size_t)r;
+  }
+  buf[got] = '\0';
+  *text = buf;
+  *len = got;
+  return ISO_OK;
 }

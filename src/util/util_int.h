@@ -1,6 +1,7 @@
 /*
  * util_int.h - the small helpers every module may use: the monotonic clock,
- * the FNV-1a hash, messages, and the linear-time sort of doubles (sort.c).
+ * the FNV-1a hash, messages, the string copy, the whole-file read
+ * (files.c) and the linear-time sort of doubles (sort.c).
  */
 #ifndef ISOLAYOUT_UTIL_INT_H
 #define ISOLAYOUT_UTIL_INT_H
@@ -9,6 +10,8 @@
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "isolayout/export.h"
@@ -48,6 +51,25 @@ static inline iso_status iso__set_message(char *msg, size_t n, iso_status st, co
   }
   return st;
 }
+
+/* A malloc'ed copy of s (free() it), or NULL without memory.  The one
+ * string copy of the library: through malloc, so allocation-failure tests
+ * see it (strdup is POSIX, not C11). */
+static inline char *iso__strdup(const char *s)
+{
+  size_t n = strlen(s) + 1;
+  char *d = malloc(n);
+  if (d)
+    memcpy(d, s, n);
+  return d;
+}
+
+/* Reads the open file fd up to size bytes (its size from fstat: the
+ * caller has checked it is a regular file and not too large) into a
+ * malloc'ed buffer with a NUL after them.  OUT: *text (free() it) and
+ * *len, the bytes read: less than size when the file shrank meanwhile.
+ * ISO_OK; ISO_ENOMEM; ISO_EIO on a read error (errno says which). */
+iso_status iso__read_all(int fd, size_t size, char **text, size_t *len);
 
 /* Sorts v[n] ascending (no NaN) in O(n): a least-significant-digit radix
  * sort of the values' bit patterns turned into ordered unsigned keys.
