@@ -397,15 +397,8 @@ static void tr_panel(const tr_data *T, int first, PLFLT vy0, PLFLT vy1, const ch
 }
 
 static iso_status transmissibility_draw(const char *path, const iso_modes *modes,
-                                            const double zeta[6], int input, double fmin,
-                                            double fmax, const iso_design *d)
-{
-  return iso_plot_transmissibility_loss(path, modes, zeta, NULL, input, fmin, fmax, d);
-}
-
-iso_status iso_plot_transmissibility_loss(const char *path, const iso_modes *modes,
-                                          const double zeta[6], const double H[6][6], int input,
-                                          double fmin, double fmax, const iso_design *d)
+                                        const double zeta[6], const double H[6][6], int input,
+                                        double fmin, double fmax, const iso_design *d)
 {
   if (!path || !*path || !modes || !zeta || input < 0 || input > 2 || !isfinite(fmin) ||
       !isfinite(fmax) || !(fmin > 0.0) || !(fmax > fmin))
@@ -460,6 +453,7 @@ iso_status iso_plot_transmissibility_loss(const char *path, const iso_modes *mod
 typedef struct transmissibility_args {
   const iso_modes *modes;
   const double *zeta;
+  const double (*H)[6];
   int input;
   double fmin, fmax;
   const iso_design *d;
@@ -468,13 +462,21 @@ typedef struct transmissibility_args {
 static iso_status transmissibility_thunk(const char *path, const void *args)
 {
   const transmissibility_args *a = args;
-  return transmissibility_draw(path, a->modes, a->zeta, a->input, a->fmin, a->fmax, a->d);
+  return transmissibility_draw(path, a->modes, a->zeta, a->H, a->input, a->fmin, a->fmax, a->d);
+}
+
+/* Both draw in a child process (plot_child.c), like every picture. */
+iso_status iso_plot_transmissibility_loss(const char *path, const iso_modes *modes,
+                                          const double zeta[6], const double H[6][6], int input,
+                                          double fmin, double fmax, const iso_design *d)
+{
+  transmissibility_args a = {modes, zeta, H, input, fmin, fmax, d};
+  return iso__pic_isolated(path, transmissibility_thunk, &a);
 }
 
 iso_status iso_plot_transmissibility(const char *path, const iso_modes *modes,
                                      const double zeta[6], int input, double fmin, double fmax,
                                      const iso_design *d)
 {
-  transmissibility_args a = {modes, zeta, input, fmin, fmax, d};
-  return iso__pic_isolated(path, transmissibility_thunk, &a);
+  return iso_plot_transmissibility_loss(path, modes, zeta, NULL, input, fmin, fmax, d);
 }

@@ -59,9 +59,9 @@ static size_t front_order(const double *v1, const int *kind, size_t n, size_t *i
   return k;
 }
 
-iso_status iso__plot_pareto(const char *path, const double *v1, const double *v2,
-                            const int *kind, const size_t *label, size_t n,
-                            const char *name1, const char *name2)
+static iso_status pareto_draw(const char *path, const double *v1, const double *v2,
+                              const int *kind, const size_t *label, size_t n,
+                              const char *name1, const char *name2)
 {
   size_t *idx = malloc((n ? n : 1) * sizeof *idx);
   if (!idx)
@@ -110,4 +110,27 @@ iso_status iso__plot_pareto(const char *path, const double *v1, const double *v2
   }
   free(idx);
   return iso__pic_end(&pic, path);
+}
+
+typedef struct pareto_args {
+  const double *v1, *v2;
+  const int *kind;
+  const size_t *label;
+  size_t n;
+  const char *name1, *name2;
+} pareto_args;
+
+static iso_status pareto_thunk(const char *path, const void *args)
+{
+  const pareto_args *a = args;
+  return pareto_draw(path, a->v1, a->v2, a->kind, a->label, a->n, a->name1, a->name2);
+}
+
+/* Drawn in a child process (plot_child.c), like every picture. */
+iso_status iso__plot_pareto(const char *path, const double *v1, const double *v2,
+                            const int *kind, const size_t *label, size_t n,
+                            const char *name1, const char *name2)
+{
+  pareto_args a = {v1, v2, kind, label, n, name1, name2};
+  return iso__pic_isolated(path, pareto_thunk, &a);
 }
