@@ -14,9 +14,13 @@
 #
 # Mount data are of the published kind (rubber mounts of a few hundred
 # N/mm dynamic rate, loss factors 0.1-0.25, inclined mount axes given as
-# direction cosines from CAD).  The issue also asks for idle- and
-# drive-torque load cases; loads on the body are not in this tree (they are
-# being added on another branch), so this study has no environments.
+# direction cosines from CAD).
+#
+# Load cases: the drive torque (first gear at full load: about 1.6 kN m
+# of reaction torque about the crank axis, with the powertrain's weight)
+# and the idle firing torque (a 30 N m pulsation at the second order of a
+# 600-900 rpm idle, 20-30 Hz).  The goals hold the largest mount force
+# under each: what the mounts pass into the body structure.
 name: powertrain-tra-study
 units: mm-N-kg
 body:
@@ -54,6 +58,9 @@ isolators:
     axes: [[0.8660254, 0, -0.5], [0, 1, 0], [0.5, 0, 0.8660254]]            # 30 deg about y
 damping:
   ratio: 0.08
+environments:
+  - {name: drive_torque, kind: static, g: [0, 0, 1], moment: [0, 1.6e6, 0]}   # N mm
+  - {name: idle_firing, kind: sine, moment: [0, 3.0e4, 0], frequency_hz: [20, 30]}
 design:
   variables:
     - {name: x_eng, set: [ENG.x], bounds: [-80, 120]}
@@ -71,5 +78,7 @@ design:
     - band: {modes: all, min_hz: 5, max_hz: 18, hard: true}
     - decoupling: {min_fraction: 0.85, dofs: [z], frame: tra}
     - separation: {min_ratio: 1.05}             # so that the shares are those of one mode
+    - mount_force: {environment: drive_torque, max: 2500}   # N, the largest mount's
+    - mount_force: {environment: idle_firing, max: 70}      # N amplitude
   objective: {maximize: margin}                 # centre the layout inside its goals
   optimizer: {algorithm: auto, max_evaluations: 6000, max_seconds: 0, seed: 1}
