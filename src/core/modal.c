@@ -159,22 +159,11 @@ static int stiffness_nullity(iso_modal_work *w, const double K[6][6])
   return n;
 }
 
-iso_status iso_modal_solve_matrices(iso_modal_work *w, const double M[6][6],
-                                    const double K[6][6], double gravity,
-                                    iso_modes *out)
+/* C = Li K Li^T with Li = L^-1 lower triangular (the workspace's): T = Li K,
+ * then the upper triangle of T Li^T, mirrored so that C is exactly
+ * symmetric. */
+static void reduce_stiffness(iso_modal_work *w, const double K[6][6])
 {
-  if (!finite36(M) || !finite36(K))
-    return ISO_ENONFINITE;
-  memcpy(out->mass, M, sizeof out->mass);
-  memcpy(out->stiffness, K, sizeof out->stiffness);
-  if (!w->have_factor || memcmp(w->mcache, M, sizeof w->mcache) != 0) {
-    w->have_factor = 0;
-    iso_status st = factor_mass(w, M);
-    if (st)
-      return st;
-  }
-  /* C = Li K Li^T with Li = L^-1 lower triangular: T = Li K, then the upper
-   * triangle of T Li^T, mirrored so that C is exactly symmetric. */
   const double *Li = w->linv;
   double T[6][6];
   for (int r = 0; r < 6; r++)
@@ -191,18 +180,13 @@ iso_status iso_modal_solve_matrices(iso_modal_work *w, const double M[6][6],
         s += T[r][l] * Li[6 * c + l];
       w->c[6 * r + c] = w->c[6 * c + r] = s;
     }
-  /* K / M overflows for a body too light (or too stiffly held) for double
-   * precision: there are no finite modes to find. */
-  if (!all_finite(w->c, 36))
-    return ISO_ENONFINITE;
-  lapack_int info = LAPACKE_dsyev_work(LAPACK_COL_MAJOR, 'V', 'U', 6, w->c, 6, w->w,
-                                       w->work, w->lwork);
-  if (info < 0)
-    return ISO_EBUG;
-  if (info > 0)
-    return ISO_ECONVERGE;
+}
 
-  /* Eigenvalues and rigid-body roots. */
+/* Eigenvalues and rigid-body roots (lambda, freq_hz, n_rigid) from the
+ * solve's w->w.  ISO_OK; ISO_ECONVERGE or ISO_ERANGE when roots at the
+ * rounding bound are not free directions of K (see the file comment). */
+static iso_status eigenvalues(iso_modal_work *w, const double K[6][6], iso_modes *out)
+{
   double lmax = fabs(w->w[5]) > fabs(w->w[0]) ? fabs(w->w[5]) : fabs(w->w[0]);
   double rigid = 64.0 * 6.0 * DBL_EPSILON * lmax;
   out->n_rigid = 0;
@@ -215,8 +199,6 @@ iso_status iso_modal_solve_matrices(iso_modal_work *w, const double M[6][6],
     out->lambda[j] = l;
     out->freq_hz[j] = sqrt(l) / (2.0 * 3.14159265358979323846);
   }
-  /* Roots at the rounding bound that K does not account for are modes the
-   * solve cannot resolve, not rigid-body modes (see the file comment). */
   if (out->n_rigid > 0) {
     int free_dirs = stiffness_nullity(w, K);
     if (free_dirs < 0)
@@ -224,54 +206,92 @@ iso_status iso_modal_solve_matrices(iso_modal_work *w, const double M[6][6],
     if (out->n_rigid > free_dirs)
       return ISO_ERANGE;
   }
+  return ISO_OK;
+}
 
+/* Mode j's mass-normalized shape phi_j = Li^T y_j (the largest-magnitude
+ * entry positive, the first one on a tie), its participation Gamma_jk =
+ * (M phi_j)_k, effective masses and KED shares phi_jk (M phi_j)_k, and its
+ * dominant DOF.  ISO_ENONFINITE when a product passes the doubles. */
+static iso_status mode_outputs(const iso_modal_work *w, const double M[6][6], double gravity,
+                               int j, iso_modes *out)
+{
+  const double *Li = w->linv;
+  double *phi = out->shape[j];
+  const double *y = &w->c[6 * j];
+  for (int k = 0; k < 6; k++) {
+    double s = 0;
+    for (int r = k; r < 6; r++)
+      s += Li[6 * r + k] * y[r];
+    phi[k] = s;
+  }
+  int big = 0;
+  for (int k = 1; k < 6; k++)
+    if (fabs(phi[k]) > fabs(phi[big]))
+      big = k;
+  if (phi[big] < 0)
+    for (int k = 0; k < 6; k++)
+      phi[k] = -phi[k];
+  double ked_sum = 0;
+  for (int k = 0; k < 6; k++) {
+    double mp = 0;
+    for (int l = 0; l < 6; l++)
+      mp += M[k][l] * phi[l];
+    out->participation[j][k] = mp;
+    out->effective_mass[j][k] = mp * mp * gravity;
+    out->effective_mass_total[k] += mp * mp * gravity;
+    out->ked[j][k] = phi[k] * mp;
+    ked_sum += phi[k] * mp;
+  }
+  /* A shape, participation or product past the doubles shows here and in
+   * the totals (phi^T M phi is 1 up to rounding). */
+  if (!(ked_sum > 0 && ked_sum <= DBL_MAX))
+    return ISO_ENONFINITE;
+  /* phi^T M phi = 1 up to rounding; normalizing makes rows sum to 1. */
+  int dom = 0;
+  for (int k = 0; k < 6; k++) {
+    out->ked[j][k] /= ked_sum;
+    if (out->ked[j][k] > out->ked[j][dom])
+      dom = k;
+  }
+  out->dominant_dof[j] = dom;
+  return ISO_OK;
+}
+
+iso_status iso_modal_solve_matrices(iso_modal_work *w, const double M[6][6],
+                                    const double K[6][6], double gravity,
+                                    iso_modes *out)
+{
+  if (!finite36(M) || !finite36(K))
+    return ISO_ENONFINITE;
+  memcpy(out->mass, M, sizeof out->mass);
+  memcpy(out->stiffness, K, sizeof out->stiffness);
+  if (!w->have_factor || memcmp(w->mcache, M, sizeof w->mcache) != 0) {
+    w->have_factor = 0;
+    iso_status st = factor_mass(w, M);
+    if (st)
+      return st;
+  }
+  reduce_stiffness(w, K);
+  /* K / M overflows for a body too light (or too stiffly held) for double
+   * precision: there are no finite modes to find. */
+  if (!all_finite(w->c, 36))
+    return ISO_ENONFINITE;
+  lapack_int info = LAPACKE_dsyev_work(LAPACK_COL_MAJOR, 'V', 'U', 6, w->c, 6, w->w,
+                                       w->work, w->lwork);
+  if (info < 0)
+    return ISO_EBUG;
+  if (info > 0)
+    return ISO_ECONVERGE;
+  iso_status st = eigenvalues(w, K, out);
+  if (st != ISO_OK)
+    return st;
   out->gravity = gravity;
   for (int k = 0; k < 6; k++)
     out->effective_mass_total[k] = 0;
-  for (int j = 0; j < 6; j++) {
-    /* phi_j = Li^T y_j */
-    double *phi = out->shape[j];
-    const double *y = &w->c[6 * j];
-    for (int k = 0; k < 6; k++) {
-      double s = 0;
-      for (int r = k; r < 6; r++)
-        s += Li[6 * r + k] * y[r];
-      phi[k] = s;
-    }
-    /* Sign: the largest-magnitude entry positive (first one on a tie). */
-    int big = 0;
-    for (int k = 1; k < 6; k++)
-      if (fabs(phi[k]) > fabs(phi[big]))
-        big = k;
-    if (phi[big] < 0)
-      for (int k = 0; k < 6; k++)
-        phi[k] = -phi[k];
-    /* M phi gives the participation (M symmetric: Gamma_jk = (M phi_j)_k)
-     * and the kinetic energy shares phi_jk (M phi_j)_k. */
-    double ked_sum = 0;
-    for (int k = 0; k < 6; k++) {
-      double mp = 0;
-      for (int l = 0; l < 6; l++)
-        mp += M[k][l] * phi[l];
-      out->participation[j][k] = mp;
-      out->effective_mass[j][k] = mp * mp * gravity;
-      out->effective_mass_total[k] += mp * mp * gravity;
-      out->ked[j][k] = phi[k] * mp;
-      ked_sum += phi[k] * mp;
-    }
-    /* A shape, participation or product past the doubles shows here and in
-     * the totals below (phi^T M phi is 1 up to rounding). */
-    if (!(ked_sum > 0 && ked_sum <= DBL_MAX))
-      return ISO_ENONFINITE;
-    /* phi^T M phi = 1 up to rounding; normalizing makes rows sum to 1. */
-    int dom = 0;
-    for (int k = 0; k < 6; k++) {
-      out->ked[j][k] /= ked_sum;
-      if (out->ked[j][k] > out->ked[j][dom])
-        dom = k;
-    }
-    out->dominant_dof[j] = dom;
-  }
+  for (int j = 0; j < 6; j++)
+    if ((st = mode_outputs(w, M, gravity, j, out)) != ISO_OK)
+      return st;
   return all_finite(out->effective_mass_total, 6) ? ISO_OK : ISO_ENONFINITE;
 }
 
