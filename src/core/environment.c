@@ -664,12 +664,111 @@ static double force_norm(const double f[3])
 
 /* Physical values of n_out outputs under env (see the header comment for
  * their meaning per kind).  Buffers in ws grow as needed and are kept. */
+/* The peak of |y| over the samples, refined between them: the vertex of
+ * the parabola through the largest sample and its neighbours (uniform
+ * steps around it), so the peak is not cut by the sampling. */
+static double refined_peak(const double *y, const double *t, size_t n)
+{
+  size_t at;
+  double peak = series_peak(y, n, &at);
+  if (at > 0 && at + 1 < n && isfinite(peak)) {
+    double h0 = t[at] - t[at - 1], h1 = t[at + 1] - t[at];
+    double curv = y[at - 1] - 2 * y[at] + y[at + 1];
+    if (fabs(h0 - h1) <= 1e-9 * h1 && curv != 0) {
+      double dy = y[at + 1] - y[at - 1];
+      double v = y[at] - dy * dy / (8 * curv);
+      if (!isfinite(v)) /* dy^2 overflows: the same vertex, divided first */
+        v = y[at] - dy / (8 * curv) * dy;
+      if (fabs(v) > peak && fabs(v) < 2 * peak)
+        peak = fabs(v);
+    }
+  }
+  return peak;
+}
+
+/* Transient environments: the modal time histories (kept in ws while the
+ * environment and the modes stay), then each output's refined peak. */
+static iso_status transient_values(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
+                                   const damp *z, const iso_environment *env, const output *o,
+                                   size_t n_out, double *val)
+{
+  const double g_len = iso_model_g(m);
+  iso_status st;
+  if (ws->q_env != env || ws->q_stamp != ws->stamp) {
+    ws->q_env = NULL;
+    ws->in.n = 0;
+    if ((st = transient_input(m, md, env, g_len, &ws->in)))
+      return st;
+  }
+  size_t n = ws->in.n;
+  if (6 * n > ws->qcap) {
+    free(ws->q);
+    free(ws->qd);
+    ws->q = malloc(6 * n * sizeof *ws->q);
+    ws->qd = malloc(6 * n * sizeof *ws->qd);
+    ws->qcap = ws->q && ws->qd ? 6 * n : 0;
+    if (!ws->qcap)
+      return ISO_ENOMEM;
+  }
+  if (ws->q_env != env || ws->q_stamp != ws->stamp) {
+    iso__modal_transient(md, z->zeta, iso__env_input_index(env), ws->in.t, ws->in.a, n, ws->q,
+                         ws->qd);
+    ws->q_env = env;
+    ws->q_stamp = ws->stamp;
+  }
+  if (series_buffer(ws, n))
+    return ISO_ENOMEM;
+  for (size_t i = 0; i < n_out; i++) {
+    transient_series(md, z->zeta, &o[i], ws->q, ws->qd, n, ws->y);
+    double peak = refined_peak(ws->y, ws->in.t, n);
+    /* translational accelerations in G; rotations rad/s^2; displacements */
+    val[i] = o[i].kind == OUT_ACC && !o[i].rotation ? peak / g_len : peak;
+  }
+  return check_values(m, env, o, n_out, val);
+}
+
+/* Sine environments: the largest amplitude over the sweep or at the
+ * listed frequencies. */
+static iso_status sine_values(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
+                              const damp *z, const iso_environment *env, const output *o,
+                              size_t n_out, double *val)
+{
+  const double g_len = iso_model_g(m);
+  const int d = iso__env_input_index(env);
+  double A = env->input == ISO_INPUT_LOAD ? 1.0 : env->amplitude_g; /* the load is in W */
+  if (env->sweep) {
+    for (int j = 0; j < 6; j++)
+      if (z->grid[j] <= 0 && md->freq_hz[j] >= env->f_hz[0] && md->freq_hz[j] <= env->f_hz[1])
+        return iso__model_error(m, ISO_EINVAL,
+                                "mode %d (%.6g Hz) is undamped and inside the sweep "
+                                "(%g to %g Hz): its response is infinite",
+                                j + 1, md->freq_hz[j], env->f_hz[0], env->f_hz[1]);
+    if (!ws->grid && !(ws->grid = malloc(SINE_GRID_CAP * sizeof *ws->grid)))
+      return ISO_ENOMEM;
+    size_t ng = sine_grid(md, z->grid, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
+    for (size_t i = 0; i < n_out; i++)
+      val[i] = A * sweep_peak(md, z, d, &o[i], ws->grid, ng) *
+               iso__env_output_scale(&o[i], env, g_len);
+  } else {
+    for (size_t i = 0; i < n_out; i++) {
+      double top = 0;
+      for (size_t k = 0; k < env->n; k++) {
+        double v = amplitude_at(md, z, d, &o[i], env->f_hz[k]);
+        top = v > top || isnan(v) ? v : top;
+        if (isnan(top))
+          break;
+      }
+      val[i] = A * top * iso__env_output_scale(&o[i], env, g_len);
+    }
+  }
+  return check_values(m, env, o, n_out, val);
+}
+
 static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
                              const damp *z, const iso_environment *env, const output *o,
                              size_t n_out, double *val)
 {
   const double g_len = iso_model_g(m);
-  const int d = iso__env_input_index(env);
   iso_status st;
   switch (env->kind) {
   case ISO_ENV_PSD:
@@ -679,84 +778,10 @@ static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes
       val[i] = sqrt(val[i]) * iso__env_output_scale(&o[i], env, g_len);
     return check_values(m, env, o, n_out, val);
   case ISO_ENV_HALF_SINE:
-  case ISO_ENV_TIME_HISTORY: {
-    if (ws->q_env != env || ws->q_stamp != ws->stamp) {
-      ws->q_env = NULL;
-      ws->in.n = 0;
-      if ((st = transient_input(m, md, env, g_len, &ws->in)))
-        return st;
-    }
-    size_t n = ws->in.n;
-    if (6 * n > ws->qcap) {
-      free(ws->q);
-      free(ws->qd);
-      ws->q = malloc(6 * n * sizeof *ws->q);
-      ws->qd = malloc(6 * n * sizeof *ws->qd);
-      ws->qcap = ws->q && ws->qd ? 6 * n : 0;
-      if (!ws->qcap)
-        return ISO_ENOMEM;
-    }
-    if (ws->q_env != env || ws->q_stamp != ws->stamp) {
-      iso__modal_transient(md, z->zeta, d, ws->in.t, ws->in.a, n, ws->q, ws->qd);
-      ws->q_env = env;
-      ws->q_stamp = ws->stamp;
-    }
-    if (series_buffer(ws, n))
-      return ISO_ENOMEM;
-    for (size_t i = 0; i < n_out; i++) {
-      transient_series(md, z->zeta, &o[i], ws->q, ws->qd, n, ws->y);
-      const double *y = ws->y;
-      size_t at;
-      double peak = series_peak(y, n, &at);
-      /* Between samples: the vertex of the parabola through the largest
-       * sample and its neighbours (uniform steps around it), so the peak
-       * is not cut by the sampling. */
-      if (at > 0 && at + 1 < n && isfinite(peak)) {
-        double h0 = ws->in.t[at] - ws->in.t[at - 1], h1 = ws->in.t[at + 1] - ws->in.t[at];
-        double curv = y[at - 1] - 2 * y[at] + y[at + 1];
-        if (fabs(h0 - h1) <= 1e-9 * h1 && curv != 0) {
-          double dy = y[at + 1] - y[at - 1];
-          double v = y[at] - dy * dy / (8 * curv);
-          if (!isfinite(v)) /* dy^2 overflows: the same vertex, divided first */
-            v = y[at] - dy / (8 * curv) * dy;
-          if (fabs(v) > peak && fabs(v) < 2 * peak)
-            peak = fabs(v);
-        }
-      }
-      /* translational accelerations in G; rotations rad/s^2; displacements */
-      val[i] = o[i].kind == OUT_ACC && !o[i].rotation ? peak / g_len : peak;
-    }
-    return check_values(m, env, o, n_out, val);
-  }
-  case ISO_ENV_SINE: {
-    double A = env->input == ISO_INPUT_LOAD ? 1.0 : env->amplitude_g; /* the load is in W */
-    if (env->sweep) {
-      for (int j = 0; j < 6; j++)
-        if (z->grid[j] <= 0 && md->freq_hz[j] >= env->f_hz[0] && md->freq_hz[j] <= env->f_hz[1])
-          return iso__model_error(m, ISO_EINVAL,
-                                  "mode %d (%.6g Hz) is undamped and inside the sweep "
-                                  "(%g to %g Hz): its response is infinite",
-                                  j + 1, md->freq_hz[j], env->f_hz[0], env->f_hz[1]);
-      if (!ws->grid && !(ws->grid = malloc(SINE_GRID_CAP * sizeof *ws->grid)))
-        return ISO_ENOMEM;
-      size_t ng = sine_grid(md, z->grid, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
-      for (size_t i = 0; i < n_out; i++)
-        val[i] = A * sweep_peak(md, z, d, &o[i], ws->grid, ng) *
-                 iso__env_output_scale(&o[i], env, g_len);
-    } else {
-      for (size_t i = 0; i < n_out; i++) {
-        double top = 0;
-        for (size_t k = 0; k < env->n; k++) {
-          double v = amplitude_at(md, z, d, &o[i], env->f_hz[k]);
-          top = v > top || isnan(v) ? v : top;
-          if (isnan(top))
-            break;
-        }
-        val[i] = A * top * iso__env_output_scale(&o[i], env, g_len);
-      }
-    }
-    return check_values(m, env, o, n_out, val);
-  }
+  case ISO_ENV_TIME_HISTORY:
+    return transient_values(ws, m, md, z, env, o, n_out, val);
+  case ISO_ENV_SINE:
+    return sine_values(ws, m, md, z, env, o, n_out, val);
   case ISO_ENV_STATIC: {
     double u[6] = {0, 0, 0, 0, 0, 0};
     if ((st = static_deflection(m, md, env, g_len, u)))
