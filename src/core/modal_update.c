@@ -464,10 +464,11 @@ static int jacobi(double C[6][6], double P[6][6], int max_sweeps, double max_cou
  * shapes P[] (rows) in Jacobi's order: sorted ascending, then modal.c's
  * derived outputs.  Returns the residual of the solution; a root at the
  * rigid-body bound gives INFINITY with *rigid set. */
-static double fill_modes(const double M[6][6], const double K[6][6], double gravity,
-                         const double d[6], const double P[6][6], iso_modes *out, int *rigid)
+/* The order of d[6] ascending, into idx; 1 when the lowest is a rigid
+ * root (at the rounding bound of the largest), which the near solve does
+ * not take. */
+static int sort_roots(const double d[6], int idx[6])
 {
-  int idx[6];
   for (int j = 0; j < 6; j++) {
     int i = j;
     while (i > 0 && d[idx[i - 1]] > d[j]) {
@@ -477,29 +478,19 @@ static double fill_modes(const double M[6][6], const double K[6][6], double grav
     idx[i] = j;
   }
   double lmax = fabs(d[idx[5]]) > fabs(d[idx[0]]) ? fabs(d[idx[5]]) : fabs(d[idx[0]]);
-  *rigid = 0;
-  if (d[idx[0]] <= 64.0 * 6.0 * DBL_EPSILON * lmax) {
-    *rigid = 1;
-    return INFINITY;
-  }
-  /* M and K are read once, into transposes (for the vectorized products
-   * below); after that only locals are read, so the stores through out
-   * cannot alias an input. */
-  double MT[6][6], KT[6][6], kmax = 0, mmax = 0;
-  for (int k = 0; k < 6; k++)
-    for (int i = 0; i < 6; i++) {
-      double m = M[k][i], kk = K[k][i];
-      MT[i][k] = m;
-      KT[i][k] = kk;
-      mmax = fabs(m) > mmax ? fabs(m) : mmax;
-      kmax = fabs(kk) > kmax ? fabs(kk) : kmax;
-    }
-  double big[6], kp[6][6], res = 0;
+  return d[idx[0]] <= 64.0 * 6.0 * DBL_EPSILON * lmax;
+}
+
+/* The eigenvalues in order and each shape with modal.c's sign convention
+ * (the largest-magnitude entry positive, the first one on a tie); big[j]
+ * that entry's magnitude. */
+static void ordered_shapes(const double d[6], const double P[6][6], const int idx[6],
+                           iso_modes *out, double big[6])
+{
   for (int j = 0; j < 6; j++) {
     double l = d[idx[j]];
     out->lambda[j] = l;
     out->freq_hz[j] = sqrt(l) / TWO_PI;
-    /* Sign: the largest-magnitude entry positive (first one on a tie). */
     double phi[6], top = -1;
     int b = 0;
     for (int k = 0; k < 6; k++) {
@@ -513,6 +504,62 @@ static double fill_modes(const double M[6][6], const double K[6][6], double grav
       out->shape[j][k] = sg * phi[k];
     big[j] = top;
   }
+}
+
+/* Mode j's effective masses, KED shares (normalized) and dominant DOF
+ * from its M phi_j (participation) and K phi_j (kp); returns the scaled
+ * residual |K phi - lambda M phi| / ((kmax + lambda mmax) |phi|max). */
+static double mode_shares(iso_modes *out, int j, const double kp[6], double gravity,
+                          double kmax, double mmax, double big)
+{
+  double (*ph)[6] = out->shape, (*mp)[6] = out->participation;
+  double l = out->lambda[j], ked[6], ked_sum = 0, r = 0;
+  for (int k = 0; k < 6; k++) {
+    double m = mp[j][k];
+    out->effective_mass[j][k] = m * m * gravity;
+    out->effective_mass_total[k] += m * m * gravity;
+    ked[k] = ph[j][k] * m;
+    ked_sum += ph[j][k] * m;
+    double e = fabs(kp[k] - l * m);
+    r = e > r ? e : r;
+  }
+  /* phi^T M phi = 1 up to rounding; a zero (a basis that is not one)
+   * gives NaN shares, which the finite check turns into the fallback */
+  double inv = ked_sum != 0 ? 1.0 / ked_sum : NAN, top = -INFINITY;
+  int dom = 0;
+  for (int k = 0; k < 6; k++) {
+    double x = ked[k] * inv;
+    out->ked[j][k] = x;
+    int more = x > top; /* the first of equal shares wins, as in modal.c */
+    dom = more ? k : dom;
+    top = more ? x : top;
+  }
+  out->dominant_dof[j] = dom;
+  double scale = (kmax + l * mmax) * big;
+  return scale > 0 ? r / scale : INFINITY;
+}
+
+static double fill_modes(const double M[6][6], const double K[6][6], double gravity,
+                         const double d[6], const double P[6][6], iso_modes *out, int *rigid)
+{
+  int idx[6];
+  *rigid = sort_roots(d, idx);
+  if (*rigid)
+    return INFINITY;
+  /* M and K are read once, into transposes (for the vectorized products
+   * below); after that only locals are read, so the stores through out
+   * cannot alias an input. */
+  double MT[6][6], KT[6][6], kmax = 0, mmax = 0;
+  for (int k = 0; k < 6; k++)
+    for (int i = 0; i < 6; i++) {
+      double m = M[k][i], kk = K[k][i];
+      MT[i][k] = m;
+      KT[i][k] = kk;
+      mmax = fabs(m) > mmax ? fabs(m) : mmax;
+      kmax = fabs(kk) > kmax ? fabs(kk) : kmax;
+    }
+  double big[6], kp[6][6], res = 0;
+  ordered_shapes(d, P, idx, out, big);
   /* (M phi_j)_k = sum_i M_ki phi_ji, summed over i in order as modal.c
    * does, with the loop over k innermost (on the transposes) so that it
    * runs on vectors; the same for K phi_j, which the residual needs. */
@@ -533,32 +580,7 @@ static double fill_modes(const double M[6][6], const double K[6][6], double grav
   out->n_rigid = 0;
   out->gravity = gravity;
   for (int j = 0; j < 6; j++) {
-    /* Participation Gamma_jk = (M phi_j)_k, effective mass Gamma^2 g, ked
-     * phi_jk (M phi_j)_k normalized, and the residual K phi - lambda M phi. */
-    double l = out->lambda[j], ked[6], ked_sum = 0, r = 0;
-    for (int k = 0; k < 6; k++) {
-      double m = mp[j][k];
-      out->effective_mass[j][k] = m * m * gravity;
-      out->effective_mass_total[k] += m * m * gravity;
-      ked[k] = ph[j][k] * m;
-      ked_sum += ph[j][k] * m;
-      double e = fabs(kp[j][k] - l * m);
-      r = e > r ? e : r;
-    }
-    /* phi^T M phi = 1 up to rounding; a zero (a basis that is not one)
-     * gives NaN shares, which the finite check turns into the fallback */
-    double inv = ked_sum != 0 ? 1.0 / ked_sum : NAN, top = -INFINITY;
-    int dom = 0;
-    for (int k = 0; k < 6; k++) {
-      double x = ked[k] * inv;
-      out->ked[j][k] = x;
-      int more = x > top; /* the first of equal shares wins, as in modal.c */
-      dom = more ? k : dom;
-      top = more ? x : top;
-    }
-    out->dominant_dof[j] = dom;
-    double scale = (kmax + l * mmax) * big[j];
-    r = scale > 0 ? r / scale : INFINITY;
+    double r = mode_shares(out, j, kp[j], gravity, kmax, mmax, big[j]);
     if (!(r <= res))
       res = r; /* NaN-safe: a NaN residual is kept */
   }
