@@ -130,21 +130,13 @@ static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p
   return -1;
 }
 
-int cmd_optimize(int argc, char **argv)
+/* What optimize needs of the problem: a design with one objective.
+ * CLI_OK, or CLI_BAD_INPUT with the positioned message printed. */
+static int check_design(const opt_args *a, const iso_design *d)
 {
-  opt_args a;
-  int rc = parse_args(argc, argv, &a);
-  if (rc)
-    return rc;
-  iso_problem *p = NULL;
-  int load_rc = cli_load(a.path, &p);
-  if (load_rc != CLI_OK)
-    return load_rc;
-  const iso_design *d = iso_problem_design(p);
   if (!d) {
     fprintf(stderr, "%s:1:1: error: optimize needs a 'design' section (variables and goals)\n",
-            a.path);
-    iso_problem_free(p);
+            a->path);
     return CLI_BAD_INPUT;
   }
   if (iso_design_objective_count(d) == 2) {
@@ -152,32 +144,100 @@ int cmd_optimize(int argc, char **argv)
     fprintf(stderr, "%s:%d:%d: error: design.objective lists two objectives and optimize "
                     "searches one: use isolayout pareto %s --points N for their trade-off, "
                     "or keep one objective (a mapping)\n",
-            a.path, o0->measure.line, o0->measure.col, a.path);
-    iso_problem_free(p);
+            a->path, o0->measure.line, o0->measure.col, a->path);
     return CLI_BAD_INPUT;
   }
-  iso_optimize_options o = {*iso_design_settings(d), &cli_stop_flag, NULL, NULL, 0.25, 0};
-  if (a.algorithm) {
-    if (strlen(a.algorithm) >= sizeof o.settings.algorithm ||
-        (strcmp(a.algorithm, "auto") && iso_optimize_algorithm_known(a.algorithm) == 0)) {
-      iso_problem_free(p);
-      return cli_usage_error("optimize", "unknown algorithm '%s'", a.algorithm);
-    }
-    strcpy(o.settings.algorithm, a.algorithm);
+  return CLI_OK;
+}
+
+/* The design's settings with the command line's on top.  CLI_OK, or the
+ * usage error printed. */
+static int search_settings(const opt_args *a, const iso_design *d, iso_optimize_options *o)
+{
+  *o = (iso_optimize_options){*iso_design_settings(d), &cli_stop_flag, NULL, NULL, 0.25, 0};
+  if (a->algorithm) {
+    if (strlen(a->algorithm) >= sizeof o->settings.algorithm ||
+        (strcmp(a->algorithm, "auto") && iso_optimize_algorithm_known(a->algorithm) == 0))
+      return cli_usage_error("optimize", "unknown algorithm '%s'", a->algorithm);
+    strcpy(o->settings.algorithm, a->algorithm);
   }
-  if (iso_design_objective(d)->kind != ISO_OBJ_NONE && o.settings.algorithm[1] == 'D') {
-    iso_problem_free(p);
+  if (iso_design_objective(d)->kind != ISO_OBJ_NONE && o->settings.algorithm[1] == 'D')
     return cli_usage_error("optimize", "the design's objective has no gradient for %s: use "
                                        "auto or a derivative-free algorithm (LN_COBYLA, "
                                        "GN_ISRES, ...)",
-                           o.settings.algorithm);
+                           o->settings.algorithm);
+  if (a->has_max_evals)
+    o->settings.max_evaluations = a->max_evals;
+  if (a->has_seed)
+    o->settings.seed = a->seed;
+  if (a->has_max_seconds)
+    o->settings.max_seconds = a->max_seconds;
+  return CLI_OK;
+}
+
+/* The answer's yield on an independent sample (docs/optimizer.md), with
+ * parts at the chosen ones. */
+static iso_status verify_yield(const iso_problem *p, const iso_design *d,
+                               const iso_optimize_result *r, iso_robust_result *ver)
+{
+  iso_model *chosen = r->choice ? iso_model_clone(iso_problem_model(p)) : NULL;
+  iso_status st = r->choice && (!chosen || iso_design_apply_parts(d, r->choice, chosen))
+                      ? ISO_ENOMEM
+                      : iso_robust_verify(chosen ? chosen : iso_problem_model(p), d,
+                                          iso_design_robust(d), r->x, ver);
+  iso_model_free(chosen);
+  return st;
+}
+
+/* The result on stdout: summary.json's object with --json, else a few
+ * lines. */
+static void print_result(const opt_args *a, const char *dir, const iso_design *d,
+                         const iso_optimize_result *r, const iso_robust_result *ver)
+{
+  if (a->json) {
+    char best_path[ISO_OUTDIR_PATH_MAX + 24];
+    snprintf(best_path, sizeof best_path, "%s/best.yaml", dir);
+    iso_optimize_summary_json(stdout, d, r, best_path, ver);
+    return;
   }
-  if (a.has_max_evals)
-    o.settings.max_evaluations = a.max_evals;
-  if (a.has_seed)
-    o.settings.seed = a.seed;
-  if (a.has_max_seconds)
-    o.settings.max_seconds = a.max_seconds;
+  printf("%s: %s\n", a->path, r->message);
+  printf("objective %.6g; goals met %zu of %zu%s\n", r->objective, r->best.n_satisfied,
+         r->best.n_goals, r->interrupted ? " (interrupted: best so far written)" : "");
+  printf("frequencies (Hz):");
+  for (int j = 0; j < 6; j++)
+    printf(" %.3f", r->best.modes.freq_hz[j]);
+  printf("\nvariables:");
+  for (size_t i = 0; i < r->n; i++)
+    printf(" %s=%.6g", iso_design_variable(d, i)->name, r->x[i]);
+  for (size_t k = 0; k < r->n_discrete; k++) {
+    const iso_discrete *v = iso_design_discrete(d, k);
+    printf(" %s=%s", v->name, iso_design_part(d, v->parts[r->choice[k]])->name);
+  }
+  if (ver)
+    printf("\nyield %.2f %% of %zu independent draws (95 %% interval %.2f %% - %.2f %%); "
+           "%.2f %% of the search's %zu samples",
+           100 * ver->yield, ver->samples, 100 * ver->lo, 100 * ver->hi, 100 * r->robust.yield,
+           r->robust.samples);
+  printf("\nwrote %s/best.yaml, report.md, report.html, history.csv, summary.json and "
+         "pictures\n",
+         dir);
+}
+
+int cmd_optimize(int argc, char **argv)
+{
+  opt_args a;
+  int rc = parse_args(argc, argv, &a);
+  if (rc)
+    return rc;
+  iso_problem *p = NULL;
+  if ((rc = cli_load(a.path, &p)) != CLI_OK)
+    return rc;
+  const iso_design *d = iso_problem_design(p);
+  iso_optimize_options o;
+  if ((rc = check_design(&a, d)) != CLI_OK || (rc = search_settings(&a, d, &o)) != CLI_OK) {
+    iso_problem_free(p);
+    return rc;
+  }
   /* The output directory is taken before the search: a path that cannot
    * hold the results, or a directory in use or holding other files, is
    * refused now, not after an hour of search. */
@@ -212,16 +272,9 @@ int cmd_optimize(int argc, char **argv)
     iso_problem_free(p);
     return st == ISO_EINVAL ? CLI_BAD_INPUT : CLI_FAILED;
   }
-  /* The answer's yield on an independent sample (docs/optimizer.md). */
   iso_robust_result ver, *verp = NULL;
   if (iso_design_robust(d)->enabled) {
-    /* with parts, at the chosen ones */
-    iso_model *chosen = r.choice ? iso_model_clone(iso_problem_model(p)) : NULL;
-    st = r.choice && (!chosen || iso_design_apply_parts(d, r.choice, chosen)) ? ISO_ENOMEM
-         : iso_robust_verify(chosen ? chosen : iso_problem_model(p), d, iso_design_robust(d),
-                             r.x, &ver);
-    iso_model_free(chosen);
-    if (st) {
+    if ((st = verify_yield(p, d, &r, &ver)) != ISO_OK) {
       cli_release_stop(&saved);
       fprintf(stderr, "isolayout optimize: error: the yield check: %s\n", iso_strerror(st));
       iso_outdir_close(od, 0, NULL, 0);
@@ -236,39 +289,12 @@ int cmd_optimize(int argc, char **argv)
   cli_release_stop(&saved);
   if (!wrote || closed != CLI_OK) {
     rc = CLI_FAILED;
-    goto done;
-  }
-  if (a.json) {
-    char best_path[sizeof dir + 16];
-    snprintf(best_path, sizeof best_path, "%s/best.yaml", dir);
-    iso_optimize_summary_json(stdout, d, &r, best_path, verp);
   } else {
-    printf("%s: %s\n", a.path, r.message);
-    printf("objective %.6g; goals met %zu of %zu%s\n", r.objective, r.best.n_satisfied,
-           r.best.n_goals, r.interrupted ? " (interrupted: best so far written)" : "");
-    printf("frequencies (Hz):");
-    for (int j = 0; j < 6; j++)
-      printf(" %.3f", r.best.modes.freq_hz[j]);
-    printf("\nvariables:");
-    for (size_t i = 0; i < r.n; i++)
-      printf(" %s=%.6g", iso_design_variable(d, i)->name, r.x[i]);
-    for (size_t k = 0; k < r.n_discrete; k++) {
-      const iso_discrete *v = iso_design_discrete(d, k);
-      printf(" %s=%s", v->name, iso_design_part(d, v->parts[r.choice[k]])->name);
-    }
-    if (verp)
-      printf("\nyield %.2f %% of %zu independent draws (95 %% interval %.2f %% - %.2f %%); "
-             "%.2f %% of the search's %zu samples",
-             100 * ver.yield, ver.samples, 100 * ver.lo, 100 * ver.hi, 100 * r.robust.yield,
-             r.robust.samples);
-    printf("\nwrote %s/best.yaml, report.md, report.html, history.csv, summary.json and "
-           "pictures\n",
-           dir);
+    print_result(&a, dir, d, &r, verp);
+    rc = r.outcome == ISO_OPT_SATISFIED     ? CLI_OK
+         : r.outcome == ISO_OPT_UNSATISFIED ? CLI_UNMET
+                                            : CLI_FAILED;
   }
-  rc = r.outcome == ISO_OPT_SATISFIED ? CLI_OK
-       : r.outcome == ISO_OPT_UNSATISFIED ? CLI_UNMET
-                                          : CLI_FAILED;
-done:
   iso_optimize_result_free(&r);
   iso_problem_free(p);
   return rc;
