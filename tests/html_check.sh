@@ -13,6 +13,8 @@
 #     colours; the same paused instant twice gives the same pixels, two
 #     instants of the animation different ones;
 #   - selecting modes 1-6 shows the frequencies `isolayout modes` prints;
+#   - the transmitted-force plot draws |F|, Fx, Fy, Fz, its first point the
+#     weight m g (the low-frequency limit per G of base input), within 1 %;
 #   - optimize: the Goals, Variables and Modes tables in the DOM hold the
 #     numbers of summary.json;
 #   - hostile: an isolator named </script><script>alert(1) is shown as
@@ -128,6 +130,15 @@ model="$tmp/out/best.yaml"
 grep '^mode ' "$tmp/result" >"$tmp/got"
 [ "$(wc -l <"$tmp/want")" -eq 6 ] || fail "isolayout modes printed no frequencies"
 cmp -s "$tmp/want" "$tmp/got" || { diff "$tmp/want" "$tmp/got"; fail "the page's frequencies differ"; }
+
+# 3f. the transmitted force per G: drawn (4 curves) and its first point the weight m g, within 1 %
+if grep -q '^force_plot ' "$tmp/result"; then
+  awk '$1 == "force_plot" { d = $3 - $4; if (d < 0) d = -d
+    if ($2 != 4 || !($4 > 0) || d > 0.01 * $4) { print; exit 1 } }' "$tmp/result" ||
+    fail "the force plot: 4 curves, its first point the weight m g"
+elif [ "$kind" != sweep ] && [ "$kind" != pareto ] && ! grep -q 'No damping section' "$tmp/dom"; then
+  fail "no transmitted-force plot"
+fi
 
 # 4. the tables against summary.json (optimize)
 if [ "$kind" = optimize ]; then

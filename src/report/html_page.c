@@ -304,7 +304,8 @@ static void data_modes(FILE *f, const iso_modes *md, const int assign[6])
 /* |T| of the six CG DOFs for base input along x, y, z, log-spaced over a
  * decade below the lowest mode to a decade above the highest (the range
  * of transmissibility_*.svg), and the band goals to shade. */
-static void data_curves(FILE *f, const iso_modes *md, const double zeta[6], const iso_design *d)
+static void data_curves(FILE *f, const iso_model *m, const iso_modes *md, const double zeta[6],
+                        const iso_design *d)
 {
   double fmin = 1e300, fmax = 0;
   for (int j = 0; j < 6; j++)
@@ -337,7 +338,37 @@ static void data_curves(FILE *f, const iso_modes *md, const double zeta[6], cons
     }
     fputs("]", f);
   }
-  fputs("}, \"bands\": [", f);
+  /* The total force into the structure per G of base input along x, y, z
+   * (iso_base_frf): |F| and |Fx|, |Fy|, |Fz| at the same frequencies, and
+   * the weight m g it tends to at low frequency. */
+  double M[6][6], grav = iso_model_g(m);
+  iso_model_mass_matrix(m, M);
+  fprintf(f, ", \"force\": {\"unit\": \"%s/G\", \"weight\": ", iso_units_force(iso_model_units(m)));
+  iso__json_number(f, M[0][0] * grav);
+  for (int in = 0; in < 3; in++) {
+    double v[4][CURVE_POINTS];
+    for (int i = 0; i < CURVE_POINTS; i++) {
+      double hz = pow(10, lo + (hi - lo) * i / (CURVE_POINTS - 1)), xr[6], xi[6], tr[6], ti[6];
+      int ok = iso_base_frf(m, md, zeta, in, hz, xr, xi, tr, ti) == ISO_OK;
+      for (int c = 0; c < 3; c++)
+        v[1 + c][i] = ok ? grav * hypot(tr[c], ti[c]) : NAN;
+      v[0][i] = ok ? grav * sqrt(tr[0] * tr[0] + ti[0] * ti[0] + tr[1] * tr[1] + ti[1] * ti[1] +
+                              tr[2] * tr[2] + ti[2] * ti[2])
+                   : NAN;
+    }
+    fprintf(f, ", \"%s\": [", iso_dof_name(in));
+    for (int c = 0; c < 4; c++) {
+      fputs(c ? ", [" : "[", f);
+      for (int i = 0; i < CURVE_POINTS; i++)
+        if (isfinite(v[c][i]))
+          fprintf(f, "%s%.5g", i ? "," : "", v[c][i]);
+        else
+          fprintf(f, "%snull", i ? "," : "");
+      fputs("]", f);
+    }
+    fputs("]", f);
+  }
+  fputs("}}, \"bands\": [", f);
   size_t ng = d ? iso_design_goal_count(d) : 0;
   int first = 1;
   for (size_t g = 0; g < ng; g++) {
@@ -492,7 +523,7 @@ static void page_data(FILE *f, const iso__html_page *pg)
     data_modes(f, pg->modes, assign);
     double zeta[6];
     if (iso_model_get_damping(m, zeta) == ISO_OK)
-      data_curves(f, pg->modes, zeta, pg->design);
+      data_curves(f, m, pg->modes, zeta, pg->design);
   }
   fputs(", \"environments\": [", f);
   for (size_t e = 0; e < pg->n_env; e++) {
@@ -529,7 +560,8 @@ static const char page_view[] =
     "<section id=\"curves\" class=\"js\"><h2>Transmissibility</h2>\n"
     "<div class=\"row\">Base input along: <button data-input=\"x\">x</button>"
     "<button data-input=\"y\">y</button><button data-input=\"z\">z</button></div>\n"
-    "<div id=\"plot\"></div></section>\n"
+    "<div id=\"plot\"></div>\n"
+    "<h3>Transmitted force</h3><div id=\"force-plot\" class=\"plot\"></div></section>\n"
     "<section id=\"environments\" class=\"js\" hidden><h2>Environments</h2>"
     "<div id=\"env-plots\"></div></section>\n"
     "<section id=\"sweep\" class=\"js\" hidden><h2>Cases</h2>"

@@ -13,7 +13,8 @@
  *     frequency), the springs stretching with it; frequency, assigned DOF
  *     and KED shares beside it;
  *   - |T| of the six CG DOFs for base input along x, y, z, the band goals
- *     shaded, the modes marked, the values under the pointer;
+ *     shaded, the modes marked, the values under the pointer; under it the
+ *     transmitted force per G (|F| and its components), the same way;
  *   - each environment's curves (response), a sweep's frequency histograms
  *     and frequencies against each parameter (sweep, tolerance).
  * The location hash sets the state: #mode=2&t=0.1&paused&amp=0.5&view=top
@@ -341,7 +342,15 @@
       marks: modes.map(function (m, j) { return { x: m.frequency_hz, label: String(j + 1) }; }),
       xlabel: 'frequency (Hz); |T| of the CG DOFs, base input along ' + state.input
     });
+    var fc = cv.force, fh = el('force-plot');
+    if (!fc) { fh.textContent = ''; return; }
+    plot(fh, cv.f, fc[state.input].map(function (y, k) { return { y: y, name: FORCE[k], color: k ? COLORS[k - 1] : '#000' }; }), {
+      logx: true, logy: true, bands: data.bands,
+      marks: modes.map(function (m, j) { return { x: m.frequency_hz, label: String(j + 1) }; }),
+      xlabel: 'frequency (Hz); transmitted force (' + fc.unit + ') into the structure per G of base input along ' + state.input
+    });
   }
+  var FORCE = ['|F|', 'Fx', 'Fy', 'Fz'];
   /* each environment's curves (response): the input and the CG DOFs */
   function drawEnvironments() {
     var envs = data.environments || [], host = el('env-plots');
@@ -461,6 +470,10 @@
         out.push('row ' + sec.replace(/\s+/g, '_') + ' ' + cells.join(' '));
       });
     });
+    if (data.curves && data.curves.force) {
+      var fz = data.curves.force[state.input][0][0];
+      out.push('force_plot ' + el('force-plot').querySelectorAll('path').length + ' ' + fz + ' ' + data.curves.force.weight);
+    }
     if (data.pareto) out.push('tradeoff ' + data.pareto.points.length + ' ' + (el('tradeoff').hidden ? 'hidden' : 'shown') + ' ' + el('tradeoff-plot').querySelectorAll('path').length);
     errors.forEach(function (e) { out.push('error ' + e); });
     out.push('done');
