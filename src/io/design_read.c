@@ -413,7 +413,28 @@ int iso__design_bind(iso_pctx *c, iso_design *d, const iso_env_set *envs, const 
   return 0;
 }
 
-static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
+/* The keys each goal kind takes, indexed by iso_goal_kind. */
+static const char *const goal_band_keys[] = {"modes", "dof", "min_hz", "max_hz", "weight", "hard", NULL};
+static const char *const goal_target_keys[] = {"mode", "hz", "tolerance", "weight", "hard", NULL};
+static const char *const goal_dec_keys[] = {"min_fraction", "dofs", "frame", "weight", "hard", NULL};
+static const char *const goal_sep_keys[] = {"min_ratio", "weight", "hard", NULL};
+static const char *const goal_tra_keys[] = {"min_fraction", "weight", "hard", NULL};
+static const char *const goal_grms_keys[] = {"environment", "dof", "at", "axis", "max", "weight", "hard", NULL};
+static const char *const goal_peak_keys[] = {"environment", "dof", "at", "axis", "max_g", "weight", "hard", NULL};
+static const char *const goal_frac_keys[] = {"environment", "max_fraction", "weight", "hard", NULL};
+static const char *const goal_defl_keys[] = {"environment", "dof", "max", "weight", "hard", NULL};
+static const char *const goal_tr_keys[] = {"input", "dof", "at", "axis", "at_hz", "max", "weight", "hard", NULL};
+static const char *const goal_mount_keys[] = {"environment", "isolator", "axis", "max", "weight",
+                                              "hard", NULL};
+static const char *const goal_total_keys[] = {"environment", "max", "weight", "hard", NULL};
+static const char *const *const goal_keysets[] = {
+    goal_band_keys, goal_target_keys, goal_dec_keys,  goal_sep_keys,   goal_tra_keys,
+    goal_grms_keys, goal_peak_keys,   goal_frac_keys, goal_frac_keys,  goal_defl_keys,
+    goal_tr_keys,   goal_mount_keys,  goal_total_keys};
+
+/* A goal is a mapping of exactly one known kind; sets the kind, position and
+ * defaults of *g and returns the kind's key in *key and its parameters in *p. */
+static int goal_kind(iso_pctx *c, const ynode *n, iso_goal *g, const ynode **key, const ynode **p)
 {
   static const char *const kinds[] = {"band",          "target",           "decoupling",
                                       "separation",    "tra",              "grms",
@@ -428,103 +449,123 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
                             "decoupling, separation, tra, grms, peak_acceleration, sway, "
                             "isolator_load, static_deflection, transmissibility, mount_force, "
                             "transmitted_force)");
-  const ynode *key = n->item[0], *p = n->item[1], *e;
+  *key = n->item[0];
+  *p = n->item[1];
   memset(g, 0, sizeof *g);
   g->weight = 1;
   g->dof = -1;
-  g->line = key->line;
-  g->col = key->col;
+  g->line = (*key)->line;
+  g->col = (*key)->col;
   g->axis = -1;
   for (int k = 0; k < ISO_GOAL_KIND_COUNT; k++)
-    if (strcmp(key->text, iso_goal_kind_name((iso_goal_kind)k)) == 0)
+    if (strcmp((*key)->text, iso_goal_kind_name((iso_goal_kind)k)) == 0)
       g->kind = (iso_goal_kind)k;
-  static const char *const band_keys[] = {"modes", "dof", "min_hz", "max_hz", "weight", "hard", NULL};
-  static const char *const target_keys[] = {"mode", "hz", "tolerance", "weight", "hard", NULL};
-  static const char *const dec_keys[] = {"min_fraction", "dofs", "frame", "weight", "hard", NULL};
-  static const char *const sep_keys[] = {"min_ratio", "weight", "hard", NULL};
-  static const char *const tra_keys[] = {"min_fraction", "weight", "hard", NULL};
-  static const char *const grms_keys[] = {"environment", "dof", "at", "axis", "max", "weight", "hard", NULL};
-  static const char *const peak_keys[] = {"environment", "dof", "at", "axis", "max_g", "weight", "hard", NULL};
-  static const char *const frac_keys[] = {"environment", "max_fraction", "weight", "hard", NULL};
-  static const char *const defl_keys[] = {"environment", "dof", "max", "weight", "hard", NULL};
-  static const char *const tr_keys[] = {"input", "dof", "at", "axis", "at_hz", "max", "weight", "hard", NULL};
-  static const char *const mount_keys[] = {"environment", "isolator", "axis", "max", "weight",
-                                           "hard", NULL};
-  static const char *const total_keys[] = {"environment", "max", "weight", "hard", NULL};
-  static const char *const *const keysets[] = {band_keys, target_keys, dec_keys,  sep_keys,
-                                               tra_keys,  grms_keys,   peak_keys, frac_keys,
-                                               frac_keys, defl_keys,   tr_keys,   mount_keys,
-                                               total_keys};
+  return 0;
+}
+
+/* band: one of modes or dof, and the band [min_hz, max_hz]. */
+static int read_band_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g)
+{
+  const ynode *modes = iso__pget(p, "modes"), *dof = iso__pget(p, "dof"), *e;
+  if (!!modes == !!dof)
+    return iso__pfail(c, p, "a band goal takes exactly one of modes or dof");
+  if (modes && read_modes(c, modes, &g->modes))
+    return -1;
+  if (dof && read_dof(c, dof, &g->dof))
+    return -1;
+  if (!(e = iso__prequire(c, p, what, "min_hz")) || iso__pnumber(c, e, "min_hz", &g->min_hz))
+    return -1;
+  if (g->min_hz < 0)
+    return iso__pfail(c, e, "min_hz must be >= 0, got %g", g->min_hz);
+  if (!(e = iso__prequire(c, p, what, "max_hz")) || positive(c, e, "max_hz", &g->max_hz))
+    return -1;
+  if (!(g->max_hz > g->min_hz))
+    return iso__pfail(c, e, "max_hz %g must be above min_hz %g", g->max_hz, g->min_hz);
+  return 0;
+}
+
+/* target: mode 1..6 at hz, within a relative tolerance (default 0.01). */
+static int read_target_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g)
+{
+  const ynode *e;
+  double mode;
+  if (!(e = iso__prequire(c, p, what, "mode")) || iso__pnumber(c, e, "mode", &mode))
+    return -1;
+  if (mode != floor(mode) || mode < 1 || mode > 6)
+    return iso__pfail(c, e, "mode must be 1..6, got %g", mode);
+  g->mode = (int)mode - 1;
+  if (!(e = iso__prequire(c, p, what, "hz")) || positive(c, e, "hz", &g->hz))
+    return -1;
+  g->tolerance = 0.01;
+  if ((e = iso__pget(p, "tolerance"))) {
+    if (iso__pnumber(c, e, "tolerance", &g->tolerance))
+      return -1;
+    if (!(g->tolerance >= 0 && g->tolerance < 1))
+      return iso__pfail(c, e, "tolerance is relative and must be in [0, 1), got %g",
+                        g->tolerance);
+  }
+  return 0;
+}
+
+/* decoupling and tra: min_fraction in (0, 1]; decoupling also reads its
+ * dofs and frame, tra is all six in the TRA frame. */
+static int read_fraction_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g)
+{
+  const ynode *e;
+  if (!(e = iso__prequire(c, p, what, "min_fraction")) ||
+      iso__pnumber(c, e, "min_fraction", &g->min_fraction))
+    return -1;
+  if (!(g->min_fraction > 0 && g->min_fraction <= 1))
+    return iso__pfail(c, e, "min_fraction must be in (0, 1], got %g", g->min_fraction);
+  if (g->kind == ISO_GOAL_TRA) {
+    g->frame.kind = ISO_FRAME_TRA;
+    g->dofs = 0x3f;
+    return 0;
+  }
+  if (read_dofs(c, iso__pget(p, "dofs"), &g->dofs))
+    return -1;
+  if ((e = iso__pget(p, "frame")) && iso__frame_read(c, e, &g->frame))
+    return -1;
+  return 0;
+}
+
+/* separation: min_ratio >= 1. */
+static int read_separation_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g)
+{
+  const ynode *e;
+  if (!(e = iso__prequire(c, p, what, "min_ratio")) ||
+      iso__pnumber(c, e, "min_ratio", &g->min_ratio))
+    return -1;
+  if (!(g->min_ratio >= 1))
+    return iso__pfail(c, e, "min_ratio must be >= 1, got %g", g->min_ratio);
+  return 0;
+}
+
+static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
+{
+  const ynode *key = NULL, *p = NULL, *e;
+  /* The kind, then its keys, then the weight and hard every kind takes. */
+  if (goal_kind(c, n, g, &key, &p))
+    return -1;
   char what[32];
   snprintf(what, sizeof what, "%s goal", key->text);
-  if (iso__pexpect_map(c, p, what) || iso__pcheck_keys(c, p, what, keysets[g->kind]))
+  if (iso__pexpect_map(c, p, what) || iso__pcheck_keys(c, p, what, goal_keysets[g->kind]))
     return -1;
   if ((e = iso__pget(p, "weight")) && positive(c, e, "weight", &g->weight))
     return -1;
   if ((e = iso__pget(p, "hard")) && iso__pbool(c, e, "hard", &g->hard))
     return -1;
+  /* The kind's own parameters. */
   switch (g->kind) {
-  case ISO_GOAL_BAND: {
-    const ynode *modes = iso__pget(p, "modes"), *dof = iso__pget(p, "dof");
-    if (!!modes == !!dof)
-      return iso__pfail(c, p, "a band goal takes exactly one of modes or dof");
-    if (modes && read_modes(c, modes, &g->modes))
-      return -1;
-    if (dof && read_dof(c, dof, &g->dof))
-      return -1;
-    if (!(e = iso__prequire(c, p, what, "min_hz")) || iso__pnumber(c, e, "min_hz", &g->min_hz))
-      return -1;
-    if (g->min_hz < 0)
-      return iso__pfail(c, e, "min_hz must be >= 0, got %g", g->min_hz);
-    if (!(e = iso__prequire(c, p, what, "max_hz")) || positive(c, e, "max_hz", &g->max_hz))
-      return -1;
-    if (!(g->max_hz > g->min_hz))
-      return iso__pfail(c, e, "max_hz %g must be above min_hz %g", g->max_hz, g->min_hz);
-    break;
-  }
-  case ISO_GOAL_TARGET: {
-    double mode;
-    if (!(e = iso__prequire(c, p, what, "mode")) || iso__pnumber(c, e, "mode", &mode))
-      return -1;
-    if (mode != floor(mode) || mode < 1 || mode > 6)
-      return iso__pfail(c, e, "mode must be 1..6, got %g", mode);
-    g->mode = (int)mode - 1;
-    if (!(e = iso__prequire(c, p, what, "hz")) || positive(c, e, "hz", &g->hz))
-      return -1;
-    g->tolerance = 0.01;
-    if ((e = iso__pget(p, "tolerance"))) {
-      if (iso__pnumber(c, e, "tolerance", &g->tolerance))
-        return -1;
-      if (!(g->tolerance >= 0 && g->tolerance < 1))
-        return iso__pfail(c, e, "tolerance is relative and must be in [0, 1), got %g",
-                          g->tolerance);
-    }
-    break;
-  }
+  case ISO_GOAL_BAND:
+    return read_band_goal(c, p, what, g);
+  case ISO_GOAL_TARGET:
+    return read_target_goal(c, p, what, g);
   case ISO_GOAL_DECOUPLING:
   case ISO_GOAL_TRA:
-    if (!(e = iso__prequire(c, p, what, "min_fraction")) ||
-        iso__pnumber(c, e, "min_fraction", &g->min_fraction))
-      return -1;
-    if (!(g->min_fraction > 0 && g->min_fraction <= 1))
-      return iso__pfail(c, e, "min_fraction must be in (0, 1], got %g", g->min_fraction);
-    if (g->kind == ISO_GOAL_TRA) {
-      g->frame.kind = ISO_FRAME_TRA;
-      g->dofs = 0x3f;
-      break;
-    }
-    if (read_dofs(c, iso__pget(p, "dofs"), &g->dofs))
-      return -1;
-    if ((e = iso__pget(p, "frame")) && iso__frame_read(c, e, &g->frame))
-      return -1;
-    break;
+    return read_fraction_goal(c, p, what, g);
   case ISO_GOAL_SEPARATION:
-    if (!(e = iso__prequire(c, p, what, "min_ratio")) ||
-        iso__pnumber(c, e, "min_ratio", &g->min_ratio))
-      return -1;
-    if (!(g->min_ratio >= 1))
-      return iso__pfail(c, e, "min_ratio must be >= 1, got %g", g->min_ratio);
-    break;
+    return read_separation_goal(c, p, what, g);
   case ISO_GOAL_GRMS:
   case ISO_GOAL_PEAK_ACCELERATION:
   case ISO_GOAL_SWAY:
