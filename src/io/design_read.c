@@ -588,17 +588,53 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
 /* `objective: {maximize|minimize: QUANTITY, ...}` (docs/optimizer.md):
  * the quantity's keys are those of the goal of that name, without its
  * limit, weight and hard. */
-static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, int robust)
+/* The objectives by name: the goal kind each measures and the keys it takes. */
+static const char *const obj_margin_keys[] = {"maximize", NULL};
+static const char *const obj_yield_keys[] = {"maximize", NULL};
+static const char *const obj_dec_keys[] = {"maximize", "dofs", NULL};
+static const char *const obj_sep_keys[] = {"maximize", NULL};
+static const char *const obj_freq_keys[] = {"maximize", "minimize", "mode", "dof", NULL};
+static const char *const obj_grms_keys[] = {"minimize", "environment", "dof", "at", "axis", NULL};
+static const char *const obj_frac_keys[] = {"minimize", "environment", NULL};
+static const char *const obj_defl_keys[] = {"minimize", "environment", "dof", NULL};
+static const char *const obj_tr_keys[] = {"minimize", "input", "dof", "at", "axis", "at_hz", NULL};
+typedef struct objective_entry {
+  const char *name;
+  int kind;  /* iso_goal_kind, or -1 for margin, -2 for frequency, -3 for yield */
+  int sense; /* 1 maximize only, 0 minimize only, 2 either */
+  const char *const *keys;
+} objective_entry;
+static const objective_entry objective_table[] = {
+    {"margin", -1, 1, obj_margin_keys},
+    {"yield", -3, 1, obj_yield_keys},
+    {"decoupling", ISO_GOAL_DECOUPLING, 1, obj_dec_keys},
+    {"separation", ISO_GOAL_SEPARATION, 1, obj_sep_keys},
+    {"frequency", -2, 2, obj_freq_keys},
+    {"grms", ISO_GOAL_GRMS, 0, obj_grms_keys},
+    {"peak_acceleration", ISO_GOAL_PEAK_ACCELERATION, 0, obj_grms_keys},
+    {"sway", ISO_GOAL_SWAY, 0, obj_frac_keys},
+    {"isolator_load", ISO_GOAL_ISOLATOR_LOAD, 0, obj_frac_keys},
+    {"static_deflection", ISO_GOAL_STATIC_DEFLECTION, 0, obj_defl_keys},
+    {"transmissibility", ISO_GOAL_TRANSMISSIBILITY, 0, obj_tr_keys},
+};
+
+/* The quantity's name and sense: one of maximize or minimize, naming a known
+ * objective that may be taken that way; sets o's sense and measure defaults. */
+static const objective_entry *objective_quantity(iso_pctx *c, const ynode *n,
+                                                 iso_objective_spec *o, const ynode **q_out,
+                                                 const char **name_out)
 {
   if (iso__pexpect_map(c, n, "design.objective"))
-    return -1;
+    return NULL;
   const ynode *mx = iso__pget(n, "maximize"), *mn = iso__pget(n, "minimize");
-  if (!!mx == !!mn)
-    return iso__pfail(c, n, "design.objective takes exactly one of maximize or minimize");
+  if (!!mx == !!mn) {
+    iso__pfail(c, n, "design.objective takes exactly one of maximize or minimize");
+    return NULL;
+  }
   const ynode *q = mx ? mx : mn;
   const char *name;
   if (iso__pstring(c, q, mx ? "maximize" : "minimize", &name))
-    return -1;
+    return NULL;
   memset(o, 0, sizeof *o);
   o->maximize = mx != NULL;
   iso_goal *g = &o->measure;
@@ -607,50 +643,70 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, in
   g->axis = -1;
   g->line = q->line;
   g->col = q->col;
-  static const char *const margin_keys[] = {"maximize", NULL};
-  static const char *const yield_keys[] = {"maximize", NULL};
-  static const char *const dec_keys[] = {"maximize", "dofs", NULL};
-  static const char *const sep_keys[] = {"maximize", NULL};
-  static const char *const freq_keys[] = {"maximize", "minimize", "mode", "dof", NULL};
-  static const char *const grms_keys[] = {"minimize", "environment", "dof", "at", "axis", NULL};
-  static const char *const frac_keys[] = {"minimize", "environment", NULL};
-  static const char *const defl_keys[] = {"minimize", "environment", "dof", NULL};
-  static const char *const tr_keys[] = {"minimize", "input", "dof", "at", "axis", "at_hz", NULL};
-  static const struct {
-    const char *name;
-    int kind; /* iso_goal_kind, or -1 for margin, -2 for frequency */
-    int sense; /* 1 maximize only, 0 minimize only, 2 either */
-    const char *const *keys;
-  } table[] = {
-      {"margin", -1, 1, margin_keys},
-      {"yield", -3, 1, yield_keys},
-      {"decoupling", ISO_GOAL_DECOUPLING, 1, dec_keys},
-      {"separation", ISO_GOAL_SEPARATION, 1, sep_keys},
-      {"frequency", -2, 2, freq_keys},
-      {"grms", ISO_GOAL_GRMS, 0, grms_keys},
-      {"peak_acceleration", ISO_GOAL_PEAK_ACCELERATION, 0, grms_keys},
-      {"sway", ISO_GOAL_SWAY, 0, frac_keys},
-      {"isolator_load", ISO_GOAL_ISOLATOR_LOAD, 0, frac_keys},
-      {"static_deflection", ISO_GOAL_STATIC_DEFLECTION, 0, defl_keys},
-      {"transmissibility", ISO_GOAL_TRANSMISSIBILITY, 0, tr_keys},
-  };
-  size_t t = 0, nt = sizeof table / sizeof table[0];
-  while (t < nt && strcmp(table[t].name, name) != 0)
+  size_t t = 0, nt = sizeof objective_table / sizeof objective_table[0];
+  while (t < nt && strcmp(objective_table[t].name, name) != 0)
     t++;
-  if (t == nt)
-    return iso__pfail(c, q, "unknown objective '%s' (margin, yield, decoupling, separation, "
-                            "frequency, grms, peak_acceleration, sway, isolator_load, "
-                            "static_deflection, transmissibility)",
-                      name);
-  if (table[t].sense != 2 && table[t].sense != o->maximize)
-    return iso__pfail(c, q, "%s is an objective to %s", name,
-                      table[t].sense ? "maximize" : "minimize");
+  if (t == nt) {
+    iso__pfail(c, q, "unknown objective '%s' (margin, yield, decoupling, separation, "
+                     "frequency, grms, peak_acceleration, sway, isolator_load, "
+                     "static_deflection, transmissibility)",
+               name);
+    return NULL;
+  }
+  if (objective_table[t].sense != 2 && objective_table[t].sense != o->maximize) {
+    iso__pfail(c, q, "%s is an objective to %s", name,
+               objective_table[t].sense ? "maximize" : "minimize");
+    return NULL;
+  }
+  *q_out = q;
+  *name_out = name;
+  return &objective_table[t];
+}
+
+/* frequency: of one mode (a target at 1 Hz, so the measure is the frequency)
+ * or of the mode dominated by one dof (a band without limits). */
+static int read_frequency_objective(iso_pctx *c, const ynode *n, iso_goal *g)
+{
+  const ynode *mode = iso__pget(n, "mode"), *dof = iso__pget(n, "dof");
+  if (!!mode == !!dof)
+    return iso__pfail(c, n, "a frequency objective takes exactly one of mode or dof");
+  if (dof) {
+    g->kind = ISO_GOAL_BAND;
+    g->min_hz = 0;
+    g->max_hz = HUGE_VAL;
+    return read_dof(c, dof, &g->dof);
+  }
+  double m;
+  if (iso__pnumber(c, mode, "mode", &m))
+    return -1;
+  if (m != floor(m) || m < 1 || m > 6)
+    return iso__pfail(c, mode, "mode must be 1..6, got %g", m);
+  g->kind = ISO_GOAL_TARGET;
+  g->mode = (int)m - 1;
+  g->hz = 1;
+  g->tolerance = 0.5;
+  return 0;
+}
+
+/* `objective: {maximize|minimize: QUANTITY, ...}` (docs/optimizer.md):
+ * the quantity's keys are those of the goal of that name, without its
+ * limit, weight and hard. */
+static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, int robust)
+{
+  /* Which quantity, and its keys. */
+  const ynode *q = NULL;
+  const char *name = NULL;
+  const objective_entry *t = objective_quantity(c, n, o, &q, &name);
+  if (!t)
+    return -1;
+  iso_goal *g = &o->measure;
   char what[48];
   snprintf(what, sizeof what, "%s objective", name);
-  if (iso__pcheck_keys(c, n, what, table[t].keys))
+  if (iso__pcheck_keys(c, n, what, t->keys))
     return -1;
   snprintf(o->quantity, sizeof o->quantity, "%s", name);
-  switch (table[t].kind) {
+  /* The objectives that are not a goal's measure, then the measure's own keys. */
+  switch (t->kind) {
   case -1:
     o->kind = ISO_OBJ_MARGIN;
     return 0;
@@ -660,31 +716,12 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, in
                               "tolerances the yield is taken under)");
     o->kind = ISO_OBJ_YIELD;
     return 0;
-  case -2: {
+  case -2:
     o->kind = ISO_OBJ_MEASURE;
-    const ynode *mode = iso__pget(n, "mode"), *dof = iso__pget(n, "dof");
-    if (!!mode == !!dof)
-      return iso__pfail(c, n, "a frequency objective takes exactly one of mode or dof");
-    if (dof) {
-      g->kind = ISO_GOAL_BAND;
-      g->min_hz = 0;
-      g->max_hz = HUGE_VAL;
-      return read_dof(c, dof, &g->dof);
-    }
-    double m;
-    if (iso__pnumber(c, mode, "mode", &m))
-      return -1;
-    if (m != floor(m) || m < 1 || m > 6)
-      return iso__pfail(c, mode, "mode must be 1..6, got %g", m);
-    g->kind = ISO_GOAL_TARGET;
-    g->mode = (int)m - 1;
-    g->hz = 1;
-    g->tolerance = 0.5;
-    return 0;
-  }
+    return read_frequency_objective(c, n, g);
   default:
     o->kind = ISO_OBJ_MEASURE;
-    g->kind = (iso_goal_kind)table[t].kind;
+    g->kind = (iso_goal_kind)t->kind;
     break;
   }
   if (g->kind == ISO_GOAL_DECOUPLING) {
