@@ -267,6 +267,107 @@ static int grow(iso_pctx *c, const ynode *at, const char *shown, size_t *cap, do
   return 0;
 }
 
+/* Splits the line [s, e) at its first comma into two trimmed fields f and
+ * parses each (v, with parse_field's status in st); returns the number of
+ * comma-separated fields on the line. */
+static size_t csv_fields(const char *s, const char *e, const char *f[2][2], double v[2],
+                         int st[2])
+{
+  const char *comma = memchr(s, ',', (size_t)(e - s));
+  f[0][0] = s;
+  f[0][1] = comma ? comma : e;
+  f[1][0] = comma ? comma + 1 : e;
+  f[1][1] = e;
+  size_t nfields = 1;
+  for (const char *q = s; q < e; q++)
+    nfields += *q == ',';
+  for (int k = 0; k < 2; k++) {
+    trim(&f[k][0], &f[k][1]);
+    st[k] = parse_field(f[k][0], f[k][1], &v[k]);
+  }
+  return nfields;
+}
+
+/* Whether any comma-separated field of the line [s, e) is a number (or
+ * tries to be one); a first line with none is the header. */
+static int line_numeric(const char *s, const char *e)
+{
+  int numeric = 0;
+  const char *q = s;
+  while (!numeric && q <= e) {
+    const char *r = memchr(q, ',', (size_t)(e - q));
+    const char *fs = q, *fe = r ? r : e;
+    double dummy;
+    trim(&fs, &fe);
+    numeric = parse_field(fs, fe, &dummy) != 1;
+    q = fe + 1;
+    if (!r)
+      break;
+  }
+  return numeric;
+}
+
+/* The diagnostic for the first field that is not a finite number, time
+ * before acceleration; -1 after it, 0 when both are numbers. */
+static int check_fields(iso_pctx *c, const ynode *at, const char *shown, int line,
+                        const char *f[2][2], const int st[2])
+{
+  static const char *const names[2] = {"time", "acceleration"};
+  for (int k = 0; k < 2; k++) {
+    int len = (int)(f[k][1] - f[k][0]);
+    if (len > 40)
+      len = 40;
+    if (st[k] == 1 && f[k][0] == f[k][1])
+      iso__pfail(c, at, "%s line %d: the %s field is empty", shown, line, names[k]);
+    else if (st[k] == 1)
+      iso__pfail(c, at, "%s line %d: %s '%.*s' is not a number", shown, line, names[k], len,
+                 f[k][0]);
+    else if (st[k] == 2)
+      iso__pfail(c, at, "%s line %d: %s %.*s is not finite (NaN and infinity are not "
+                        "allowed)",
+                 shown, line, names[k], len, f[k][0]);
+    else if (st[k] == 3)
+      iso__pfail(c, at, "%s line %d: %s %.*s is out of range", shown, line, names[k], len,
+                 f[k][0]);
+    if (st[k])
+      return -1;
+  }
+  return 0;
+}
+
+/* Whether sample n, (v[0] s, v[1] G) written as f, may follow t[0..n): its
+ * time after the previous one (written prev, prev_len chars), within the
+ * sample limit, and usable in SI (sample_usable). */
+static int check_sample(iso_pctx *c, const ynode *at, const char *shown, int line,
+                        const char *f[2][2], const double v[2], const double *t, size_t n,
+                        const char *prev, int prev_len, double g_len)
+{
+  int tlen = (int)(f[0][1] - f[0][0]);
+  if (tlen > 40)
+    tlen = 40;
+  if (n > 0 && !(v[0] > t[n - 1]))
+    return iso__pfail(c, at, "%s line %d: time %.*s is not after the previous %.*s", shown,
+                      line, tlen, f[0][0], prev_len, prev);
+  if (n == MAX_SAMPLES)
+    return iso__pfail(c, at, "%s line %d: more than %zu samples (the limit of a time history)",
+                      shown, line, MAX_SAMPLES);
+  int bad = sample_usable(g_len, n ? t[0] : v[0], n ? t[n - 1] : v[0], v[0], v[1], n);
+  if (bad == 1) {
+    int alen = (int)(f[1][1] - f[1][0]);
+    return iso__pfail(c, at, "%s line %d: acceleration %.*s G overflows when multiplied by G "
+                             "(%g)",
+                      shown, line, alen > 40 ? 40 : alen, f[1][0], g_len);
+  }
+  if (bad == 2)
+    return iso__pfail(c, at, "%s line %d: the time step from %.*s to %.*s s overflows", shown,
+                      line, prev_len, prev, tlen, f[0][0]);
+  if (bad)
+    return iso__pfail(c, at, "%s line %d: the record's span from its first time, %g s, to %.*s "
+                             "s overflows",
+                      shown, line, t[0], tlen, f[0][0]);
+  return 0;
+}
+
 /* Parses buf[0..size) (buf[size] == '\0') into env's samples. */
 static int parse_csv(iso_pctx *c, const ynode *at, const char *shown, const char *buf,
                      size_t size, double g_len, iso_environment *env)
@@ -280,6 +381,7 @@ static int parse_csv(iso_pctx *c, const ynode *at, const char *shown, const char
   int prev_len = 0;
   int line = 0, content = 0, rc = -1;
   while (p < end) {
+    /* The next line, trimmed; blank lines and comments are skipped. */
     line++;
     const char *eol = memchr(p, '\n', (size_t)(end - p));
     const char *s = p, *e = eol ? eol : end;
@@ -293,99 +395,32 @@ static int parse_csv(iso_pctx *c, const ynode *at, const char *shown, const char
       iso__pfail(c, at, "%s line %d: binary data (a NUL byte); expected CSV text", shown, line);
       goto done;
     }
-    /* Fields: [s, comma) and (comma, e]. */
-    const char *comma = memchr(s, ',', (size_t)(e - s));
-    const char *f[2][2] = {{s, comma ? comma : e}, {comma ? comma + 1 : e, e}};
-    size_t nfields = 1;
-    for (const char *q = s; q < e; q++)
-      nfields += *q == ',';
+    /* Its fields; a first line with no number in it is the header. */
+    const char *f[2][2];
     double v[2] = {0, 0};
     int st[2];
-    for (int k = 0; k < 2; k++) {
-      trim(&f[k][0], &f[k][1]);
-      st[k] = parse_field(f[k][0], f[k][1], &v[k]);
-    }
-    if (!content++ && st[0] == 1 && (nfields < 2 || st[1] == 1)) {
-      /* A first line with no number in it: the header. */
-      int numeric = 0;
-      const char *q = s;
-      while (!numeric && q <= e) {
-        const char *r = memchr(q, ',', (size_t)(e - q));
-        const char *fs = q, *fe = r ? r : e;
-        double dummy;
-        trim(&fs, &fe);
-        numeric = parse_field(fs, fe, &dummy) != 1;
-        q = fe + 1;
-        if (!r)
-          break;
-      }
-      if (!numeric)
-        continue;
-    }
+    size_t nfields = csv_fields(s, e, f, v, st);
+    if (!content++ && st[0] == 1 && (nfields < 2 || st[1] == 1) && !line_numeric(s, e))
+      continue;
     if (nfields != 2) {
       iso__pfail(c, at, "%s line %d: expected 2 comma-separated fields (time, acceleration), "
                         "got %zu",
                  shown, line, nfields);
       goto done;
     }
-    static const char *const names[2] = {"time", "acceleration"};
-    for (int k = 0; k < 2; k++) {
-      int len = (int)(f[k][1] - f[k][0]);
-      if (len > 40)
-        len = 40;
-      if (st[k] == 1 && f[k][0] == f[k][1])
-        iso__pfail(c, at, "%s line %d: the %s field is empty", shown, line, names[k]);
-      else if (st[k] == 1)
-        iso__pfail(c, at, "%s line %d: %s '%.*s' is not a number", shown, line, names[k], len,
-                   f[k][0]);
-      else if (st[k] == 2)
-        iso__pfail(c, at, "%s line %d: %s %.*s is not finite (NaN and infinity are not "
-                          "allowed)",
-                   shown, line, names[k], len, f[k][0]);
-      else if (st[k] == 3)
-        iso__pfail(c, at, "%s line %d: %s %.*s is out of range", shown, line, names[k], len,
-                   f[k][0]);
-      if (st[k])
-        goto done;
-    }
-    int tlen = (int)(f[0][1] - f[0][0]);
-    if (tlen > 40)
-      tlen = 40;
-    if (n > 0 && !(v[0] > t[n - 1])) {
-      iso__pfail(c, at, "%s line %d: time %.*s is not after the previous %.*s", shown, line,
-                 tlen, f[0][0], prev_len, prev);
+    /* Two numbers, making a sample that may follow the last. */
+    if (check_fields(c, at, shown, line, f, st) ||
+        check_sample(c, at, shown, line, f, v, t, n, prev, prev_len, g_len))
       goto done;
-    }
-    if (n == MAX_SAMPLES) {
-      iso__pfail(c, at, "%s line %d: more than %zu samples (the limit of a time history)", shown,
-                 line, MAX_SAMPLES);
-      goto done;
-    }
-    int bad = sample_usable(g_len, n ? t[0] : v[0], n ? t[n - 1] : v[0], v[0], v[1], n);
-    if (bad == 1) {
-      int alen = (int)(f[1][1] - f[1][0]);
-      iso__pfail(c, at, "%s line %d: acceleration %.*s G overflows when multiplied by G (%g)",
-                 shown, line, alen > 40 ? 40 : alen, f[1][0], g_len);
-      goto done;
-    }
-    if (bad == 2) {
-      iso__pfail(c, at, "%s line %d: the time step from %.*s to %.*s s overflows", shown, line,
-                 prev_len, prev, tlen, f[0][0]);
-      goto done;
-    }
-    if (bad) {
-      iso__pfail(c, at, "%s line %d: the record's span from its first time, %g s, to %.*s s "
-                        "overflows",
-                 shown, line, t[0], tlen, f[0][0]);
-      goto done;
-    }
     if (n == cap && grow(c, at, shown, &cap, &t, &a))
       goto done;
     t[n] = v[0];
     a[n] = v[1];
     n++;
     prev = f[0][0];
-    prev_len = tlen;
+    prev_len = (int)(f[0][1] - f[0][0]);
+    if (prev_len > 40)
+      prev_len = 40;
   }
   if (n < 2) {
     iso__pfail(c, at, "%s: a time history needs at least 2 samples (time, acceleration), got %zu",
