@@ -203,12 +203,85 @@ static int read_defaults(iso_pctx *c, const ynode *n, defaults *d)
   return 0;
 }
 
-static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso_model *m,
-                          iso_catalog *cat)
+/* Isolator i, the mapping e: its fields (what it leaves out from defaults
+ * or its part), added to m; ref names it for the duplicate check. */
+static int read_isolator(iso_pctx *c, const ynode *e, size_t i, const defaults *d, iso_model *m,
+                         iso_catalog *cat, iso_name_ref *ref)
 {
   static const char *const keys[] = {"name",       "position",   "stiffness",    "rotation",
                                      "rated_load", "sway_space", "part",
                                      ISO_MOUNT_KEYS, NULL};
+  const ynode *v;
+  char what[64];
+  snprintf(what, sizeof what, "isolator %zu", i + 1);
+  /* Its keys, its mount keys and its part. */
+  iso_mount_keys own;
+  const iso_part *part;
+  if (iso__pexpect_map(c, e, what) || iso__pcheck_keys(c, e, what, keys) ||
+      iso__mount_keys_read(c, e, what, &own) ||
+      iso__isolator_part(c, e, cat, &part, &cat->own[i]))
+    return -1;
+  cat->iso_part[i] = part;
+  iso_isolator iso = {NULL, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  char name[32];
+  /* Its name, or I<n>. */
+  ref->node = e;
+  if ((v = iso__pget(e, "name"))) {
+    if (iso__pstring(c, v, "isolator name", &iso.name))
+      return -1;
+    if (!iso.name[0])
+      return iso__pfail(c, v, "isolator name must not be empty");
+    ref->node = v;
+  } else {
+    snprintf(name, sizeof name, "I%zu", i + 1);
+    iso.name = name;
+  }
+  /* Position, stiffness and rotation, each its own or the default. */
+  if (!(v = iso__prequire(c, e, what, "position")) ||
+      iso__pvector(c, v, "position", 3, iso.position))
+    return -1;
+  if ((v = iso__pget(e, "stiffness"))) {
+    if (iso__pvector(c, v, "stiffness", 3, iso.stiffness) ||
+        check_stiffness(c, v, "stiffness", iso.stiffness))
+      return -1;
+  } else if (d->has_k) {
+    memcpy(iso.stiffness, d->k, sizeof iso.stiffness);
+  } else if (!(part && (part->fields & ISO_PART_STIFFNESS))) {
+    return iso__pfail(c, e, "%s has no stiffness (and defaults gives none)", what);
+  }
+  if ((v = iso__pget(e, "rotation"))) {
+    if (iso__pvector(c, v, "rotation", 3, iso.rotation_deg))
+      return -1;
+  } else if (d->has_rot && !own.axes_node) {
+    memcpy(iso.rotation_deg, d->rot, sizeof iso.rotation_deg);
+  }
+  /* Its limits. */
+  double rated = d->has_rated ? d->rated_load : 0, sway = d->has_sway ? d->sway_space : 0;
+  if ((v = iso__pget(e, "rated_load")) && read_limit(c, v, "rated_load", &rated))
+    return -1;
+  if ((v = iso__pget(e, "sway_space")) && read_limit(c, v, "sway_space", &sway))
+    return -1;
+  /* Into the model: the isolator, its mount keys, then its part. */
+  iso_status ms = iso_model_add_isolator(m, &iso);
+  if (!ms)
+    ms = iso_model_set_isolator_limits(m, i, rated, sway);
+  if (ms) {
+    iso__pfail(c, e, "%s: %s", what, iso_model_errmsg(m));
+    c->oom |= ms == ISO_ENOMEM;
+    return -1;
+  }
+  if (iso__mount_keys_apply(c, &own, &d->mount, iso__pget(e, "rotation") != NULL, m, i))
+    return -1;
+  if (part && iso_model_apply_part(m, i, part))
+    return iso__pfail(c, iso__pget(e, "part"), "%s", iso_model_errmsg(m));
+  ref->name = m->iso[i].name;
+  ref->index = i;
+  return 0;
+}
+
+static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso_model *m,
+                          iso_catalog *cat)
+{
   if (iso__pexpect_seq(c, list, "isolators"))
     return -1;
   if (list->n == 0)
@@ -219,74 +292,9 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
   if (!refs)
     return iso__poom(c, list, "out of memory reading %zu isolators", list->n);
   int rc = -1;
-  for (size_t i = 0; i < list->n; i++) {
-    const ynode *e = list->item[i], *v;
-    char what[64];
-    snprintf(what, sizeof what, "isolator %zu", i + 1);
-    iso_mount_keys own;
-    const iso_part *part;
-    if (iso__pexpect_map(c, e, what) || iso__pcheck_keys(c, e, what, keys) ||
-        iso__mount_keys_read(c, e, what, &own) ||
-        iso__isolator_part(c, e, cat, &part, &cat->own[i]))
+  for (size_t i = 0; i < list->n; i++)
+    if (read_isolator(c, list->item[i], i, d, m, cat, &refs[i]))
       goto done;
-    cat->iso_part[i] = part;
-    iso_isolator iso = {NULL, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    char name[32];
-    refs[i].node = e;
-    if ((v = iso__pget(e, "name"))) {
-      if (iso__pstring(c, v, "isolator name", &iso.name))
-        goto done;
-      if (!iso.name[0])
-      {
-        iso__pfail(c, v, "isolator name must not be empty");
-        goto done;
-      }
-      refs[i].node = v;
-    } else {
-      snprintf(name, sizeof name, "I%zu", i + 1);
-      iso.name = name;
-    }
-    if (!(v = iso__prequire(c, e, what, "position")) ||
-        iso__pvector(c, v, "position", 3, iso.position))
-      goto done;
-    if ((v = iso__pget(e, "stiffness"))) {
-      if (iso__pvector(c, v, "stiffness", 3, iso.stiffness) ||
-          check_stiffness(c, v, "stiffness", iso.stiffness))
-        goto done;
-    } else if (d->has_k) {
-      memcpy(iso.stiffness, d->k, sizeof iso.stiffness);
-    } else if (!(part && (part->fields & ISO_PART_STIFFNESS))) {
-      iso__pfail(c, e, "%s has no stiffness (and defaults gives none)", what);
-      goto done;
-    }
-    if ((v = iso__pget(e, "rotation"))) {
-      if (iso__pvector(c, v, "rotation", 3, iso.rotation_deg))
-        goto done;
-    } else if (d->has_rot && !own.axes_node) {
-      memcpy(iso.rotation_deg, d->rot, sizeof iso.rotation_deg);
-    }
-    double rated = d->has_rated ? d->rated_load : 0, sway = d->has_sway ? d->sway_space : 0;
-    if ((v = iso__pget(e, "rated_load")) && read_limit(c, v, "rated_load", &rated))
-      goto done;
-    if ((v = iso__pget(e, "sway_space")) && read_limit(c, v, "sway_space", &sway))
-      goto done;
-    iso_status ms = iso_model_add_isolator(m, &iso);
-    if (!ms)
-      ms = iso_model_set_isolator_limits(m, i, rated, sway);
-    if (ms) {
-      iso__pfail(c, e, "%s: %s", what, iso_model_errmsg(m));
-      c->oom |= ms == ISO_ENOMEM;
-      goto done;
-    }
-    if (iso__mount_keys_apply(c, &own, &d->mount, iso__pget(e, "rotation") != NULL, m, i))
-      goto done;
-    if (part && iso_model_apply_part(m, i, part)) {
-      iso__pfail(c, iso__pget(e, "part"), "%s", iso_model_errmsg(m));
-      goto done;
-    }
-    refs[i].name = m->iso[i].name;
-    refs[i].index = i;
-  }
   /* Names must be unique. */
   const iso_name_ref *first = NULL, *dup = iso__find_duplicate(refs, list->n, &first);
   if (dup) {
