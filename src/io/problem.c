@@ -467,6 +467,52 @@ static int unknown_units(iso_pctx *c, const ynode *n, const char *s)
                     s);
 }
 
+/* The optional name and gravity (in-lbf only, > 0) of the problem file. */
+static int read_name_gravity(iso_pctx *c, const ynode *root, iso_units units, iso_model *m)
+{
+  const ynode *n;
+  const char *s;
+  if ((n = iso__pget(root, "name"))) {
+    if (iso__pstring(c, n, "name", &s))
+      return -1;
+    if (iso_model_set_name(m, s))
+      return iso__poom(c, n, "out of memory");
+  }
+  if ((n = iso__pget(root, "gravity"))) {
+    double g;
+    if (iso__pnumber(c, n, "gravity", &g))
+      return -1;
+    if (units != ISO_UNITS_IN_LBF)
+      return iso__pfail(c, n, "gravity applies to in-lbf units only (%s masses are in kg)",
+                        iso_units_name(units));
+    if (!(g > 0))
+      return iso__pfail(c, n, "gravity must be > 0, got %g", g);
+    iso_model_set_gravity(m, g);
+  }
+  return 0;
+}
+
+/* The model is the layout at the design's start point: its start parts,
+ * then its start values. */
+static int apply_design_start(iso_pctx *c, const ynode *n, const iso_design *d, iso_model *m)
+{
+  if (iso_design_apply_parts(d, NULL, m))
+    return iso__pfail(c, n, "design start parts: %s", iso_model_errmsg(m));
+  double *x = malloc(d->n_var * sizeof *x);
+  if (!x)
+    return iso__poom(c, n, "out of memory");
+  for (size_t i = 0; i < d->n_var; i++)
+    x[i] = d->var[i].start;
+  iso_status st = iso_design_apply(d, x, m);
+  free(x);
+  if (st) {
+    iso__pfail(c, n, "design start point: %s", iso_model_errmsg(m));
+    c->oom |= st == ISO_ENOMEM;
+    return -1;
+  }
+  return 0;
+}
+
 static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, iso_model **out,
                         iso_design **dout, iso_env_set **eout, iso_catalog *cat)
 {
@@ -490,32 +536,12 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
     return unknown_units(c, n, s);
   units = (iso_units)u;
 
+  /* The model, then its sections in reading order. */
   iso_model *m = iso_model_new(units);
   if (!m)
     return iso__poom(c, root, "out of memory");
-  if ((n = iso__pget(root, "name"))) {
-    if (iso__pstring(c, n, "name", &s))
-      goto fail;
-    if (iso_model_set_name(m, s)) {
-      iso__poom(c, n, "out of memory");
-      goto fail;
-    }
-  }
-  if ((n = iso__pget(root, "gravity"))) {
-    double g;
-    if (iso__pnumber(c, n, "gravity", &g))
-      goto fail;
-    if (units != ISO_UNITS_IN_LBF) {
-      iso__pfail(c, n, "gravity applies to in-lbf units only (%s masses are in kg)",
-                 iso_units_name(units));
-      goto fail;
-    }
-    if (!(g > 0)) {
-      iso__pfail(c, n, "gravity must be > 0, got %g", g);
-      goto fail;
-    }
-    iso_model_set_gravity(m, g);
-  }
+  if (read_name_gravity(c, root, units, m))
+    goto fail;
   if (!(n = iso__prequire(c, root, "the problem file", "body")) || read_body(c, n, m))
     goto fail;
   defaults d;
@@ -533,28 +559,9 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
   if ((n = iso__pget(root, "environments")) && iso__env_read(c, n, base_dir, m, eout))
     goto fail;
   if ((n = iso__pget(root, "design"))) {
-    if (iso__design_read(c, n, m, cat, dout) || iso__design_bind(c, *dout, *eout, m, n))
+    if (iso__design_read(c, n, m, cat, dout) || iso__design_bind(c, *dout, *eout, m, n) ||
+        apply_design_start(c, n, *dout, m))
       goto fail;
-    /* The model is the layout at the start point: parts, then the rest. */
-    if (iso_design_apply_parts(*dout, NULL, m)) {
-      iso__pfail(c, n, "design start parts: %s", iso_model_errmsg(m));
-      goto fail;
-    }
-    /* The model is the layout at the start point. */
-    double *x = malloc((*dout)->n_var * sizeof *x);
-    if (!x) {
-      iso__poom(c, n, "out of memory");
-      goto fail;
-    }
-    for (size_t i = 0; i < (*dout)->n_var; i++)
-      x[i] = (*dout)->var[i].start;
-    iso_status st = iso_design_apply(*dout, x, m);
-    free(x);
-    if (st) {
-      iso__pfail(c, n, "design start point: %s", iso_model_errmsg(m));
-      c->oom |= st == ISO_ENOMEM;
-      goto fail;
-    }
   }
   if (!*dout && check_layout(c, root, m, *eout))
     goto fail;
