@@ -844,6 +844,42 @@ static void ending_text(const search *s, int is_auto)
              iso_optimize_code_name(r->nlopt_code));
 }
 
+/* The result at the best point: its full score (with the yield penalty
+ * under tolerances), the objective's value, the outcome, and the ending
+ * and message texts; then the last progress report. */
+static void score_result(search *s, const char *alg, int is_auto)
+{
+  const iso_design *d = s->d;
+  const iso_objective_spec *spec = s->spec;
+  iso_optimize_result *res = s->res;
+  iso_objective_eval(s->obj, res->x, NULL, &res->best);
+  res->best.objective = res->objective = full_objective(d, &res->best);
+  int yield_met = 1;
+  if (s->rob) {
+    res->has_robust = 1;
+    res->robust = *robust_at(s, res->x, &res->best);
+    double gy = yield_violation(s, &res->robust);
+    res->best.objective = res->objective += yield_penalty(gy, 0);
+    yield_met = !(gy > 0);
+  }
+  if (spec)
+    res->objective_value = measure_value(s, res->x, &res->best);
+  if (res->best.status != ISO_OK)
+    res->outcome = ISO_OPT_FAILED;
+  else if (res->best.n_satisfied == d->n_goal && yield_met)
+    res->outcome = ISO_OPT_SATISFIED;
+  else
+    res->outcome = ISO_OPT_UNSATISFIED;
+  ending_text(s, is_auto);
+  snprintf(res->message, sizeof res->message, "%s after %zu evaluations%s (%s)",
+           iso_opt_outcome_name(res->outcome), res->evaluations,
+           res->interrupted ? ", interrupted" : "",
+           is_auto ? (spec ? "auto: Halton sample + LN_BOBYQA polish + LN_COBYLA objective"
+                           : "auto: Halton sample + LN_BOBYQA polish")
+                   : alg);
+  progress(s, 1);
+}
+
 iso_status iso__optimize_continuous(const iso_model *base, const iso_design *d,
                                     const iso_optimize_options *opt, iso_optimize_result *res)
 {
@@ -916,32 +952,7 @@ iso_status iso__optimize_continuous(const iso_model *base, const iso_design *d,
   res->wall_seconds = now_seconds() - s.t0;
   res->history_length = res->evaluations < s.hist_cap ? res->evaluations : s.hist_cap;
   /* Score the best point in full. */
-  iso_objective_eval(s.obj, res->x, NULL, &res->best);
-  res->best.objective = res->objective = full_objective(d, &res->best);
-  int yield_met = 1;
-  if (s.rob) {
-    res->has_robust = 1;
-    res->robust = *robust_at(&s, res->x, &res->best);
-    double gy = yield_violation(&s, &res->robust);
-    res->best.objective = res->objective += yield_penalty(gy, 0);
-    yield_met = !(gy > 0);
-  }
-  if (spec)
-    res->objective_value = measure_value(&s, res->x, &res->best);
-  if (res->best.status != ISO_OK)
-    res->outcome = ISO_OPT_FAILED;
-  else if (res->best.n_satisfied == d->n_goal && yield_met)
-    res->outcome = ISO_OPT_SATISFIED;
-  else
-    res->outcome = ISO_OPT_UNSATISFIED;
-  ending_text(&s, is_auto);
-  snprintf(res->message, sizeof res->message, "%s after %zu evaluations%s (%s)",
-           iso_opt_outcome_name(res->outcome), res->evaluations,
-           res->interrupted ? ", interrupted" : "",
-           is_auto ? (spec ? "auto: Halton sample + LN_BOBYQA polish + LN_COBYLA objective"
-                           : "auto: Halton sample + LN_BOBYQA polish")
-                   : alg);
-  progress(&s, 1);
+  score_result(&s, alg, is_auto);
   st = ISO_OK;
 done:
   free(lo);
