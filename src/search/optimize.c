@@ -691,6 +691,56 @@ static nlopt_algorithm default_local(const char *name)
 
 static int takes_constraints(const char *name, size_t n);
 
+/* The local optimizer of G_MLSL and AUGLAG (the settings' local_algorithm,
+ * or default_local()), into *local for the caller to destroy. */
+static iso_status set_local(search *s, nlopt_opt o, const char *name, nlopt_opt *local)
+{
+  const char *lname = s->opt->settings.local_algorithm;
+  if (!strncmp(name, "G_MLSL", 6) || !strncmp(name, "AUGLAG", 6)) {
+    nlopt_algorithm la =
+        lname[0] ? nlopt_algorithm_from_string(lname) : default_local(name);
+    if ((int)la < 0)
+      return ISO_EINVAL;
+    *local = nlopt_create(la, (unsigned)s->n);
+    if (!*local)
+      return ISO_ENOMEM;
+    nlopt_set_xtol_rel(*local, 1e-8);
+    nlopt_set_ftol_abs(*local, 1e-14);
+    nlopt_set_maxeval(*local, clamp_int(s->budget / 10 > 100 ? s->budget / 10 : 100));
+    nlopt_set_local_optimizer(o, *local);
+  }
+  return ISO_OK;
+}
+
+/* Hard goals as constraints where the algorithm takes them; with an
+ * objective every goal is one, and the algorithm sees the score.  hc holds
+ * n_goal + 1 contexts, the last for the yield constraint. */
+static void add_constraints(search *s, nlopt_opt o, const char *name, hard_ctx *hc)
+{
+  size_t n = s->n;
+  if (s->spec) {
+    s->mode = MODE_SCORE;
+    s->constrained = takes_constraints(name, n);
+    nlopt_set_stopval(o, -HUGE_VAL);
+  }
+  for (size_t g = 0; g < s->d->n_goal; g++) {
+    if (!s->d->goal[g].hard && !(s->spec && s->constrained))
+      continue;
+    hc[g] = (hard_ctx){s, g};
+    if (nlopt_add_inequality_constraint(o, nlopt_constraint, &hc[g], 0.0) != NLOPT_SUCCESS) {
+      nlopt_remove_inequality_constraints(o);
+      break;
+    }
+  }
+  /* The yield constraint likewise, where the algorithm takes constraints. */
+  if (s->min_yield > 0 && takes_constraints(name, n)) {
+    size_t g = s->d->n_goal;
+    hc[g] = (hard_ctx){s, g};
+    s->yield_constraint =
+        nlopt_add_inequality_constraint(o, nlopt_constraint, &hc[g], 0.0) == NLOPT_SUCCESS;
+  }
+}
+
 static iso_status run_nlopt(search *s, const char *name)
 {
   size_t n = s->n;
@@ -718,47 +768,9 @@ static iso_status run_nlopt(search *s, const char *name)
   nlopt_set_maxeval(o, clamp_int(s->budget));
   nlopt_set_stopval(o, s->opt->full_budget ? -HUGE_VAL : 0.0);
   nlopt_set_xtol_rel(o, 1e-10);
-  const char *lname = s->opt->settings.local_algorithm;
-  if (!strncmp(name, "G_MLSL", 6) || !strncmp(name, "AUGLAG", 6)) {
-    nlopt_algorithm la =
-        lname[0] ? nlopt_algorithm_from_string(lname) : default_local(name);
-    if ((int)la < 0) {
-      st = ISO_EINVAL;
-      goto done;
-    }
-    local = nlopt_create(la, (unsigned)n);
-    if (!local) {
-      st = ISO_ENOMEM;
-      goto done;
-    }
-    nlopt_set_xtol_rel(local, 1e-8);
-    nlopt_set_ftol_abs(local, 1e-14);
-    nlopt_set_maxeval(local, clamp_int(s->budget / 10 > 100 ? s->budget / 10 : 100));
-    nlopt_set_local_optimizer(o, local);
-  }
-  /* Hard goals as constraints where the algorithm takes them; with an
-   * objective every goal is one, and the algorithm sees the score. */
-  if (s->spec) {
-    s->mode = MODE_SCORE;
-    s->constrained = takes_constraints(name, n);
-    nlopt_set_stopval(o, -HUGE_VAL);
-  }
-  for (size_t g = 0; g < s->d->n_goal; g++) {
-    if (!s->d->goal[g].hard && !(s->spec && s->constrained))
-      continue;
-    hc[g] = (hard_ctx){s, g};
-    if (nlopt_add_inequality_constraint(o, nlopt_constraint, &hc[g], 0.0) != NLOPT_SUCCESS) {
-      nlopt_remove_inequality_constraints(o);
-      break;
-    }
-  }
-  /* The yield constraint likewise, where the algorithm takes constraints. */
-  if (s->min_yield > 0 && takes_constraints(name, n)) {
-    size_t g = s->d->n_goal;
-    hc[g] = (hard_ctx){s, g};
-    s->yield_constraint =
-        nlopt_add_inequality_constraint(o, nlopt_constraint, &hc[g], 0.0) == NLOPT_SUCCESS;
-  }
+  if ((st = set_local(s, o, name, &local)))
+    goto done;
+  add_constraints(s, o, name, hc);
   for (size_t i = 0; i < n; i++)
     x[i] = (s->res->x_start[i] - s->lo[i]) / (s->hi[i] - s->lo[i]);
   double f;
