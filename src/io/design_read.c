@@ -413,7 +413,28 @@ int iso__design_bind(iso_pctx *c, iso_design *d, const iso_env_set *envs, const 
   return 0;
 }
 
-static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
+/* The keys each goal kind takes, indexed by iso_goal_kind. */
+static const char *const goal_band_keys[] = {"modes", "dof", "min_hz", "max_hz", "weight", "hard", NULL};
+static const char *const goal_target_keys[] = {"mode", "hz", "tolerance", "weight", "hard", NULL};
+static const char *const goal_dec_keys[] = {"min_fraction", "dofs", "frame", "weight", "hard", NULL};
+static const char *const goal_sep_keys[] = {"min_ratio", "weight", "hard", NULL};
+static const char *const goal_tra_keys[] = {"min_fraction", "weight", "hard", NULL};
+static const char *const goal_grms_keys[] = {"environment", "dof", "at", "axis", "max", "weight", "hard", NULL};
+static const char *const goal_peak_keys[] = {"environment", "dof", "at", "axis", "max_g", "weight", "hard", NULL};
+static const char *const goal_frac_keys[] = {"environment", "max_fraction", "weight", "hard", NULL};
+static const char *const goal_defl_keys[] = {"environment", "dof", "max", "weight", "hard", NULL};
+static const char *const goal_tr_keys[] = {"input", "dof", "at", "axis", "at_hz", "max", "weight", "hard", NULL};
+static const char *const goal_mount_keys[] = {"environment", "isolator", "axis", "max", "weight",
+                                              "hard", NULL};
+static const char *const goal_total_keys[] = {"environment", "max", "weight", "hard", NULL};
+static const char *const *const goal_keysets[] = {
+    goal_band_keys, goal_target_keys, goal_dec_keys,  goal_sep_keys,   goal_tra_keys,
+    goal_grms_keys, goal_peak_keys,   goal_frac_keys, goal_frac_keys,  goal_defl_keys,
+    goal_tr_keys,   goal_mount_keys,  goal_total_keys};
+
+/* A goal is a mapping of exactly one known kind; sets the kind, position and
+ * defaults of *g and returns the kind's key in *key and its parameters in *p. */
+static int goal_kind(iso_pctx *c, const ynode *n, iso_goal *g, const ynode **key, const ynode **p)
 {
   static const char *const kinds[] = {"band",          "target",           "decoupling",
                                       "separation",    "tra",              "grms",
@@ -428,103 +449,123 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
                             "decoupling, separation, tra, grms, peak_acceleration, sway, "
                             "isolator_load, static_deflection, transmissibility, mount_force, "
                             "transmitted_force)");
-  const ynode *key = n->item[0], *p = n->item[1], *e;
+  *key = n->item[0];
+  *p = n->item[1];
   memset(g, 0, sizeof *g);
   g->weight = 1;
   g->dof = -1;
-  g->line = key->line;
-  g->col = key->col;
+  g->line = (*key)->line;
+  g->col = (*key)->col;
   g->axis = -1;
   for (int k = 0; k < ISO_GOAL_KIND_COUNT; k++)
-    if (strcmp(key->text, iso_goal_kind_name((iso_goal_kind)k)) == 0)
+    if (strcmp((*key)->text, iso_goal_kind_name((iso_goal_kind)k)) == 0)
       g->kind = (iso_goal_kind)k;
-  static const char *const band_keys[] = {"modes", "dof", "min_hz", "max_hz", "weight", "hard", NULL};
-  static const char *const target_keys[] = {"mode", "hz", "tolerance", "weight", "hard", NULL};
-  static const char *const dec_keys[] = {"min_fraction", "dofs", "frame", "weight", "hard", NULL};
-  static const char *const sep_keys[] = {"min_ratio", "weight", "hard", NULL};
-  static const char *const tra_keys[] = {"min_fraction", "weight", "hard", NULL};
-  static const char *const grms_keys[] = {"environment", "dof", "at", "axis", "max", "weight", "hard", NULL};
-  static const char *const peak_keys[] = {"environment", "dof", "at", "axis", "max_g", "weight", "hard", NULL};
-  static const char *const frac_keys[] = {"environment", "max_fraction", "weight", "hard", NULL};
-  static const char *const defl_keys[] = {"environment", "dof", "max", "weight", "hard", NULL};
-  static const char *const tr_keys[] = {"input", "dof", "at", "axis", "at_hz", "max", "weight", "hard", NULL};
-  static const char *const mount_keys[] = {"environment", "isolator", "axis", "max", "weight",
-                                           "hard", NULL};
-  static const char *const total_keys[] = {"environment", "max", "weight", "hard", NULL};
-  static const char *const *const keysets[] = {band_keys, target_keys, dec_keys,  sep_keys,
-                                               tra_keys,  grms_keys,   peak_keys, frac_keys,
-                                               frac_keys, defl_keys,   tr_keys,   mount_keys,
-                                               total_keys};
+  return 0;
+}
+
+/* band: one of modes or dof, and the band [min_hz, max_hz]. */
+static int read_band_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g)
+{
+  const ynode *modes = iso__pget(p, "modes"), *dof = iso__pget(p, "dof"), *e;
+  if (!!modes == !!dof)
+    return iso__pfail(c, p, "a band goal takes exactly one of modes or dof");
+  if (modes && read_modes(c, modes, &g->modes))
+    return -1;
+  if (dof && read_dof(c, dof, &g->dof))
+    return -1;
+  if (!(e = iso__prequire(c, p, what, "min_hz")) || iso__pnumber(c, e, "min_hz", &g->min_hz))
+    return -1;
+  if (g->min_hz < 0)
+    return iso__pfail(c, e, "min_hz must be >= 0, got %g", g->min_hz);
+  if (!(e = iso__prequire(c, p, what, "max_hz")) || positive(c, e, "max_hz", &g->max_hz))
+    return -1;
+  if (!(g->max_hz > g->min_hz))
+    return iso__pfail(c, e, "max_hz %g must be above min_hz %g", g->max_hz, g->min_hz);
+  return 0;
+}
+
+/* target: mode 1..6 at hz, within a relative tolerance (default 0.01). */
+static int read_target_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g)
+{
+  const ynode *e;
+  double mode;
+  if (!(e = iso__prequire(c, p, what, "mode")) || iso__pnumber(c, e, "mode", &mode))
+    return -1;
+  if (mode != floor(mode) || mode < 1 || mode > 6)
+    return iso__pfail(c, e, "mode must be 1..6, got %g", mode);
+  g->mode = (int)mode - 1;
+  if (!(e = iso__prequire(c, p, what, "hz")) || positive(c, e, "hz", &g->hz))
+    return -1;
+  g->tolerance = 0.01;
+  if ((e = iso__pget(p, "tolerance"))) {
+    if (iso__pnumber(c, e, "tolerance", &g->tolerance))
+      return -1;
+    if (!(g->tolerance >= 0 && g->tolerance < 1))
+      return iso__pfail(c, e, "tolerance is relative and must be in [0, 1), got %g",
+                        g->tolerance);
+  }
+  return 0;
+}
+
+/* decoupling and tra: min_fraction in (0, 1]; decoupling also reads its
+ * dofs and frame, tra is all six in the TRA frame. */
+static int read_fraction_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g)
+{
+  const ynode *e;
+  if (!(e = iso__prequire(c, p, what, "min_fraction")) ||
+      iso__pnumber(c, e, "min_fraction", &g->min_fraction))
+    return -1;
+  if (!(g->min_fraction > 0 && g->min_fraction <= 1))
+    return iso__pfail(c, e, "min_fraction must be in (0, 1], got %g", g->min_fraction);
+  if (g->kind == ISO_GOAL_TRA) {
+    g->frame.kind = ISO_FRAME_TRA;
+    g->dofs = 0x3f;
+    return 0;
+  }
+  if (read_dofs(c, iso__pget(p, "dofs"), &g->dofs))
+    return -1;
+  if ((e = iso__pget(p, "frame")) && iso__frame_read(c, e, &g->frame))
+    return -1;
+  return 0;
+}
+
+/* separation: min_ratio >= 1. */
+static int read_separation_goal(iso_pctx *c, const ynode *p, const char *what, iso_goal *g)
+{
+  const ynode *e;
+  if (!(e = iso__prequire(c, p, what, "min_ratio")) ||
+      iso__pnumber(c, e, "min_ratio", &g->min_ratio))
+    return -1;
+  if (!(g->min_ratio >= 1))
+    return iso__pfail(c, e, "min_ratio must be >= 1, got %g", g->min_ratio);
+  return 0;
+}
+
+static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
+{
+  const ynode *key = NULL, *p = NULL, *e;
+  /* The kind, then its keys, then the weight and hard every kind takes. */
+  if (goal_kind(c, n, g, &key, &p))
+    return -1;
   char what[32];
   snprintf(what, sizeof what, "%s goal", key->text);
-  if (iso__pexpect_map(c, p, what) || iso__pcheck_keys(c, p, what, keysets[g->kind]))
+  if (iso__pexpect_map(c, p, what) || iso__pcheck_keys(c, p, what, goal_keysets[g->kind]))
     return -1;
   if ((e = iso__pget(p, "weight")) && positive(c, e, "weight", &g->weight))
     return -1;
   if ((e = iso__pget(p, "hard")) && iso__pbool(c, e, "hard", &g->hard))
     return -1;
+  /* The kind's own parameters. */
   switch (g->kind) {
-  case ISO_GOAL_BAND: {
-    const ynode *modes = iso__pget(p, "modes"), *dof = iso__pget(p, "dof");
-    if (!!modes == !!dof)
-      return iso__pfail(c, p, "a band goal takes exactly one of modes or dof");
-    if (modes && read_modes(c, modes, &g->modes))
-      return -1;
-    if (dof && read_dof(c, dof, &g->dof))
-      return -1;
-    if (!(e = iso__prequire(c, p, what, "min_hz")) || iso__pnumber(c, e, "min_hz", &g->min_hz))
-      return -1;
-    if (g->min_hz < 0)
-      return iso__pfail(c, e, "min_hz must be >= 0, got %g", g->min_hz);
-    if (!(e = iso__prequire(c, p, what, "max_hz")) || positive(c, e, "max_hz", &g->max_hz))
-      return -1;
-    if (!(g->max_hz > g->min_hz))
-      return iso__pfail(c, e, "max_hz %g must be above min_hz %g", g->max_hz, g->min_hz);
-    break;
-  }
-  case ISO_GOAL_TARGET: {
-    double mode;
-    if (!(e = iso__prequire(c, p, what, "mode")) || iso__pnumber(c, e, "mode", &mode))
-      return -1;
-    if (mode != floor(mode) || mode < 1 || mode > 6)
-      return iso__pfail(c, e, "mode must be 1..6, got %g", mode);
-    g->mode = (int)mode - 1;
-    if (!(e = iso__prequire(c, p, what, "hz")) || positive(c, e, "hz", &g->hz))
-      return -1;
-    g->tolerance = 0.01;
-    if ((e = iso__pget(p, "tolerance"))) {
-      if (iso__pnumber(c, e, "tolerance", &g->tolerance))
-        return -1;
-      if (!(g->tolerance >= 0 && g->tolerance < 1))
-        return iso__pfail(c, e, "tolerance is relative and must be in [0, 1), got %g",
-                          g->tolerance);
-    }
-    break;
-  }
+  case ISO_GOAL_BAND:
+    return read_band_goal(c, p, what, g);
+  case ISO_GOAL_TARGET:
+    return read_target_goal(c, p, what, g);
   case ISO_GOAL_DECOUPLING:
   case ISO_GOAL_TRA:
-    if (!(e = iso__prequire(c, p, what, "min_fraction")) ||
-        iso__pnumber(c, e, "min_fraction", &g->min_fraction))
-      return -1;
-    if (!(g->min_fraction > 0 && g->min_fraction <= 1))
-      return iso__pfail(c, e, "min_fraction must be in (0, 1], got %g", g->min_fraction);
-    if (g->kind == ISO_GOAL_TRA) {
-      g->frame.kind = ISO_FRAME_TRA;
-      g->dofs = 0x3f;
-      break;
-    }
-    if (read_dofs(c, iso__pget(p, "dofs"), &g->dofs))
-      return -1;
-    if ((e = iso__pget(p, "frame")) && iso__frame_read(c, e, &g->frame))
-      return -1;
-    break;
+    return read_fraction_goal(c, p, what, g);
   case ISO_GOAL_SEPARATION:
-    if (!(e = iso__prequire(c, p, what, "min_ratio")) ||
-        iso__pnumber(c, e, "min_ratio", &g->min_ratio))
-      return -1;
-    if (!(g->min_ratio >= 1))
-      return iso__pfail(c, e, "min_ratio must be >= 1, got %g", g->min_ratio);
-    break;
+    return read_separation_goal(c, p, what, g);
   case ISO_GOAL_GRMS:
   case ISO_GOAL_PEAK_ACCELERATION:
   case ISO_GOAL_SWAY:
@@ -547,17 +588,53 @@ static int read_goal(iso_pctx *c, const ynode *n, iso_goal *g)
 /* `objective: {maximize|minimize: QUANTITY, ...}` (docs/optimizer.md):
  * the quantity's keys are those of the goal of that name, without its
  * limit, weight and hard. */
-static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, int robust)
+/* The objectives by name: the goal kind each measures and the keys it takes. */
+static const char *const obj_margin_keys[] = {"maximize", NULL};
+static const char *const obj_yield_keys[] = {"maximize", NULL};
+static const char *const obj_dec_keys[] = {"maximize", "dofs", NULL};
+static const char *const obj_sep_keys[] = {"maximize", NULL};
+static const char *const obj_freq_keys[] = {"maximize", "minimize", "mode", "dof", NULL};
+static const char *const obj_grms_keys[] = {"minimize", "environment", "dof", "at", "axis", NULL};
+static const char *const obj_frac_keys[] = {"minimize", "environment", NULL};
+static const char *const obj_defl_keys[] = {"minimize", "environment", "dof", NULL};
+static const char *const obj_tr_keys[] = {"minimize", "input", "dof", "at", "axis", "at_hz", NULL};
+typedef struct objective_entry {
+  const char *name;
+  int kind;  /* iso_goal_kind, or -1 for margin, -2 for frequency, -3 for yield */
+  int sense; /* 1 maximize only, 0 minimize only, 2 either */
+  const char *const *keys;
+} objective_entry;
+static const objective_entry objective_table[] = {
+    {"margin", -1, 1, obj_margin_keys},
+    {"yield", -3, 1, obj_yield_keys},
+    {"decoupling", ISO_GOAL_DECOUPLING, 1, obj_dec_keys},
+    {"separation", ISO_GOAL_SEPARATION, 1, obj_sep_keys},
+    {"frequency", -2, 2, obj_freq_keys},
+    {"grms", ISO_GOAL_GRMS, 0, obj_grms_keys},
+    {"peak_acceleration", ISO_GOAL_PEAK_ACCELERATION, 0, obj_grms_keys},
+    {"sway", ISO_GOAL_SWAY, 0, obj_frac_keys},
+    {"isolator_load", ISO_GOAL_ISOLATOR_LOAD, 0, obj_frac_keys},
+    {"static_deflection", ISO_GOAL_STATIC_DEFLECTION, 0, obj_defl_keys},
+    {"transmissibility", ISO_GOAL_TRANSMISSIBILITY, 0, obj_tr_keys},
+};
+
+/* The quantity's name and sense: one of maximize or minimize, naming a known
+ * objective that may be taken that way; sets o's sense and measure defaults. */
+static const objective_entry *objective_quantity(iso_pctx *c, const ynode *n,
+                                                 iso_objective_spec *o, const ynode **q_out,
+                                                 const char **name_out)
 {
   if (iso__pexpect_map(c, n, "design.objective"))
-    return -1;
+    return NULL;
   const ynode *mx = iso__pget(n, "maximize"), *mn = iso__pget(n, "minimize");
-  if (!!mx == !!mn)
-    return iso__pfail(c, n, "design.objective takes exactly one of maximize or minimize");
+  if (!!mx == !!mn) {
+    iso__pfail(c, n, "design.objective takes exactly one of maximize or minimize");
+    return NULL;
+  }
   const ynode *q = mx ? mx : mn;
   const char *name;
   if (iso__pstring(c, q, mx ? "maximize" : "minimize", &name))
-    return -1;
+    return NULL;
   memset(o, 0, sizeof *o);
   o->maximize = mx != NULL;
   iso_goal *g = &o->measure;
@@ -566,50 +643,70 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, in
   g->axis = -1;
   g->line = q->line;
   g->col = q->col;
-  static const char *const margin_keys[] = {"maximize", NULL};
-  static const char *const yield_keys[] = {"maximize", NULL};
-  static const char *const dec_keys[] = {"maximize", "dofs", NULL};
-  static const char *const sep_keys[] = {"maximize", NULL};
-  static const char *const freq_keys[] = {"maximize", "minimize", "mode", "dof", NULL};
-  static const char *const grms_keys[] = {"minimize", "environment", "dof", "at", "axis", NULL};
-  static const char *const frac_keys[] = {"minimize", "environment", NULL};
-  static const char *const defl_keys[] = {"minimize", "environment", "dof", NULL};
-  static const char *const tr_keys[] = {"minimize", "input", "dof", "at", "axis", "at_hz", NULL};
-  static const struct {
-    const char *name;
-    int kind; /* iso_goal_kind, or -1 for margin, -2 for frequency */
-    int sense; /* 1 maximize only, 0 minimize only, 2 either */
-    const char *const *keys;
-  } table[] = {
-      {"margin", -1, 1, margin_keys},
-      {"yield", -3, 1, yield_keys},
-      {"decoupling", ISO_GOAL_DECOUPLING, 1, dec_keys},
-      {"separation", ISO_GOAL_SEPARATION, 1, sep_keys},
-      {"frequency", -2, 2, freq_keys},
-      {"grms", ISO_GOAL_GRMS, 0, grms_keys},
-      {"peak_acceleration", ISO_GOAL_PEAK_ACCELERATION, 0, grms_keys},
-      {"sway", ISO_GOAL_SWAY, 0, frac_keys},
-      {"isolator_load", ISO_GOAL_ISOLATOR_LOAD, 0, frac_keys},
-      {"static_deflection", ISO_GOAL_STATIC_DEFLECTION, 0, defl_keys},
-      {"transmissibility", ISO_GOAL_TRANSMISSIBILITY, 0, tr_keys},
-  };
-  size_t t = 0, nt = sizeof table / sizeof table[0];
-  while (t < nt && strcmp(table[t].name, name) != 0)
+  size_t t = 0, nt = sizeof objective_table / sizeof objective_table[0];
+  while (t < nt && strcmp(objective_table[t].name, name) != 0)
     t++;
-  if (t == nt)
-    return iso__pfail(c, q, "unknown objective '%s' (margin, yield, decoupling, separation, "
-                            "frequency, grms, peak_acceleration, sway, isolator_load, "
-                            "static_deflection, transmissibility)",
-                      name);
-  if (table[t].sense != 2 && table[t].sense != o->maximize)
-    return iso__pfail(c, q, "%s is an objective to %s", name,
-                      table[t].sense ? "maximize" : "minimize");
+  if (t == nt) {
+    iso__pfail(c, q, "unknown objective '%s' (margin, yield, decoupling, separation, "
+                     "frequency, grms, peak_acceleration, sway, isolator_load, "
+                     "static_deflection, transmissibility)",
+               name);
+    return NULL;
+  }
+  if (objective_table[t].sense != 2 && objective_table[t].sense != o->maximize) {
+    iso__pfail(c, q, "%s is an objective to %s", name,
+               objective_table[t].sense ? "maximize" : "minimize");
+    return NULL;
+  }
+  *q_out = q;
+  *name_out = name;
+  return &objective_table[t];
+}
+
+/* frequency: of one mode (a target at 1 Hz, so the measure is the frequency)
+ * or of the mode dominated by one dof (a band without limits). */
+static int read_frequency_objective(iso_pctx *c, const ynode *n, iso_goal *g)
+{
+  const ynode *mode = iso__pget(n, "mode"), *dof = iso__pget(n, "dof");
+  if (!!mode == !!dof)
+    return iso__pfail(c, n, "a frequency objective takes exactly one of mode or dof");
+  if (dof) {
+    g->kind = ISO_GOAL_BAND;
+    g->min_hz = 0;
+    g->max_hz = HUGE_VAL;
+    return read_dof(c, dof, &g->dof);
+  }
+  double m;
+  if (iso__pnumber(c, mode, "mode", &m))
+    return -1;
+  if (m != floor(m) || m < 1 || m > 6)
+    return iso__pfail(c, mode, "mode must be 1..6, got %g", m);
+  g->kind = ISO_GOAL_TARGET;
+  g->mode = (int)m - 1;
+  g->hz = 1;
+  g->tolerance = 0.5;
+  return 0;
+}
+
+/* `objective: {maximize|minimize: QUANTITY, ...}` (docs/optimizer.md):
+ * the quantity's keys are those of the goal of that name, without its
+ * limit, weight and hard. */
+static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, int robust)
+{
+  /* Which quantity, and its keys. */
+  const ynode *q = NULL;
+  const char *name = NULL;
+  const objective_entry *t = objective_quantity(c, n, o, &q, &name);
+  if (!t)
+    return -1;
+  iso_goal *g = &o->measure;
   char what[48];
   snprintf(what, sizeof what, "%s objective", name);
-  if (iso__pcheck_keys(c, n, what, table[t].keys))
+  if (iso__pcheck_keys(c, n, what, t->keys))
     return -1;
   snprintf(o->quantity, sizeof o->quantity, "%s", name);
-  switch (table[t].kind) {
+  /* The objectives that are not a goal's measure, then the measure's own keys. */
+  switch (t->kind) {
   case -1:
     o->kind = ISO_OBJ_MARGIN;
     return 0;
@@ -619,31 +716,12 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, in
                               "tolerances the yield is taken under)");
     o->kind = ISO_OBJ_YIELD;
     return 0;
-  case -2: {
+  case -2:
     o->kind = ISO_OBJ_MEASURE;
-    const ynode *mode = iso__pget(n, "mode"), *dof = iso__pget(n, "dof");
-    if (!!mode == !!dof)
-      return iso__pfail(c, n, "a frequency objective takes exactly one of mode or dof");
-    if (dof) {
-      g->kind = ISO_GOAL_BAND;
-      g->min_hz = 0;
-      g->max_hz = HUGE_VAL;
-      return read_dof(c, dof, &g->dof);
-    }
-    double m;
-    if (iso__pnumber(c, mode, "mode", &m))
-      return -1;
-    if (m != floor(m) || m < 1 || m > 6)
-      return iso__pfail(c, mode, "mode must be 1..6, got %g", m);
-    g->kind = ISO_GOAL_TARGET;
-    g->mode = (int)m - 1;
-    g->hz = 1;
-    g->tolerance = 0.5;
-    return 0;
-  }
+    return read_frequency_objective(c, n, g);
   default:
     o->kind = ISO_OBJ_MEASURE;
-    g->kind = (iso_goal_kind)table[t].kind;
+    g->kind = (iso_goal_kind)t->kind;
     break;
   }
   if (g->kind == ISO_GOAL_DECOUPLING) {

@@ -203,12 +203,85 @@ static int read_defaults(iso_pctx *c, const ynode *n, defaults *d)
   return 0;
 }
 
-static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso_model *m,
-                          iso_catalog *cat)
+/* Isolator i, the mapping e: its fields (what it leaves out from defaults
+ * or its part), added to m; ref names it for the duplicate check. */
+static int read_isolator(iso_pctx *c, const ynode *e, size_t i, const defaults *d, iso_model *m,
+                         iso_catalog *cat, iso_name_ref *ref)
 {
   static const char *const keys[] = {"name",       "position",   "stiffness",    "rotation",
                                      "rated_load", "sway_space", "part",
                                      ISO_MOUNT_KEYS, NULL};
+  const ynode *v;
+  char what[64];
+  snprintf(what, sizeof what, "isolator %zu", i + 1);
+  /* Its keys, its mount keys and its part. */
+  iso_mount_keys own;
+  const iso_part *part;
+  if (iso__pexpect_map(c, e, what) || iso__pcheck_keys(c, e, what, keys) ||
+      iso__mount_keys_read(c, e, what, &own) ||
+      iso__isolator_part(c, e, cat, &part, &cat->own[i]))
+    return -1;
+  cat->iso_part[i] = part;
+  iso_isolator iso = {NULL, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+  char name[32];
+  /* Its name, or I<n>. */
+  ref->node = e;
+  if ((v = iso__pget(e, "name"))) {
+    if (iso__pstring(c, v, "isolator name", &iso.name))
+      return -1;
+    if (!iso.name[0])
+      return iso__pfail(c, v, "isolator name must not be empty");
+    ref->node = v;
+  } else {
+    snprintf(name, sizeof name, "I%zu", i + 1);
+    iso.name = name;
+  }
+  /* Position, stiffness and rotation, each its own or the default. */
+  if (!(v = iso__prequire(c, e, what, "position")) ||
+      iso__pvector(c, v, "position", 3, iso.position))
+    return -1;
+  if ((v = iso__pget(e, "stiffness"))) {
+    if (iso__pvector(c, v, "stiffness", 3, iso.stiffness) ||
+        check_stiffness(c, v, "stiffness", iso.stiffness))
+      return -1;
+  } else if (d->has_k) {
+    memcpy(iso.stiffness, d->k, sizeof iso.stiffness);
+  } else if (!(part && (part->fields & ISO_PART_STIFFNESS))) {
+    return iso__pfail(c, e, "%s has no stiffness (and defaults gives none)", what);
+  }
+  if ((v = iso__pget(e, "rotation"))) {
+    if (iso__pvector(c, v, "rotation", 3, iso.rotation_deg))
+      return -1;
+  } else if (d->has_rot && !own.axes_node) {
+    memcpy(iso.rotation_deg, d->rot, sizeof iso.rotation_deg);
+  }
+  /* Its limits. */
+  double rated = d->has_rated ? d->rated_load : 0, sway = d->has_sway ? d->sway_space : 0;
+  if ((v = iso__pget(e, "rated_load")) && read_limit(c, v, "rated_load", &rated))
+    return -1;
+  if ((v = iso__pget(e, "sway_space")) && read_limit(c, v, "sway_space", &sway))
+    return -1;
+  /* Into the model: the isolator, its mount keys, then its part. */
+  iso_status ms = iso_model_add_isolator(m, &iso);
+  if (!ms)
+    ms = iso_model_set_isolator_limits(m, i, rated, sway);
+  if (ms) {
+    iso__pfail(c, e, "%s: %s", what, iso_model_errmsg(m));
+    c->oom |= ms == ISO_ENOMEM;
+    return -1;
+  }
+  if (iso__mount_keys_apply(c, &own, &d->mount, iso__pget(e, "rotation") != NULL, m, i))
+    return -1;
+  if (part && iso_model_apply_part(m, i, part))
+    return iso__pfail(c, iso__pget(e, "part"), "%s", iso_model_errmsg(m));
+  ref->name = m->iso[i].name;
+  ref->index = i;
+  return 0;
+}
+
+static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso_model *m,
+                          iso_catalog *cat)
+{
   if (iso__pexpect_seq(c, list, "isolators"))
     return -1;
   if (list->n == 0)
@@ -219,74 +292,9 @@ static int read_isolators(iso_pctx *c, const ynode *list, const defaults *d, iso
   if (!refs)
     return iso__poom(c, list, "out of memory reading %zu isolators", list->n);
   int rc = -1;
-  for (size_t i = 0; i < list->n; i++) {
-    const ynode *e = list->item[i], *v;
-    char what[64];
-    snprintf(what, sizeof what, "isolator %zu", i + 1);
-    iso_mount_keys own;
-    const iso_part *part;
-    if (iso__pexpect_map(c, e, what) || iso__pcheck_keys(c, e, what, keys) ||
-        iso__mount_keys_read(c, e, what, &own) ||
-        iso__isolator_part(c, e, cat, &part, &cat->own[i]))
+  for (size_t i = 0; i < list->n; i++)
+    if (read_isolator(c, list->item[i], i, d, m, cat, &refs[i]))
       goto done;
-    cat->iso_part[i] = part;
-    iso_isolator iso = {NULL, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    char name[32];
-    refs[i].node = e;
-    if ((v = iso__pget(e, "name"))) {
-      if (iso__pstring(c, v, "isolator name", &iso.name))
-        goto done;
-      if (!iso.name[0])
-      {
-        iso__pfail(c, v, "isolator name must not be empty");
-        goto done;
-      }
-      refs[i].node = v;
-    } else {
-      snprintf(name, sizeof name, "I%zu", i + 1);
-      iso.name = name;
-    }
-    if (!(v = iso__prequire(c, e, what, "position")) ||
-        iso__pvector(c, v, "position", 3, iso.position))
-      goto done;
-    if ((v = iso__pget(e, "stiffness"))) {
-      if (iso__pvector(c, v, "stiffness", 3, iso.stiffness) ||
-          check_stiffness(c, v, "stiffness", iso.stiffness))
-        goto done;
-    } else if (d->has_k) {
-      memcpy(iso.stiffness, d->k, sizeof iso.stiffness);
-    } else if (!(part && (part->fields & ISO_PART_STIFFNESS))) {
-      iso__pfail(c, e, "%s has no stiffness (and defaults gives none)", what);
-      goto done;
-    }
-    if ((v = iso__pget(e, "rotation"))) {
-      if (iso__pvector(c, v, "rotation", 3, iso.rotation_deg))
-        goto done;
-    } else if (d->has_rot && !own.axes_node) {
-      memcpy(iso.rotation_deg, d->rot, sizeof iso.rotation_deg);
-    }
-    double rated = d->has_rated ? d->rated_load : 0, sway = d->has_sway ? d->sway_space : 0;
-    if ((v = iso__pget(e, "rated_load")) && read_limit(c, v, "rated_load", &rated))
-      goto done;
-    if ((v = iso__pget(e, "sway_space")) && read_limit(c, v, "sway_space", &sway))
-      goto done;
-    iso_status ms = iso_model_add_isolator(m, &iso);
-    if (!ms)
-      ms = iso_model_set_isolator_limits(m, i, rated, sway);
-    if (ms) {
-      iso__pfail(c, e, "%s: %s", what, iso_model_errmsg(m));
-      c->oom |= ms == ISO_ENOMEM;
-      goto done;
-    }
-    if (iso__mount_keys_apply(c, &own, &d->mount, iso__pget(e, "rotation") != NULL, m, i))
-      goto done;
-    if (part && iso_model_apply_part(m, i, part)) {
-      iso__pfail(c, iso__pget(e, "part"), "%s", iso_model_errmsg(m));
-      goto done;
-    }
-    refs[i].name = m->iso[i].name;
-    refs[i].index = i;
-  }
   /* Names must be unique. */
   const iso_name_ref *first = NULL, *dup = iso__find_duplicate(refs, list->n, &first);
   if (dup) {
@@ -459,6 +467,52 @@ static int unknown_units(iso_pctx *c, const ynode *n, const char *s)
                     s);
 }
 
+/* The optional name and gravity (in-lbf only, > 0) of the problem file. */
+static int read_name_gravity(iso_pctx *c, const ynode *root, iso_units units, iso_model *m)
+{
+  const ynode *n;
+  const char *s;
+  if ((n = iso__pget(root, "name"))) {
+    if (iso__pstring(c, n, "name", &s))
+      return -1;
+    if (iso_model_set_name(m, s))
+      return iso__poom(c, n, "out of memory");
+  }
+  if ((n = iso__pget(root, "gravity"))) {
+    double g;
+    if (iso__pnumber(c, n, "gravity", &g))
+      return -1;
+    if (units != ISO_UNITS_IN_LBF)
+      return iso__pfail(c, n, "gravity applies to in-lbf units only (%s masses are in kg)",
+                        iso_units_name(units));
+    if (!(g > 0))
+      return iso__pfail(c, n, "gravity must be > 0, got %g", g);
+    iso_model_set_gravity(m, g);
+  }
+  return 0;
+}
+
+/* The model is the layout at the design's start point: its start parts,
+ * then its start values. */
+static int apply_design_start(iso_pctx *c, const ynode *n, const iso_design *d, iso_model *m)
+{
+  if (iso_design_apply_parts(d, NULL, m))
+    return iso__pfail(c, n, "design start parts: %s", iso_model_errmsg(m));
+  double *x = malloc(d->n_var * sizeof *x);
+  if (!x)
+    return iso__poom(c, n, "out of memory");
+  for (size_t i = 0; i < d->n_var; i++)
+    x[i] = d->var[i].start;
+  iso_status st = iso_design_apply(d, x, m);
+  free(x);
+  if (st) {
+    iso__pfail(c, n, "design start point: %s", iso_model_errmsg(m));
+    c->oom |= st == ISO_ENOMEM;
+    return -1;
+  }
+  return 0;
+}
+
 static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, iso_model **out,
                         iso_design **dout, iso_env_set **eout, iso_catalog *cat)
 {
@@ -482,32 +536,12 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
     return unknown_units(c, n, s);
   units = (iso_units)u;
 
+  /* The model, then its sections in reading order. */
   iso_model *m = iso_model_new(units);
   if (!m)
     return iso__poom(c, root, "out of memory");
-  if ((n = iso__pget(root, "name"))) {
-    if (iso__pstring(c, n, "name", &s))
-      goto fail;
-    if (iso_model_set_name(m, s)) {
-      iso__poom(c, n, "out of memory");
-      goto fail;
-    }
-  }
-  if ((n = iso__pget(root, "gravity"))) {
-    double g;
-    if (iso__pnumber(c, n, "gravity", &g))
-      goto fail;
-    if (units != ISO_UNITS_IN_LBF) {
-      iso__pfail(c, n, "gravity applies to in-lbf units only (%s masses are in kg)",
-                 iso_units_name(units));
-      goto fail;
-    }
-    if (!(g > 0)) {
-      iso__pfail(c, n, "gravity must be > 0, got %g", g);
-      goto fail;
-    }
-    iso_model_set_gravity(m, g);
-  }
+  if (read_name_gravity(c, root, units, m))
+    goto fail;
   if (!(n = iso__prequire(c, root, "the problem file", "body")) || read_body(c, n, m))
     goto fail;
   defaults d;
@@ -525,28 +559,9 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
   if ((n = iso__pget(root, "environments")) && iso__env_read(c, n, base_dir, m, eout))
     goto fail;
   if ((n = iso__pget(root, "design"))) {
-    if (iso__design_read(c, n, m, cat, dout) || iso__design_bind(c, *dout, *eout, m, n))
+    if (iso__design_read(c, n, m, cat, dout) || iso__design_bind(c, *dout, *eout, m, n) ||
+        apply_design_start(c, n, *dout, m))
       goto fail;
-    /* The model is the layout at the start point: parts, then the rest. */
-    if (iso_design_apply_parts(*dout, NULL, m)) {
-      iso__pfail(c, n, "design start parts: %s", iso_model_errmsg(m));
-      goto fail;
-    }
-    /* The model is the layout at the start point. */
-    double *x = malloc((*dout)->n_var * sizeof *x);
-    if (!x) {
-      iso__poom(c, n, "out of memory");
-      goto fail;
-    }
-    for (size_t i = 0; i < (*dout)->n_var; i++)
-      x[i] = (*dout)->var[i].start;
-    iso_status st = iso_design_apply(*dout, x, m);
-    free(x);
-    if (st) {
-      iso__pfail(c, n, "design start point: %s", iso_model_errmsg(m));
-      c->oom |= st == ISO_ENOMEM;
-      goto fail;
-    }
   }
   if (!*dout && check_layout(c, root, m, *eout))
     goto fail;
