@@ -165,17 +165,6 @@ iso_status iso__plot_sweep_histograms(const char *path, const double *const f[6]
 
 /* ---- scatter ------------------------------------------------------------------ */
 
-/* World units per mm in the current viewport. */
-static void world_per_mm(double *wx, double *wy)
-{
-  PLFLT w0, w1, w2, w3, v0, v1, v2, v3, s0, s1, s2, s3;
-  plgvpw(&w0, &w1, &w2, &w3);
-  plgvpd(&v0, &v1, &v2, &v3);
-  plgspa(&s0, &s1, &s2, &s3);
-  *wx = (w1 - w0) / ((v1 - v0) * (s1 - s0));
-  *wy = (w3 - w2) / ((v3 - v2) * (s3 - s2));
-}
-
 /* The range of the drawn cases (every step-th with a finite x and some
  * finite frequency): OUT: the window before widening, how many are drawn
  * and how many left out. */
@@ -236,7 +225,7 @@ static void scatter_labels(const char *xlabel, const scatter_range *r, size_t n,
 static void scatter_points(const double *x, const double *const f[6], size_t n, size_t step)
 {
   double wx, wy;
-  world_per_mm(&wx, &wy);
+  iso__world_per_mm(&wx, &wy);
   double hx = 0.45 * wx, hy = 0.45 * wy; /* half a 0.9 mm square */
   for (int j = 0; j < 6; j++) {
     plcol0(mode_colour[j]);
