@@ -347,7 +347,9 @@ static void log_legend(env_pic *E, int first, int with_input, int psd, const cur
   legend g = {0};
   if (with_input) {
     char t[96], v[32];
-    if (psd) {
+    if (E->env->input == ISO_INPUT_LOAD) { /* the curve is the load's scale, not G */
+      snprintf(t, sizeof t, "input: the load's scale");
+    } else if (psd) {
       double ms = psd_mean_square(E->env);
       fmt_value(v, sizeof v, sqrt(ms), 0.0);
       snprintf(t, sizeof t, isfinite(ms) ? "input: %s GRMS" : "input", v);
