@@ -91,6 +91,7 @@ add_library(isolayout
   src/core/response.c
   src/core/transient.c
   src/core/environment.c
+  src/core/env_kinds.c
   src/core/loads.c
   src/core/env_outputs.c
   src/search/design.c
@@ -106,6 +107,7 @@ add_library(isolayout
   src/io/mount_read.c
   src/io/frame_read.c
   src/io/environment_read.c
+  src/io/env_csv.c
   src/io/design_read.c
   src/io/part_read.c
   src/io/problem_write.c

@@ -1,5 +1,6 @@
 /*
- * env_read_int.h - the reader of a problem's `environments:` section.
+ * env_read_int.h - the reader of a problem's `environments:` section
+ * (environment_read.c) and its time-history CSV loader (env_csv.c).
  */
 #ifndef ISOLAYOUT_ENV_READ_INT_H
 #define ISOLAYOUT_ENV_READ_INT_H
@@ -13,4 +14,19 @@
  * its line in the message, at the position of the `file:` value). */
 int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_model *m,
                   iso_env_set **out);
+
+/* The most samples a time history takes (a CSV's or inline). */
+#define ENV_MAX_SAMPLES ((size_t)10000000)
+
+/* The checks of sample i (time t in s, acceleration a in G) of a time
+ * history that starts at t0, after t_prev: a times G, the step and the span
+ * from t0 must be doubles.  0, or 1 (a * G), 2 (the step), 3 (the span). */
+int iso__env_sample_usable(double g_len, double t0, double t_prev, double t, double a,
+                           size_t i);
+
+/* Reads the time-history CSV at path (shown as the problem file wrote it)
+ * into env's t_s, value and n (set only on success).  0, or
+ * -1 after a diagnostic at `at` naming the CSV and its line. */
+int iso__env_read_csv(iso_pctx *c, const ynode *at, const char *shown, const char *path,
+                      double g_len, iso_environment *env);
 #endif
