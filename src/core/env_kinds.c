@@ -71,20 +71,30 @@ static const double gl_x[5] = {-0.9061798459386640, -0.5384693101056831, 0.0,
 static const double gl_w[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
                                0.4786286704993665, 0.2369268850561891};
 
+/* Room for one more pair in the arrays *x, *y of n used and *cap held
+ * (first: the first capacity, doubled after); -1 when out of memory (each
+ * array that grew is kept). */
+static int reserve_pair(double **x, double **y, size_t n, size_t *cap, size_t first)
+{
+  if (n < *cap)
+    return 0;
+  size_t c = *cap ? 2 * *cap : first;
+  double *a = realloc(*x, c * sizeof *a);
+  if (!a)
+    return -1;
+  *x = a;
+  double *b = realloc(*y, c * sizeof *b);
+  if (!b)
+    return -1;
+  *y = b;
+  *cap = c;
+  return 0;
+}
+
 static int plan_push(psd_plan *p, double f, double ws)
 {
-  if (p->n_nodes == p->cap) {
-    size_t cap = p->cap ? 2 * p->cap : 1024;
-    double *a = realloc(p->f, cap * sizeof *a);
-    if (!a)
-      return -1;
-    p->f = a;
-    double *b = realloc(p->wS, cap * sizeof *b);
-    if (!b)
-      return -1;
-    p->wS = b;
-    p->cap = cap;
-  }
+  if (reserve_pair(&p->f, &p->wS, p->n_nodes, &p->cap, 1024))
+    return -1;
   p->f[p->n_nodes] = f;
   p->wS[p->n_nodes] = ws;
   p->n_nodes++;
@@ -201,18 +211,8 @@ static double longest_period(const iso_modes *md)
 
 static int push_sample(samples *s, double t, double a)
 {
-  if (s->n == s->cap) {
-    size_t cap = s->cap ? 2 * s->cap : 4096;
-    double *x = realloc(s->t, cap * sizeof *x);
-    if (!x)
-      return -1;
-    s->t = x;
-    double *y = realloc(s->a, cap * sizeof *y);
-    if (!y)
-      return -1;
-    s->a = y;
-    s->cap = cap;
-  }
+  if (reserve_pair(&s->t, &s->a, s->n, &s->cap, 4096))
+    return -1;
   s->t[s->n] = t;
   s->a[s->n] = a;
   s->n++;

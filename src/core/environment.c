@@ -266,7 +266,8 @@ static iso_status sine_values(iso_env_ws *ws, const iso_model *m, const iso_mode
                                 j + 1, md->freq_hz[j], env->f_hz[0], env->f_hz[1]);
     if (!ws->grid && !(ws->grid = malloc(SINE_GRID_CAP * sizeof *ws->grid)))
       return ISO_ENOMEM;
-    size_t ng = iso__env_sine_grid(md, z->grid, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
+    size_t ng =
+        iso__env_sine_grid(md, z->grid, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
     for (size_t i = 0; i < n_out; i++)
       val[i] = A * iso__env_sweep_peak(md, z, d, &o[i], ws->grid, ng) *
                iso__env_output_scale(&o[i], env, g_len);
@@ -336,24 +337,23 @@ static iso_status reserve_outputs(iso_env_ws *ws, size_t n)
   return ws->ocap ? ISO_OK : ISO_ENOMEM;
 }
 
-iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
-                          const double zeta[6], const iso_environment *env,
-                          const iso_env_query *qr, double *value)
+/* How many outputs a query needs. */
+static size_t query_count(const iso_model *m, const iso_env_query *qr)
 {
-  /* Only the outputs the query needs. */
-  size_t n = qr->what == ISO_EQ_CG             ? 1
-             : qr->what == ISO_EQ_POINT        ? 3
-             : qr->what == ISO_EQ_TRANSMITTED ? 3 * m->n_iso + 6
-                                               : 3 * m->n_iso;
-  iso_status st = reserve_outputs(ws, n ? n : 1);
-  if (st)
-    return st;
-  output *o = ws->out;
-  damp z;
-  iso__env_damp_of(m, md, zeta, &z);
-  iso__env_input_of(m, md, env, &z);
+  return qr->what == ISO_EQ_CG            ? 1
+         : qr->what == ISO_EQ_POINT       ? 3
+         : qr->what == ISO_EQ_TRANSMITTED ? 3 * m->n_iso + 6
+                                          : 3 * m->n_iso;
+}
+
+/* The outputs of a query into o[query_count()]: the CG DOF, the point's
+ * three translations, the transmitted forces, or the isolators'
+ * deflections. */
+static void query_outputs(const iso_model *m, const iso_modes *md, const damp *z,
+                          const iso_environment *env, const iso_env_query *qr, output *o)
+{
   if (qr->what == ISO_EQ_TRANSMITTED) {
-    iso__env_transmitted_outputs(m, md, z.zeta, env->kind == ISO_ENV_STATIC, o);
+    iso__env_transmitted_outputs(m, md, z->zeta, env->kind == ISO_ENV_STATIC, o);
   } else if (qr->what == ISO_EQ_CG) {
     iso__env_cg_output(md, qr->dof, &o[0]);
   } else if (qr->what == ISO_EQ_POINT) {
@@ -363,13 +363,73 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
       iso__env_along(md, u, r, OUT_ACC, &o[l]);
       o[l].comp = l;
     }
-  } else if (qr->what != ISO_EQ_CG) {
+  } else {
     iso__env_isolator_outputs(m, md, o);
   }
-  if ((st = env_values(ws, m, md, &z, env, o, n, ws->val)))
-    return st;
-  const double *v = ws->val;
+}
+
+/* The largest force into the structure over the isolators and axes the
+ * query names, from their deflections v[3 n_iso]. */
+static iso_status mount_force_max(const iso_model *m, const iso_environment *env,
+                                  const iso_env_query *qr, const double *v, double *best)
+{
+  int freq = env->kind == ISO_ENV_SINE || env->kind == ISO_ENV_PSD;
+  for (size_t i = 0; i < m->n_iso; i++) {
+    if (qr->iso >= 0 && (size_t)qr->iso != i)
+      continue;
+    double h = freq ? hypot(1.0, m->iso[i].loss) : 1.0; /* k (1 + i eta) x */
+    for (int l = 0; l < 3; l++) {
+      if (qr->dof >= 0 && qr->dof != l)
+        continue;
+      double f = fabs(h * spring_rate(&m->iso[i], env, l) * v[3 * i + (size_t)l]);
+      if (!isfinite(f))
+        return iso__model_error(m, ISO_ENONFINITE,
+                                "the transmitted force of isolator %s is not finite: it "
+                                "overflows double precision",
+                                m->iso[i].name);
+      *best = f > *best ? f : *best;
+    }
+  }
+  return ISO_OK;
+}
+
+/* The largest deflection, sway fraction or load fraction over the
+ * isolators, from their deflections v[3 n_iso] (psd: 3 sigma). */
+static iso_status isolator_max(const iso_model *m, const iso_environment *env,
+                               iso_env_quantity what, const double *v, double *best)
+{
+  double sigma = env->kind == ISO_ENV_PSD ? 3.0 : 1.0;
+  for (size_t i = 0; i < m->n_iso; i++) {
+    const iso_mount *mt = &m->iso[i];
+    double dmax = 0, f[3];
+    for (int l = 0; l < 3; l++) {
+      double dl = v[3 * i + (size_t)l];
+      dmax = fabs(dl) > dmax ? fabs(dl) : dmax;
+      f[l] = spring_rate(mt, env, l) * dl;
+    }
+    double q = what == ISO_EQ_DEFLECTION ? dmax
+               : what == ISO_EQ_SWAY
+                   ? (mt->sway_space > 0 ? sigma * dmax / mt->sway_space : 0)
+                   : (mt->rated_load > 0 ? sigma * force_norm(f) / mt->rated_load : 0);
+    if (!isfinite(q))
+      return iso__model_error(m, ISO_ENONFINITE,
+                              "the %s of isolator %s is not finite: it overflows double "
+                              "precision",
+                              what == ISO_EQ_SWAY   ? "sway fraction"
+                              : what == ISO_EQ_LOAD ? "load fraction"
+                                                    : "deflection",
+                              mt->name);
+    *best = q > *best ? q : *best;
+  }
+  return ISO_OK;
+}
+
+/* The query's scalar from the values v of its outputs. */
+static iso_status query_value(const iso_model *m, const iso_environment *env,
+                              const iso_env_query *qr, const double *v, double *value)
+{
   double best = 0;
+  iso_status st = ISO_OK;
   switch (qr->what) {
   case ISO_EQ_CG:
     best = fabs(v[0]);
@@ -385,59 +445,48 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
       return iso__model_error(m, ISO_ENONFINITE,
                               "the total transmitted force overflows double precision");
     break;
-  case ISO_EQ_MOUNT_FORCE: {
-    int freq = env->kind == ISO_ENV_SINE || env->kind == ISO_ENV_PSD;
-    for (size_t i = 0; i < m->n_iso; i++) {
-      if (qr->iso >= 0 && (size_t)qr->iso != i)
-        continue;
-      double h = freq ? hypot(1.0, m->iso[i].loss) : 1.0; /* k (1 + i eta) x */
-      for (int l = 0; l < 3; l++) {
-        if (qr->dof >= 0 && qr->dof != l)
-          continue;
-        double f = fabs(h * spring_rate(&m->iso[i], env, l) * v[3 * i + (size_t)l]);
-        if (!isfinite(f))
-          return iso__model_error(m, ISO_ENONFINITE,
-                                  "the transmitted force of isolator %s is not finite: it "
-                                  "overflows double precision",
-                                  m->iso[i].name);
-        best = f > best ? f : best;
-      }
-    }
+  case ISO_EQ_MOUNT_FORCE:
+    st = mount_force_max(m, env, qr, v, &best);
     break;
-  }
   case ISO_EQ_SWAY:
   case ISO_EQ_LOAD:
-  case ISO_EQ_DEFLECTION: {
-    double sigma = env->kind == ISO_ENV_PSD ? 3.0 : 1.0;
-    for (size_t i = 0; i < m->n_iso; i++) {
-      const iso_mount *mt = &m->iso[i];
-      double dmax = 0, f[3];
-      for (int l = 0; l < 3; l++) {
-        double dl = v[3 * i + (size_t)l];
-        dmax = fabs(dl) > dmax ? fabs(dl) : dmax;
-        f[l] = spring_rate(mt, env, l) * dl;
-      }
-      double q = qr->what == ISO_EQ_DEFLECTION ? dmax
-                 : qr->what == ISO_EQ_SWAY     ? (mt->sway_space > 0 ? sigma * dmax / mt->sway_space : 0)
-                                               : (mt->rated_load > 0 ? sigma * force_norm(f) / mt->rated_load : 0);
-      if (!isfinite(q))
-        return iso__model_error(m, ISO_ENONFINITE,
-                                "the %s of isolator %s is not finite: it overflows double "
-                                "precision",
-                                qr->what == ISO_EQ_SWAY   ? "sway fraction"
-                                : qr->what == ISO_EQ_LOAD ? "load fraction"
-                                                          : "deflection",
-                                mt->name);
-      best = q > best ? q : best;
-    }
+  case ISO_EQ_DEFLECTION:
+    st = isolator_max(m, env, qr->what, v, &best);
     break;
   }
-  }
+  if (st)
+    return st;
   *value = best;
   return ISO_OK;
 }
 
+iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
+                          const double zeta[6], const iso_environment *env,
+                          const iso_env_query *qr, double *value)
+{
+  /* Only the outputs the query needs. */
+  size_t n = query_count(m, qr);
+  iso_status st = reserve_outputs(ws, n ? n : 1);
+  if (st)
+    return st;
+  damp z;
+  iso__env_damp_of(m, md, zeta, &z);
+  iso__env_input_of(m, md, env, &z);
+  query_outputs(m, md, &z, env, qr, ws->out);
+  if ((st = env_values(ws, m, md, &z, env, ws->out, n, ws->val)))
+    return st;
+  return query_value(m, env, qr, ws->val, value);
+}
+
 /* ---- the analysis -------------------------------------------------------- */
+
+static const char *const kind_names[ISO_ENV_KIND_COUNT] = {"psd", "half_sine", "time_history",
+                                                           "sine", "static"};
+
+const char *iso_env_kind_name(iso_env_kind k)
+{
+  return k >= 0 && k < ISO_ENV_KIND_COUNT ? kind_names[k] : "?";
+}
 
 void iso_env_result_free(iso_env_result *res)
 {
@@ -548,78 +597,113 @@ static iso_status alloc_curves(iso_env_result *res, size_t n)
   return ISO_OK;
 }
 
-/* The curves of the CG outputs o[0..5] (see environment.h). */
+/* A PSD's curves: the response PSD of each CG output at 400 frequencies
+ * spaced logarithmically over the band, and the input PSD S(f). */
+static iso_status psd_curves(const iso_model *m, const iso_modes *md, const damp *z,
+                             const iso_environment *env, const output *o, iso_env_result *res)
+{
+  const double g_len = iso_model_g(m);
+  const int d = iso__env_input_index(env);
+  size_t nc = 400;
+  iso_status st = alloc_curves(res, nc);
+  if (st)
+    return st;
+  double la = log(env->f_hz[0]), lb = log(env->f_hz[env->n - 1]);
+  size_t s = 0;
+  for (size_t k = 0; k < nc; k++) {
+    double f = k == nc - 1 ? env->f_hz[env->n - 1]
+                           : exp(la + (lb - la) * (double)k / (double)(nc - 1));
+    while (s + 2 < env->n && f > env->f_hz[s + 1])
+      s++;
+    double lw = iso__env_log_ratio(env->f_hz[s + 1], env->f_hz[s]);
+    double alpha = lw > 0 ? iso__env_log_ratio(env->value[s + 1], env->value[s]) / lw : 0.0;
+    double fr = f / env->f_hz[s];
+    double S = env->value[s] * pow(fr, alpha);
+    if (!(S <= DBL_MAX)) /* (f/f_s)^alpha alone overflows: in logs */
+      S = exp(log(env->value[s]) + alpha * iso__env_log_ratio(f, env->f_hz[s]));
+    modal_factors mf;
+    iso__env_factors_at(md, z, d, 2 * PI * f, &mf);
+    res->curve_x[k] = f;
+    res->curve_input[k] = S;
+    for (int c = 0; c < 6; c++) {
+      double re, im, sc = iso__env_output_scale(&o[c], env, g_len);
+      iso__env_output_at(&o[c], &mf, d, &re, &im);
+      res->curve[c][k] = (re * re + im * im) * S * sc * sc;
+    }
+  }
+  return ISO_OK;
+}
+
+/* A sine's curves: each CG output's amplitude at 400 frequencies of the
+ * sweep, or at the listed frequencies, and the input amplitude. */
+static iso_status sine_curves(const iso_model *m, const iso_modes *md, const damp *z,
+                              const iso_environment *env, const output *o, iso_env_result *res)
+{
+  const double g_len = iso_model_g(m);
+  const int d = iso__env_input_index(env);
+  size_t nc = env->sweep ? 400 : env->n;
+  iso_status st = alloc_curves(res, nc);
+  if (st)
+    return st;
+  for (size_t k = 0; k < nc; k++) {
+    double f = env->f_hz[k < env->n ? k : 0];
+    if (env->sweep) { /* f_hz[0] to f_hz[1] (a ratio past DBL_MAX in logs) */
+      double fr = env->f_hz[1] / env->f_hz[0], t = (double)k / (double)(nc - 1);
+      f = fr <= DBL_MAX
+              ? env->f_hz[0] * pow(fr, t)
+              : exp(log(env->f_hz[0]) + iso__env_log_ratio(env->f_hz[1], env->f_hz[0]) * t);
+    }
+    double A = env->input == ISO_INPUT_LOAD ? 1.0 : env->amplitude_g;
+    res->curve_x[k] = f;
+    res->curve_input[k] = A;
+    for (int c = 0; c < 6; c++)
+      res->curve[c][k] = A * iso__env_amplitude_at(md, z, d, &o[c], f) *
+                         iso__env_output_scale(&o[c], env, g_len);
+  }
+  return ISO_OK;
+}
+
+/* A transient's curves: the input (G) and each CG output's series at no
+ * more than 4000 of the samples.  env_values ran the transient just
+ * before: ws holds q, q' and the input. */
+static iso_status transient_curves(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
+                                   const damp *z, const output *o, iso_env_result *res)
+{
+  const double g_len = iso_model_g(m);
+  size_t n = ws->in.n;
+  size_t stride = n > 4000 ? (n + 3999) / 4000 : 1, nc = (n + stride - 1) / stride;
+  iso_status st = alloc_curves(res, nc);
+  if (st)
+    return st;
+  if (series_buffer(ws, n))
+    return ISO_ENOMEM;
+  for (size_t k = 0, c = 0; k < n; k += stride, c++) {
+    res->curve_x[c] = ws->in.t[k];
+    res->curve_input[c] = ws->in.a[k] / g_len;
+  }
+  for (int dof = 0; dof < 6; dof++) {
+    iso__env_transient_series(md, z->zeta, &o[dof], ws->q, ws->qd, n, ws->y);
+    for (size_t k = 0, c = 0; k < n; k += stride, c++)
+      res->curve[dof][c] = dof < 3 ? ws->y[k] / g_len : ws->y[k];
+  }
+  return ISO_OK;
+}
+
+/* The curves of the CG outputs o[0..5] (see environment.h); a static
+ * environment has none. */
 static iso_status env_curves(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
                              const damp *z, const iso_environment *env, const output *o,
                              iso_env_result *res)
 {
-  const double g_len = iso_model_g(m);
-  const int d = iso__env_input_index(env);
-  iso_status st;
-  if (env->kind == ISO_ENV_PSD) {
-    size_t nc = 400;
-    if ((st = alloc_curves(res, nc)))
-      return st;
-    double la = log(env->f_hz[0]), lb = log(env->f_hz[env->n - 1]);
-    size_t s = 0;
-    for (size_t k = 0; k < nc; k++) {
-      double f = k == nc - 1 ? env->f_hz[env->n - 1]
-                             : exp(la + (lb - la) * (double)k / (double)(nc - 1));
-      while (s + 2 < env->n && f > env->f_hz[s + 1])
-        s++;
-      double lw = iso__env_log_ratio(env->f_hz[s + 1], env->f_hz[s]);
-      double alpha = lw > 0 ? iso__env_log_ratio(env->value[s + 1], env->value[s]) / lw : 0.0;
-      double fr = f / env->f_hz[s];
-      double S = env->value[s] * pow(fr, alpha);
-      if (!(S <= DBL_MAX)) /* (f/f_s)^alpha alone overflows: in logs */
-        S = exp(log(env->value[s]) + alpha * iso__env_log_ratio(f, env->f_hz[s]));
-      modal_factors mf;
-      iso__env_factors_at(md, z, d, 2 * PI * f, &mf);
-      res->curve_x[k] = f;
-      res->curve_input[k] = S;
-      for (int c = 0; c < 6; c++) {
-        double re, im, sc = iso__env_output_scale(&o[c], env, g_len);
-        iso__env_output_at(&o[c], &mf, d, &re, &im);
-        res->curve[c][k] = (re * re + im * im) * S * sc * sc;
-      }
-    }
-  } else if (env->kind == ISO_ENV_SINE) {
-    size_t nc = env->sweep ? 400 : env->n;
-    if ((st = alloc_curves(res, nc)))
-      return st;
-    for (size_t k = 0; k < nc; k++) {
-      double f = env->f_hz[k < env->n ? k : 0];
-      if (env->sweep) { /* f_hz[0] to f_hz[1] (a ratio past DBL_MAX in logs) */
-        double fr = env->f_hz[1] / env->f_hz[0], t = (double)k / (double)(nc - 1);
-        f = fr <= DBL_MAX ? env->f_hz[0] * pow(fr, t)
-                          : exp(log(env->f_hz[0]) + iso__env_log_ratio(env->f_hz[1], env->f_hz[0]) * t);
-      }
-      double A = env->input == ISO_INPUT_LOAD ? 1.0 : env->amplitude_g;
-      res->curve_x[k] = f;
-      res->curve_input[k] = A;
-      for (int c = 0; c < 6; c++)
-        res->curve[c][k] = A * iso__env_amplitude_at(md, z, d, &o[c], f) *
-                           iso__env_output_scale(&o[c], env, g_len);
-    }
-  } else if (env->kind == ISO_ENV_HALF_SINE || env->kind == ISO_ENV_TIME_HISTORY) {
-    /* env_values ran the transient just before: ws holds q, q' and the
-     * input.  At most 4000 samples are kept. */
-    size_t n = ws->in.n;
-    size_t stride = n > 4000 ? (n + 3999) / 4000 : 1, nc = (n + stride - 1) / stride;
-    if ((st = alloc_curves(res, nc)))
-      return st;
-    if (series_buffer(ws, n))
-      return ISO_ENOMEM;
-    for (size_t k = 0, c = 0; k < n; k += stride, c++) {
-      res->curve_x[c] = ws->in.t[k];
-      res->curve_input[c] = ws->in.a[k] / g_len;
-    }
-    for (int dof = 0; dof < 6; dof++) {
-      iso__env_transient_series(md, z->zeta, &o[dof], ws->q, ws->qd, n, ws->y);
-      for (size_t k = 0, c = 0; k < n; k += stride, c++)
-        res->curve[dof][c] = dof < 3 ? ws->y[k] / g_len : ws->y[k];
-    }
-  }
+  iso_status st = ISO_OK;
+  if (env->kind == ISO_ENV_PSD)
+    st = psd_curves(m, md, z, env, o, res);
+  else if (env->kind == ISO_ENV_SINE)
+    st = sine_curves(m, md, z, env, o, res);
+  else if (env->kind == ISO_ENV_HALF_SINE || env->kind == ISO_ENV_TIME_HISTORY)
+    st = transient_curves(ws, m, md, z, o, res);
+  if (st)
+    return st;
   /* The curves are results too (CSV, pictures). */
   for (size_t k = 0; k < res->n_curve; k++) {
     int bad = !isfinite(res->curve_x[k]) || !isfinite(res->curve_input[k]);

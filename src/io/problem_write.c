@@ -79,28 +79,105 @@ static void write_frame(FILE *f, const iso_frame *fr)
   fputs("}", f);
 }
 
+/* The bits set in mask (bit j for j < 6) as a YAML list: mode numbers
+ * j + 1, or with dof_names the DOFs' names. */
+static void write_mask(FILE *f, unsigned mask, int dof_names)
+{
+  fprintf(f, "[");
+  int first = 1;
+  for (int j = 0; j < 6; j++)
+    if ((mask >> j) & 1u) {
+      if (dof_names)
+        fprintf(f, "%s%s", first ? "" : ", ", iso_dof_name(j));
+      else
+        fprintf(f, "%s%d", first ? "" : ", ", j + 1);
+      first = 0;
+    }
+  fprintf(f, "]");
+}
+
+/* band: the DOF or the modes, then the band. */
+static void write_band_keys(FILE *f, const iso_goal *g, int limit)
+{
+  if (g->dof >= 0) {
+    fprintf(f, "dof: %s", iso_dof_name(g->dof));
+  } else if (g->modes == 0x3f) {
+    fprintf(f, "modes: all");
+  } else {
+    fprintf(f, "modes: ");
+    write_mask(f, g->modes, 0);
+  }
+  if (limit)
+    fprintf(f, ", min_hz: %.17g, max_hz: %.17g", g->min_hz, g->max_hz);
+}
+
+/* decoupling: the fraction, the DOFs unless all, the frame unless the
+ * model's. */
+static void write_decoupling_keys(FILE *f, const iso_goal *g, int limit)
+{
+  if (limit)
+    fprintf(f, "min_fraction: %.17g", g->min_fraction);
+  if (g->dofs != 0x3f) {
+    fprintf(f, "%sdofs: ", limit ? ", " : "");
+    write_mask(f, g->dofs, 1);
+  }
+  if (g->frame.kind != ISO_FRAME_MODEL) {
+    fprintf(f, "%sframe: ", limit || g->dofs != 0x3f ? ", " : "");
+    write_frame(f, &g->frame);
+  }
+}
+
+/* The response goals (grms, peak_acceleration, sway, isolator_load,
+ * static_deflection, transmissibility): the environment or the input,
+ * where the response is taken, and its limit. */
+static void write_response_keys(FILE *f, const iso_goal *g, int limit)
+{
+  if (g->kind == ISO_GOAL_TRANSMISSIBILITY) {
+    fprintf(f, "input: %s, at_hz: %.17g", iso_dof_name(g->input), g->at_hz);
+  } else {
+    fprintf(f, "environment: ");
+    quote(f, g->environment);
+  }
+  if (g->has_at) {
+    fprintf(f, ", at: ");
+    vec(f, g->at, 3);
+    if (g->axis >= 0)
+      fprintf(f, ", axis: %s", iso_dof_name(g->axis));
+  } else if (g->dof >= 0) {
+    fprintf(f, ", dof: %s", iso_dof_name(g->dof));
+  }
+  if (limit)
+    fprintf(f, ", %s: %.17g",
+            g->kind == ISO_GOAL_PEAK_ACCELERATION ? "max_g"
+            : g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD
+                ? "max_fraction"
+                : "max",
+            g->max);
+}
+
+/* mount_force, transmitted_force: the environment, the isolator and the
+ * axis when one is named, the limit. */
+static void write_force_keys(FILE *f, const iso_goal *g, int limit)
+{
+  fprintf(f, "environment: ");
+  quote(f, g->environment);
+  if (g->isolator[0]) {
+    fprintf(f, ", isolator: ");
+    quote(f, g->isolator);
+  }
+  if (g->axis >= 0)
+    fprintf(f, ", axis: %s", iso_dof_name(g->axis));
+  if (limit)
+    fprintf(f, ", max: %.17g", g->max);
+}
+
 /* The keys of a goal after its kind; an objective's measure (limit 0)
  * has no limit. */
 static void write_goal_keys(FILE *f, const iso_goal *g, int limit)
 {
   switch (g->kind) {
   case ISO_GOAL_BAND:
-    if (g->dof >= 0) {
-      fprintf(f, "dof: %s", iso_dof_name(g->dof));
-    } else if (g->modes == 0x3f) {
-      fprintf(f, "modes: all");
-    } else {
-      fprintf(f, "modes: [");
-      int first = 1;
-      for (int j = 0; j < 6; j++)
-        if ((g->modes >> j) & 1u) {
-          fprintf(f, "%s%d", first ? "" : ", ", j + 1);
-          first = 0;
-        }
-      fprintf(f, "]");
-    }
-    if (limit)
-      fprintf(f, ", min_hz: %.17g, max_hz: %.17g", g->min_hz, g->max_hz);
+    write_band_keys(f, g, limit);
     break;
   case ISO_GOAL_TARGET:
     fprintf(f, "mode: %d", g->mode + 1);
@@ -108,22 +185,7 @@ static void write_goal_keys(FILE *f, const iso_goal *g, int limit)
       fprintf(f, ", hz: %.17g, tolerance: %.17g", g->hz, g->tolerance);
     break;
   case ISO_GOAL_DECOUPLING:
-    if (limit)
-      fprintf(f, "min_fraction: %.17g", g->min_fraction);
-    if (g->dofs != 0x3f) {
-      fprintf(f, "%sdofs: [", limit ? ", " : "");
-      int first = 1;
-      for (int k = 0; k < 6; k++)
-        if ((g->dofs >> k) & 1u) {
-          fprintf(f, "%s%s", first ? "" : ", ", iso_dof_name(k));
-          first = 0;
-        }
-      fprintf(f, "]");
-    }
-    if (g->frame.kind != ISO_FRAME_MODEL) {
-      fprintf(f, "%sframe: ", limit || g->dofs != 0x3f ? ", " : "");
-      write_frame(f, &g->frame);
-    }
+    write_decoupling_keys(f, g, limit);
     break;
   case ISO_GOAL_SEPARATION:
     if (limit)
@@ -139,40 +201,11 @@ static void write_goal_keys(FILE *f, const iso_goal *g, int limit)
   case ISO_GOAL_ISOLATOR_LOAD:
   case ISO_GOAL_STATIC_DEFLECTION:
   case ISO_GOAL_TRANSMISSIBILITY:
-    if (g->kind == ISO_GOAL_TRANSMISSIBILITY) {
-      fprintf(f, "input: %s, at_hz: %.17g", iso_dof_name(g->input), g->at_hz);
-    } else {
-      fprintf(f, "environment: ");
-      quote(f, g->environment);
-    }
-    if (g->has_at) {
-      fprintf(f, ", at: ");
-      vec(f, g->at, 3);
-      if (g->axis >= 0)
-        fprintf(f, ", axis: %s", iso_dof_name(g->axis));
-    } else if (g->dof >= 0) {
-      fprintf(f, ", dof: %s", iso_dof_name(g->dof));
-    }
-    if (limit)
-      fprintf(f, ", %s: %.17g",
-              g->kind == ISO_GOAL_PEAK_ACCELERATION ? "max_g"
-              : g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD
-                  ? "max_fraction"
-                  : "max",
-              g->max);
+    write_response_keys(f, g, limit);
     break;
   case ISO_GOAL_MOUNT_FORCE:
   case ISO_GOAL_TRANSMITTED_FORCE:
-    fprintf(f, "environment: ");
-    quote(f, g->environment);
-    if (g->isolator[0]) {
-      fprintf(f, ", isolator: ");
-      quote(f, g->isolator);
-    }
-    if (g->axis >= 0)
-      fprintf(f, ", axis: %s", iso_dof_name(g->axis));
-    if (limit)
-      fprintf(f, ", max: %.17g", g->max);
+    write_force_keys(f, g, limit);
     break;
   case ISO_GOAL_KIND_COUNT:
     break;

@@ -321,6 +321,49 @@ static void md_parts_search(FILE *f, const iso_optimize_result *r)
             r->combinations_searched, r->evaluations_per_combination);
 }
 
+/* The variables' table: start, best, bounds and whether the best is on
+ * one. */
+static void md_variables(FILE *f, const iso_design *d, const iso_optimize_result *r)
+{
+  fprintf(f, "## Variables\n\n| variable | drives | start | best | bounds | on a bound |\n");
+  fprintf(f, "|---|---|---:|---:|---|:---:|\n");
+  for (size_t i = 0; i < r->n; i++) {
+    const iso_variable *v = iso_design_variable(d, i);
+    fprintf(f, "| %s | %zu field%s | %.6g | %.6g | [%g, %g] | %s |\n", v->name, v->n_links,
+            v->n_links == 1 ? "" : "s", r->x_start[i], r->x[i], v->lo, v->hi,
+            (r->x[i] - v->lo <= 1e-9 * (v->hi - v->lo)) ? "lower"
+            : (v->hi - r->x[i] <= 1e-9 * (v->hi - v->lo)) ? "upper"
+                                                           : "");
+  }
+}
+
+/* The convergence list: evaluations, how the search ended, its settings,
+ * the objective at the start and the best, the first layout that met
+ * every goal, the parts' search and the wall time. */
+static void md_convergence(FILE *f, const iso_optimize_result *r)
+{
+  fprintf(f, "## Convergence\n\n");
+  size_t first_sat = 0;
+  for (size_t e = 0; e < r->history_length; e++)
+    if (r->history_best[e] <= 0) {
+      first_sat = e + 1;
+      break;
+    }
+  fprintf(f, "- evaluations: %zu; local polishes (auto): %zu; NLopt's last code: %s\n",
+          r->evaluations, r->local_runs, iso_optimize_code_name(r->nlopt_code));
+  fprintf(f, "- the search ended: %s\n", r->ending);
+  fprintf(f, "- settings: algorithm %s, at most %zu evaluations, seed %lu, margin %g\n",
+          r->settings.algorithm, r->settings.max_evaluations, r->settings.seed,
+          r->settings.margin);
+  fprintf(f, "- objective at the start: %.6g; best: %.6g\n",
+          r->history_length ? r->history[0] : NAN, r->objective);
+  if (first_sat)
+    fprintf(f, "- every goal met first at evaluation %zu\n", first_sat);
+  if (r->n_discrete)
+    md_parts_search(f, r);
+  fprintf(f, "- wall time: %.2f s\n\n", r->wall_seconds);
+}
+
 static void write_report(FILE *f, const char *path, const iso_model *m, const iso_design *d,
                          const iso_optimize_result *r, int have_damping,
                          const iso_robust_result *ver)
@@ -347,16 +390,7 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
     fprintf(f, ".  Among layouts that meet every goal the better objective wins (docs/"
                "optimizer.md).\n\n");
   }
-  fprintf(f, "## Variables\n\n| variable | drives | start | best | bounds | on a bound |\n");
-  fprintf(f, "|---|---|---:|---:|---|:---:|\n");
-  for (size_t i = 0; i < r->n; i++) {
-    const iso_variable *v = iso_design_variable(d, i);
-    fprintf(f, "| %s | %zu field%s | %.6g | %.6g | [%g, %g] | %s |\n", v->name, v->n_links,
-            v->n_links == 1 ? "" : "s", r->x_start[i], r->x[i], v->lo, v->hi,
-            (r->x[i] - v->lo <= 1e-9 * (v->hi - v->lo)) ? "lower"
-            : (v->hi - r->x[i] <= 1e-9 * (v->hi - v->lo)) ? "upper"
-                                                           : "");
-  }
+  md_variables(f, d, r);
   md_parts(f, m, d, r);
   fprintf(f, "\n## Goals\n\n| # | goal | hard | value | margin | penalty | satisfied |\n");
   fprintf(f, "|---:|---|:---:|---:|---:|---:|:---:|\n");
@@ -376,26 +410,7 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
   fprintf(f, "## Modes of the best layout\n\n");
   iso__report_md_modes(f, &r->best.modes, r->best.assignment);
   iso__report_md_tra(f, m, &r->best.modes);
-  fprintf(f, "## Convergence\n\n");
-  size_t first_sat = 0;
-  for (size_t e = 0; e < r->history_length; e++)
-    if (r->history_best[e] <= 0) {
-      first_sat = e + 1;
-      break;
-    }
-  fprintf(f, "- evaluations: %zu; local polishes (auto): %zu; NLopt's last code: %s\n",
-          r->evaluations, r->local_runs, iso_optimize_code_name(r->nlopt_code));
-  fprintf(f, "- the search ended: %s\n", r->ending);
-  fprintf(f, "- settings: algorithm %s, at most %zu evaluations, seed %lu, margin %g\n",
-          r->settings.algorithm, r->settings.max_evaluations, r->settings.seed,
-          r->settings.margin);
-  fprintf(f, "- objective at the start: %.6g; best: %.6g\n",
-          r->history_length ? r->history[0] : NAN, r->objective);
-  if (first_sat)
-    fprintf(f, "- every goal met first at evaluation %zu\n", first_sat);
-  if (r->n_discrete)
-    md_parts_search(f, r);
-  fprintf(f, "- wall time: %.2f s\n\n", r->wall_seconds);
+  md_convergence(f, r);
   fprintf(f, "![convergence](convergence.svg)\n\n## Pictures\n\n![layout](layout.svg)\n\n");
   if (have_damping)
     for (int a = 0; a < 3; a++)
@@ -403,6 +418,23 @@ static void write_report(FILE *f, const char *path, const iso_model *m, const is
               iso_dof_name(a), iso_dof_name(a));
   else
     fprintf(f, "(No damping section: transmissibility pictures are not drawn.)\n");
+}
+
+/* One environment's row of the table: the CG values, the forces, the
+ * largest sway and load fractions and whether a limit is exceeded. */
+static void md_env_row(FILE *f, const iso_environment *env, const iso_env_result *res)
+{
+  fprintf(f, "| %s | %s | %.4g | %.4g | %.4g |", env->name, iso_env_kind_name(env->kind),
+          res->cg[0], res->cg[1], res->cg[2]);
+  fprintf(f, " %.4g | %.4g |", res->max_mount_force, res->transmitted_force);
+  double fr[2] = {res->max_sway_fraction, res->max_load_fraction};
+  for (int k = 0; k < 2; k++) {
+    if (isnan(fr[k]))
+      fprintf(f, " - |");
+    else
+      fprintf(f, " %.1f %% |", 100 * fr[k]);
+  }
+  fprintf(f, " %s |\n", fr[0] > 1 || fr[1] > 1 ? "**exceeded**" : "ok");
 }
 
 /* The best layout's response to each environment: a table in report.md
@@ -454,17 +486,7 @@ static void write_environments(FILE *f, report_run *run, const iso_problem *p,
               env->name, iso_env_kind_name(env->kind));
       continue;
     }
-    fprintf(f, "| %s | %s | %.4g | %.4g | %.4g |", env->name, iso_env_kind_name(env->kind),
-            res.cg[0], res.cg[1], res.cg[2]);
-    fprintf(f, " %.4g | %.4g |", res.max_mount_force, res.transmitted_force);
-    double fr[2] = {res.max_sway_fraction, res.max_load_fraction};
-    for (int k = 0; k < 2; k++) {
-      if (isnan(fr[k]))
-        fprintf(f, " - |");
-      else
-        fprintf(f, " %.1f %% |", 100 * fr[k]);
-    }
-    fprintf(f, " %s |\n", fr[0] > 1 || fr[1] > 1 ? "**exceeded**" : "ok");
+    md_env_row(f, env, &res);
     char name[ISO_OUTDIR_NAME_MAX + 8], pic[ISO_OUTDIR_PATH_MAX + sizeof name + 2];
     snprintf(name, sizeof name, "env_%s.svg", stem[e]);
     if (stem[e][0] && picture_path(run, name, pic, sizeof pic) == 0) {

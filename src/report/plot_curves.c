@@ -69,6 +69,65 @@ static size_t conv_points(const double *v, size_t n, PLFLT *x, PLFLT *y)
   return k;
 }
 
+/* The objective axis's range over both series' log values (-1..1 when
+ * there are none); -1 when out of memory. */
+static int conv_yrange(const PLFLT *hy, size_t nh, const PLFLT *by, size_t nb, double *ylo,
+                       double *yhi)
+{
+  *ylo = -1.0;
+  *yhi = 1.0;
+  if (nh + nb == 0)
+    return 0;
+  double *all = malloc((nh + nb) * sizeof *all);
+  if (!all)
+    return -1;
+  memcpy(all, hy, nh * sizeof *all);
+  memcpy(all + nh, by, nb * sizeof *all);
+  iso__log_range(all, nh + nb, 16.0, ylo, yhi);
+  free(all);
+  return 0;
+}
+
+/* The notes under the curves: no finite value at all, or values <= 0 drawn
+ * on the bottom axis (log -infinity). */
+static void conv_notes(const PLFLT *hy, size_t nh, const PLFLT *by, size_t nb, double xmid,
+                       double ymid)
+{
+  int zeros = 0, values = 0; /* values <= 0 go on the bottom axis */
+  for (size_t i = 0; i < nh; i++) {
+    zeros |= hy[i] == -INFINITY;
+    values |= !isnan(hy[i]);
+  }
+  for (size_t i = 0; i < nb; i++) {
+    zeros |= by[i] == -INFINITY;
+    values |= !isnan(by[i]);
+  }
+  if (!values) {
+    plcol0(C_BLACK);
+    plptex(xmid, ymid, 1.0, 0.0, 0.5, "no finite objective values");
+  }
+  if (zeros) {
+    plschr(0.0, 0.6);
+    plcol0(C_BLACK);
+    iso__mtext("b", 4.5, 0.0, 0.0, "values <= 0 are drawn on the bottom axis");
+    plschr(0.0, 0.8);
+  }
+}
+
+/* The legend of the two curves, top right. */
+static void conv_legend(void)
+{
+  PLINT opt[2] = {PL_LEGEND_LINE, PL_LEGEND_LINE};
+  PLINT tcol[2] = {C_BLACK, C_BLACK}, lcol[2] = {C_HISTORY, C_RED}, lsty[2] = {1, 1};
+  PLFLT lw[2] = {0.8, 2.5};
+  PLCHAR_VECTOR text[2] = {"objective per evaluation", "best so far"};
+  PLFLT lgw, lgh;
+  pllegend(&lgw, &lgh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+           PL_POSITION_VIEWPORT | PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_RIGHT,
+           0.02, 0.03, 0.08, C_WHITE, C_BLACK, 1, 0, 0, 2, opt, 1.0, 0.8, 2.0, 0.0, tcol, text,
+           NULL, NULL, NULL, NULL, lcol, lsty, lw, NULL, NULL, NULL, NULL);
+}
+
 static void conv_panel(const double *history, const double *best, size_t n)
 {
   plvpor(0.10, 0.95, 0.12, 0.88);
@@ -88,17 +147,10 @@ static void conv_panel(const double *history, const double *best, size_t n)
     nb = conv_points(best, n, bx, by);
   }
 
-  double ylo = -1.0, yhi = 1.0;
-  if (nh + nb > 0) {
-    double *all = malloc((nh + nb) * sizeof *all);
-    if (!all) {
-      iso__pic_fail();
-      goto out;
-    }
-    memcpy(all, hy, nh * sizeof *all);
-    memcpy(all + nh, by, nb * sizeof *all);
-    iso__log_range(all, nh + nb, 16.0, &ylo, &yhi);
-    free(all);
+  double ylo, yhi;
+  if (conv_yrange(hy, nh, by, nb, &ylo, &yhi)) {
+    iso__pic_fail();
+    goto out;
   }
   double xlo = 1.0, xhi = n > 1 ? (double)n : 2.0;
   if (n <= 1)
@@ -118,25 +170,7 @@ static void conv_panel(const double *history, const double *best, size_t n)
     goto out;
   }
 
-  int zeros = 0, values = 0; /* values <= 0 go on the bottom axis */
-  for (size_t i = 0; i < nh; i++) {
-    zeros |= hy[i] == -INFINITY;
-    values |= !isnan(hy[i]);
-  }
-  for (size_t i = 0; i < nb; i++) {
-    zeros |= by[i] == -INFINITY;
-    values |= !isnan(by[i]);
-  }
-  if (!values) {
-    plcol0(C_BLACK);
-    plptex(0.5 * (xlo + xhi), 0.5 * (ylo + yhi), 1.0, 0.0, 0.5, "no finite objective values");
-  }
-  if (zeros) {
-    plschr(0.0, 0.6);
-    plcol0(C_BLACK);
-    iso__mtext("b", 4.5, 0.0, 0.0, "values <= 0 are drawn on the bottom axis");
-    plschr(0.0, 0.8);
-  }
+  conv_notes(hy, nh, by, nb, 0.5 * (xlo + xhi), 0.5 * (ylo + yhi));
   plcol0(C_HISTORY);
   plwidth(0.8);
   iso__line_log(nh, hx, hy, ylo);
@@ -144,16 +178,7 @@ static void conv_panel(const double *history, const double *best, size_t n)
   plwidth(2.5);
   iso__line_log(nb, bx, by, ylo);
   plwidth(1.0);
-
-  PLINT opt[2] = {PL_LEGEND_LINE, PL_LEGEND_LINE};
-  PLINT tcol[2] = {C_BLACK, C_BLACK}, lcol[2] = {C_HISTORY, C_RED}, lsty[2] = {1, 1};
-  PLFLT lw[2] = {0.8, 2.5};
-  PLCHAR_VECTOR text[2] = {"objective per evaluation", "best so far"};
-  PLFLT lgw, lgh;
-  pllegend(&lgw, &lgh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           PL_POSITION_VIEWPORT | PL_POSITION_INSIDE | PL_POSITION_TOP | PL_POSITION_RIGHT,
-           0.02, 0.03, 0.08, C_WHITE, C_BLACK, 1, 0, 0, 2, opt, 1.0, 0.8, 2.0, 0.0, tcol, text,
-           NULL, NULL, NULL, NULL, lcol, lsty, lw, NULL, NULL, NULL, NULL);
+  conv_legend();
 out:
   free(hx);
   free(hy);

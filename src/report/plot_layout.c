@@ -123,16 +123,10 @@ static void layout_ranges(layout_data *L)
   }
 }
 
-/* One view: axis a across, axis b up. */
-static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1, PLFLT vy0,
-                        PLFLT vy1)
+/* The ranges of the isolators that move in the view of axes a, b: a
+ * rectangle, or a segment when one moves along one of them only. */
+static void view_ranges(const layout_data *L, int a, int b)
 {
-  static const char *const axis_name[3] = {"X", "Y", "Z"};
-  double xr = L->hi[a] - L->lo[a], yr = L->hi[b] - L->lo[b];
-  plvpas(vx0, vx1, vy0, vy1, yr / xr);
-  plwind(L->lo[a], L->hi[a], L->lo[b], L->hi[b]);
-
-  /* ranges first, so markers and names sit on top */
   for (size_t i = 0; i < L->n; i++) {
     const iso_span *s = &L->span[i];
     if (!s->driven[a] && !s->driven[b])
@@ -153,24 +147,12 @@ static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1
       plwidth(1.0);
     }
   }
+}
 
-  char xl[64], yl[64];
-  snprintf(xl, sizeof xl, "%s (%s)", axis_name[a], L->len_unit);
-  snprintf(yl, sizeof yl, "%s (%s)", axis_name[b], L->len_unit);
-  iso__axes("bcnst", "bcnstv");
-  iso__mtext("b", 3.0, 0.5, 0.5, xl);
-  iso__mtext("l", 3.5, 0.5, 0.5, yl);
-  char title[32];
-  snprintf(title, sizeof title, "%s-%s view", axis_name[a], axis_name[b]);
-  iso__mtext("t", 1.0, 0.5, 0.5, title);
-
-  /* CG, isolators, then their names (those that coincide in this view
-   * share one label) */
-  plcol0(C_RED);
-  cg_mark(L->cg[a], L->cg[b], 3.0);
-  plcol0(C_BLUE);
-  for (size_t i = 0; i < L->n; i++)
-    iso__disc(L->pos[i][a], L->pos[i][b], 1.4);
+/* The isolators' names above their dots in the view of axes a, b (ranges
+ * xr, yr): those that coincide in this view share one label. */
+static void view_names(const layout_data *L, int a, int b, double xr, double yr)
+{
   double wx, wy;
   iso__world_per_mm(&wx, &wy);
   const double tol = 1e-9 * (xr > yr ? xr : yr);
@@ -204,6 +186,37 @@ static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1
     iso__text_at(x, y + 4.2 * wy, u < 0.25 ? 0.2 : u > 0.75 ? 0.8 : 0.5, label);
   }
   plschr(0.0, 0.8);
+}
+
+/* One view: axis a across, axis b up. */
+static void layout_view(const layout_data *L, int a, int b, PLFLT vx0, PLFLT vx1, PLFLT vy0,
+                        PLFLT vy1)
+{
+  static const char *const axis_name[3] = {"X", "Y", "Z"};
+  double xr = L->hi[a] - L->lo[a], yr = L->hi[b] - L->lo[b];
+  plvpas(vx0, vx1, vy0, vy1, yr / xr);
+  plwind(L->lo[a], L->hi[a], L->lo[b], L->hi[b]);
+
+  /* ranges first, so markers and names sit on top */
+  view_ranges(L, a, b);
+
+  char xl[64], yl[64];
+  snprintf(xl, sizeof xl, "%s (%s)", axis_name[a], L->len_unit);
+  snprintf(yl, sizeof yl, "%s (%s)", axis_name[b], L->len_unit);
+  iso__axes("bcnst", "bcnstv");
+  iso__mtext("b", 3.0, 0.5, 0.5, xl);
+  iso__mtext("l", 3.5, 0.5, 0.5, yl);
+  char title[32];
+  snprintf(title, sizeof title, "%s-%s view", axis_name[a], axis_name[b]);
+  iso__mtext("t", 1.0, 0.5, 0.5, title);
+
+  /* CG, isolators, then their names */
+  plcol0(C_RED);
+  cg_mark(L->cg[a], L->cg[b], 3.0);
+  plcol0(C_BLUE);
+  for (size_t i = 0; i < L->n; i++)
+    iso__disc(L->pos[i][a], L->pos[i][b], 1.4);
+  view_names(L, a, b, xr, yr);
 }
 
 /* The fourth quarter: what the marks mean, units, the CG. */

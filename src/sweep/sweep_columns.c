@@ -131,85 +131,116 @@ static uint64_t mul_sat(uint64_t a, uint64_t b)
   return a && b > UINT64_MAX / a ? UINT64_MAX : a * b;
 }
 
-iso_status iso_sweep_estimate(const iso_sweep *s, iso_sweep_size *out)
+/* The lengths of one case's CSV row and JSON object, each value at its
+ * widest (ISO_SWEEP_VALUE_WIDTH). */
+typedef struct row_len {
+  uint64_t csv, json;
+} row_len;
+
+#define W ((uint64_t)ISO_SWEEP_VALUE_WIDTH)
+
+/* The case (digits counted by the caller), outcome, reason and the
+ * parameters. */
+static void row_start(const iso_sweep *s, const iso_design *d, row_len *r)
 {
-  if (!s || !out)
-    return ISO_EINVAL;
-  memset(out, 0, sizeof *out);
-  const uint64_t W = ISO_SWEEP_VALUE_WIDTH;
-  const iso_problem *p = iso_sweep_base(s);
-  const iso_design *d = iso_problem_design(p);
-  iso_sweep_action act = iso_sweep_get_action(s);
-  unsigned outputs = iso__sweep_outputs(s);
   size_t n_col = iso_sweep_column_count(s);
   size_t n_goals = d ? iso_design_goal_count(d) : 0;
-  /* case (digits counted below), outcome, reason */
   const char *outcome = n_goals ? "unmet" : "ok";
   char reason[64] = "";
   if (n_goals)
     snprintf(reason, sizeof reason, "goals not met: 1 %s",
              iso_goal_kind_name(iso_design_goal(d, 0)->kind));
-  uint64_t csv = LIT(",") + strlen(outcome) + LIT(",") + strlen(reason);
-  uint64_t json = LIT("{\"case\": ") + LIT(", \"outcome\": \"") + strlen(outcome) +
-                  LIT("\", \"reason\": ") + json_text_len(reason);
-  /* parameters */
-  csv += n_col * (1 + W);
-  json += LIT(", \"parameters\": {") + n_col * W + LIT("}");
+  r->csv = LIT(",") + strlen(outcome) + LIT(",") + strlen(reason);
+  r->json = LIT("{\"case\": ") + LIT(", \"outcome\": \"") + strlen(outcome) +
+            LIT("\", \"reason\": ") + json_text_len(reason);
+  r->csv += n_col * (1 + W);
+  r->json += LIT(", \"parameters\": {") + n_col * W + LIT("}");
   for (size_t c = 0; c < n_col; c++)
-    json += json_key_len(iso_sweep_column_name(s, c)) - (c ? 0 : LIT(", "));
-  /* frequencies, objective, goals */
+    r->json += json_key_len(iso_sweep_column_name(s, c)) - (c ? 0 : LIT(", "));
+}
+
+/* The frequencies, the objective and the goals, as the sweep's outputs
+ * ask. */
+static void row_results(unsigned outputs, const iso_design *d, row_len *r)
+{
+  size_t n_goals = d ? iso_design_goal_count(d) : 0;
   if (outputs & ISO__SWEEP_OUT_FREQUENCIES) {
-    csv += 6 * (1 + W);
-    json += LIT(", \"frequencies_hz\": [") + 6 * W + 5 * LIT(", ") + LIT("]");
+    r->csv += 6 * (1 + W);
+    r->json += LIT(", \"frequencies_hz\": [") + 6 * W + 5 * LIT(", ") + LIT("]");
   }
   if (outputs & ISO__SWEEP_OUT_OBJECTIVE) {
-    csv += 1 + W;
-    json += LIT(", \"objective\": ") + W;
+    r->csv += 1 + W;
+    r->json += LIT(", \"objective\": ") + W;
   }
   if (outputs & ISO__SWEEP_OUT_GOALS) {
-    csv += 2 * (1 + digits(n_goals));
-    json += LIT(", \"goals_met\": ") + digits(n_goals) + LIT(", \"goals\": [") + LIT("]");
+    r->csv += 2 * (1 + digits(n_goals));
+    r->json += LIT(", \"goals_met\": ") + digits(n_goals) + LIT(", \"goals\": [") + LIT("]");
     for (size_t g = 0; g < n_goals; g++)
-      json += (g ? LIT(", ") : 0) + LIT("{\"kind\": \"") +
-              strlen(iso_goal_kind_name(iso_design_goal(d, g)->kind)) +
-              LIT("\", \"satisfied\": true, \"value\": ") + W + LIT(", \"margin\": ") + W +
-              LIT("}");
+      r->json += (g ? LIT(", ") : 0) + LIT("{\"kind\": \"") +
+                 strlen(iso_goal_kind_name(iso_design_goal(d, g)->kind)) +
+                 LIT("\", \"satisfied\": true, \"value\": ") + W + LIT(", \"margin\": ") + W +
+                 LIT("}");
   }
-  /* optimize: evaluations and the best point */
-  if (act == ISO_SWEEP_OPTIMIZE && d && (outputs & ISO__SWEEP_OUT_VARIABLES)) {
-    size_t n_var = iso_design_variable_count(d);
-    uint64_t ev = digits(iso_design_settings(d)->max_evaluations);
-    csv += 1 + ev + n_var * (1 + W);
-    json += LIT(", \"evaluations\": ") + ev + LIT(", \"variables\": {") + n_var * W + LIT("}");
-    for (size_t v = 0; v < n_var; v++)
-      json += json_key_len(iso_design_variable(d, v)->name) - (v ? 0 : LIT(", "));
-    size_t n_disc = iso_design_discrete_count(d);
-    if (n_disc)
-      json += LIT(", \"parts\": {") + LIT("}");
-    for (size_t k = 0; k < n_disc; k++) {
-      const iso_discrete *v = iso_design_discrete(d, k);
-      uint64_t longest = 0;
-      for (size_t j = 0; j < v->n_parts; j++) {
-        uint64_t len = json_text_len(iso_design_part(d, v->parts[j])->name);
-        longest = len > longest ? len : longest;
-      }
-      csv += 1 + longest; /* a CSV field is no longer than its JSON string */
-      json += json_key_len(v->name) - (k ? 0 : LIT(", ")) + longest;
+}
+
+/* optimize: the evaluations, the best point and its parts. */
+static void row_optimize(const iso_design *d, row_len *r)
+{
+  size_t n_var = iso_design_variable_count(d);
+  uint64_t ev = digits(iso_design_settings(d)->max_evaluations);
+  r->csv += 1 + ev + n_var * (1 + W);
+  r->json += LIT(", \"evaluations\": ") + ev + LIT(", \"variables\": {") + n_var * W + LIT("}");
+  for (size_t v = 0; v < n_var; v++)
+    r->json += json_key_len(iso_design_variable(d, v)->name) - (v ? 0 : LIT(", "));
+  size_t n_disc = iso_design_discrete_count(d);
+  if (n_disc)
+    r->json += LIT(", \"parts\": {") + LIT("}");
+  for (size_t k = 0; k < n_disc; k++) {
+    const iso_discrete *v = iso_design_discrete(d, k);
+    uint64_t longest = 0;
+    for (size_t j = 0; j < v->n_parts; j++) {
+      uint64_t len = json_text_len(iso_design_part(d, v->parts[j])->name);
+      longest = len > longest ? len : longest;
     }
+    r->csv += 1 + longest; /* a CSV field is no longer than its JSON string */
+    r->json += json_key_len(v->name) - (k ? 0 : LIT(", ")) + longest;
   }
-  /* response: per environment max sway, max load and the CG's six values */
-  if (act == ISO_SWEEP_RESPONSE) {
-    size_t n_env = iso_problem_environment_count(p);
-    json += LIT(", \"environments\": {") + LIT("}");
-    for (size_t e = 0; e < n_env; e++) {
-      csv += 10 * (1 + W);
-      json += json_key_len(iso_problem_environment(p, e)->name) - (e ? 0 : LIT(", ")) +
-              LIT("{\"max_sway\": ") + W + LIT(", \"max_load\": ") + W + LIT(", \"cg\": [") +
-              6 * W + 5 * LIT(", ") + LIT("]") + LIT(", \"mount_force\": ") + W +
-              LIT(", \"transmitted_force\": ") + W + LIT("}");
-    }
+}
+
+/* response: per environment max sway, max load, the CG's six values and
+ * the forces. */
+static void row_response(const iso_problem *p, row_len *r)
+{
+  size_t n_env = iso_problem_environment_count(p);
+  r->json += LIT(", \"environments\": {") + LIT("}");
+  for (size_t e = 0; e < n_env; e++) {
+    r->csv += 10 * (1 + W);
+    r->json += json_key_len(iso_problem_environment(p, e)->name) - (e ? 0 : LIT(", ")) +
+               LIT("{\"max_sway\": ") + W + LIT(", \"max_load\": ") + W + LIT(", \"cg\": [") +
+               6 * W + 5 * LIT(", ") + LIT("]") + LIT(", \"mount_force\": ") + W +
+               LIT(", \"transmitted_force\": ") + W + LIT("}");
   }
-  json += LIT("}");
+}
+
+#undef W
+
+iso_status iso_sweep_estimate(const iso_sweep *s, iso_sweep_size *out)
+{
+  if (!s || !out)
+    return ISO_EINVAL;
+  memset(out, 0, sizeof *out);
+  const iso_problem *p = iso_sweep_base(s);
+  const iso_design *d = iso_problem_design(p);
+  iso_sweep_action act = iso_sweep_get_action(s);
+  unsigned outputs = iso__sweep_outputs(s);
+  row_len r;
+  row_start(s, d, &r);
+  row_results(outputs, d, &r);
+  if (act == ISO_SWEEP_OPTIMIZE && d && (outputs & ISO__SWEEP_OUT_VARIABLES))
+    row_optimize(d, &r);
+  if (act == ISO_SWEEP_RESPONSE)
+    row_response(p, &r);
+  r.json += LIT("}");
   /* The files: a journal line is "<i>\t<o>\t<csv>\t<json>\t<16 hex>\n"; the
    * results hold the row and the object with a newline each, and the
    * CSV its header.  The case index is in the line three times. */
@@ -220,10 +251,11 @@ iso_status iso_sweep_estimate(const iso_sweep *s, iso_sweep_size *out)
   uint64_t head_len = strlen(head) + 1;
   free(head);
   out->cases = (size_t)n;
-  out->row_bytes = csv + 1 + json + 1;
-  out->journal = add_sat(mul_sat(n, csv + json + LIT("\t0\t\t\t") + 16 + 1), mul_sat(3, dg));
-  out->csv = add_sat(add_sat(head_len, mul_sat(n, csv + 1)), dg);
-  out->jsonl = add_sat(mul_sat(n, json + 1), dg);
+  out->row_bytes = r.csv + 1 + r.json + 1;
+  out->journal =
+      add_sat(mul_sat(n, r.csv + r.json + LIT("\t0\t\t\t") + 16 + 1), mul_sat(3, dg));
+  out->csv = add_sat(add_sat(head_len, mul_sat(n, r.csv + 1)), dg);
+  out->jsonl = add_sat(mul_sat(n, r.json + 1), dg);
   out->total = add_sat(add_sat(out->journal, out->csv), out->jsonl);
   return ISO_OK;
 }
