@@ -76,12 +76,8 @@ typedef struct iso_environment {
 
 ISO_API const char *iso_env_kind_name(iso_env_kind k); /* "psd", "half_sine", ... */
 
-/* ---- isolator limits (stored in the model) ------------------------------- */
-/* 0 means "no limit".  rated_load in force units, sway_space in length. */
-ISO_API iso_status iso_model_set_isolator_limits(iso_model *m, size_t i, double rated_load,
-                                                 double sway_space);
-ISO_API void iso_model_get_isolator_limits(const iso_model *m, size_t i, double *rated_load,
-                                           double *sway_space);
+/* The isolators' limits the analyses compare with (rated load, sway space)
+ * are the model's: iso_model_set_isolator_limits() in isolayout/model.h. */
 
 /* ---- analyses ------------------------------------------------------------ */
 

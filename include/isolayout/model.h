@@ -134,6 +134,13 @@ ISO_API iso_status iso_model_set_field(iso_model *m, size_t i, iso_field f,
 /* "x", "kx", "rz", ... ; ISO_FIELD_COUNT for an unknown name. */
 ISO_API const char *iso_field_name(iso_field f);
 ISO_API iso_field iso_field_from_name(const char *name);
+/* Isolator i's limits, which the environment analyses compare with
+ * (isolayout/environment.h sway and load fractions): rated_load in force
+ * units, sway_space in length; 0 means "no limit". */
+ISO_API iso_status iso_model_set_isolator_limits(iso_model *m, size_t i, double rated_load,
+                                                 double sway_space);
+ISO_API void iso_model_get_isolator_limits(const iso_model *m, size_t i, double *rated_load,
+                                           double *sway_space);
 
 /* ---- mount models (isolayout/model.h, src/core/mount.c) -------------------
  * Orientation: R maps local to body axes.  By default R = Rz(rz) Ry(ry)

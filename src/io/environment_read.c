@@ -40,14 +40,6 @@ static int frequency_usable(double f)
   return w * w <= DBL_MAX;
 }
 
-static const char *const kind_names[ISO_ENV_KIND_COUNT] = {"psd", "half_sine", "time_history",
-                                                           "sine", "static"};
-
-const char *iso_env_kind_name(iso_env_kind k)
-{
-  return k >= 0 && k < ISO_ENV_KIND_COUNT ? kind_names[k] : "?";
-}
-
 /* ---- freeing ------------------------------------------------------------- */
 
 static void env_clear(iso_environment *e)
@@ -118,7 +110,7 @@ static int check_kind_keys(iso_pctx *c, const ynode *map, const char *what, iso_
                           "give the direction",
                           what);
       return iso__pfail(c, k, "key '%s' does not apply to %s, a %s environment (its keys: %s)",
-                        k->text, what, kind_names[kind], kind_keys[kind]);
+                        k->text, what, iso_env_kind_name(kind), kind_keys[kind]);
     }
   }
   return 0;
@@ -495,7 +487,7 @@ static int read_env(iso_pctx *c, const ynode *n, size_t i, const char *base_dir,
     return -1;
   int k;
   for (k = 0; k < ISO_ENV_KIND_COUNT; k++)
-    if (strcmp(s, kind_names[k]) == 0)
+    if (strcmp(s, iso_env_kind_name((iso_env_kind)k)) == 0)
       break;
   if (k == ISO_ENV_KIND_COUNT)
     return iso__pfail(c, v,
