@@ -186,6 +186,7 @@ add_executable(isolayout_cli
   src/cli/main.c
   src/cli/cli_util.c
   src/cli/cli_sweep.c
+  src/cli/cli_search.c
   src/cli/cmd_modes.c
   src/cli/cmd_frf.c
   src/cli/cmd_bench.c

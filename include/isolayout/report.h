@@ -153,6 +153,15 @@ ISO_API void iso_optimize_summary_json(FILE *f, const iso_design *d,
                                        const iso_optimize_result *r, const char *best_file,
                                        const struct iso_robust_result *ver);
 
+/* ---- JSON values (RFC 8259), as every report and the CLI write them ------- */
+/* A string literal: quotes, backslashes and control bytes escaped; "</" is
+ * written "<\/" so the value may sit inside an HTML <script> block. */
+ISO_API void iso_report_json_string(FILE *f, const char *s);
+/* %.17g (it reads back to the same double), or null for a non-finite v. */
+ISO_API void iso_report_json_number(FILE *f, double v);
+/* [v0, v1, ...] with iso_report_json_number(). */
+ISO_API void iso_report_json_array(FILE *f, const double *v, size_t n);
+
 #ifdef __cplusplus
 }
 #endif

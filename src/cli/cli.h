@@ -27,11 +27,14 @@ int cli_parse_double(const char *s, double *out);
 int cli_parse_size(const char *s, size_t *out);
 /* "X,Y,Z" -> v[3]. */
 int cli_parse_point(const char *s, double v[3]);
-/* A JSON string literal. */
+/* JSON values: the report's writers, iso_report_json_string(), _number()
+ * (%.17g, or null for a non-finite value) and _array() (isolayout/report.h). */
 void cli_json_string(FILE *f, const char *s);
-/* %.17g, or null for a non-finite value. */
 void cli_json_number(FILE *f, double v);
 void cli_json_array(FILE *f, const double *v, size_t n);
+/* A command's default output directory: the problem file's stem + suffix
+ * (".out") in the working directory, into buf[n]. */
+void cli_default_out(const char *path, const char *suffix, char *buf, size_t n);
 /* Opens the output directory of CMD (isolayout/outdir.h) or prints why it
  * cannot (exit status CLI_BAD_INPUT for a path that is not a usable
  * directory, one in use or holding other files; CLI_FAILED for an I/O

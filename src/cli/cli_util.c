@@ -75,38 +75,13 @@ int cli_parse_point(const char *s, double v[3])
   return tok ? -1 : 0;
 }
 
-void cli_json_string(FILE *f, const char *s)
-{
-  fputc('"', f);
-  for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
-    if (*p == '"' || *p == '\\')
-      fprintf(f, "\\%c", *p);
-    else if (*p < 0x20)
-      fprintf(f, "\\u%04x", *p);
-    else
-      fputc(*p, f);
-  }
-  fputc('"', f);
-}
+/* The report's JSON writers (isolayout/report.h): one escaping for every
+ * JSON file and every --json output. */
+void cli_json_string(FILE *f, const char *s) { iso_report_json_string(f, s); }
 
-void cli_json_number(FILE *f, double v)
-{
-  if (isfinite(v))
-    fprintf(f, "%.17g", v);
-  else
-    fputs("null", f);
-}
+void cli_json_number(FILE *f, double v) { iso_report_json_number(f, v); }
 
-void cli_json_array(FILE *f, const double *v, size_t n)
-{
-  fputc('[', f);
-  for (size_t i = 0; i < n; i++) {
-    if (i)
-      fputs(", ", f);
-    cli_json_number(f, v[i]);
-  }
-  fputc(']', f);
-}
+void cli_json_array(FILE *f, const double *v, size_t n) { iso_report_json_array(f, v, n); }
 
 void cli_warn_sanity(const char *path, const iso_model *m, const iso_modes *r, iso_sanity *s)
 {
@@ -133,6 +108,15 @@ void cli_warn_rigid(const char *path, const iso_modes *r)
             "unrestrained\n",
             path, r->n_rigid, r->n_rigid > 1 ? "s" : "",
             r->n_rigid > 1 ? "some degrees of freedom" : "a degree of freedom");
+}
+
+void cli_default_out(const char *path, const char *suffix, char *buf, size_t n)
+{
+  const char *base = strrchr(path, '/');
+  base = base ? base + 1 : path;
+  const char *dot = strrchr(base, '.');
+  size_t len = dot && dot != base ? (size_t)(dot - base) : strlen(base);
+  snprintf(buf, n, "%.*s%s", (int)len, base, suffix);
 }
 
 int cli_open_outdir(const char *cmd, const char *dir, unsigned flags, iso_outdir **od)

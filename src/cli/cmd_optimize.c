@@ -24,78 +24,8 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_search.h"
 #include "isolayout/report.h"
-
-typedef struct opt_args {
-  const char *path, *out, *algorithm;
-  size_t max_evals;
-  int has_max_evals, has_seed, has_max_seconds, json, force, restart;
-  unsigned long seed;
-  double max_seconds;
-} opt_args;
-
-static int parse_args(int argc, char **argv, opt_args *a)
-{
-  memset(a, 0, sizeof *a);
-  for (int i = 1; i < argc; i++) {
-    const char *s = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
-    size_t sz;
-    double dv;
-    if (!strcmp(s, "--json")) {
-      a->json = 1;
-      continue;
-    }
-    if (!strcmp(s, "--force") || !strcmp(s, "--restart")) {
-      *(!strcmp(s, "--force") ? &a->force : &a->restart) = 1;
-      continue;
-    }
-    if (!strcmp(s, "--out") || !strcmp(s, "--algorithm") || !strcmp(s, "--max-evaluations") ||
-        !strcmp(s, "--seed") || !strcmp(s, "--max-seconds")) {
-      if (!v)
-        return cli_usage_error("optimize", "%s needs a value", s);
-      i++;
-      if (!strcmp(s, "--out")) {
-        a->out = v;
-      } else if (!strcmp(s, "--algorithm")) {
-        a->algorithm = v;
-      } else if (!strcmp(s, "--max-evaluations")) {
-        if (cli_parse_size(v, &sz) || sz == 0)
-          return cli_usage_error("optimize", "--max-evaluations needs a positive integer");
-        a->max_evals = sz;
-        a->has_max_evals = 1;
-      } else if (!strcmp(s, "--seed")) {
-        if (cli_parse_size(v, &sz) || sz > 4294967295u)
-          return cli_usage_error("optimize", "--seed needs an integer in [0, 2^32)");
-        a->seed = (unsigned long)sz;
-        a->has_seed = 1;
-      } else {
-        if (cli_parse_double(v, &dv) || dv < 0)
-          return cli_usage_error("optimize", "--max-seconds needs a number >= 0");
-        a->max_seconds = dv;
-        a->has_max_seconds = 1;
-      }
-      continue;
-    }
-    if (s[0] == '-' && s[1])
-      return cli_usage_error("optimize", "unknown option '%s'", s);
-    if (a->path)
-      return cli_usage_error("optimize", "more than one FILE");
-    a->path = s;
-  }
-  if (!a->path)
-    return cli_usage_error("optimize", "missing FILE");
-  return CLI_OK;
-}
-
-/* DIR defaults to the problem file's stem + ".out" in the working directory. */
-static void default_out(const char *path, char *buf, size_t n)
-{
-  const char *base = strrchr(path, '/');
-  base = base ? base + 1 : path;
-  const char *dot = strrchr(base, '.');
-  size_t len = dot && dot != base ? (size_t)(dot - base) : strlen(base);
-  snprintf(buf, n, "%.*s.out", (int)len, base);
-}
 
 static void show_progress(const iso_progress *p, void *user)
 {
@@ -114,7 +44,7 @@ static void report_warning(void *user, const char *message)
 }
 
 /* The run's files (isolayout/report.h); errors are printed here. */
-static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p,
+static int write_outputs(const cli_search_args *a, iso_outdir *od, const iso_problem *p,
                          const iso_design *d, const iso_optimize_result *r,
                          const iso_robust_result *ver)
 {
@@ -132,7 +62,7 @@ static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p
 
 /* What optimize needs of the problem: a design with one objective.
  * CLI_OK, or CLI_BAD_INPUT with the positioned message printed. */
-static int check_design(const opt_args *a, const iso_design *d)
+static int check_design(const cli_search_args *a, const iso_design *d)
 {
   if (!d) {
     fprintf(stderr, "%s:1:1: error: optimize needs a 'design' section (variables and goals)\n",
@@ -152,27 +82,13 @@ static int check_design(const opt_args *a, const iso_design *d)
 
 /* The design's settings with the command line's on top.  CLI_OK, or the
  * usage error printed. */
-static int search_settings(const opt_args *a, const iso_design *d, iso_optimize_options *o)
+static int search_settings(const cli_search_args *a, const iso_design *d,
+                           iso_optimize_options *o)
 {
   *o = (iso_optimize_options){*iso_design_settings(d), &cli_stop_flag, NULL, NULL, 0.25, 0};
-  if (a->algorithm) {
-    if (strlen(a->algorithm) >= sizeof o->settings.algorithm ||
-        (strcmp(a->algorithm, "auto") && iso_optimize_algorithm_known(a->algorithm) == 0))
-      return cli_usage_error("optimize", "unknown algorithm '%s'", a->algorithm);
-    strcpy(o->settings.algorithm, a->algorithm);
-  }
-  if (iso_design_objective(d)->kind != ISO_OBJ_NONE && o->settings.algorithm[1] == 'D')
-    return cli_usage_error("optimize", "the design's objective has no gradient for %s: use "
-                                       "auto or a derivative-free algorithm (LN_COBYLA, "
-                                       "GN_ISRES, ...)",
-                           o->settings.algorithm);
-  if (a->has_max_evals)
-    o->settings.max_evaluations = a->max_evals;
-  if (a->has_seed)
-    o->settings.seed = a->seed;
-  if (a->has_max_seconds)
-    o->settings.max_seconds = a->max_seconds;
-  return CLI_OK;
+  int objective = iso_design_objective(d)->kind != ISO_OBJ_NONE;
+  return cli_search_settings("optimize", a, d, objective ? "the design's objective has" : NULL,
+                             &o->settings);
 }
 
 /* The answer's yield on an independent sample (docs/optimizer.md), with
@@ -191,7 +107,7 @@ static iso_status verify_yield(const iso_problem *p, const iso_design *d,
 
 /* The result on stdout: summary.json's object with --json, else a few
  * lines. */
-static void print_result(const opt_args *a, const char *dir, const iso_design *d,
+static void print_result(const cli_search_args *a, const char *dir, const iso_design *d,
                          const iso_optimize_result *r, const iso_robust_result *ver)
 {
   if (a->json) {
@@ -225,8 +141,8 @@ static void print_result(const opt_args *a, const char *dir, const iso_design *d
 
 int cmd_optimize(int argc, char **argv)
 {
-  opt_args a;
-  int rc = parse_args(argc, argv, &a);
+  cli_search_args a;
+  int rc = cli_search_parse("optimize", CLI_SEARCH_JSON, argc, argv, &a);
   if (rc)
     return rc;
   iso_problem *p = NULL;
@@ -242,14 +158,8 @@ int cmd_optimize(int argc, char **argv)
    * hold the results, or a directory in use or holding other files, is
    * refused now, not after an hour of search. */
   char dir[ISO_OUTDIR_PATH_MAX + 8];
-  if (a.out)
-    snprintf(dir, sizeof dir, "%s", a.out);
-  else
-    default_out(a.path, dir, sizeof dir);
   iso_outdir *od = NULL;
-  unsigned flags = ISO_OUTDIR_REPLACE | (a.force ? ISO_OUTDIR_FORCE : 0) |
-                   (a.restart ? ISO_OUTDIR_RESTART : 0);
-  if ((rc = cli_open_outdir("optimize", dir, flags, &od)) != CLI_OK) {
+  if ((rc = cli_search_outdir("optimize", &a, ".out", dir, sizeof dir, &od)) != CLI_OK) {
     iso_problem_free(p);
     return rc;
   }

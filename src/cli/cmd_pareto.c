@@ -12,84 +12,9 @@
 #include <string.h>
 
 #include "cli.h"
+#include "cli_search.h"
 #include "isolayout/pareto.h"
 #include "isolayout/report.h"
-
-typedef struct pareto_args {
-  const char *path, *out, *algorithm;
-  size_t points, max_evals;
-  int has_points, has_max_evals, has_seed, has_max_seconds, force, restart;
-  unsigned long seed;
-  double max_seconds;
-} pareto_args;
-
-static int parse_value(pareto_args *a, const char *s, const char *v)
-{
-  size_t sz;
-  double dv;
-  if (!strcmp(s, "--out")) {
-    a->out = v;
-  } else if (!strcmp(s, "--algorithm")) {
-    a->algorithm = v;
-  } else if (!strcmp(s, "--points")) {
-    if (cli_parse_size(v, &sz) || sz < 2 || sz > ISO_PARETO_MAX_POINTS)
-      return cli_usage_error("pareto", "--points needs an integer in [2, %d]",
-                             ISO_PARETO_MAX_POINTS);
-    a->points = sz;
-    a->has_points = 1;
-  } else if (!strcmp(s, "--max-evaluations")) {
-    if (cli_parse_size(v, &sz) || sz == 0)
-      return cli_usage_error("pareto", "--max-evaluations needs a positive integer");
-    a->max_evals = sz;
-    a->has_max_evals = 1;
-  } else if (!strcmp(s, "--seed")) {
-    if (cli_parse_size(v, &sz) || sz > 4294967295u)
-      return cli_usage_error("pareto", "--seed needs an integer in [0, 2^32)");
-    a->seed = (unsigned long)sz;
-    a->has_seed = 1;
-  } else {
-    if (cli_parse_double(v, &dv) || dv < 0)
-      return cli_usage_error("pareto", "--max-seconds needs a number >= 0");
-    a->max_seconds = dv;
-    a->has_max_seconds = 1;
-  }
-  return CLI_OK;
-}
-
-static int parse_args(int argc, char **argv, pareto_args *a)
-{
-  static const char *const valued[] = {"--out",  "--algorithm",   "--points",
-                                       "--seed", "--max-seconds", "--max-evaluations", NULL};
-  memset(a, 0, sizeof *a);
-  for (int i = 1; i < argc; i++) {
-    const char *s = argv[i];
-    if (!strcmp(s, "--force") || !strcmp(s, "--restart")) {
-      *(!strcmp(s, "--force") ? &a->force : &a->restart) = 1;
-      continue;
-    }
-    size_t k = 0;
-    while (valued[k] && strcmp(valued[k], s))
-      k++;
-    if (valued[k]) {
-      if (i + 1 >= argc)
-        return cli_usage_error("pareto", "%s needs a value", s);
-      int rc = parse_value(a, s, argv[++i]);
-      if (rc)
-        return rc;
-      continue;
-    }
-    if (s[0] == '-' && s[1])
-      return cli_usage_error("pareto", "unknown option '%s'", s);
-    if (a->path)
-      return cli_usage_error("pareto", "more than one FILE");
-    a->path = s;
-  }
-  if (!a->path)
-    return cli_usage_error("pareto", "missing FILE");
-  if (!a->has_points)
-    return cli_usage_error("pareto", "missing --points N (the points of the trade-off, >= 2)");
-  return CLI_OK;
-}
 
 /* The design's objectives as pareto needs them, or a positioned error. */
 static int check_design(const char *path, const iso_design *d)
@@ -128,45 +53,13 @@ static int check_design(const char *path, const iso_design *d)
   return CLI_OK;
 }
 
-static void default_out(const char *path, char *buf, size_t n)
-{
-  const char *base = strrchr(path, '/');
-  base = base ? base + 1 : path;
-  const char *dot = strrchr(base, '.');
-  size_t len = dot && dot != base ? (size_t)(dot - base) : strlen(base);
-  snprintf(buf, n, "%.*s.pareto", (int)len, base);
-}
-
-/* The settings every search runs with: the file's, then the options. */
-static int settings(const pareto_args *a, const iso_design *d, iso_optimizer_settings *s)
-{
-  *s = *iso_design_settings(d);
-  if (a->algorithm) {
-    if (strlen(a->algorithm) >= sizeof s->algorithm ||
-        (strcmp(a->algorithm, "auto") && iso_optimize_algorithm_known(a->algorithm) == 0))
-      return cli_usage_error("pareto", "unknown algorithm '%s'", a->algorithm);
-    strcpy(s->algorithm, a->algorithm);
-  }
-  if (s->algorithm[1] == 'D')
-    return cli_usage_error("pareto", "the objectives have no gradient for %s: use auto or a "
-                                     "derivative-free algorithm (LN_COBYLA, GN_ISRES, ...)",
-                           s->algorithm);
-  if (a->has_max_evals)
-    s->max_evaluations = a->max_evals;
-  if (a->has_seed)
-    s->seed = a->seed;
-  if (a->has_max_seconds)
-    s->max_seconds = a->max_seconds;
-  return CLI_OK;
-}
-
 static void report_warning(void *user, const char *message)
 {
   (void)user;
   fprintf(stderr, "isolayout pareto: warning: %s\n", message);
 }
 
-static void print_result(const pareto_args *a, const iso_pareto_result *r, const char *dir)
+static void print_result(const cli_search_args *a, const iso_pareto_result *r, const char *dir)
 {
   printf("%s: %zu points, %zu on the front, %zu dominated, %zu not meeting every goal"
          "%s\n",
@@ -187,10 +80,12 @@ static void print_result(const pareto_args *a, const iso_pareto_result *r, const
 
 int cmd_pareto(int argc, char **argv)
 {
-  pareto_args a;
-  int rc = parse_args(argc, argv, &a);
+  cli_search_args a;
+  int rc = cli_search_parse("pareto", CLI_SEARCH_POINTS, argc, argv, &a);
   if (rc)
     return rc;
+  if (!a.has_points)
+    return cli_usage_error("pareto", "missing --points N (the points of the trade-off, >= 2)");
   iso_problem *p = NULL;
   int load_rc = cli_load(a.path, &p);
   if (load_rc != CLI_OK)
@@ -200,19 +95,14 @@ int cmd_pareto(int argc, char **argv)
   memset(&o, 0, sizeof o);
   o.stop = &cli_stop_flag;
   o.progress_interval = 0.25;
-  if ((rc = check_design(a.path, d)) != CLI_OK || (rc = settings(&a, d, &o.settings)) != CLI_OK) {
+  if ((rc = check_design(a.path, d)) != CLI_OK ||
+      (rc = cli_search_settings("pareto", &a, d, "the objectives have", &o.settings)) != CLI_OK) {
     iso_problem_free(p);
     return rc;
   }
   char dir[ISO_OUTDIR_PATH_MAX + 8];
-  if (a.out)
-    snprintf(dir, sizeof dir, "%s", a.out);
-  else
-    default_out(a.path, dir, sizeof dir);
   iso_outdir *od = NULL;
-  unsigned flags = ISO_OUTDIR_REPLACE | (a.force ? ISO_OUTDIR_FORCE : 0) |
-                   (a.restart ? ISO_OUTDIR_RESTART : 0);
-  if ((rc = cli_open_outdir("pareto", dir, flags, &od)) != CLI_OK) {
+  if ((rc = cli_search_outdir("pareto", &a, ".pareto", dir, sizeof dir, &od)) != CLI_OK) {
     iso_problem_free(p);
     return rc;
   }

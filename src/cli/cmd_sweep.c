@@ -155,16 +155,6 @@ static int parse_tolerance_args(int argc, char **argv, sweep_args *a)
   return CLI_OK;
 }
 
-/* DIR defaults to the file's stem + suffix in the working directory. */
-static void default_out(const char *path, const char *suffix, char *buf, size_t n)
-{
-  const char *base = strrchr(path, '/');
-  base = base ? base + 1 : path;
-  const char *dot = strrchr(base, '.');
-  size_t len = dot && dot != base ? (size_t)(dot - base) : strlen(base);
-  snprintf(buf, n, "%.*s%s", (int)len, base, suffix);
-}
-
 /* ---- progress ------------------------------------------------------------ */
 
 static void show_progress(const iso_sweep_progress *p, void *user)
@@ -219,7 +209,7 @@ int cmd_sweep(int argc, char **argv)
   if (a.out)
     snprintf(dir, sizeof dir, "%s", a.out);
   else
-    default_out(a.path, ".sweep", dir, sizeof dir);
+    cli_default_out(a.path, ".sweep", dir, sizeof dir);
 #ifdef ISOLAYOUT_HAVE_MPI
   /* Under mpirun / srun with more than one rank the MPI runner is the
    * whole command. */
@@ -297,7 +287,7 @@ int cmd_tolerance(int argc, char **argv)
   if (a.out)
     snprintf(dir, sizeof dir, "%s", a.out);
   else
-    default_out(a.path, ".tolerance", dir, sizeof dir);
+    cli_default_out(a.path, ".tolerance", dir, sizeof dir);
   iso_sweep_run_stats st;
   iso_sweep_summary sum;
   iso_sweep_corner corners[ISO_SWEEP_CORNERS];

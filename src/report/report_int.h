@@ -13,14 +13,14 @@
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
 #include "isolayout/outdir.h"
+#include "isolayout/report.h"
 
-/* A JSON string: quotes, backslashes and control bytes escaped; "</" is
- * written "<\/" so the value may sit inside an HTML <script> block. */
-void iso__json_string(FILE *f, const char *s);
-/* %.17g, or null for a non-finite number. */
-void iso__json_number(FILE *f, double v);
-/* [v0, v1, ...] with iso__json_number. */
-void iso__json_array(FILE *f, const double *v, size_t n);
+/* The JSON writers (report_text.c) are public, iso_report_json_*() in
+ * isolayout/report.h, for the CLI too; the report's files call them by
+ * these short names. */
+#define iso__json_string iso_report_json_string
+#define iso__json_number iso_report_json_number
+#define iso__json_array iso_report_json_array
 /* Writes DIR/name holding the n bytes of text.  ISO_OK or ISO_EIO. */
 iso_status iso__report_text_write(iso_outdir *od, const char *name, const char *text, size_t n);
 /* s with &, <, >, " and ' as HTML entities. */

@@ -1,14 +1,15 @@
 /*
  * report_text.c - the small writers every report shares: JSON values
- * (RFC 8259) and HTML text (entities for the five characters that can end
- * an element or an attribute).
+ * (RFC 8259; public, isolayout/report.h, so that the CLI's JSON is written
+ * by the same code) and HTML text (entities for the five characters that
+ * can end an element or an attribute).
  */
 #include <math.h>
 #include <stdio.h>
 
 #include "report_int.h"
 
-void iso__json_string(FILE *f, const char *s)
+void iso_report_json_string(FILE *f, const char *s)
 {
   fputc('"', f);
   for (const unsigned char *p = (const unsigned char *)s; *p; p++) {
@@ -24,7 +25,7 @@ void iso__json_string(FILE *f, const char *s)
   fputc('"', f);
 }
 
-void iso__json_number(FILE *f, double v)
+void iso_report_json_number(FILE *f, double v)
 {
   if (isfinite(v))
     fprintf(f, "%.17g", v);
@@ -32,13 +33,13 @@ void iso__json_number(FILE *f, double v)
     fputs("null", f);
 }
 
-void iso__json_array(FILE *f, const double *v, size_t n)
+void iso_report_json_array(FILE *f, const double *v, size_t n)
 {
   fputc('[', f);
   for (size_t i = 0; i < n; i++) {
     if (i)
       fputs(", ", f);
-    iso__json_number(f, v[i]);
+    iso_report_json_number(f, v[i]);
   }
   fputc(']', f);
 }
