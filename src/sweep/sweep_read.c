@@ -465,6 +465,27 @@ static int read_settings(iso_pctx *c, const ynode *root, iso_sweep *s)
   return 0;
 }
 
+/* A sweep that optimizes searches one objective in each case: a base
+ * problem whose design lists two (`isolayout pareto`) is refused at its
+ * objective list, in the base problem's file.  ISO_OK or ISO_EPARSE. */
+static iso_status check_objectives(iso_pctx *c, const char *base_path, const iso_sweep *s)
+{
+  const iso_design *d = iso_problem_design(s->base);
+  size_t n = d ? iso_design_objective_count(d) : 0;
+  if (s->action != ISO_SWEEP_OPTIMIZE || n < 2)
+    return ISO_OK;
+  const iso_objective_spec *o0 = iso_design_objective_at(d, 0);
+  snprintf(c->diag->file, sizeof c->diag->file, "%s", base_path);
+  c->diag->line = o0->measure.line;
+  c->diag->column = o0->measure.col;
+  snprintf(c->diag->message, sizeof c->diag->message,
+           "design.objective lists %zu objectives and a sweep optimizes one in each case: "
+           "keep one objective (a mapping) for the sweep, or use `isolayout pareto` for "
+           "their trade-off",
+           n);
+  return ISO_EPARSE;
+}
+
 /* The base problem (for a tolerance study, the file name itself), and what
  * the action needs of it.  ISO_OK; ISO_EPARSE or ISO_ENOMEM with the
  * diagnostic; *in_base when the diagnostic is the base problem's own. */
@@ -484,6 +505,8 @@ static iso_status read_base(iso_pctx *c, const char *name, const ynode *root, in
   if (!base_path)
     return iso__poom(c, tol ? root : n, "out of memory"), ISO_ENOMEM;
   iso_status st = load_base(c, tol ? root : n, base_path, tol, s, h);
+  if (st == ISO_OK)
+    st = check_objectives(c, base_path, s);
   free(base_path);
   if (st != ISO_OK) {
     *in_base = 1; /* an error inside the base keeps the base's FILE:LINE:COL */
