@@ -3,7 +3,6 @@
  * `isolayout optimize` and `isolayout pareto` share (cli_search.h).
  */
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "cli_search.h"
