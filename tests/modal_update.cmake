@@ -1,6 +1,7 @@
 # Solves near a nominal layout (modal_update.c): agreement with the LAPACK
 # solve on perturbed random layouts, identities, the zero change, repeated
-# and close roots, every fallback, arguments, stiffness far from unit scale.
+# and close roots, every fallback, arguments, stiffness far from unit scale,
+# and the baseline and AVX2 builds of the solve giving the same bits.
 iso_add_test_program(test_modal_update
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_modal_update.c
   CASES
@@ -14,4 +15,5 @@ iso_add_test_program(test_modal_update
     near_arguments_checked
     near_repeatable_and_aliasing
     near_scaled_stiffness
+    near_dispatch_bit_identical
 )

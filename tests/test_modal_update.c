@@ -37,6 +37,7 @@
 
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
+#include "modal_update_int.h"
 #include "test.h"
 #include "layouts.h"
 
@@ -794,6 +795,85 @@ static void near_scaled_stiffness(void)
   iso_modal_work_free(w);
 }
 
+/* ======================================================================== */
+/* the two builds of the solve                                               */
+/* ======================================================================== */
+
+/* The baseline and the AVX2 builds of the solve give the same bits (the
+ * same C, the same operations in the same order), and the public solve
+ * gives them too: on random layouts (SI and in-lbf, stiffness +-10 % and
+ * +-30 %, with and without mass, inertia and CG changes) and on close
+ * roots, so that basis solves with zero to several sweeps and fallbacks
+ * are all compared. */
+static int infos_identical(const iso_modal_near_info *a, const iso_modal_near_info *b)
+{
+  return a->path == b->path && a->reason == b->reason && a->sweeps == b->sweeps &&
+         memcmp(&a->coupling, &b->coupling, sizeof a->coupling) == 0 &&
+         memcmp(&a->residual, &b->residual, sizeof a->residual) == 0;
+}
+
+static void near_dispatch_bit_identical(void)
+{
+  int avx2 = iso__modal_near_avx2_available();
+  if (!avx2)
+    printf("no AVX2 build on this machine: the public solve is the baseline one\n");
+  uint64_t s = 0x5eed900cULL;
+  iso_modal_work *w = iso_modal_work_new();
+  ASSERT_TRUE(w != NULL);
+  int solved = 0, basis = 0, fallback = 0, sweeps[8] = {0};
+  for (int n = 0; n < 400 && w; n++) {
+    layout L;
+    if (n % 8 == 7) {
+      cube_layout(&s, ISO_UNITS_SI, &L); /* close roots: some fall back */
+      for (int m = 0; m < L.n; m++)
+        for (int i = 0; i < 3; i++)
+          L.k[m][i] *= 1 + i * 1e-5;
+    } else {
+      random_layout(&s, n & 1 ? ISO_UNITS_IN_LBF : ISO_UNITS_SI,
+                    n % 4 == 0 ? LAYOUT_J_DIAGONAL : LAYOUT_J_ROTATED, &L);
+    }
+    double M[6][6], K[6][6];
+    iso_modes nominal;
+    iso_modal_basis b;
+    ASSERT_TRUE(layout_matrices(&L, M, K));
+    ASSERT_EQ_INT(iso_modal_solve_matrices(w, M, K, L.g, &nominal), ISO_OK);
+    ASSERT_EQ_INT(iso_modal_basis_set(&b, &nominal), ISO_OK);
+    for (int k = 0; k < 8; k++) {
+      layout Ls;
+      double Ms[6][6], Ks[6][6];
+      perturb_stiffness(&s, &L, k & 1 ? 0.30 : 0.10, &Ls);
+      if (k & 2)
+        perturb_mass(&s, &Ls);
+      ASSERT_TRUE(layout_matrices(&Ls, Ms, Ks));
+      iso_modes r0, r1, r2;
+      iso_modal_near_info i0, i1, i2;
+      iso_status s0 = iso__modal_solve_near_generic(w, &b, Ms, Ks, Ls.g, &r0, &i0);
+      iso_status s2 = iso_modal_solve_near(w, &b, Ms, Ks, Ls.g, &r2, &i2);
+      ASSERT_EQ_INT(s0, ISO_OK);
+      ASSERT_EQ_INT(s2, ISO_OK);
+      ASSERT_TRUE(modes_identical(&r0, &r2) && infos_identical(&i0, &i2));
+      if (avx2) {
+        iso_status s1 = iso__modal_solve_near_avx2(w, &b, Ms, Ks, Ls.g, &r1, &i1);
+        ASSERT_EQ_INT(s1, ISO_OK);
+        ASSERT_TRUE(modes_identical(&r0, &r1) && infos_identical(&i0, &i1));
+      }
+      solved++;
+      basis += i0.path == ISO_MODAL_PATH_BASIS;
+      fallback += i0.path == ISO_MODAL_PATH_LAPACK;
+      sweeps[i0.sweeps < 8 ? i0.sweeps : 7]++;
+    }
+  }
+  printf("%d samples compared (%s): %d basis, %d fallback; sweeps 0-7+:", solved,
+         avx2 ? "baseline, AVX2, public" : "baseline, public", basis, fallback);
+  for (int i = 0; i < 8; i++)
+    printf(" %d", sweeps[i]);
+  printf("\n");
+  /* both paths and more than one sweep count were compared */
+  ASSERT_TRUE(basis > solved / 2 && fallback > 0);
+  ASSERT_TRUE(sweeps[2] > 0 && sweeps[3] + sweeps[4] + sweeps[5] > 0);
+  iso_modal_work_free(w);
+}
+
 static const test_case cases[] = {
     {"near_matches_lapack_random_si", near_matches_lapack_random_si},
     {"near_matches_lapack_random_inlbf", near_matches_lapack_random_inlbf},
@@ -805,6 +885,7 @@ static const test_case cases[] = {
     {"near_arguments_checked", near_arguments_checked},
     {"near_repeatable_and_aliasing", near_repeatable_and_aliasing},
     {"near_scaled_stiffness", near_scaled_stiffness},
+    {"near_dispatch_bit_identical", near_dispatch_bit_identical},
 };
 
 TEST_MAIN(cases)

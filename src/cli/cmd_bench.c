@@ -29,6 +29,20 @@ static double now_seconds(void)
   return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+/* The CPU time of this thread, for the robust timings: on a machine shared
+ * with other jobs a block that is preempted counts only the time it ran,
+ * so the ratio of two timings does not depend on which block the
+ * scheduler interrupted.  Wall time where there is no thread clock. */
+static double cpu_seconds(void)
+{
+#ifdef CLOCK_THREAD_CPUTIME_ID
+  struct timespec ts;
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) == 0)
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+#endif
+  return now_seconds();
+}
+
 /* splitmix64 and Box-Muller: the bench's fixed-seed normal numbers. */
 static double bench_uniform(uint64_t *s)
 {
@@ -93,14 +107,14 @@ static int robust_block(robust_bench *B, int first, robust_times *T)
 {
   iso_modes r;
   iso_modal_near_info info;
-  double t0 = now_seconds();
+  double t0 = cpu_seconds();
   for (size_t e = 0; e < B->n_bare; e++) {
     if (iso_modal_solve_matrices(B->w, B->M, B->K, B->g, &r) != ISO_OK)
       return -1;
     T->checksum += r.freq_hz[0];
   }
   /* the nominal solve and the basis a robust evaluation starts from */
-  double t1 = now_seconds();
+  double t1 = cpu_seconds();
   for (size_t e = 0; e < B->n_rob; e++) {
     if (iso_modal_solve_matrices(B->w, B->M, B->K, B->g, &B->nominal) != ISO_OK ||
         iso_modal_basis_set(&B->b, &B->nominal) != ISO_OK)
@@ -108,7 +122,7 @@ static int robust_block(robust_bench *B, int first, robust_times *T)
     T->checksum += B->nominal.freq_hz[0];
   }
   /* the samples on the basis path (or its fallback) */
-  double t2 = now_seconds();
+  double t2 = cpu_seconds();
   for (size_t e = 0; e < B->n_rob; e++)
     for (int s = 0; s < ROBUST_SAMPLES; s++) {
       if (iso_modal_solve_near(B->w, &B->b, B->M, B->Ks[s], B->g, &r, &info) != ISO_OK)
@@ -120,14 +134,14 @@ static int robust_block(robust_bench *B, int first, robust_times *T)
       }
     }
   /* the same samples, each a LAPACK solve */
-  double t3 = now_seconds();
+  double t3 = cpu_seconds();
   for (size_t e = 0; e < B->n_rob; e++)
     for (int s = 0; s < ROBUST_SAMPLES; s++) {
       if (iso_modal_solve_matrices(B->w, B->M, B->Ks[s], B->g, &r) != ISO_OK)
         return -1;
       T->checksum += r.freq_hz[0];
     }
-  double t4 = now_seconds();
+  double t4 = cpu_seconds();
   T->bare = fmin(T->bare, (t1 - t0) / (double)B->n_bare);
   T->setup = fmin(T->setup, (t2 - t1) / (double)B->n_rob);
   T->fast = fmin(T->fast, (t3 - t2) / (double)B->n_rob);
@@ -148,7 +162,7 @@ static void print_robust(const robust_times *T, int json)
            t_bare, ROBUST_SAMPLES, t_fast, t_fast / t_bare, T->setup, t_total,
            t_total / t_bare, T->fallbacks, t_lapack, t_lapack / t_bare);
   else
-    printf("robust evaluation, %d stiffness samples (3 sigma 10 %%), best of %d blocks: "
+    printf("robust evaluation, %d stiffness samples (3 sigma 10 %%), best of %d blocks (CPU time): "
            "basis path %.1f us = %.2f bare solves (%.1f us = %.2f with the nominal solve and "
            "basis; %d fell back to LAPACK, %.1f sweeps per sample); LAPACK per sample %.1f us "
            "= %.2f bare solves; per sample %.2f us against %.2f us (%.1fx); bare solve %.2f us "
@@ -178,12 +192,14 @@ static int bench_robust(const iso_model *m, size_t n, int json)
   if (iso_modal_solve_matrices(B.w, B.M, B.K, B.g, &B.nominal) != ISO_OK ||
       iso_modal_basis_set(&B.b, &B.nominal) != ISO_OK)
     goto done;
-  /* Short blocks, the four timings interleaved, and the best block of
-   * each: on a shared machine a slow moment then spoils a block, not a
-   * timing.  About n / 2 bare-solve equivalents in all (n / 200 bare
-   * solves and n / 12800 robust evaluations per block). */
+  /* Short blocks, the four timings interleaved, each in thread CPU time,
+   * and the best block of each: on a shared machine a slow moment then
+   * spoils a block, not a timing.  The bare and the basis-path blocks are
+   * about as long (n / 200 bare solves, n / 3200 robust evaluations of
+   * some 16 bare solves each), so that neither is favoured by fitting
+   * between interruptions more often. */
   B.n_bare = n / 200 + 1;
-  B.n_rob = n / 12800 + 1;
+  B.n_rob = n / 3200 + 1;
   robust_times T = {INFINITY, INFINITY, INFINITY, INFINITY, 0, 0, 0};
   for (int blk = 0; blk < ROBUST_BLOCKS; blk++)
     if (robust_block(&B, blk == 0, &T) != 0)
@@ -227,22 +243,22 @@ static int bench_robust_eval(const iso_problem *p, size_t n, int json)
   iso_robust_result rr;
   if (iso_modal_solve_matrices(w, M, K, iso_model_gravity(m), &nominal) != ISO_OK)
     goto done;
-  size_t n_bare = n / 200 + 1, n_rob = n / (200 * spec.samples) + 1;
+  size_t n_bare = n / 200 + 1, n_rob = n / (50 * spec.samples) + 1;
   double t_bare = INFINITY, t_rob = INFINITY, checksum = 0;
   for (int blk = 0; blk < ROBUST_BLOCKS; blk++) {
-    double t0 = now_seconds();
+    double t0 = cpu_seconds();
     for (size_t e = 0; e < n_bare; e++) {
       if (iso_modal_solve_matrices(w, M, K, iso_model_gravity(m), &r) != ISO_OK)
         goto done;
       checksum += r.freq_hz[0];
     }
-    double t1 = now_seconds();
+    double t1 = cpu_seconds();
     for (size_t e = 0; e < n_rob; e++) {
       if (iso_robust_eval(rob, x, &nominal, &rr) != ISO_OK)
         goto done;
       checksum += rr.smoothed;
     }
-    double t2 = now_seconds();
+    double t2 = cpu_seconds();
     t_bare = fmin(t_bare, (t1 - t0) / (double)n_bare);
     t_rob = fmin(t_rob, (t2 - t1) / (double)n_rob);
   }
@@ -252,7 +268,7 @@ static int bench_robust_eval(const iso_problem *p, size_t n, int json)
            spec.samples, t_rob, t_rob / t_bare);
   else
     printf("robust evaluation as the search makes it (iso_robust_eval, %zu samples: built, "
-           "solved near the layout, scored), best of %d blocks: %.1f us = %.2f bare solves "
+           "solved near the layout, scored), best of %d blocks (CPU time): %.1f us = %.2f bare solves "
            "(%.2f us a sample; yield %zu of %zu; checksum %.6g)\n",
            spec.samples, ROBUST_BLOCKS, 1e6 * t_rob, t_rob / t_bare,
            1e6 * t_rob / (double)spec.samples, rr.passed, rr.samples, checksum);

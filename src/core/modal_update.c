@@ -82,23 +82,35 @@
 #include <string.h>
 
 #include "isolayout/modal.h"
+#include "modal_update_int.h"
 
 #define N6 6
 
-/* The Jacobi round is written once for any three pairs and instantiated
- * with constant indices; inlining it lets the compiler unroll it. */
+/* Every helper of the solve is inlined into it: the Jacobi round, written
+ * once for any three pairs, is instantiated with constant indices and
+ * unrolled, and the whole solve is compiled once per instruction set it
+ * is dispatched to (see iso_modal_solve_near() at the end). */
 #if defined(__GNUC__)
 #define ALWAYS_INLINE inline __attribute__((always_inline))
 #else
 #define ALWAYS_INLINE inline
 #endif
+
+/* The AVX2 build of the solve: GCC or Clang on x86-64 (target attribute,
+ * __builtin_cpu_supports). */
+#if defined(__GNUC__) && defined(__x86_64__)
+#define ISO_NEAR_AVX2 1
+#else
+#define ISO_NEAR_AVX2 0
+#endif
+
 #define TWO_PI (2.0 * 3.14159265358979323846)
 
 /* Every v[i] finite.  An IEEE double is an infinity or a NaN exactly when
  * its 11 exponent bits are all ones; adding 1 to the exponent field then
  * carries into bit 63, which no finite value reaches.  Integer and/add/or
  * with no branch, so the loop vectorizes. */
-static int all_finite(const double *v, size_t n)
+static ALWAYS_INLINE int all_finite(const double *v, size_t n)
 {
   uint64_t acc = 0;
   for (size_t i = 0; i < n; i++) {
@@ -144,7 +156,7 @@ iso_status iso_modal_basis_set(iso_modal_basis *b, const iso_modes *nominal)
 }
 
 /* The basis can serve: no rigid-body root, no two roots within min_gap. */
-static int basis_usable(const iso_modal_basis *b)
+static ALWAYS_INLINE int basis_usable(const iso_modal_basis *b)
 {
   if (b->n_rigid != 0 || !(b->lambda[0] > 0))
     return 0;
@@ -157,7 +169,7 @@ static int basis_usable(const iso_modal_basis *b)
 /* B = P M P^T (P = phi rows) = L L^T, then the rows of P become the rows of
  * L^-1 P, i.e. Phi' = Phi L^-T: forward substitution row by row.  Returns 0
  * when B is not positive definite. */
-static int reduce_mass(double P[6][6], const double M[6][6])
+static ALWAYS_INLINE int reduce_mass(double P[6][6], const double M[6][6])
 {
   double T[6][6], B[6][6], L[6][6];
   for (int j = 0; j < 6; j++)
@@ -201,7 +213,7 @@ static int reduce_mass(double P[6][6], const double M[6][6])
 }
 
 /* C = P K P^T (P = basis rows), exactly symmetric. */
-static void project(const double P[6][6], const double K[6][6], double C[6][6])
+static ALWAYS_INLINE void project(const double P[6][6], const double K[6][6], double C[6][6])
 {
   double T[6][6];
   for (int j = 0; j < 6; j++)
@@ -221,7 +233,7 @@ static void project(const double P[6][6], const double K[6][6], double C[6][6])
 }
 
 /* Whether a pair is below the Jacobi skip bound (see the file comment). */
-static int negligible(double cpq, double cpp, double cqq)
+static ALWAYS_INLINE int negligible(double cpq, double cpp, double cqq)
 {
   double d = fabs(cpp) > fabs(cqq) ? fabs(cpp) : fabs(cqq);
   return fabs(cpq) <= DBL_EPSILON * d;
@@ -338,7 +350,7 @@ static ALWAYS_INLINE void jacobi_round(double C[6][6], double P[6][6], int p0, i
  * modes.  It costs about half a sweep and replaces the last sweep and the
  * check after it. */
 #define ETA_FINISH 1.9e-6 /* (DBL_EPSILON / 32)^(1/3) */
-static void second_order(const double C[6][6], double P[6][6], double lam[6])
+static ALWAYS_INLINE void second_order(const double C[6][6], double P[6][6], double lam[6])
 {
   double E[6][6], R[6][6], W[6][6], G[6][6], V[6][6], Q[6][6];
   for (int i = 0; i < 6; i++) {
@@ -421,7 +433,7 @@ static ALWAYS_INLINE pair_scan scan_pairs(double C[6][6], int ratio)
  * max |C_pq| / |C_pp - C_qq| (OUT: *coupling) must be at most
  * max_coupling.  OUT: lam, the eigenvalues in the order of the rows of P.
  * Returns the sweeps made, JACOBI_COUPLING or JACOBI_SWEEPS. */
-static int jacobi(double C[6][6], double P[6][6], int max_sweeps, double max_coupling,
+static ALWAYS_INLINE int jacobi(double C[6][6], double P[6][6], int max_sweeps, double max_coupling,
                   double lam[6], double *coupling)
 {
   int scan = 1;
@@ -467,7 +479,7 @@ static int jacobi(double C[6][6], double P[6][6], int max_sweeps, double max_cou
 /* The order of d[6] ascending, into idx; 1 when the lowest is a rigid
  * root (at the rounding bound of the largest), which the near solve does
  * not take. */
-static int sort_roots(const double d[6], int idx[6])
+static ALWAYS_INLINE int sort_roots(const double d[6], int idx[6])
 {
   for (int j = 0; j < 6; j++) {
     int i = j;
@@ -484,7 +496,7 @@ static int sort_roots(const double d[6], int idx[6])
 /* The eigenvalues in order and each shape with modal.c's sign convention
  * (the largest-magnitude entry positive, the first one on a tie); big[j]
  * that entry's magnitude. */
-static void ordered_shapes(const double d[6], const double P[6][6], const int idx[6],
+static ALWAYS_INLINE void ordered_shapes(const double d[6], const double P[6][6], const int idx[6],
                            iso_modes *out, double big[6])
 {
   for (int j = 0; j < 6; j++) {
@@ -509,7 +521,7 @@ static void ordered_shapes(const double d[6], const double P[6][6], const int id
 /* Mode j's effective masses, KED shares (normalized) and dominant DOF
  * from its M phi_j (participation) and K phi_j (kp); returns the scaled
  * residual |K phi - lambda M phi| / ((kmax + lambda mmax) |phi|max). */
-static double mode_shares(iso_modes *out, int j, const double kp[6], double gravity,
+static ALWAYS_INLINE double mode_shares(iso_modes *out, int j, const double kp[6], double gravity,
                           double kmax, double mmax, double big)
 {
   double (*ph)[6] = out->shape, (*mp)[6] = out->participation;
@@ -539,7 +551,7 @@ static double mode_shares(iso_modes *out, int j, const double kp[6], double grav
   return scale > 0 ? r / scale : INFINITY;
 }
 
-static double fill_modes(const double M[6][6], const double K[6][6], double gravity,
+static ALWAYS_INLINE double fill_modes(const double M[6][6], const double K[6][6], double gravity,
                          const double d[6], const double P[6][6], iso_modes *out, int *rigid)
 {
   int idx[6];
@@ -590,7 +602,7 @@ static double fill_modes(const double M[6][6], const double K[6][6], double grav
   return res;
 }
 
-static int modes_finite(const iso_modes *o)
+static ALWAYS_INLINE int modes_finite(const iso_modes *o)
 {
   return all_finite(o->lambda, 6) && all_finite(o->freq_hz, 6) &&
          all_finite(&o->shape[0][0], 36) && all_finite(&o->participation[0][0], 36) &&
@@ -598,9 +610,35 @@ static int modes_finite(const iso_modes *o)
          all_finite(&o->ked[0][0], 36);
 }
 
-iso_status iso_modal_solve_near(iso_modal_work *w, const iso_modal_basis *b,
-                                const double M[6][6], const double K[6][6], double gravity,
-                                iso_modes *out, iso_modal_near_info *info)
+/* Scales C by a power of 2 (exact) to a largest diagonal entry in [1, 2),
+ * for the rotations' fourth powers; returns the factor that undoes it.
+ * The powers are made from the exponent bits (no libm call). */
+static ALWAYS_INLINE double scale_pow2(double C[6][6])
+{
+  double cmax = 0;
+  for (int j = 0; j < 6; j++)
+    if (C[j][j] > cmax)
+      cmax = C[j][j];
+  uint64_t bits;
+  memcpy(&bits, &cmax, sizeof bits);
+  int e2 = (int)((bits >> 52) & 0x7ff) - 1023;
+  if (e2 < -1000 || e2 > 1000)
+    e2 = 0; /* zero, subnormal or beyond any physical range: unscaled */
+  double down, up;
+  bits = (uint64_t)(1023 - e2) << 52;
+  memcpy(&down, &bits, sizeof down);
+  bits = (uint64_t)(1023 + e2) << 52;
+  memcpy(&up, &bits, sizeof up);
+  for (int i = 0; i < 6; i++)
+    for (int j = 0; j < 6; j++)
+      C[i][j] *= down;
+  return up;
+}
+
+static ALWAYS_INLINE iso_status near_solve(iso_modal_work *w, const iso_modal_basis *b,
+                                            const double M[6][6], const double K[6][6],
+                                            double gravity, iso_modes *out,
+                                            iso_modal_near_info *info)
 {
   iso_modal_near_info local;
   iso_modal_near_info *in = info ? info : &local;
@@ -626,26 +664,9 @@ iso_status iso_modal_solve_near(iso_modal_work *w, const iso_modal_basis *b,
   }
   /* C = Phi'^T K_s Phi', nearly diagonal when the basis is good. */
   project(P, K, C);
-  /* Scale C by a power of 2 (exact) to a largest diagonal entry in
-   * [1, 2) for the rotations' fourth powers; undone on the eigenvalues.
-   * The powers are made from the exponent bits (no libm call). */
-  double cmax = 0;
-  for (int j = 0; j < 6; j++)
-    if (C[j][j] > cmax)
-      cmax = C[j][j];
-  uint64_t bits;
-  memcpy(&bits, &cmax, sizeof bits);
-  int e2 = (int)((bits >> 52) & 0x7ff) - 1023;
-  if (e2 < -1000 || e2 > 1000)
-    e2 = 0; /* zero, subnormal or beyond any physical range: unscaled */
-  double down, up;
-  bits = (uint64_t)(1023 - e2) << 52;
-  memcpy(&down, &bits, sizeof down);
-  bits = (uint64_t)(1023 + e2) << 52;
-  memcpy(&up, &bits, sizeof up);
-  for (int i = 0; i < 6; i++)
-    for (int j = 0; j < 6; j++)
-      C[i][j] *= down;
+  /* C scaled by a power of 2 (exact) for the rotations' fourth powers;
+   * undone on the eigenvalues. */
+  double up = scale_pow2(C);
   double d[6];
   int sweeps = jacobi(C, P, b->max_sweeps, b->max_coupling, d, &in->coupling);
   if (sweeps == JACOBI_COUPLING) {
@@ -678,4 +699,51 @@ iso_status iso_modal_solve_near(iso_modal_work *w, const iso_modal_basis *b,
 lapack:
   in->path = ISO_MODAL_PATH_LAPACK;
   return iso_modal_solve_matrices(w, M, K, gravity, out);
+}
+
+/* The solve compiled twice: for the baseline instruction set and, where
+ * the compiler can target it, for AVX2 (4-wide vectors for the 6-long rows
+ * of the rotations and products).  Both are the same C with the same
+ * operations in the same order (no contraction into FMA: ISO_FPFLAGS has
+ * -ffp-contract=off, and no reassociation), so they give the same bits;
+ * the test near_dispatch_bit_identical checks it on random samples.  The
+ * public solve takes the AVX2 one when the CPU (and the OS) supports it. */
+iso_status iso__modal_solve_near_generic(iso_modal_work *w, const iso_modal_basis *b,
+                                         const double M[6][6], const double K[6][6],
+                                         double gravity, iso_modes *out,
+                                         iso_modal_near_info *info)
+{
+  return near_solve(w, b, M, K, gravity, out, info);
+}
+
+#if ISO_NEAR_AVX2
+__attribute__((target("avx2"))) iso_status
+iso__modal_solve_near_avx2(iso_modal_work *w, const iso_modal_basis *b, const double M[6][6],
+                           const double K[6][6], double gravity, iso_modes *out,
+                           iso_modal_near_info *info)
+{
+  return near_solve(w, b, M, K, gravity, out, info);
+}
+
+int iso__modal_near_avx2_available(void) { return __builtin_cpu_supports("avx2") != 0; }
+#else
+iso_status iso__modal_solve_near_avx2(iso_modal_work *w, const iso_modal_basis *b,
+                                      const double M[6][6], const double K[6][6],
+                                      double gravity, iso_modes *out, iso_modal_near_info *info)
+{
+  return near_solve(w, b, M, K, gravity, out, info);
+}
+
+int iso__modal_near_avx2_available(void) { return 0; }
+#endif
+
+iso_status iso_modal_solve_near(iso_modal_work *w, const iso_modal_basis *b,
+                                const double M[6][6], const double K[6][6], double gravity,
+                                iso_modes *out, iso_modal_near_info *info)
+{
+#if ISO_NEAR_AVX2
+  if (__builtin_cpu_supports("avx2"))
+    return iso__modal_solve_near_avx2(w, b, M, K, gravity, out, info);
+#endif
+  return near_solve(w, b, M, K, gravity, out, info);
 }
