@@ -10,6 +10,7 @@
 #ifndef ISOLAYOUT_LAYOUTS_H
 #define ISOLAYOUT_LAYOUTS_H
 
+#include <stdarg.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -18,6 +19,7 @@
 
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
+#include "isolayout/optimize.h"
 #include "isolayout/problem.h"
 #include "test.h"
 
@@ -295,6 +297,38 @@ static inline iso_problem *load_text(const char *text)
     return NULL;
   }
   return p;
+}
+
+/* load_text() of a printf format (the text at most 16 KiB). */
+static inline iso_problem *load_fmt(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static inline iso_problem *load_fmt(const char *fmt, ...)
+{
+  char text[16384];
+  va_list ap;
+  va_start(ap, fmt);
+  int k = vsnprintf(text, sizeof text, fmt, ap);
+  va_end(ap);
+  if (k < 0 || (size_t)k >= sizeof text) {
+    FAILF("problem text too long");
+    return NULL;
+  }
+  return load_text(text);
+}
+
+/* The rule of "best" (docs/optimizer.md "Parts") for problems with no hard
+ * goal and the margin objective, as brute force applies it: a satisfied
+ * result beats an unsatisfied one; two satisfied ones compare by the
+ * margin (the objective; all items the settings' margin inside exactly
+ * when it is at least that margin, so this order agrees with "inside
+ * first"); two unsatisfied ones by the penalty. */
+static inline int brute_beats(const iso_optimize_result *a, const iso_optimize_result *b)
+{
+  int sa = a->outcome == ISO_OPT_SATISFIED, sb = b->outcome == ISO_OPT_SATISFIED;
+  if (sa != sb)
+    return sa;
+  if (sa)
+    return a->objective_value > b->objective_value;
+  return a->objective < b->objective;
 }
 
 /* Four isolators of zero stiffness around the body (in-lbf): every mode is

@@ -15,21 +15,6 @@
 
 /* ---- helpers ------------------------------------------------------------------ */
 
-static iso_problem *load_fmt(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static iso_problem *load_fmt(const char *fmt, ...)
-{
-  char text[16384];
-  va_list ap;
-  va_start(ap, fmt);
-  int k = vsnprintf(text, sizeof text, fmt, ap);
-  va_end(ap);
-  if (k < 0 || (size_t)k >= sizeof text) {
-    FAILF("problem text too long");
-    return NULL;
-  }
-  return load_text(text);
-}
-
 static iso_optimize_options options_for(const iso_problem *p, const char *alg, size_t budget)
 {
   iso_optimize_options o;

@@ -15,21 +15,6 @@
 #include "layouts.h"
 #include "test.h"
 
-static iso_problem *load_fmt(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
-static iso_problem *load_fmt(const char *fmt, ...)
-{
-  char text[16384];
-  va_list ap;
-  va_start(ap, fmt);
-  int k = vsnprintf(text, sizeof text, fmt, ap);
-  va_end(ap);
-  if (k < 0 || (size_t)k >= sizeof text) {
-    FAILF("problem text too long");
-    return NULL;
-  }
-  return load_text(text);
-}
-
 static iso_optimize_options options_for(const iso_problem *p, size_t budget)
 {
   iso_optimize_options o;
@@ -86,20 +71,6 @@ static iso_problem *fixed_problem(const char *front, const char *rear)
                       "    - {name: zp, set: [\"*.z\"], bounds: [-0.09, -0.01], start: -0.05}\n"
                       GOALS,
                   front, front, rear, rear);
-}
-
-/* The brute-force rule (docs/optimizer.md "Parts", the best rule): a
- * satisfied result whose goals are all the margin inside beats the others;
- * among satisfied ones the larger margin objective; among the unsatisfied
- * the smaller penalty. */
-static int brute_beats(const iso_optimize_result *a, const iso_optimize_result *b)
-{
-  int sa = a->outcome == ISO_OPT_SATISFIED, sb = b->outcome == ISO_OPT_SATISFIED;
-  if (sa != sb)
-    return sa;
-  if (sa)
-    return a->objective_value > b->objective_value;
-  return a->objective < b->objective;
 }
 
 static void mixed_equals_brute_force(void)

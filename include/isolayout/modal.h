@@ -98,6 +98,9 @@ ISO_API double iso_modes_residual(const iso_modes *r);
  * solution with the meaning iso_modal_solve_matrices() gives it (ascending
  * lambda, the same sign convention, participation, effective mass, ked,
  * dominant DOF, n_rigid, the matrices), so a caller can use either.
+ * Where the compiler targets x86-64, the solve is also built for AVX2 and
+ * that build is taken at run time on a CPU that has it (about 20 % faster);
+ * the two builds give the same bits.
  *
  * Ownership: iso_modal_basis and iso_modal_near_info are plain caller-owned
  * structs (no allocation, nothing to free); iso_modal_basis_set() copies

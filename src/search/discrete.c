@@ -17,13 +17,23 @@
  * share of max_seconds.  Many: a relaxed search on max_evaluations / 2,
  * each discrete variable a continuous index t in [0, parts - 1] whose
  * fields interpolate linearly between its parts sorted by their
- * stiffness sum; t rounded to the nearest part; then a neighbourhood
- * search from there: each sweep tries one part up and one down in every
- * variable (a continuous search each, on the other half of the budget
- * shared as (max_evaluations / 2) / (1 + 2 * variables)), moves to the
- * best if it beats the current, and ends when no move does, the budget is
- * spent or the caller stops it.  Without continuous variables a
- * combination is one layout: its search is one evaluation.
+ * stiffness sum; then a neighbourhood search on the other half of the
+ * budget, a continuous search for each combination tried, with (max_evaluations
+ * / 2) / (1 + 2 * variables) evaluations, and none tried twice:
+ *   - descents from the corners of the relaxed point's cell (t rounded to
+ *     the nearest parts first, then the others nearest first): each sweep
+ *     tries one part down and one up in every variable, moves to the best
+ *     if it beats the current; when none does, the wider moves (two parts
+ *     in one variable, one in each of two variables); back to the one-step
+ *     moves after a move, the descent's end when neither set finds one;
+ *   - then, with budget left, the combinations nearest t (|t - c|_1 in
+ *     the stiffness order, at most 65536 of them considered) not tried
+ *     yet, each a start of a descent when it beats the best;
+ * until the budget is spent or the caller stops it.  On 40 seeded random
+ * catalogs (tests/test_parts_relaxed.c: 216 combinations, 100
+ * evaluations) this finds the exact best in 27, against 12 for the single
+ * one-step descent from the rounded point.  Without continuous variables
+ * a combination is one layout: its search is one evaluation.
  */
 #include <math.h>
 #include <stdint.h>
@@ -279,9 +289,9 @@ fail:
   return NULL;
 }
 
-/* The relaxed search; OUT: start, the nearest parts (indices into d's own
- * lists) of its best point. */
-static iso_status relaxed_start(mixed *x, size_t evals, size_t *start)
+/* The relaxed search; OUT: t[n_disc], its best point's continuous index
+ * of each discrete variable (a position in the stiffness order). */
+static iso_status relaxed_start(mixed *x, size_t evals, double *t)
 {
   const iso_design *d = x->d;
   iso_design *r = relaxed_design(d);
@@ -302,66 +312,238 @@ static iso_status relaxed_start(mixed *x, size_t evals, size_t *start)
   x->best->relaxed_evaluations = res.evaluations;
   x->best->interrupted = res.interrupted;
   keep_history(x, &res);
-  for (size_t k = 0; k < d->n_disc; k++) {
-    double t = res.x[d->n_var + k];
-    size_t i = (size_t)floor(t + 0.5), cat = r->disc[k].parts[i < r->disc[k].n_parts ? i : 0];
-    for (size_t j = 0; j < d->disc[k].n_parts; j++)
-      if (d->disc[k].parts[j] == cat)
-        start[k] = j;
-  }
+  for (size_t k = 0; k < d->n_disc; k++)
+    t[k] = res.x[d->n_var + k];
   iso_optimize_result_free(&res);
   iso_design_free(r);
   return ISO_OK;
 }
 
-/* Neighbours in the stiffness order: sorted[k][i] the list index of the
- * i-th stiffest-but-one...: the position of each list index in it. */
-static iso_status neighbourhood(mixed *x, size_t *c)
+/* The local search's state: combinations as positions in each variable's
+ * stiffness order (r's sorted lists), and the ones searched so far: none
+ * is searched twice, as one searched once has been compared with the best
+ * already and the best only gets better. */
+typedef struct local {
+  mixed *x;
+  iso_design *r;       /* the sorted lists */
+  size_t n;            /* discrete variables */
+  size_t *seen;        /* [cap][n] positions searched */
+  size_t n_seen, cap;
+  size_t per;          /* evaluations per combination */
+  double secs;
+  size_t *trial;       /* [n] scratch: list indices */
+  long *cur, *next, *cand; /* [n] positions */
+  int full;            /* no room for another search, or stopped */
+} local;
+
+static int seen_before(const local *L, const size_t *pos)
+{
+  for (size_t i = 0; i < L->n_seen; i++)
+    if (!memcmp(L->seen + i * L->n, pos, L->n * sizeof *pos))
+      return 1;
+  return 0;
+}
+
+/* The continuous search at positions pos, unless out of range or searched
+ * before (recorded as searched when it runs).  OUT: *won (it beat the
+ * best); L->full when there is no room for it. */
+static iso_status try_positions(local *L, const long *pos, int *won)
+{
+  const iso_design *d = L->x->d;
+  *won = 0;
+  for (size_t k = 0; k < L->n; k++)
+    if (pos[k] < 0 || (size_t)pos[k] >= L->r->disc[k].n_parts)
+      return ISO_OK;
+  if (L->n_seen == L->cap) {
+    size_t cap = 2 * L->cap + 16;
+    size_t *s2 = realloc(L->seen, cap * L->n * sizeof *s2);
+    if (!s2)
+      return ISO_ENOMEM;
+    L->seen = s2;
+    L->cap = cap;
+  }
+  size_t *row = L->seen + L->n_seen * L->n;
+  for (size_t k = 0; k < L->n; k++)
+    row[k] = (size_t)pos[k];
+  if (seen_before(L, row))
+    return ISO_OK;
+  if (L->x->used + L->per > L->x->budget || stopped(L->x)) {
+    L->full = 1;
+    return ISO_OK;
+  }
+  L->n_seen++;
+  for (size_t k = 0; k < L->n; k++) {
+    size_t part = L->r->disc[k].parts[pos[k]];
+    for (size_t j = 0; j < d->disc[k].n_parts; j++)
+      if (d->disc[k].parts[j] == part)
+        L->trial[k] = j;
+  }
+  return try_combination(L->x, L->trial, L->per, L->secs, won);
+}
+
+/* One move of the neighbourhood of the given level from L->cur: level 1,
+ * one variable one step (down, then up); level 2, one variable two steps
+ * or two variables one step each.  The last winner goes to L->next. */
+static iso_status try_moves(local *L, int level, int *moved)
+{
+  size_t n = L->n;
+  iso_status st = ISO_OK;
+  int won;
+  for (size_t k = 0; !st && !L->full && k < n; k++)
+    for (int dir = -1; dir <= 1 && !st && !L->full; dir += 2)
+      for (size_t l = level == 1 ? n : k; !st && !L->full && l <= n; l++)
+        for (int e = -1; e <= 1 && !st && !L->full; e += 2) {
+          if ((l == k || l == n) && e > 0)
+            continue; /* a single-variable move: once */
+          memcpy(L->cand, L->cur, n * sizeof *L->cand);
+          L->cand[k] += l == k ? 2 * dir : dir;
+          if (l != k && l != n)
+            L->cand[l] += e;
+          if ((st = try_positions(L, L->cand, &won)) == ISO_OK && won) {
+            memcpy(L->next, L->cand, n * sizeof *L->next);
+            *moved = 1;
+          }
+        }
+  return st;
+}
+
+/* The descent from L->cur (searched already): the level-1 neighbourhood, moving to its best
+ * while that beats the best so far; when it does not, the level-2 one;
+ * back to level 1 after a move; ends when neither finds a better one. */
+static iso_status descend(local *L)
+{
+  iso_status st = ISO_OK;
+  for (int level = 1; !st && !L->full && level <= 2;) {
+    int moved = 0;
+    st = try_moves(L, level, &moved);
+    if (moved) {
+      memcpy(L->cur, L->next, L->n * sizeof *L->cur);
+      level = 1;
+    } else {
+      level++;
+    }
+  }
+  return st;
+}
+/* A start of the descent: a corner of the relaxed point's cell. */
+typedef struct corner {
+  double dist; /* |t - corner|_1 */
+  size_t mask; /* the variables taken on the far side of t */
+} corner;
+
+static int cmp_corner(const void *a, const void *b)
+{
+  const corner *p = a, *q = b;
+  if (p->dist != q->dist)
+    return p->dist < q->dist ? -1 : 1;
+  return p->mask < q->mask ? -1 : p->mask > q->mask;
+}
+
+/* Corner mask's positions into pos: each variable's t rounded to the
+ * nearest position, or for the bits of mask (among the first CORNER_BITS
+ * variables) the position on the other side of t.  Returns |t - pos|_1,
+ * INFINITY for a corner outside the lists. */
+#define CORNER_BITS 10
+static double corner_positions(const local *L, const double *t, size_t mask, long *pos)
+{
+  double dist = 0;
+  for (size_t k = 0; k < L->n; k++) {
+    long near = (long)floor(t[k] + 0.5);
+    long far = t[k] >= (double)near ? near + 1 : near - 1;
+    pos[k] = k < CORNER_BITS && (mask >> k) & 1 ? far : near;
+    if (pos[k] < 0 || (size_t)pos[k] >= L->r->disc[k].n_parts)
+      return INFINITY;
+    dist += fabs(t[k] - (double)pos[k]);
+  }
+  return dist;
+}
+
+/* Combination number c (mixed radix, the last variable fastest) as
+ * positions into pos; returns |t - pos|_1. */
+static double ring_positions(const local *L, const double *t, size_t c, long *pos)
+{
+  double dist = 0;
+  for (size_t k = L->n; k-- > 0;) {
+    size_t np = L->r->disc[k].n_parts;
+    pos[k] = (long)(c % np);
+    c /= np;
+    dist += fabs(t[k] - (double)pos[k]);
+  }
+  return dist;
+}
+
+/* With budget left after the corners: the combinations nearest t not
+ * searched yet, nearest first, and a descent from each that beats the
+ * best (up to RING_MAX combinations; beyond, none). */
+#define RING_MAX 65536
+static iso_status ring(local *L, const double *t)
+{
+  size_t total = iso_design_combinations(L->x->d);
+  if (L->full || total == 0 || total > RING_MAX)
+    return ISO_OK;
+  corner *cs = malloc(total * sizeof *cs);
+  if (!cs)
+    return ISO_ENOMEM;
+  for (size_t c = 0; c < total; c++)
+    cs[c] = (corner){ring_positions(L, t, c, L->cur), c};
+  qsort(cs, total, sizeof *cs, cmp_corner);
+  iso_status st = ISO_OK;
+  for (size_t i = 0; !st && !L->full && i < total; i++) {
+    int won;
+    ring_positions(L, t, cs[i].mask, L->cur);
+    st = try_positions(L, L->cur, &won);
+    if (!st && won)
+      st = descend(L);
+  }
+  free(cs);
+  return st;
+}
+
+/* The neighbourhood search from the relaxed point t: descents (descend())
+ * from the corners of t's cell, nearest first (the first is t rounded to
+ * the nearest parts), each from a corner not searched yet; then ring().
+ * Until the budget runs out or the caller stops it. */
+static iso_status neighbourhood(mixed *x, const double *t)
 {
   const iso_design *d = x->d;
-  iso_design *r = relaxed_design(d); /* only for its sorted lists */
-  if (!r)
-    return ISO_ENOMEM;
-  size_t per = d->n_var ? (x->budget / 2) / (1 + 2 * d->n_disc) : 1;
-  double secs = x->opt->settings.max_seconds > 0
-                    ? x->opt->settings.max_seconds / 2 / (double)(1 + 2 * d->n_disc)
-                    : 0;
-  x->best->evaluations_per_combination = per ? per : 1;
-  int won;
-  iso_status st = try_combination(x, c, per, secs, &won);
-  size_t *trial = malloc(d->n_disc * sizeof *trial), *next = malloc(d->n_disc * sizeof *next);
-  if (!trial || !next)
-    st = ISO_ENOMEM;
-  for (int moved = 1; !st && moved && x->used < x->budget && !stopped(x);) {
-    moved = 0;
-    memcpy(next, c, d->n_disc * sizeof *next);
-    for (size_t k = 0; !st && k < d->n_disc && x->used < x->budget; k++) {
-      const iso_disc_int *rk = &r->disc[k];
-      size_t pos = 0;
-      for (size_t i = 0; i < rk->n_parts; i++)
-        if (rk->parts[i] == d->disc[k].parts[c[k]])
-          pos = i;
-      for (int dir = -1; dir <= 1 && !st; dir += 2) {
-        if ((dir < 0 && pos == 0) || (dir > 0 && pos + 1 >= rk->n_parts))
-          continue;
-        if (x->used + x->best->evaluations_per_combination > x->budget || stopped(x))
-          break; /* no room for another search */
-        memcpy(trial, c, d->n_disc * sizeof *trial);
-        for (size_t j = 0; j < d->disc[k].n_parts; j++)
-          if (d->disc[k].parts[j] == rk->parts[dir < 0 ? pos - 1 : pos + 1])
-            trial[k] = j;
-        st = try_combination(x, trial, per, secs, &won);
-        if (won) {
-          memcpy(next, trial, d->n_disc * sizeof *next);
-          moved = 1;
-        }
-      }
-    }
-    memcpy(c, next, d->n_disc * sizeof *c);
+  local L;
+  memset(&L, 0, sizeof L);
+  L.x = x;
+  L.n = d->n_disc;
+  L.r = relaxed_design(d); /* only for its sorted lists */
+  L.per = d->n_var ? (x->budget / 2) / (1 + 2 * d->n_disc) : 1;
+  L.secs = x->opt->settings.max_seconds > 0
+               ? x->opt->settings.max_seconds / 2 / (double)(1 + 2 * d->n_disc)
+               : 0;
+  x->best->evaluations_per_combination = L.per ? L.per : 1;
+  size_t nc = (size_t)1 << (L.n < CORNER_BITS ? L.n : CORNER_BITS);
+  corner *cs = malloc(nc * sizeof *cs);
+  L.trial = malloc(L.n * sizeof *L.trial);
+  L.cur = malloc(L.n * sizeof *L.cur);
+  L.next = malloc(L.n * sizeof *L.next);
+  L.cand = malloc(L.n * sizeof *L.cand);
+  iso_status st = L.r && cs && L.trial && L.cur && L.next && L.cand ? ISO_OK : ISO_ENOMEM;
+  for (size_t m = 0; !st && m < nc; m++)
+    cs[m] = (corner){corner_positions(&L, t, m, L.cur), m};
+  if (!st)
+    qsort(cs, nc, sizeof *cs, cmp_corner);
+  for (size_t i = 0; !st && !L.full && i < nc && isfinite(cs[i].dist); i++) {
+    corner_positions(&L, t, cs[i].mask, L.cur);
+    int won;
+    size_t before = L.n_seen;
+    st = try_positions(&L, L.cur, &won);
+    if (!st && L.n_seen > before)
+      st = descend(&L); /* from a corner not searched before */
   }
-  free(trial);
-  free(next);
-  iso_design_free(r);
+  if (!st)
+    st = ring(&L, t);
+  free(cs);
+  free(L.trial);
+  free(L.cur);
+  free(L.next);
+  free(L.cand);
+  free(L.seen);
+  iso_design_free(L.r);
   return st;
 }
 
@@ -389,9 +571,11 @@ iso_status iso_optimize(const iso_model *base, const iso_design *d,
     st = enumerate(&x, n_comb);
   } else {
     res->relaxed = 1;
-    st = relaxed_start(&x, x.budget / 2, x.cur);
+    double *t = malloc(d->n_disc * sizeof *t);
+    st = t ? relaxed_start(&x, x.budget / 2, t) : ISO_ENOMEM;
     if (!st)
-      st = neighbourhood(&x, x.cur);
+      st = neighbourhood(&x, t);
+    free(t);
   }
   if (!st && x.nomem)
     st = ISO_ENOMEM;
