@@ -107,6 +107,9 @@ add_library(isolayout
   src/io/frame_read.c
   src/io/environment_read.c
   src/io/design_read.c
+  src/io/design_goal_read.c
+  src/io/design_objective_read.c
+  src/io/design_settings_read.c
   src/io/part_read.c
   src/io/problem_write.c
   src/sweep/sweep.c

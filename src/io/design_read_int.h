@@ -35,6 +35,27 @@ int iso__discrete_read(iso_pctx *c, const ynode *n, iso_design *d, size_t k,
 int iso__design_catalog_copy(iso_pctx *c, const ynode *at, iso_design *d,
                              const iso_catalog *cat);
 
+/* ---- the section's parts (design_goal_read.c, design_objective_read.c,
+ * design_settings_read.c) --------------------------------------------------- */
+/* `dof: D` (one of x y z rx ry rz) into *dof.  0 or -1. */
+int iso__design_dof_read(iso_pctx *c, const ynode *n, int *dof);
+/* `dofs: [z, rx]` (e may be NULL: every DOF) as a bit mask.  0 or -1. */
+int iso__design_dofs_read(iso_pctx *c, const ynode *e, unsigned *mask);
+/* The keys of an environment goal (or of an objective measuring one) in
+ * mapping p, what naming it in messages; need_limit: its limit (max,
+ * max_g, max_fraction) is required, else g->max is +inf.  0 or -1. */
+int iso__env_goal_read(iso_pctx *c, const ynode *p, const char *what, iso_goal *g,
+                       int need_limit);
+/* One goal `{KIND: {...}}` into *g (zeroed first).  0 or -1. */
+int iso__goal_read(iso_pctx *c, const ynode *n, iso_goal *g);
+/* `objective:`, one mapping or a list of two, into d's objectives (d's
+ * robust section read first: yield needs it).  0 or -1. */
+int iso__objectives_read(iso_pctx *c, const ynode *n, iso_design *d);
+/* `optimizer:` over the defaults in *o.  0 or -1. */
+int iso__optimizer_read(iso_pctx *c, const ynode *n, iso_optimizer_settings *o);
+/* `robust:` into *r.  0 or -1. */
+int iso__robust_read(iso_pctx *c, const ynode *n, iso_robust_spec *r);
+
 /* Reads `design:` against the model (isolator names) and the catalog.
  * 0 or -1. */
 int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, const iso_catalog *cat,
