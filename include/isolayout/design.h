@@ -97,8 +97,6 @@ typedef struct iso_goal {
   double at_hz;          /* transmissibility: frequency */
   char isolator[64];     /* mount_force: one isolator's name ("" = every isolator) */
   int iso_index;         /* mount_force: its index, bound by the loader; -1 = every one */
-  int line, col;         /* where the goal is in the file (1-based) */
-  int env_line, env_col; /* where its environment name is */
 } iso_goal;
 
 typedef struct iso_optimizer_settings {

@@ -60,6 +60,15 @@ ISO_API const iso_model *iso_problem_model(const iso_problem *p);
 /* The design section, or NULL when the file has none. */
 ISO_API const iso_design *iso_problem_design(const iso_problem *p);
 
+/* Where objective i of the design section is in the file: the value of its
+ * `maximize` or `minimize` key (1-based line and column), for a command's
+ * positioned message about an objective once the file is loaded (the
+ * reader keeps parser positions; the public structs do not carry them).
+ * OUT: *line, *col (1, 1 when there is no objective i).  ISO_OK, or
+ * ISO_ENOTFOUND past iso_design_objective_count(). */
+ISO_API iso_status iso_problem_objective_position(const iso_problem *p, size_t i, int *line,
+                                                  int *col);
+
 /* The environments section (environment.h): count, i-th, and by name
  * (ISO_ENOTFOUND when there is none of that name). */
 ISO_API size_t iso_problem_environment_count(const iso_problem *p);

@@ -132,7 +132,7 @@ static int write_outputs(const opt_args *a, iso_outdir *od, const iso_problem *p
 
 /* What optimize needs of the problem: a design with one objective.
  * CLI_OK, or CLI_BAD_INPUT with the positioned message printed. */
-static int check_design(const opt_args *a, const iso_design *d)
+static int check_design(const opt_args *a, const iso_problem *p, const iso_design *d)
 {
   if (!d) {
     fprintf(stderr, "%s:1:1: error: optimize needs a 'design' section (variables and goals)\n",
@@ -140,11 +140,12 @@ static int check_design(const opt_args *a, const iso_design *d)
     return CLI_BAD_INPUT;
   }
   if (iso_design_objective_count(d) == 2) {
-    const iso_objective_spec *o0 = iso_design_objective_at(d, 0);
+    int line, col; /* the first objective's position */
+    iso_problem_objective_position(p, 0, &line, &col);
     fprintf(stderr, "%s:%d:%d: error: design.objective lists two objectives and optimize "
                     "searches one: use isolayout pareto %s --points N for their trade-off, "
                     "or keep one objective (a mapping)\n",
-            a->path, o0->measure.line, o0->measure.col, a->path);
+            a->path, line, col, a->path);
     return CLI_BAD_INPUT;
   }
   return CLI_OK;
@@ -234,7 +235,7 @@ int cmd_optimize(int argc, char **argv)
     return rc;
   const iso_design *d = iso_problem_design(p);
   iso_optimize_options o;
-  if ((rc = check_design(&a, d)) != CLI_OK || (rc = search_settings(&a, d, &o)) != CLI_OK) {
+  if ((rc = check_design(&a, p, d)) != CLI_OK || (rc = search_settings(&a, d, &o)) != CLI_OK) {
     iso_problem_free(p);
     return rc;
   }

@@ -92,8 +92,11 @@ static int parse_args(int argc, char **argv, pareto_args *a)
 }
 
 /* The design's objectives as pareto needs them, or a positioned error. */
-static int check_design(const char *path, const iso_design *d)
+static int check_design(const char *path, const iso_problem *p, const iso_design *d)
 {
+  int line[2], col[2]; /* where the objectives are */
+  for (size_t k = 0; k < 2; k++)
+    iso_problem_objective_position(p, k, &line[k], &col[k]);
   size_t n = d ? iso_design_objective_count(d) : 0;
   if (!d || n == 0) {
     fprintf(stderr, "%s:1:1: error: pareto needs a design section whose objective lists two "
@@ -106,7 +109,7 @@ static int check_design(const char *path, const iso_design *d)
   if (n == 1) {
     fprintf(stderr, "%s:%d:%d: error: pareto needs two objectives and design.objective gives "
                     "one: list two, objective: [{...}, {...}] (or use isolayout optimize)\n",
-            path, o0->measure.line, o0->measure.col);
+            path, line[0], col[0]);
     return CLI_BAD_INPUT;
   }
   for (size_t k = 0; k < 2; k++) {
@@ -114,7 +117,7 @@ static int check_design(const char *path, const iso_design *d)
     if (o->kind == ISO_OBJ_YIELD) {
       fprintf(stderr, "%s:%d:%d: error: pareto does not take the yield objective (keep "
                       "min_yield in design.robust instead)\n",
-              path, o->measure.line, o->measure.col);
+              path, line[k], col[k]);
       return CLI_BAD_INPUT;
     }
   }
@@ -122,7 +125,7 @@ static int check_design(const char *path, const iso_design *d)
   if (!iso_pareto_can_limit(o0) && !iso_pareto_can_limit(o1)) {
     fprintf(stderr, "%s:%d:%d: error: pareto holds one objective under a limit, and margin "
                     "cannot be one: make one of the two another quantity\n",
-            path, o1->measure.line, o1->measure.col);
+            path, line[1], col[1]);
     return CLI_BAD_INPUT;
   }
   return CLI_OK;
@@ -200,7 +203,7 @@ int cmd_pareto(int argc, char **argv)
   memset(&o, 0, sizeof o);
   o.stop = &cli_stop_flag;
   o.progress_interval = 0.25;
-  if ((rc = check_design(a.path, d)) != CLI_OK || (rc = settings(&a, d, &o.settings)) != CLI_OK) {
+  if ((rc = check_design(a.path, p, d)) != CLI_OK || (rc = settings(&a, d, &o.settings)) != CLI_OK) {
     iso_problem_free(p);
     return rc;
   }

@@ -138,7 +138,7 @@ static int read_mount_selection(iso_pctx *c, const ynode *p, iso_goal *g)
 }
 
 int iso__env_goal_read(iso_pctx *c, const ynode *p, const char *what, iso_goal *g,
-                         int need_limit)
+                       int need_limit, iso_goal_pos *pos)
 {
   const ynode *e;
   const char *s;
@@ -149,8 +149,8 @@ int iso__env_goal_read(iso_pctx *c, const ynode *p, const char *what, iso_goal *
     if (strlen(s) >= sizeof g->environment)
       return iso__pfail(c, e, "environment name is too long");
     strcpy(g->environment, s);
-    g->env_line = e->line;
-    g->env_col = e->col;
+    pos->env_line = e->line;
+    pos->env_col = e->col;
   }
   const char *limit = g->kind == ISO_GOAL_PEAK_ACCELERATION ? "max_g"
                       : g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD
@@ -180,12 +180,13 @@ int iso__env_goal_read(iso_pctx *c, const ynode *p, const char *what, iso_goal *
   }
 }
 
-/* One environment goal (or objective measure) tied to its environment. */
-static int bind_goal(iso_pctx *c, iso_goal *g, const iso_env_set *envs, const iso_model *m,
-                     const ynode *at)
+/* One environment goal (or objective measure) tied to its environment;
+ * where: its positions, for the messages. */
+static int bind_goal(iso_pctx *c, iso_goal *g, const iso_goal_pos *where,
+                     const iso_env_set *envs, const iso_model *m, const ynode *at)
 {
-  ynode pos = {YN_SCALAR, g->env_line, g->env_col, 0, NULL, 0, 0, NULL, 0, NULL};
-  ynode gpos = {YN_SCALAR, g->line, g->col, 0, NULL, 0, 0, NULL, 0, NULL};
+  ynode pos = {YN_SCALAR, where->env_line, where->env_col, 0, NULL, 0, 0, NULL, 0, NULL};
+  ynode gpos = {YN_SCALAR, where->line, where->col, 0, NULL, 0, 0, NULL, 0, NULL};
   if (g->frame.kind == ISO_FRAME_TRA && !m->has_crank)
     return iso__pfail(c, &gpos, "a %s needs body.crank_axis (the torque direction the "
                                 "torque roll axis is taken from)",
@@ -236,17 +237,19 @@ static int bind_goal(iso_pctx *c, iso_goal *g, const iso_env_set *envs, const is
   return 0;
 }
 
-int iso__design_bind(iso_pctx *c, iso_design *d, const iso_env_set *envs, const iso_model *m,
-                     const ynode *at)
+int iso__design_bind(iso_pctx *c, iso_design *d, const iso_design_pos *pos,
+                     const iso_env_set *envs, const iso_model *m, const ynode *at)
 {
   for (size_t i = 0; i < d->n_goal; i++)
-    if (bind_goal(c, &d->goal[i], envs, m, at))
+    if (bind_goal(c, &d->goal[i], &pos->goal[i], envs, m, at))
       return -1;
-  if (d->objective.kind == ISO_OBJ_MEASURE && bind_goal(c, &d->objective.measure, envs, m, at))
+  /* d->objective is a copy of d->objectives[0]. */
+  if (d->objective.kind == ISO_OBJ_MEASURE &&
+      bind_goal(c, &d->objective.measure, &pos->objective[0], envs, m, at))
     return -1;
   for (size_t i = 0; i < d->n_objectives; i++)
     if (d->objectives[i].kind == ISO_OBJ_MEASURE &&
-        bind_goal(c, &d->objectives[i].measure, envs, m, at))
+        bind_goal(c, &d->objectives[i].measure, &pos->objective[i], envs, m, at))
       return -1;
   return 0;
 }
@@ -270,8 +273,8 @@ static const char *const *const goal_keysets[] = {
     goal_grms_keys, goal_peak_keys,   goal_frac_keys, goal_frac_keys,  goal_defl_keys,
     goal_tr_keys,   goal_mount_keys,  goal_total_keys};
 
-/* A goal is a mapping of exactly one known kind; sets the kind, position and
- * defaults of *g and returns the kind's key in *key and its parameters in *p. */
+/* A goal is a mapping of exactly one known kind; sets the kind and defaults
+ * of *g and returns the kind's key in *key and its parameters in *p. */
 static int goal_kind(iso_pctx *c, const ynode *n, iso_goal *g, const ynode **key, const ynode **p)
 {
   static const char *const kinds[] = {"band",          "target",           "decoupling",
@@ -292,8 +295,6 @@ static int goal_kind(iso_pctx *c, const ynode *n, iso_goal *g, const ynode **key
   memset(g, 0, sizeof *g);
   g->weight = 1;
   g->dof = -1;
-  g->line = (*key)->line;
-  g->col = (*key)->col;
   g->axis = -1;
   for (int k = 0; k < ISO_GOAL_KIND_COUNT; k++)
     if (strcmp((*key)->text, iso_goal_kind_name((iso_goal_kind)k)) == 0)
@@ -379,12 +380,13 @@ static int read_separation_goal(iso_pctx *c, const ynode *p, const char *what, i
   return 0;
 }
 
-int iso__goal_read(iso_pctx *c, const ynode *n, iso_goal *g)
+int iso__goal_read(iso_pctx *c, const ynode *n, iso_goal *g, iso_goal_pos *pos)
 {
   const ynode *key = NULL, *p = NULL, *e;
   /* The kind, then its keys, then the weight and hard every kind takes. */
   if (goal_kind(c, n, g, &key, &p))
     return -1;
+  *pos = (iso_goal_pos){key->line, key->col, 0, 0};
   char what[32];
   snprintf(what, sizeof what, "%s goal", key->text);
   if (iso__pexpect_map(c, p, what) || iso__pcheck_keys(c, p, what, goal_keysets[g->kind]))
@@ -412,7 +414,7 @@ int iso__goal_read(iso_pctx *c, const ynode *n, iso_goal *g)
   case ISO_GOAL_TRANSMISSIBILITY:
   case ISO_GOAL_MOUNT_FORCE:
   case ISO_GOAL_TRANSMITTED_FORCE:
-    return iso__env_goal_read(c, p, what, g, 1);
+    return iso__env_goal_read(c, p, what, g, 1, pos);
   case ISO_GOAL_KIND_COUNT:
     break;
   }

@@ -71,8 +71,6 @@ static const objective_entry *objective_quantity(iso_pctx *c, const ynode *n,
   g->weight = 1;
   g->dof = -1;
   g->axis = -1;
-  g->line = q->line;
-  g->col = q->col;
   size_t t = 0, nt = sizeof objective_table / sizeof objective_table[0];
   while (t < nt && strcmp(objective_table[t].name, name) != 0)
     t++;
@@ -121,7 +119,8 @@ static int read_frequency_objective(iso_pctx *c, const ynode *n, iso_goal *g)
 /* `objective: {maximize|minimize: QUANTITY, ...}` (docs/optimizer.md):
  * the quantity's keys are those of the goal of that name, without its
  * limit, weight and hard. */
-static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, int robust)
+static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, int robust,
+                          iso_goal_pos *pos)
 {
   /* Which quantity, and its keys. */
   const ynode *q = NULL;
@@ -129,6 +128,7 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, in
   const objective_entry *t = objective_quantity(c, n, o, &q, &name);
   if (!t)
     return -1;
+  *pos = (iso_goal_pos){q->line, q->col, 0, 0};
   iso_goal *g = &o->measure;
   char what[48];
   snprintf(what, sizeof what, "%s objective", name);
@@ -161,16 +161,16 @@ static int read_objective(iso_pctx *c, const ynode *n, iso_objective_spec *o, in
     g->min_ratio = 1;
     return 0;
   }
-  return iso__env_goal_read(c, n, what, g, 0);
+  return iso__env_goal_read(c, n, what, g, 0, pos);
 }
 
 /* `objective:` is one mapping, or a list of two for the trade-off of
  * `isolayout pareto` (docs/optimizer.md "Two objectives"): the design
  * then searches the first when it is used as one objective. */
-int iso__objectives_read(iso_pctx *c, const ynode *n, iso_design *d)
+int iso__objectives_read(iso_pctx *c, const ynode *n, iso_design *d, iso_goal_pos pos[2])
 {
   if (n->kind != YN_SEQ) {
-    if (read_objective(c, n, &d->objective, d->robust.enabled))
+    if (read_objective(c, n, &d->objective, d->robust.enabled, &pos[0]))
       return -1;
     d->objectives[0] = d->objective;
     d->n_objectives = 1;
@@ -182,7 +182,7 @@ int iso__objectives_read(iso_pctx *c, const ynode *n, iso_design *d)
                             "a mapping, {maximize: ...} or {minimize: ...}",
                       n->n, n->n == 1 ? "" : "s");
   for (size_t i = 0; i < 2; i++)
-    if (read_objective(c, n->item[i], &d->objectives[i], d->robust.enabled))
+    if (read_objective(c, n->item[i], &d->objectives[i], d->robust.enabled, &pos[i]))
       return -1;
   d->objective = d->objectives[0];
   d->n_objectives = 2;

@@ -229,7 +229,7 @@ static int read_variables(iso_pctx *c, const ynode *vars, iso_design *d, claim_m
 }
 
 /* `goals:`, 1 to ISO_MAX_GOALS of them, into d->goal. */
-static int read_goals(iso_pctx *c, const ynode *n, iso_design *d)
+static int read_goals(iso_pctx *c, const ynode *n, iso_design *d, iso_design_pos *pos)
 {
   const ynode *goals;
   if (!(goals = iso__prequire(c, n, "design", "goals")) ||
@@ -238,7 +238,7 @@ static int read_goals(iso_pctx *c, const ynode *n, iso_design *d)
   if (goals->n == 0 || goals->n > ISO_MAX_GOALS)
     return iso__pfail(c, goals, "design.goals must list 1 to %d goals", ISO_MAX_GOALS);
   for (size_t i = 0; i < goals->n; i++) {
-    if (iso__goal_read(c, goals->item[i], &d->goal[i]))
+    if (iso__goal_read(c, goals->item[i], &d->goal[i], &pos->goal[i]))
       return -1;
     d->n_goal = i + 1;
   }
@@ -262,7 +262,7 @@ static int refresh_list(iso_pctx *c, const ynode *n, const claim_map *cl, const 
 }
 
 int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, const iso_catalog *cat,
-                     iso_design **out)
+                     iso_design **out, iso_design_pos *pos)
 {
   static const char *const keys[] = {"variables", "goals", "objective", "optimizer",
                                      "robust", NULL};
@@ -302,11 +302,12 @@ int iso__design_read(iso_pctx *c, const ynode *n, const iso_model *m, const iso_
   if (read_variables(c, vars, d, &cl, m, cat, disc_owner) ||
       iso__design_catalog_copy(c, n, d, cat))
     goto fail;
-  if (read_goals(c, n, d))
+  memset(pos, 0, sizeof *pos);
+  if (read_goals(c, n, d, pos))
     goto fail;
   if ((e = iso__pget(n, "robust")) && iso__robust_read(c, e, &d->robust))
     goto fail;
-  if ((e = iso__pget(n, "objective")) && iso__objectives_read(c, e, d))
+  if ((e = iso__pget(n, "objective")) && iso__objectives_read(c, e, d, pos->objective))
     goto fail;
   if ((e = iso__pget(n, "optimizer")) && iso__optimizer_read(c, e, &d->opt))
     goto fail;

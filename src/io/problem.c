@@ -24,6 +24,7 @@ struct iso_problem {
   iso_model *model;   /* at the design's start point when there is a design */
   iso_design *design; /* NULL without a design section */
   iso_env_set *envs;  /* NULL without an environments section */
+  iso_goal_pos objective_pos[2]; /* where the design's objectives are (the reader's) */
 };
 
 /* ---- sections ------------------------------------------------------------ */
@@ -514,7 +515,8 @@ static int apply_design_start(iso_pctx *c, const ynode *n, const iso_design *d, 
 }
 
 static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, iso_model **out,
-                        iso_design **dout, iso_env_set **eout, iso_catalog *cat)
+                        iso_design **dout, iso_env_set **eout, iso_catalog *cat,
+                        iso_design_pos *pos)
 {
   static const char *const keys[] = {"name",      "units",   "gravity",      "body",   "defaults",
                                      "isolators", "damping", "environments", "design",
@@ -559,7 +561,8 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
   if ((n = iso__pget(root, "environments")) && iso__env_read(c, n, base_dir, m, eout))
     goto fail;
   if ((n = iso__pget(root, "design"))) {
-    if (iso__design_read(c, n, m, cat, dout) || iso__design_bind(c, *dout, *eout, m, n) ||
+    if (iso__design_read(c, n, m, cat, dout, pos) ||
+        iso__design_bind(c, *dout, pos, *eout, m, n) ||
         apply_design_start(c, n, *dout, m))
       goto fail;
   }
@@ -623,7 +626,9 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   iso_design *d = NULL;
   iso_env_set *e = NULL;
   iso_catalog cat = {0};
-  int rc = read_problem(&c, iso__ytree_root(t), base_dir, &m, &d, &e, &cat);
+  iso_design_pos pos;
+  memset(&pos, 0, sizeof pos);
+  int rc = read_problem(&c, iso__ytree_root(t), base_dir, &m, &d, &e, &cat, &pos);
   iso__catalog_free(&cat);
   free(base_dir);
   iso__ytree_free(t);
@@ -641,6 +646,7 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   p->model = m;
   p->design = d;
   p->envs = e;
+  memcpy(p->objective_pos, pos.objective, sizeof p->objective_pos);
   *out = p;
   return ISO_OK;
 }
@@ -678,6 +684,14 @@ size_t iso_problem_environment_count(const iso_problem *p) { return p->envs ? p-
 const iso_environment *iso_problem_environment(const iso_problem *p, size_t i)
 {
   return p->envs && i < p->envs->n ? &p->envs->env[i] : NULL;
+}
+
+iso_status iso_problem_objective_position(const iso_problem *p, size_t i, int *line, int *col)
+{
+  int ok = p && p->design && i < p->design->n_objectives && i < 2;
+  *line = ok ? p->objective_pos[i].line : 1;
+  *col = ok ? p->objective_pos[i].col : 1;
+  return ok ? ISO_OK : ISO_ENOTFOUND;
 }
 
 iso_status iso_problem_find_environment(const iso_problem *p, const char *name, size_t *index)
