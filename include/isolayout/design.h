@@ -118,7 +118,9 @@ typedef struct iso_optimizer_settings {
  * the value of measure (a goal whose limit is not used: decoupling ->
  * smallest KED share of the selected DOFs, separation -> smallest
  * ratio, target -> the mode's frequency, band with dof -> the frequency of
- * the mode assigned to it, an environment goal -> its value). */
+ * the mode assigned to it, an environment goal -> its value, e.g.
+ * mount_force -> the largest isolator force into the structure,
+ * transmitted_force -> the magnitude of the total force). */
 typedef enum iso_objective_kind {
   ISO_OBJ_NONE = 0,
   ISO_OBJ_MARGIN,

@@ -13,7 +13,8 @@
  *               the mode is assigned to
  *   separation  per consecutive pair: g = ln(min_ratio) - ln(f_{j+1}/f_j)
  *   environment goals (grms, peak_acceleration, sway, isolator_load,
- *               static_deflection, transmissibility): g = ln(value / max),
+ *               static_deflection, transmissibility, mount_force,
+ *               transmitted_force): g = ln(value / max),
  *               the value from environment.h's analyses (sqrt of the
  *               degenerate penalty when the response does not exist, e.g. a
  *               static load on an unrestrained layout, or is not finite;
@@ -23,6 +24,11 @@
  * ISO_FREQ_FLOOR_HZ are taken as that floor in the logarithms, so a
  * rigid-body mode gives a large but finite penalty; a layout the solver
  * rejects scores ISO_DEGENERATE_PENALTY.
+ *
+ * An objective that measures an environment quantity (design.h
+ * ISO_OBJ_MEASURE, e.g. {minimize: mount_force}) is scored by the same
+ * code: the search's one-goal copy of the design with the measure as its
+ * goal (limit +inf), whose value is the objective.
  *
  * Gradients are analytic for the modal goals; environment goals are
  * differentiated by central differences (h = 1e-6 of each variable's range).

@@ -181,8 +181,8 @@ int iso__env_goal_read(iso_pctx *c, const ynode *p, const char *what, iso_goal *
 }
 
 /* One environment goal (or objective measure) tied to its environment;
- * where: its positions, for the messages. */
-static int bind_goal(iso_pctx *c, iso_goal *g, const iso_goal_pos *where,
+ * where: its positions, role "goal" or "objective", for the messages. */
+static int bind_goal(iso_pctx *c, iso_goal *g, const iso_goal_pos *where, const char *role,
                      const iso_env_set *envs, const iso_model *m, const ynode *at)
 {
   ynode pos = {YN_SCALAR, where->env_line, where->env_col, 0, NULL, 0, 0, NULL, 0, NULL};
@@ -209,8 +209,8 @@ static int bind_goal(iso_pctx *c, iso_goal *g, const iso_goal_pos *where,
                  ? k == ISO_ENV_STATIC
                  : 1;
     if (!ok)
-      return iso__pfail(c, &pos, "a %s goal cannot use the %s environment '%s'",
-                        iso_goal_kind_name(g->kind), iso_env_kind_name(k), env->name);
+      return iso__pfail(c, &pos, "a %s %s cannot use the %s environment '%s'",
+                        iso_goal_kind_name(g->kind), role, iso_env_kind_name(k), env->name);
     g->env = env;
   }
   if (g->kind == ISO_GOAL_MOUNT_FORCE && g->isolator[0]) {
@@ -219,21 +219,23 @@ static int bind_goal(iso_pctx *c, iso_goal *g, const iso_goal_pos *where,
       if (m->iso[k].name && strcmp(m->iso[k].name, g->isolator) == 0)
         g->iso_index = (int)k;
     if (g->iso_index < 0)
-      return iso__pfail(c, &gpos, "a mount_force goal names no isolator '%s'", g->isolator);
+      return iso__pfail(c, &gpos, "a mount_force %s names no isolator '%s'", role,
+                        g->isolator);
   }
   if (g->kind == ISO_GOAL_SWAY || g->kind == ISO_GOAL_ISOLATOR_LOAD) {
     int any = 0;
     for (size_t k = 0; k < m->n_iso; k++)
       any |= g->kind == ISO_GOAL_SWAY ? m->iso[k].sway_space > 0 : m->iso[k].rated_load > 0;
     if (!any)
-      return iso__pfail(c, &gpos, "a %s goal needs isolators with a %s",
-                        iso_goal_kind_name(g->kind),
+      return iso__pfail(c, &gpos, "a %s %s needs isolators with a %s",
+                        iso_goal_kind_name(g->kind), role,
                         g->kind == ISO_GOAL_SWAY ? "sway_space" : "rated_load");
   }
   int dynamic =
       g->kind == ISO_GOAL_TRANSMISSIBILITY || (g->env && g->env->kind != ISO_ENV_STATIC);
   if (dynamic && !m->has_damping)
-    return iso__pfail(c, at, "a %s goal needs a damping section", iso_goal_kind_name(g->kind));
+    return iso__pfail(c, at, "a %s %s needs a damping section", iso_goal_kind_name(g->kind),
+                      role);
   return 0;
 }
 
@@ -241,15 +243,15 @@ int iso__design_bind(iso_pctx *c, iso_design *d, const iso_design_pos *pos,
                      const iso_env_set *envs, const iso_model *m, const ynode *at)
 {
   for (size_t i = 0; i < d->n_goal; i++)
-    if (bind_goal(c, &d->goal[i], &pos->goal[i], envs, m, at))
+    if (bind_goal(c, &d->goal[i], &pos->goal[i], "goal", envs, m, at))
       return -1;
   /* d->objective is a copy of d->objectives[0]. */
   if (d->objective.kind == ISO_OBJ_MEASURE &&
-      bind_goal(c, &d->objective.measure, &pos->objective[0], envs, m, at))
+      bind_goal(c, &d->objective.measure, &pos->objective[0], "objective", envs, m, at))
     return -1;
   for (size_t i = 0; i < d->n_objectives; i++)
     if (d->objectives[i].kind == ISO_OBJ_MEASURE &&
-        bind_goal(c, &d->objectives[i].measure, &pos->objective[i], envs, m, at))
+        bind_goal(c, &d->objectives[i].measure, &pos->objective[i], "objective", envs, m, at))
       return -1;
   return 0;
 }

@@ -28,6 +28,7 @@ static const char *const obj_grms_keys[] = {"minimize", "environment", "dof", "a
 static const char *const obj_frac_keys[] = {"minimize", "environment", NULL};
 static const char *const obj_defl_keys[] = {"minimize", "environment", "dof", NULL};
 static const char *const obj_tr_keys[] = {"minimize", "input", "dof", "at", "axis", "at_hz", NULL};
+static const char *const obj_mount_keys[] = {"minimize", "environment", "isolator", "axis", NULL};
 typedef struct objective_entry {
   const char *name;
   int kind;  /* iso_goal_kind, or -1 for margin, -2 for frequency, -3 for yield */
@@ -46,6 +47,8 @@ static const objective_entry objective_table[] = {
     {"isolator_load", ISO_GOAL_ISOLATOR_LOAD, 0, obj_frac_keys},
     {"static_deflection", ISO_GOAL_STATIC_DEFLECTION, 0, obj_defl_keys},
     {"transmissibility", ISO_GOAL_TRANSMISSIBILITY, 0, obj_tr_keys},
+    {"mount_force", ISO_GOAL_MOUNT_FORCE, 0, obj_mount_keys},
+    {"transmitted_force", ISO_GOAL_TRANSMITTED_FORCE, 0, obj_frac_keys},
 };
 
 /* The quantity's name and sense: one of maximize or minimize, naming a known
@@ -77,7 +80,8 @@ static const objective_entry *objective_quantity(iso_pctx *c, const ynode *n,
   if (t == nt) {
     iso__pfail(c, q, "unknown objective '%s' (margin, yield, decoupling, separation, "
                      "frequency, grms, peak_acceleration, sway, isolator_load, "
-                     "static_deflection, transmissibility)",
+                     "static_deflection, transmissibility, mount_force, "
+                     "transmitted_force)",
                name);
     return NULL;
   }

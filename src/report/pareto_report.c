@@ -42,6 +42,10 @@ const char *iso_objective_describe(const iso_objective_spec *o, char *buf, size_
       snprintf(where, sizeof where, " of CG %s", iso_dof_name(g->dof));
     if (g->kind == ISO_GOAL_TRANSMISSIBILITY)
       snprintf(p, room, "%s at %g Hz, input %s", where, g->at_hz, iso_dof_name(g->input));
+    else if (g->kind == ISO_GOAL_MOUNT_FORCE)
+      snprintf(p, room, "%s%s%s%s in %s", g->isolator[0] ? " of " : "", g->isolator,
+               g->axis >= 0 ? " along local " : "", g->axis >= 0 ? iso_dof_name(g->axis) : "",
+               g->environment);
     else
       snprintf(p, room, "%s in %s", where, g->environment);
   }
