@@ -8,6 +8,7 @@ set(ISO_FORCE_OBJECTIVE_CASES
   mount_force_one_isolator
   transmitted_force_interior_optimum
   pareto_two_mount_forces
+  pareto_zero_quantity
   objectives_read_back
 )
 iso_add_test_program(test_force_objective SOURCES test_force_objective.c

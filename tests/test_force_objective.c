@@ -246,6 +246,35 @@ static void pareto_two_mount_forces(void)
   iso_problem_free(p);
 }
 
+static void pareto_zero_quantity(void)
+{
+  /* A pure moment sends no net force into the structure: objective 2,
+   * transmitted_force, is 0 up to rounding at every layout, so pareto's
+   * limit on it may be exactly 0.  The search still runs, objective 1's
+   * anchor is its closed-form optimum and every objective 2 is the
+   * rounding of a zero sum of isolator forces (each ~ 1e2 N here). */
+  iso_problem *p = torque_problem(
+      "[{minimize: mount_force, environment: torque},"
+      " {minimize: transmitted_force, environment: torque}]");
+  if (!p)
+    return;
+  const iso_design *d = iso_problem_design(p);
+  iso_optimize_options o;
+  memset(&o, 0, sizeof o);
+  o.settings = *iso_design_settings(d);
+  iso_pareto_result r;
+  iso_status st = iso_pareto(iso_problem_model(p), d, 3, &o, &r);
+  ASSERT_EQ_INT(st, ISO_OK);
+  for (size_t i = 0; st == ISO_OK && i < r.n_points; i++) {
+    const iso_pareto_point *q = &r.point[i];
+    ASSERT_NEAR(q->value[1], 0, 1e-10);
+    if (q->anchor == 1)
+      ASSERT_REL(q->value[0], MZ / (4 * (A_ + B_)), 1e-5);
+  }
+  iso_pareto_result_free(&r);
+  iso_problem_free(p);
+}
+
 static void objectives_read_back(void)
 {
   /* best.yaml's form: the objectives written and read again keep their
@@ -301,6 +330,7 @@ static const test_case cases[] = {
     {"mount_force_one_isolator", mount_force_one_isolator},
     {"transmitted_force_interior_optimum", transmitted_force_interior_optimum},
     {"pareto_two_mount_forces", pareto_two_mount_forces},
+    {"pareto_zero_quantity", pareto_zero_quantity},
     {"objectives_read_back", objectives_read_back},
 };
 

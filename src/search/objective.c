@@ -575,11 +575,15 @@ static iso_status env_goal_value(iso_objective *o, const iso_goal *g, const iso_
 
 /* g = ln(value / max); a response the layout cannot have (unrestrained
  * under a static load, an undamped resonance in a PSD band) scores like a
- * rejected layout. */
+ * rejected layout.  A limit of 0 (pareto's limit on a quantity whose anchor
+ * is exactly 0, e.g. the transmitted force of a pure moment; the reader
+ * takes only limits > 0) is met by 0 alone, with g = 0. */
 static double env_violation(iso_status st, double v, double max)
 {
   if (st != ISO_OK || !isfinite(v))
     return sqrt(ISO_DEGENERATE_PENALTY);
+  if (!(max > 0))
+    return v > 0 ? sqrt(ISO_DEGENERATE_PENALTY) : 0.0;
   return log(fmax(v, 1e-300) / max);
 }
 
