@@ -474,10 +474,8 @@ static iso_status check_objectives(iso_pctx *c, const char *base_path, const iso
   size_t n = d ? iso_design_objective_count(d) : 0;
   if (s->action != ISO_SWEEP_OPTIMIZE || n < 2)
     return ISO_OK;
-  const iso_objective_spec *o0 = iso_design_objective_at(d, 0);
   snprintf(c->diag->file, sizeof c->diag->file, "%s", base_path);
-  c->diag->line = o0->measure.line;
-  c->diag->column = o0->measure.col;
+  iso_problem_objective_position(s->base, 0, &c->diag->line, &c->diag->column);
   snprintf(c->diag->message, sizeof c->diag->message,
            "design.objective lists %zu objectives and a sweep optimizes one in each case: "
            "keep one objective (a mapping) for the sweep, or use `isolayout pareto` for "
