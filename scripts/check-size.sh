@@ -16,11 +16,11 @@ max_func=80
 
 # Being split on another branch: exempt until that branch is merged (the
 # lead removes this list then).
-allow="src/io/design_read.c src/search/optimize.c src/report/plot_env.c"
+allow="src/search/optimize.c src/report/plot_env.c"
 # Over the limit on main in files that other helpers own (FILE:FUNCTION),
 # reported to the lead: exempt until their owners split them (the lead
 # removes this list then).
-allow_func="src/core/modal_update.c:iso_modal_solve_near src/report/html_page.c:data_curves"
+allow_func="src/report/html_page.c:data_curves"
 
 if [ $# -eq 0 ]; then
   set -- "$root"/src/*/*
