@@ -18,7 +18,7 @@ foreach(line ${ISO_HTML_PARETO})
   list(APPEND ISO_HTML_CASES "${study}=pareto")
 endforeach()
 list(APPEND ISO_HTML_CASES "avionics_box_si=modes" "avionics_environments=response"
-     "hostile_names=hostile")
+     "hostile_names=hostile" "no_damping=nodamp")
 foreach(c ${ISO_HTML_CASES})
   string(REPLACE "=" ";" c "${c}")
   list(GET c 0 study)

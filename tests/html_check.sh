@@ -18,7 +18,9 @@
 #   - optimize: the Goals, Variables and Modes tables in the DOM hold the
 #     numbers of summary.json;
 #   - hostile: an isolator named </script><script>alert(1) is shown as
-#     text and the page still runs.
+#     text and the page still runs;
+#   - the "Transmitted force" heading is shown exactly when its plot is
+#     drawn (nodamp: tests/html/STUDY.yaml has no damping, so it is hidden).
 # Exit 77 (skipped) only when chromium is not installed.
 set -u
 bin=$1 root=$2 study=$3 kind=${4:-optimize}
@@ -35,7 +37,7 @@ case $kind in
     (cd "$root" && "$bin" optimize "$src" --out "$tmp/out") >"$tmp/stdout" 2>&1 ||
       { cat "$tmp/stdout"; fail "optimize $study"; } ;;
   modes | response) src="problems/$study.yaml" ;;
-  hostile) src="tests/html/$study.yaml" ;;
+  hostile | nodamp) src="tests/html/$study.yaml" ;;
   sweep | pareto) src="results/$study" ;; # the committed page (results.STUDY checks it is current)
   *) fail "unknown kind $kind" ;;
 esac
@@ -105,6 +107,16 @@ fi
 if [ "$kind" != sweep ]; then
   grep -q '^animated_differs 1$' "$tmp/result" || fail "two instants of the animation look the same"
 fi
+
+# 3h. the "Transmitted force" heading: shown exactly when the force plot is drawn
+# (a page written before the self-test reported it has no such line)
+if grep -q '^force_heading ' "$tmp/result"; then
+  want=hidden
+  grep -q '^force_plot ' "$tmp/result" && want=shown
+  grep -q "^force_heading $want\$" "$tmp/result" ||
+    fail "the Transmitted force heading: '$(grep '^force_heading' "$tmp/result")', expected $want"
+fi
+[ "$kind" = nodamp ] && { grep -q '^force_heading hidden$' "$tmp/result" || fail "nodamp: the force heading is not hidden"; }
 
 # 3s. sweep (and pareto: report.md): every table row of summary.md is in the page, cell for cell
 if [ "$kind" = sweep ] || [ "$kind" = pareto ]; then

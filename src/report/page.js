@@ -336,14 +336,15 @@
   }
   function drawCurves() {
     var host = el('plot'), cv = data.curves;
-    if (!cv) { host.textContent = ''; host.appendChild(text(document.createElement('p'), 'No damping section: no transmissibility curves.')); return; }
+    if (!cv) { host.textContent = ''; host.appendChild(text(document.createElement('p'), 'No damping section: no transmissibility curves.')); hideForce(); return; }
     plot(host, cv.f, cv[state.input].map(function (y, k) { return { y: y, name: DOF[k], color: COLORS[k] }; }), {
       logx: true, logy: true, bands: data.bands,
       marks: modes.map(function (m, j) { return { x: m.frequency_hz, label: String(j + 1) }; }),
       xlabel: 'frequency (Hz); |T| of the CG DOFs, base input along ' + state.input
     });
     var fc = cv.force, fh = el('force-plot');
-    if (!fc) { fh.textContent = ''; return; }
+    if (!fc) { hideForce(); return; }
+    el('force-heading').hidden = false; fh.hidden = false;
     plot(fh, cv.f, fc[state.input].map(function (y, k) { return { y: y, name: FORCE[k], color: k ? COLORS[k - 1] : '#000' }; }), {
       logx: true, logy: true, bands: data.bands,
       marks: modes.map(function (m, j) { return { x: m.frequency_hz, label: String(j + 1) }; }),
@@ -351,6 +352,8 @@
     });
   }
   var FORCE = ['|F|', 'Fx', 'Fy', 'Fz'];
+  /* nothing to draw (no damping, or no force curves): no empty heading */
+  function hideForce() { el('force-plot').textContent = ''; el('force-plot').hidden = true; el('force-heading').hidden = true; }
   /* each environment's curves (response): the input and the CG DOFs */
   function drawEnvironments() {
     var envs = data.environments || [], host = el('env-plots');
@@ -474,6 +477,7 @@
       var fz = data.curves.force[state.input][0][0];
       out.push('force_plot ' + el('force-plot').querySelectorAll('path').length + ' ' + fz + ' ' + data.curves.force.weight);
     }
+    out.push('force_heading ' + (el('force-heading').hidden || el('curves').hidden ? 'hidden' : 'shown'));
     if (data.pareto) out.push('tradeoff ' + data.pareto.points.length + ' ' + (el('tradeoff').hidden ? 'hidden' : 'shown') + ' ' + el('tradeoff-plot').querySelectorAll('path').length);
     errors.forEach(function (e) { out.push('error ' + e); });
     out.push('done');
