@@ -20,6 +20,7 @@
 #include "isolayout/design.h"
 #include "isolayout/environment.h"
 #include "isolayout/export.h"
+#include "isolayout/modal.h"
 #include "isolayout/model.h"
 #include "isolayout/outdir.h"
 #include "isolayout/status.h"
@@ -66,6 +67,15 @@ ISO_API size_t iso_problem_environment_count(const iso_problem *p);
 ISO_API const iso_environment *iso_problem_environment(const iso_problem *p, size_t i);
 ISO_API iso_status iso_problem_find_environment(const iso_problem *p, const char *name,
                                                 size_t *index);
+
+/* The frames of the `frames:` section (modal.h, iso_frame; docs/problem-format.md):
+ * count, i-th name (NULL past the end), and a frame by name: model,
+ * principal, tra or one of the section's.  OUT: *out.  ISO_ENOTFOUND when
+ * there is no frame of that name. */
+ISO_API size_t iso_problem_frame_count(const iso_problem *p);
+ISO_API const char *iso_problem_frame_name(const iso_problem *p, size_t i);
+ISO_API iso_status iso_problem_find_frame(const iso_problem *p, const char *name,
+                                          iso_frame *out);
 
 /* ---- writing problem files ------------------------------------------------ */
 

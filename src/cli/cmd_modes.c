@@ -295,7 +295,14 @@ static void json_body_axes(const iso_model *m, const iso_modes *r, const iso_fra
   int a[6];
   iso_modes_ked_frame(r, fm, ked);
   iso_assign_modes((const double(*)[6])ked, a);
-  printf(", \"frame\": {\"kind\": \"%s\", \"axes\": [", frame_name);
+  int builtin = !strcmp(frame_name, "model") || !strcmp(frame_name, "principal") ||
+                !strcmp(frame_name, "tra");
+  printf(", \"frame\": {\"kind\": \"%s\"", builtin ? frame_name : "axes");
+  if (!builtin) {
+    printf(", \"name\": ");
+    cli_json_string(stdout, frame_name);
+  }
+  printf(", \"axes\": [");
   for (int i = 0; i < 3; i++) {
     printf(i ? ", " : "");
     cli_json_array(stdout, fm->axes[i], 3);
@@ -412,6 +419,27 @@ static int write_report(const char *path, const char *dir, unsigned flags, const
   return st != ISO_OK || closed != CLI_OK ? CLI_FAILED : CLI_OK;
 }
 
+/* --frame NAME: a built-in frame or one of the file's frames: section,
+ * resolved on its body.  A CLI status (bad input for an unknown name or a
+ * tra frame without a crank axis). */
+static int resolve_frame(const char *path, const iso_problem *p, const char *name,
+                         iso_frame_map *map)
+{
+  iso_frame f;
+  if (iso_problem_find_frame(p, name, &f) != ISO_OK) {
+    fprintf(stderr, "%s:1:1: error: unknown frame '%s' (model, principal, tra", path, name);
+    for (size_t i = 0; i < iso_problem_frame_count(p); i++)
+      fprintf(stderr, ", %s", iso_problem_frame_name(p, i));
+    fprintf(stderr, "%s)\n", iso_problem_frame_count(p) ? "" : "; the file has no frames: section");
+    return CLI_BAD_INPUT;
+  }
+  if (iso_frame_resolve(iso_problem_model(p), &f, map) != ISO_OK) {
+    fprintf(stderr, "%s:1:1: error: --frame tra needs body.crank_axis in the file\n", path);
+    return CLI_BAD_INPUT;
+  }
+  return CLI_OK;
+}
+
 int cmd_modes(int argc, char **argv)
 {
   const char *path = NULL, *out = NULL, *frame_name = NULL;
@@ -430,12 +458,9 @@ int cmd_modes(int argc, char **argv)
       out = argv[i];
     } else if (!strcmp(argv[i], "--frame")) {
       if (++i == argc)
-        return cli_usage_error("modes", "--frame needs a value (model, principal, tra)");
+        return cli_usage_error("modes", "--frame needs a value (model, principal, tra or a "
+                                        "name of the file's frames:)");
       frame_name = argv[i];
-      if (strcmp(frame_name, "model") && strcmp(frame_name, "principal") &&
-          strcmp(frame_name, "tra"))
-        return cli_usage_error("modes", "unknown frame '%s' (model, principal, tra)",
-                               frame_name);
     } else if (argv[i][0] == '-' && argv[i][1])
       return cli_usage_error("modes", "unknown option '%s'", argv[i]);
     else if (path)
@@ -453,17 +478,10 @@ int cmd_modes(int argc, char **argv)
   iso_sanity san;
   int rc = solve(path, iso_problem_model(p), &r);
   iso_frame_map fmap, *fm = NULL;
-  if (rc == CLI_OK && frame_name) {
-    iso_frame f = {!strcmp(frame_name, "model")       ? ISO_FRAME_MODEL
-                   : !strcmp(frame_name, "principal") ? ISO_FRAME_PRINCIPAL
-                                                      : ISO_FRAME_TRA,
-                   {{0}}, 0, {0, 0, 0}};
-    if (iso_frame_resolve(iso_problem_model(p), &f, &fmap) != ISO_OK) {
-      fprintf(stderr, "%s:1:1: error: --frame tra needs body.crank_axis in the file\n", path);
-      rc = CLI_BAD_INPUT;
-    } else
-      fm = &fmap;
-  }
+  if (rc == CLI_OK && frame_name)
+    rc = resolve_frame(path, p, frame_name, &fmap);
+  if (rc == CLI_OK && frame_name)
+    fm = &fmap;
   if (rc == CLI_OK) {
     cli_warn_sanity(path, iso_problem_model(p), &r, &san);
     if (json)

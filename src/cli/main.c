@@ -13,7 +13,7 @@ typedef struct command {
 } command;
 
 static const command commands[] = {
-    {"modes", cmd_modes, "modes FILE [--json] [--frame model|principal|tra] [--out DIR]  natural frequencies, mode shapes, KED (DIR: report.md, report.html)"},
+    {"modes", cmd_modes, "modes FILE [--json] [--frame model|principal|tra|NAME] [--out DIR]  natural frequencies, mode shapes, KED (DIR: report.md, report.html)"},
     {"check", cmd_check, "check FILE                  validate a problem file only"},
     {"frf", cmd_frf,
      "frf FILE --input x|y|z|fx|fy|fz|mx|my|mz [--load-at X,Y,Z] [--forces] [--fmin F]\n"

@@ -24,6 +24,7 @@ struct iso_problem {
   iso_model *model;   /* at the design's start point when there is a design */
   iso_design *design; /* NULL without a design section */
   iso_env_set *envs;  /* NULL without an environments section */
+  iso_frame_set frames; /* the frames: section (n = 0 without one) */
 };
 
 /* ---- sections ------------------------------------------------------------ */
@@ -514,11 +515,12 @@ static int apply_design_start(iso_pctx *c, const ynode *n, const iso_design *d, 
 }
 
 static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, iso_model **out,
-                        iso_design **dout, iso_env_set **eout, iso_catalog *cat)
+                        iso_design **dout, iso_env_set **eout, iso_catalog *cat,
+                        iso_frame_set *frames)
 {
   static const char *const keys[] = {"name",      "units",   "gravity",      "body",   "defaults",
                                      "isolators", "damping", "environments", "design",
-                                     "catalog",   NULL};
+                                     "catalog",   "frames",  NULL};
   *out = NULL;
   *dout = NULL;
   *eout = NULL;
@@ -555,6 +557,10 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
     goto fail;
   if ((n = iso__pget(root, "damping")) && read_damping(c, n, m))
     goto fail;
+  /* Before the design: decoupling goals may name frames. */
+  if ((n = iso__pget(root, "frames")) && iso__frames_read(c, n, frames))
+    goto fail;
+  c->frames = frames;
   /* Before the design: design goals may name environments. */
   if ((n = iso__pget(root, "environments")) && iso__env_read(c, n, base_dir, m, eout))
     goto fail;
@@ -568,6 +574,8 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
   *out = m;
   return 0;
 fail:
+  iso__frames_free(frames);
+  c->frames = NULL;
   iso__design_free(*dout);
   *dout = NULL;
   iso__env_free(*eout);
@@ -618,12 +626,13 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   }
   memcpy(base_dir, name, dlen);
   base_dir[dlen] = '\0';
-  iso_pctx c = {diag, 0};
+  iso_pctx c = {diag, 0, NULL};
   iso_model *m = NULL;
   iso_design *d = NULL;
   iso_env_set *e = NULL;
   iso_catalog cat = {0};
-  int rc = read_problem(&c, iso__ytree_root(t), base_dir, &m, &d, &e, &cat);
+  iso_frame_set frames = {0, NULL};
+  int rc = read_problem(&c, iso__ytree_root(t), base_dir, &m, &d, &e, &cat, &frames);
   iso__catalog_free(&cat);
   free(base_dir);
   iso__ytree_free(t);
@@ -633,6 +642,7 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   }
   iso_problem *p = calloc(1, sizeof *p);
   if (!p) {
+    iso__frames_free(&frames);
     iso__design_free(d);
     iso__env_free(e);
     iso_model_free(m);
@@ -641,6 +651,7 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   p->model = m;
   p->design = d;
   p->envs = e;
+  p->frames = frames;
   *out = p;
   return ISO_OK;
 }
@@ -663,6 +674,7 @@ void iso_problem_free(iso_problem *p)
 {
   if (!p)
     return;
+  iso__frames_free(&p->frames);
   iso__design_free(p->design);
   iso__env_free(p->envs);
   iso_model_free(p->model);
@@ -691,4 +703,18 @@ iso_status iso_problem_find_environment(const iso_problem *p, const char *name, 
       return ISO_OK;
     }
   return ISO_ENOTFOUND;
+}
+
+size_t iso_problem_frame_count(const iso_problem *p) { return p->frames.n; }
+
+const char *iso_problem_frame_name(const iso_problem *p, size_t i)
+{
+  return i < p->frames.n ? p->frames.f[i].name : NULL;
+}
+
+iso_status iso_problem_find_frame(const iso_problem *p, const char *name, iso_frame *out)
+{
+  if (!p || !name || !out)
+    return ISO_EINVAL;
+  return iso__frame_by_name(&p->frames, name, out) == 0 ? ISO_OK : ISO_ENOTFOUND;
 }

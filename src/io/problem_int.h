@@ -10,9 +10,12 @@
 #include "isolayout/problem.h"
 #include "yaml_int.h"
 
+struct iso_frame_set;
+
 typedef struct iso_pctx {
   iso_diag *diag;
   int oom; /* a failure was for want of memory (ISO_ENOMEM, not ISO_EPARSE) */
+  const struct iso_frame_set *frames; /* the file's frames: section, once read (or NULL) */
 } iso_pctx;
 
 int iso__pfail(iso_pctx *c, const ynode *n, const char *fmt, ...) ISO_PRINTF(3, 4);
@@ -78,8 +81,33 @@ int iso__mount_keys_apply(iso_pctx *c, const iso_mount_keys *own, const iso_moun
                           int own_rotation, iso_model *m, size_t i);
 
 /* ---- frames (frame_read.c) ----------------------------------------------- */
-/* A `frame:` value: model | principal | tra | {axes: [...], origin: cg | [x, y, z]}. */
+/* A `frame:` value: model | principal | tra | {axes: [...], origin: cg | [x, y, z]}
+ * | a name of c->frames. */
 int iso__frame_read(iso_pctx *c, const ynode *n, iso_frame *f);
+
+/* The top-level `frames:` section: named frames of the {axes, origin} form. */
+typedef struct iso_named_frame {
+  char *name;      /* malloc'd */
+  iso_frame frame; /* ISO_FRAME_AXES */
+} iso_named_frame;
+
+typedef struct iso_frame_set {
+  size_t n;
+  iso_named_frame *f; /* [n], in file order */
+} iso_frame_set;
+
+/* Reads frames: (a mapping NAME: {axes, origin}) into *set (freed with
+ * iso__frames_free(), also after a failure).  Positioned errors: a
+ * reserved name (model, principal, tra, axes, cg), a duplicate name, the
+ * frame errors of iso__frame_read(). */
+int iso__frames_read(iso_pctx *c, const ynode *n, iso_frame_set *set);
+void iso__frames_free(iso_frame_set *set);
+/* The frame called name: model, principal, tra or one of set's (set may be
+ * NULL).  OUT: *f.  0, or -1 when there is none of that name. */
+int iso__frame_by_name(const iso_frame_set *set, const char *name, iso_frame *f);
+/* "a name of frames: a, b" (or that the file has none) for messages,
+ * truncated to cap. */
+void iso__frames_list(const iso_frame_set *set, char *out, size_t cap);
 
 /* Where a name was given, for the uniqueness checks of isolators and
  * environments. */

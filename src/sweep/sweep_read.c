@@ -569,7 +569,7 @@ static iso_status load_text(const char *name, const char *text, size_t len, int 
   }
   static const char *const keys[] = {"base",       "action",  "plan", "samples", "seed",
                                      "parameters", "outputs", NULL};
-  iso_pctx c = {diag, 0};
+  iso_pctx c = {diag, 0, NULL};
   const ynode *root = iso__ytree_root(tree);
   int in_base = 0; /* the diagnostic is the base problem's own */
   iso_sweep *s = calloc(1, sizeof *s);

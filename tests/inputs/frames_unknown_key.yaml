@@ -1,0 +1,11 @@
+# frames: an unknown key in a named frame
+units: SI
+body: {mass: 4.7, inertia: [0.031, 0.047, 0.058]}
+defaults: {stiffness: [61000, 83000, 127000]}
+isolators:
+  - {name: A, position: [0.12, 0.085, -0.05]}
+  - {name: B, position: [0.12, -0.085, -0.05]}
+  - {name: C, position: [-0.12, 0.085, -0.05]}
+  - {name: D, position: [-0.12, -0.085, -0.05]}
+frames:
+  side: {axes: [[0, 1, 0], [-1, 0, 0], [0, 0, 1]], orign: cg}
