@@ -93,6 +93,7 @@ add_library(isolayout
   src/core/environment.c
   src/core/loads.c
   src/core/env_outputs.c
+  src/core/force_curve.c
   src/search/design.c
   src/search/design_parts.c
   src/search/discrete.c
@@ -122,6 +123,8 @@ add_library(isolayout
   src/report/plot_layout.c
   src/report/plot_curves.c
   src/report/plot_env.c
+  src/report/plot_env_draw.c
+  src/report/plot_env_force.c
   src/report/plot_static.c
   src/report/sweep_baseline.c
   src/report/sweep_page.c

@@ -3,10 +3,11 @@
  * drawn with the machinery of plot.c (plot_int.h: a fresh svg stream into
  * memory, the abort handler, temporary file and rename).
  *
- *   psd           log-log, two panels: the input PSD (dashed) and the
+ *   psd           log-log, three panels: the input PSD (dashed) and the
  *                 response PSDs of the CG translations (G^2/Hz), each with
  *                 its GRMS in the legend; the rotations ((rad/s^2)^2/Hz,
- *                 RMS in the legend) below.
+ *                 RMS in the legend) below; the force PSD of the total
+ *                 force into the structure at the bottom (plot_env_force.c).
  *   half_sine,    linear axes, two panels: the input (dashed) and the CG
  *   time_history  absolute accelerations x, y, z (G) against time (ms when
  *                 the span is under a second), peaks in the legend; the
@@ -14,9 +15,10 @@
  *                 in units of 10^p (p a multiple of 3, said in the axis
  *                 label) when they are large or small, so the tick labels
  *                 stay short.
- *   sine          log-log, two panels: the input amplitude (dashed) and the
+ *   sine          log-log, three panels: the input amplitude (dashed) and the
  *                 steady-state amplitudes against frequency (dots at the
- *                 frequencies of a list).
+ *                 frequencies of a list), the rotations, and the amplitude
+ *                 of the total force into the structure (plot_env_force.c).
  *   static        a bar per isolator (plot_static.c).
  *
  * What counts as zero: a CG value whose amplitude is at most 1e-12 of the
@@ -26,7 +28,9 @@
  * drawn and its legend value reads 0.  On log axes zeros, negative and
  * non-finite values are left out of the line; on linear axes non-finite
  * values break it.  Every number comes from the result: nothing is
- * recomputed but the input's GRMS (from the PSD's breakpoints).
+ * recomputed but the input's GRMS (from the PSD's breakpoints) and the
+ * force curves (from the layout's modes, before drawing starts; without
+ * them the force panel is left out).
  */
 #include <math.h>
 #include <stdio.h>
@@ -49,49 +53,8 @@ static const char *const dof_name[6] = {"x", "y", "z", "rx", "ry", "rz"};
 static const char *const axis_name[3] = {"x", "y", "z"};
 static const PLINT dof_colour[3] = {C_RED, C_GREEN, C_BLUE};
 
-typedef struct env_pic {
-  const iso_model *m;
-  const iso_environment *env;
-  const iso_env_result *res;
-  iso_env_kind kind;
-  const char *len_unit;
-  size_t n;          /* points per curve */
-  double ref[2];     /* amplitude zero is judged against, curves: translations, rotations */
-  double ref_cg[2];  /* the same for the CG values (psd: GRMS against the input's) */
-  PLFLT *x;          /* [n] abscissa as plotted: log10 f or time (s | ms) */
-  PLFLT *tx, *ty;    /* [n] scratch for the line helpers, which reorder */
-  double *y[4];      /* [n] ordinates as plotted: 3 DOFs and the input */
-  int time_ms;
-} env_pic;
 
 /* ---- numbers ----------------------------------------------------------------- */
-
-static double finite_max_abs(const double *v, size_t n)
-{
-  double a = 0.0;
-  for (size_t i = 0; v && i < n; i++)
-    if (isfinite(v[i]) && fabs(v[i]) > a)
-      a = fabs(v[i]);
-  return a;
-}
-
-/* Mean square of a PSD given by breakpoints, log-log between them (a
- * power law on each segment); NAN when the breakpoints do not make one. */
-static double psd_mean_square(const iso_environment *e)
-{
-  if (!e->f_hz || !e->value || e->n < 2)
-    return NAN;
-  double ms = 0.0;
-  for (size_t s = 0; s + 1 < e->n; s++) {
-    double f0 = e->f_hz[s], f1 = e->f_hz[s + 1], s0 = e->value[s], s1 = e->value[s + 1];
-    if (!(f0 > 0.0 && f1 > f0 && s0 > 0.0 && s1 > 0.0 && isfinite(f1) && isfinite(s0) &&
-          isfinite(s1)))
-      return NAN;
-    double r = log(f1 / f0), a = log(s1 / s0) / r;
-    ms += fabs(a + 1.0) < 1e-9 ? s0 * f0 * r : s0 * f0 / (a + 1.0) * (exp((a + 1.0) * r) - 1.0);
-  }
-  return ms;
-}
 
 /* The layout's size: the largest distance of an isolator from the CG. */
 static double layout_size(const iso_model *m)
@@ -111,137 +74,12 @@ static double layout_size(const iso_model *m)
   return L > 0.0 ? L : 1.0;
 }
 
-/* A value for a legend, three significant digits ("1400", not
- * "1.4e+03", below a million): "n/a" when not finite, "0" when it counts
- * as zero. */
-static void fmt_value(char *out, size_t cap, double v, double zero_amp)
-{
-  if (!isfinite(v))
-    snprintf(out, cap, "n/a");
-  else if (fabs(v) <= zero_amp)
-    snprintf(out, cap, "0");
-  else if (fabs(v) >= 999.5 && fabs(v) < 999500.0) {
-    double q = pow(10.0, floor(log10(fabs(v))) - 2.0);
-    snprintf(out, cap, "%.0f", round(v / q) * q);
-  } else
-    snprintf(out, cap, "%.3g", v);
-}
-
-/* ---- drawing helpers ---------------------------------------------------------- */
-
-/* Points drawn per curve at most: past it each bucket of consecutive
- * points keeps its lowest and highest (and a break where it has a
- * non-finite value), so the envelope stays and the file stays small. */
-#define CURVE_MAX_POINTS 6000
-
-/* Curve (E->x, y) into E->tx, E->ty, thinned to CURVE_MAX_POINTS.
- * Returns the count. */
-static size_t thin(const env_pic *E, const double *y)
-{
-  const size_t n = E->n;
-  if (n <= CURVE_MAX_POINTS) {
-    memcpy(E->tx, E->x, n * sizeof *E->tx);
-    memcpy(E->ty, y, n * sizeof *E->ty);
-    return n;
-  }
-  size_t buckets = CURVE_MAX_POINTS / 3, k = 0;
-  for (size_t b = 0; b < buckets; b++) {
-    size_t i0 = (size_t)((double)b * (double)n / (double)buckets);
-    size_t i1 = (size_t)((double)(b + 1) * (double)n / (double)buckets);
-    i1 = i1 > n ? n : i1;
-    size_t lo = n, hi = n, gap = n;
-    for (size_t i = i0; i < i1; i++) {
-      if (!(isfinite(E->x[i]) && isfinite(y[i]))) {
-        gap = gap == n ? i : gap;
-        continue;
-      }
-      if (lo == n || y[i] < y[lo])
-        lo = i;
-      if (hi == n || y[i] > y[hi])
-        hi = i;
-    }
-    size_t keep[3] = {lo, hi, gap}; /* in index order, each once */
-    for (int p = 1; p < 3; p++)
-      for (int q = p; q > 0 && keep[q] < keep[q - 1]; q--) {
-        size_t t = keep[q];
-        keep[q] = keep[q - 1];
-        keep[q - 1] = t;
-      }
-    for (int p = 0; p < 3; p++) {
-      if (keep[p] == n || (p > 0 && keep[p] == keep[p - 1]))
-        continue;
-      E->tx[k] = E->x[keep[p]];
-      E->ty[k] = keep[p] == gap ? NAN : y[keep[p]];
-      k++;
-    }
-  }
-  return k;
-}
-
-/* (x[i], y[i]) as lines through runs of finite points (a non-finite value
- * breaks the line; a lone point is a "+"). */
-static void line_runs(const env_pic *E, const double *y)
-{
-  size_t n = thin(E, y), start = 0;
-  for (size_t i = 0; i <= n; i++) {
-    if (i < n && isfinite(E->tx[i]) && isfinite(E->ty[i]))
-      continue;
-    size_t k = i - start;
-    if (k >= 2)
-      plline((PLINT)k, E->tx + start, E->ty + start);
-    else if (k == 1)
-      plptex(E->tx[start], E->ty[start], 1.0, 0.0, 0.5, "+");
-    start = i + 1;
-  }
-}
-
-/* A frequency axis (log10 [wlo, whi]) with labels even when it holds less
- * than two powers of ten. */
-static void freq_axes(double wlo, double whi, const char *yopt)
-{
-  int decades = floor(whi + 1e-9) - ceil(wlo - 1e-9) >= 1.0;
-  iso__axes(decades ? "bclnst" : "bclst", yopt);
-  if (!decades)
-    iso__freq_labels(wlo, whi);
-}
-
-typedef struct legend {
-  int n;
-  PLINT opt[4], tcol[4], lcol[4], lsty[4];
-  PLFLT lw[4];
-  char text[4][96];
-} legend;
-
-static void legend_add(legend *g, PLINT colour, PLINT style, PLFLT width, const char *text)
-{
-  int i = g->n++;
-  g->opt[i] = PL_LEGEND_LINE;
-  g->tcol[i] = C_BLACK;
-  g->lcol[i] = colour;
-  g->lsty[i] = style;
-  g->lw[i] = width;
-  snprintf(g->text[i], sizeof g->text[i], "%s", text);
-}
-
-/* The legend outside the viewport, to the right. */
-static void legend_draw(const legend *g)
-{
-  PLCHAR_VECTOR text[4];
-  for (int i = 0; i < g->n; i++)
-    text[i] = g->text[i];
-  PLFLT w, h;
-  pllegend(&w, &h, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-           PL_POSITION_VIEWPORT | PL_POSITION_OUTSIDE | PL_POSITION_RIGHT, 0.015, 0.0, 0.04,
-           C_WHITE, C_BLACK, 1, 0, 0, g->n, g->opt, 0.8, 0.65, 1.8, 0.0, g->tcol, text, NULL,
-           NULL, NULL, NULL, g->lcol, g->lsty, g->lw, NULL, NULL, NULL, NULL);
-}
-
 /* Legend texts of a panel: "x: 1.23 GRMS", and what became of the curve
  * when it is not drawn (why: "zero", "off scale", "no data"; NULL). */
 static void dof_text(char *out, size_t cap, const env_pic *E, int dof, const char *why)
 {
   char v[32];
-  fmt_value(v, sizeof v, E->res->cg[dof], ZERO_REL * E->ref_cg[dof >= 3]);
+  iso__env_fmt_value(v, sizeof v, E->res->cg[dof], ZERO_REL * E->ref_cg[dof >= 3]);
   const char *rot = "rad/s#u2#d";
   if (strcmp(v, "n/a") == 0)
     snprintf(out, cap, "%s: n/a", dof_name[dof]);
@@ -326,7 +164,7 @@ static int log_curves(env_pic *E, int nc, double ylo, double yhi, curve_flags *c
     for (size_t i = 0; i < n; i++)
       finite += isfinite(E->x[i]) && isfinite(E->y[k][i]);
     if (!dots || finite >= 2) /* a lone dot needs no "+" */
-      iso__line_log(thin(E, E->y[k]), E->tx, E->ty, NAN);
+      iso__line_log(iso__env_thin(E, E->y[k]), E->tx, E->ty, NAN);
     pllsty(1);
     if (dots)
       for (size_t i = 0; i < n; i++)
@@ -344,20 +182,20 @@ static int log_curves(env_pic *E, int nc, double ylo, double yhi, curve_flags *c
 static void log_legend(env_pic *E, int first, int with_input, int psd, const curve_flags *cf,
                        int any_shown)
 {
-  legend g = {0};
+  iso__env_legend g = {0};
   if (with_input) {
     char t[96], v[32];
     if (E->env->input == ISO_INPUT_LOAD) { /* the curve is the load's scale, not G */
       snprintf(t, sizeof t, "input: the load's scale");
     } else if (psd) {
-      double ms = psd_mean_square(E->env);
-      fmt_value(v, sizeof v, sqrt(ms), 0.0);
+      double ms = iso__env_psd_mean_square(E->env);
+      iso__env_fmt_value(v, sizeof v, sqrt(ms), 0.0);
       snprintf(t, sizeof t, isfinite(ms) ? "input: %s GRMS" : "input", v);
     } else {
-      fmt_value(v, sizeof v, finite_max_abs(E->res->curve_input, E->n), 0.0);
+      iso__env_fmt_value(v, sizeof v, iso__env_max_abs(E->res->curve_input, E->n), 0.0);
       snprintf(t, sizeof t, "input: %s G", v);
     }
-    legend_add(&g, C_BLACK, 2, 1.2, t);
+    iso__env_legend_add(&g, C_BLACK, 2, 1.2, t);
   }
   for (int k = 0; k < 3; k++) {
     char t[96];
@@ -366,9 +204,9 @@ static void log_legend(env_pic *E, int first, int with_input, int psd, const cur
                       : cf->zero[k]              ? "zero"
                                                  : "no data";
     dof_text(t, sizeof t, E, first + k, why);
-    legend_add(&g, dof_colour[k], 1, 1.6, t);
+    iso__env_legend_add(&g, dof_colour[k], 1, 1.6, t);
   }
-  legend_draw(&g);
+  iso__env_legend_draw(&g);
 }
 
 /* One panel: DOFs first..first+2 and, for the translations, the input:
@@ -383,7 +221,7 @@ static void log_panel(env_pic *E, int first, PLFLT vy0, PLFLT vy1, const char *y
   log_yrange(E, nc, psd, &ylo, &yhi);
   plvpor(0.11, 0.65, vy0, vy1);
   plwind(wlo, whi, ylo, yhi);
-  freq_axes(wlo, whi, "bclnstv");
+  iso__env_freq_axes(wlo, whi, "bclnstv");
   iso__mtext("l", 4.0, 0.5, 0.5, ylabel);
   iso__mtext("t", 0.8, 0.5, 0.5, title);
   curve_flags cf;
@@ -420,7 +258,7 @@ static int linear_values(env_pic *E, int first, int nc, double zero_amp, int zer
       fin[k] |= isfinite(E->y[k][i]);
     }
     /* a response of round-off only (an exact zero) is not drawn */
-    zero[k] = fin[k] && !(finite_max_abs(E->y[k], E->n) > zero_amp);
+    zero[k] = fin[k] && !(iso__env_max_abs(E->y[k], E->n) > zero_amp);
     if (k < 3 && fin[k] && !zero[k])
       all_zero = 0;
   }
@@ -467,23 +305,23 @@ static void linear_legend(env_pic *E, int first, int with_input, const int zero[
                           const int fin[4])
 {
   const size_t n = E->n;
-  legend g = {0};
+  iso__env_legend g = {0};
   if (with_input) {
     char t[96], v[32];
     double peak = E->kind == ISO_ENV_HALF_SINE && isfinite(E->env->peak_g)
                       ? fabs(E->env->peak_g)
-                      : finite_max_abs(E->res->curve_input, n);
-    fmt_value(v, sizeof v, peak, 0.0);
+                      : iso__env_max_abs(E->res->curve_input, n);
+    iso__env_fmt_value(v, sizeof v, peak, 0.0);
     snprintf(t, sizeof t, "input: peak %s G", v);
-    legend_add(&g, C_BLACK, 2, 1.2, t);
+    iso__env_legend_add(&g, C_BLACK, 2, 1.2, t);
   }
   for (int k = 0; k < 3; k++) {
     char t[96];
     const char *why = n == 0 ? NULL : !fin[k] ? "no data" : zero[k] ? "zero" : NULL;
     dof_text(t, sizeof t, E, first + k, why);
-    legend_add(&g, dof_colour[k], 1, 1.4, t);
+    iso__env_legend_add(&g, dof_colour[k], 1, 1.4, t);
   }
-  legend_draw(&g);
+  iso__env_legend_draw(&g);
 }
 
 /* One panel against time: values, scale, frame, curves (the input first,
@@ -516,7 +354,7 @@ static void linear_panel(env_pic *E, int first, PLFLT vy0, PLFLT vy1, const char
     plcol0(k < 3 ? dof_colour[k] : C_BLACK);
     plwidth(k < 3 ? 1.4 : 1.2);
     pllsty(k < 3 ? 1 : 2);
-    line_runs(E, E->y[k]);
+    iso__env_line_runs(E, E->y[k]);
     pllsty(1);
   }
   plwidth(1.0);
@@ -581,7 +419,7 @@ static void curve_references(env_pic *E)
 {
   const iso_env_result *R = E->res;
   const size_t n = E->n;
-  double in = finite_max_abs(R->curve_input, n);
+  double in = iso__env_max_abs(R->curve_input, n);
   if (E->kind == ISO_ENV_PSD)
     in = sqrt(in);
   double lever = iso_model_g(E->m) / layout_size(E->m);
@@ -591,14 +429,14 @@ static void curve_references(env_pic *E)
     if (!(E->ref[r] > 0.0 && isfinite(E->ref[r]))) {
       double big = 0.0;
       for (int k = 3 * r; k < 3 * r + 3; k++) {
-        double v = finite_max_abs(R->curve[k], n);
+        double v = iso__env_max_abs(R->curve[k], n);
         big = v > big ? v : big;
       }
       E->ref[r] = E->kind == ISO_ENV_PSD ? sqrt(big) : big;
     }
   E->ref_cg[0] = E->ref[0];
   E->ref_cg[1] = E->ref[1];
-  double grms = E->kind == ISO_ENV_PSD ? sqrt(psd_mean_square(E->env)) : NAN;
+  double grms = E->kind == ISO_ENV_PSD ? sqrt(iso__env_psd_mean_square(E->env)) : NAN;
   if (grms > 0.0 && isfinite(grms)) {
     E->ref_cg[0] = grms;
     E->ref_cg[1] = grms * lever;
@@ -613,14 +451,19 @@ static void curve_picture(env_pic *E)
   curve_abscissa(E, transient, &xlo, &xhi);
   curve_references(E);
 
-  if (E->kind == ISO_ENV_PSD) {
-    log_panel(E, 0, 0.53, 0.88, "PSD (G#u2#d/Hz)", "input and CG translations", 1, xlo, xhi);
-    log_panel(E, 3, 0.09, 0.44, "PSD ((rad/s#u2#d)#u2#d/Hz)", "CG rotations", 0, xlo, xhi);
-    plcol0(C_BLACK);
-    iso__mtext("b", 3.0, 0.5, 0.5, "frequency (Hz)");
-  } else if (E->kind == ISO_ENV_SINE) {
-    log_panel(E, 0, 0.53, 0.88, "amplitude (G)", "input and CG translations", 1, xlo, xhi);
-    log_panel(E, 3, 0.09, 0.44, "amplitude (rad/s#u2#d)", "CG rotations", 0, xlo, xhi);
+  if (E->kind == ISO_ENV_PSD || E->kind == ISO_ENV_SINE) {
+    /* three panels with the transmitted force, two without */
+    const int psd = E->kind == ISO_ENV_PSD, three = E->force[0] != NULL;
+    const PLFLT vy[3][2] = {{three ? 0.655 : 0.53, 0.895},
+                            {three ? 0.36 : 0.09, three ? 0.60 : 0.44},
+                            {0.065, 0.305}};
+    log_panel(E, 0, vy[0][0], vy[0][1], psd ? "PSD (G#u2#d/Hz)" : "amplitude (G)",
+              "input and CG translations", 1, xlo, xhi);
+    log_panel(E, 3, vy[1][0], vy[1][1],
+              psd ? "PSD ((rad/s#u2#d)#u2#d/Hz)" : "amplitude (rad/s#u2#d)", "CG rotations", 0,
+              xlo, xhi);
+    if (three)
+      iso__env_force_panel(E, vy[2][0], vy[2][1], xlo, xhi);
     plcol0(C_BLACK);
     iso__mtext("b", 3.0, 0.5, 0.5, "frequency (Hz)");
   } else {
@@ -650,7 +493,7 @@ static void input_line(const env_pic *E, char *out, size_t cap)
   out[0] = '\0';
   switch (E->kind) {
   case ISO_ENV_PSD: {
-    double ms = psd_mean_square(e);
+    double ms = iso__env_psd_mean_square(e);
     if (isfinite(ms))
       used = (size_t)snprintf(out, cap, "random base acceleration, %.3g GRMS, %.4g to %.4g Hz",
                               sqrt(ms), e->f_hz[0], e->f_hz[e->n - 1]);
@@ -701,17 +544,18 @@ static int plot_args_ok(const iso_model *m, const iso_environment *env, const is
   return 1;
 }
 
-/* All the scratch up front, so nothing is allocated while drawing: 7
- * arrays of cells (curves: x, 2 scratch, 4 curves; static: 3 series, px,
- * py) handed out to E or W.  Returns the block to free, or NULL. */
+/* All the scratch up front, so nothing is allocated while drawing: 11
+ * arrays of cells (curves: x, 2 scratch, 4 curves, 4 force curves, filled
+ * here; static: 3 series, px, py) handed out to E or W.  Returns the block
+ * to free, or NULL. */
 static double *plot_work(env_pic *E, iso__bar_work *W)
 {
   const iso_env_result *res = E->res;
   size_t cells = (E->kind == ISO_ENV_STATIC ? res->n_iso : res->n_curve);
   cells = cells ? cells : 1;
-  if (cells > ((size_t)-1) / (8 * sizeof(double)))
+  if (cells > ((size_t)-1) / (12 * sizeof(double)))
     return NULL;
-  double *work = malloc((7 * cells + 8) * sizeof *work);
+  double *work = malloc((11 * cells + 8) * sizeof *work);
   if (!work)
     return NULL;
   if (E->kind == ISO_ENV_STATIC) {
@@ -727,6 +571,7 @@ static double *plot_work(env_pic *E, iso__bar_work *W)
     E->ty = work + 2 * cells;
     for (int k = 0; k < 4; k++)
       E->y[k] = work + (size_t)(3 + k) * cells;
+    iso__env_force_prepare(E, work + 7 * cells);
   }
   return work;
 }
@@ -775,7 +620,9 @@ static iso_status environment_draw(const char *path, const iso_model *m,
              "of the PSD given (1/Hz)" : "the load's amplitude at each frequency");
 
   iso_picture pic;
-  iso_status st = iso__pic_begin(&pic, 900, kind == ISO_ENV_STATIC ? 600 : 860);
+  iso_status st = iso__pic_begin(&pic, 900, kind == ISO_ENV_STATIC ? 600
+                                           : E.force[0]           ? 1180
+                                                                  : 860);
   if (st != ISO_OK) {
     free(work);
     return st;
