@@ -136,5 +136,5 @@ void iso__env_force_panel(env_pic *E, PLFLT vy0, PLFLT vy1, double wlo, double w
   if (!shown[3])
     plptex(0.5 * (wlo + whi), 0.5 * (ylo + yhi), 1.0, 0.0, 0.5,
            isfinite(ltop) ? "no force in the range" : "zero or no finite values");
-  force_legend(E, shown, psd ? 0.0 : ZERO_REL * top);
+  force_legend(E, shown, ZERO_REL * (psd ? E->res->transmitted_force : top));
 }
