@@ -4,9 +4,9 @@
 # objects are linked statically) are counted and failed.
 iso_add_test_program(oom
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_oom.c
-  CASES load modal optimize response sweep)
+  CASES load load_frames modal optimize response sweep)
 target_link_options(oom PRIVATE
   "LINKER:--wrap=malloc,--wrap=calloc,--wrap=realloc,--wrap=strdup,--wrap=strndup")
-foreach(iso_case load modal optimize response sweep)
+foreach(iso_case load load_frames modal optimize response sweep)
   set_tests_properties(oom.${iso_case} PROPERTIES TIMEOUT 300 LABELS oom)
 endforeach()

@@ -236,6 +236,25 @@ static iso_status op_sweep(void *ctx)
 
 static void load(void) { oom_loop("load", op_load, NULL, 0); }
 
+/* A problem with a frames: section (named frames are copied at load). */
+static iso_status op_load_frames(void *ctx)
+{
+  (void)ctx;
+  iso_problem *p = NULL;
+  iso_diag d;
+  iso_status st = iso_problem_load(ISO_SOURCE_DIR "/tests/frames_named.yaml", &p, &d);
+  if (st != ISO_OK)
+    snprintf(oom_message, sizeof oom_message, "%d:%d: %s", d.line, d.column, d.message);
+  if (st == ISO_OK && iso_problem_frame_count(p) != 2)
+    st = ISO_EBUG;
+  if (st != ISO_OK && p)
+    st = ISO_EBUG; /* *out must stay NULL on failure */
+  iso_problem_free(p);
+  return st;
+}
+
+static void load_frames(void) { oom_loop("load_frames", op_load_frames, NULL, 0); }
+
 static void modal(void)
 {
   iso_problem *p = load_or_fail(BAND_PROBLEM);
@@ -300,6 +319,7 @@ static void sweep(void)
 
 static const test_case cases[] = {
     {"load", load},
+    {"load_frames", load_frames},
     {"modal", modal},
     {"optimize", optimize},
     {"response", response},
