@@ -9,6 +9,7 @@ iso_add_test_program(test_frames_named
     frames_named_model_shares
     frames_named_goal_is_inline
     frames_named_find
+    frames_named_elastic_centre_turned
 )
 
 foreach(iso_case modes_named_text modes_named_json modes_named_unknown modes_named_origin)

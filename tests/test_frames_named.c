@@ -13,6 +13,7 @@
  *     the shares cos^2 30 = 3/4 and sin^2 30 = 1/4;
  *   - a decoupling goal's `frame: NAME` is the named frame, bit for bit
  *     the inline {axes, origin} form;
+ *   - the same layout's elastic centre is the CG (it is decoupled there);
  *   - iso_problem_find_frame(): the built-in names, the file's names in
  *     order, ISO_ENOTFOUND otherwise.
  */
@@ -209,7 +210,25 @@ static void frames_named_find(void)
   iso_problem_free(p);
 }
 
+/* The turned body's layout is decoupled at the CG: the elastic centre is
+ * the CG with a residual of rounding, though K_tr and the offset are both
+ * rounding only (the residual's scale includes sqrt(|K_tt| |K_rr|)). */
+static void frames_named_elastic_centre_turned(void)
+{
+  iso_problem *p = load_named();
+  if (!p)
+    return;
+  double K[6][6], cg[3] = {0, 0, 0}, e[3], res = 1;
+  iso_model_stiffness_matrix(iso_problem_model(p), K);
+  ASSERT_EQ_INT(iso_elastic_centre(K, cg, e, &res), ISO_OK);
+  for (int a = 0; a < 3; a++)
+    ASSERT_NEAR(e[a], 0.0, 1e-15);
+  ASSERT_TRUE(res <= ISO_ELASTIC_CENTRE_TOLERANCE);
+  iso_problem_free(p);
+}
+
 static const test_case cases[] = {
+    {"frames_named_elastic_centre_turned", frames_named_elastic_centre_turned},
     {"frames_named_principal_diagonal", frames_named_principal_diagonal},
     {"frames_named_equals_principal", frames_named_equals_principal},
     {"frames_named_model_shares", frames_named_model_shares},

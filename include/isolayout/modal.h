@@ -257,7 +257,10 @@ ISO_API int iso_sanity_check(const iso_model *m, const iso_modes *modes, iso_san
  * Taken about offset r_e = e - cg, K's coupling block is
  * K_tr(e) = K_tr + K_tt [r_e]x; r_e is its least-squares zero (3 unknowns,
  * 9 equations) and the residual ||K_tr(e)||_F / max(||K_tr||_F,
- * ||K_tt||_F ||r_e||) says whether it exists: 0 (to rounding) when it
+ * ||K_tt||_F ||r_e||, sqrt(||K_tt||_F ||K_rr||_F)) says whether it exists
+ * (the last term, the coupling a lever of the layout's own size would
+ * give, keeps a layout decoupled at the CG from dividing rounding by
+ * rounding): 0 (to rounding) when it
  * does, so the caller judges it (ISO_ELASTIC_CENTRE_TOLERANCE is the
  * bound the CLI and reports use). */
 #define ISO_ELASTIC_CENTRE_TOLERANCE 1e-9

@@ -317,7 +317,7 @@ iso_status iso_elastic_centre(const double K[6][6], const double cg[3], double e
   /* K_tr(r) = K_tr + sum_a r_a K_tt G_a, G_a = [e_a]x: columns B_a =
    * vec(K_tt G_a) of a 9x3 least-squares problem, normal equations N r =
    * -B^T vec(K_tr). */
-  double B[3][9], ktr[9], nt = 0, nr = 0;
+  double B[3][9], ktr[9], nt = 0, nr = 0, nrr = 0;
   for (int a = 0; a < 3; a++) {
     double ea[3] = {0, 0, 0}, G[3][3];
     ea[a] = 1;
@@ -335,6 +335,7 @@ iso_status iso_elastic_centre(const double K[6][6], const double cg[3], double e
       ktr[3 * i + k] = K[i][3 + k];
       nr += K[i][3 + k] * K[i][3 + k];
       nt += K[i][k] * K[i][k];
+      nrr += K[3 + i][3 + k] * K[3 + i][3 + k];
     }
   double N[3][3], b[3], r[3];
   for (int a = 0; a < 3; a++) {
@@ -354,7 +355,10 @@ iso_status iso_elastic_centre(const double K[6][6], const double cg[3], double e
     double v = ktr[q] + r[0] * B[0][q] + r[1] * B[1][q] + r[2] * B[2][q];
     res += v * v;
   }
-  double scale = fmax(sqrt(nr), sqrt(nt) * rn);
+  /* The coupling's own size, the offset's, and the coupling a lever of the
+   * layout's size gives (sqrt(|K_tt| |K_rr|)): a layout decoupled at the CG
+   * has K_tr and r of rounding only, and its residual must be rounding too. */
+  double scale = fmax(fmax(sqrt(nr), sqrt(nt) * rn), sqrt(sqrt(nt) * sqrt(nrr)));
   *residual = scale > 0 ? sqrt(res) / scale : 0.0;
   for (int a = 0; a < 3; a++)
     e[a] = cg[a] + r[a];

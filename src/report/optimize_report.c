@@ -238,7 +238,8 @@ void iso__report_md_tra(FILE *f, const iso_model *m, const iso_modes *md)
     fprintf(f, "\nElastic centre: (%.6g, %.6g, %.6g) %s.\n\n", e[0], e[1], e[2], len);
   else
     fprintf(f, "\nElastic centre: none (no point decouples translation from rotation; the "
-               "least-squares point (%.6g, %.6g, %.6g) %s leaves %.3g of the coupling).\n\n",
+               "least-squares point (%.6g, %.6g, %.6g) %s leaves a residual coupling of "
+               "%.3g).\n\n",
             e[0], e[1], e[2], len, res);
 }
 
