@@ -301,11 +301,21 @@ static void data_modes(FILE *f, const iso_modes *md, const int assign[6])
 
 #define CURVE_POINTS 161
 
-/* |T| of the six CG DOFs for base input along x, y, z, log-spaced over a
- * decade below the lowest mode to a decade above the highest (the range
- * of transmissibility_*.svg), and the band goals to shade. */
-static void data_curves(FILE *f, const iso_model *m, const iso_modes *md, const double zeta[6],
-                        const iso_design *d)
+/* A series of CURVE_POINTS values as a JSON array, null where not finite. */
+static void json_series(FILE *f, const double *v)
+{
+  fputs("[", f);
+  for (int i = 0; i < CURVE_POINTS; i++)
+    if (isfinite(v[i]))
+      fprintf(f, "%s%.5g", i ? "," : "", v[i]);
+    else
+      fprintf(f, "%snull", i ? "," : "");
+  fputs("]", f);
+}
+
+/* The curves' frequencies: log-spaced over a decade below the lowest mode
+ * to a decade above the highest (the range of transmissibility_*.svg). */
+static void curve_grid(const iso_modes *md, double hz[CURVE_POINTS])
 {
   double fmin = 1e300, fmax = 0;
   for (int j = 0; j < 6; j++)
@@ -316,59 +326,68 @@ static void data_curves(FILE *f, const iso_model *m, const iso_modes *md, const 
   if (fmax <= 0)
     fmin = fmax = 1;
   double lo = log10(fmin / 10), hi = log10(fmax * 10);
-  fputs(", \"curves\": {\"f\": [", f);
   for (int i = 0; i < CURVE_POINTS; i++)
-    fprintf(f, "%s%.5g", i ? "," : "", pow(10, lo + (hi - lo) * i / (CURVE_POINTS - 1)));
-  fputs("]", f);
+    hz[i] = pow(10, lo + (hi - lo) * i / (CURVE_POINTS - 1));
+}
+
+/* |T| of the six CG DOFs for base input along x, y, z. */
+static void curves_transmissibility(FILE *f, const iso_modes *md, const double zeta[6],
+                                    const double hz[CURVE_POINTS])
+{
   for (int in = 0; in < 3; in++) {
     fprintf(f, ", \"%s\": [", iso_dof_name(in));
     for (int k = 0; k < 6; k++) {
-      fputs(k ? ", [" : "[", f);
+      double v[CURVE_POINTS];
       for (int i = 0; i < CURVE_POINTS; i++) {
-        double hz = pow(10, lo + (hi - lo) * i / (CURVE_POINTS - 1)), re[6], im[6];
-        double t = iso_transmissibility(md, zeta, in, hz, re, im) == ISO_OK
-                       ? hypot(re[k], im[k])
-                       : NAN;
-        if (isfinite(t))
-          fprintf(f, "%s%.5g", i ? "," : "", t);
-        else
-          fprintf(f, "%snull", i ? "," : "");
+        double re[6], im[6];
+        v[i] = iso_transmissibility(md, zeta, in, hz[i], re, im) == ISO_OK ? hypot(re[k], im[k])
+                                                                            : NAN;
       }
-      fputs("]", f);
+      if (k)
+        fputs(", ", f);
+      json_series(f, v);
     }
     fputs("]", f);
   }
-  /* The total force into the structure per G of base input along x, y, z
-   * (iso_base_frf): |F| and |Fx|, |Fy|, |Fz| at the same frequencies, and
-   * the weight m g it tends to at low frequency. */
+}
+
+/* The total force into the structure per G of base input along x, y, z
+ * (iso_base_frf): |F| and |Fx|, |Fy|, |Fz| at the same frequencies, and
+ * the weight m g it tends to at low frequency. */
+static void curves_force(FILE *f, const iso_model *m, const iso_modes *md, const double zeta[6],
+                         const double hz[CURVE_POINTS])
+{
   double M[6][6], grav = iso_model_g(m);
   iso_model_mass_matrix(m, M);
-  fprintf(f, ", \"force\": {\"unit\": \"%s/G\", \"weight\": ", iso_units_force(iso_model_units(m)));
+  fprintf(f, ", \"force\": {\"unit\": \"%s/G\", \"weight\": ",
+          iso_units_force(iso_model_units(m)));
   iso__json_number(f, M[0][0] * grav);
   for (int in = 0; in < 3; in++) {
     double v[4][CURVE_POINTS];
     for (int i = 0; i < CURVE_POINTS; i++) {
-      double hz = pow(10, lo + (hi - lo) * i / (CURVE_POINTS - 1)), xr[6], xi[6], tr[6], ti[6];
-      int ok = iso_base_frf(m, md, zeta, in, hz, xr, xi, tr, ti) == ISO_OK;
+      double xr[6], xi[6], tr[6], ti[6];
+      int ok = iso_base_frf(m, md, zeta, in, hz[i], xr, xi, tr, ti) == ISO_OK;
       for (int c = 0; c < 3; c++)
         v[1 + c][i] = ok ? grav * hypot(tr[c], ti[c]) : NAN;
       v[0][i] = ok ? grav * sqrt(tr[0] * tr[0] + ti[0] * ti[0] + tr[1] * tr[1] + ti[1] * ti[1] +
-                              tr[2] * tr[2] + ti[2] * ti[2])
+                                 tr[2] * tr[2] + ti[2] * ti[2])
                    : NAN;
     }
     fprintf(f, ", \"%s\": [", iso_dof_name(in));
     for (int c = 0; c < 4; c++) {
-      fputs(c ? ", [" : "[", f);
-      for (int i = 0; i < CURVE_POINTS; i++)
-        if (isfinite(v[c][i]))
-          fprintf(f, "%s%.5g", i ? "," : "", v[c][i]);
-        else
-          fprintf(f, "%snull", i ? "," : "");
-      fputs("]", f);
+      if (c)
+        fputs(", ", f);
+      json_series(f, v[c]);
     }
     fputs("]", f);
   }
-  fputs("}}, \"bands\": [", f);
+  fputs("}", f);
+}
+
+/* The band goals to shade behind the curves. */
+static void curves_bands(FILE *f, const iso_design *d)
+{
+  fputs(", \"bands\": [", f);
   size_t ng = d ? iso_design_goal_count(d) : 0;
   int first = 1;
   for (size_t g = 0; g < ng; g++) {
@@ -386,6 +405,23 @@ static void data_curves(FILE *f, const iso_model *m, const iso_modes *md, const 
     first = 0;
   }
   fputs("]", f);
+}
+
+/* The curves of report.html: transmissibility and transmitted force for
+ * base input along x, y, z, and the band goals. */
+static void data_curves(FILE *f, const iso_model *m, const iso_modes *md, const double zeta[6],
+                        const iso_design *d)
+{
+  double hz[CURVE_POINTS];
+  curve_grid(md, hz);
+  fputs(", \"curves\": {\"f\": [", f);
+  for (int i = 0; i < CURVE_POINTS; i++)
+    fprintf(f, "%s%.5g", i ? "," : "", hz[i]);
+  fputs("]", f);
+  curves_transmissibility(f, md, zeta, hz);
+  curves_force(f, m, md, zeta, hz);
+  fputs("}", f);
+  curves_bands(f, d);
 }
 
 #define ENV_POINTS 600
@@ -561,7 +597,8 @@ static const char page_view[] =
     "<div class=\"row\">Base input along: <button data-input=\"x\">x</button>"
     "<button data-input=\"y\">y</button><button data-input=\"z\">z</button></div>\n"
     "<div id=\"plot\"></div>\n"
-    "<h3>Transmitted force</h3><div id=\"force-plot\" class=\"plot\"></div></section>\n"
+    "<h3 id=\"force-heading\">Transmitted force</h3><div id=\"force-plot\" class=\"plot\"></div>"
+    "</section>\n"
     "<section id=\"environments\" class=\"js\" hidden><h2>Environments</h2>"
     "<div id=\"env-plots\"></div></section>\n"
     "<section id=\"sweep\" class=\"js\" hidden><h2>Cases</h2>"
