@@ -98,6 +98,9 @@ add_library(isolayout
   src/search/discrete.c
   src/search/objective.c
   src/search/optimize.c
+  src/search/optimize_auto.c
+  src/search/optimize_eval.c
+  src/search/optimize_objective.c
   src/search/robust.c
   src/search/pareto.c
   src/io/yaml.c
