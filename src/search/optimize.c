@@ -215,8 +215,8 @@ static void ending_text(const iso__search *s, int is_auto)
   if (e)
     snprintf(r->ending, sizeof r->ending, "%s", e);
   else if (is_auto && s->spec && r->objective <= 0)
-    snprintf(r->ending, sizeof r->ending, "no improvement in %d local runs in a row",
-             ISO__MAX_STALLED);
+    snprintf(r->ending, sizeof r->ending, "no improvement in %zu local runs in a row",
+             s->stall_limit);
   else if (is_auto && r->objective <= 0)
     snprintf(r->ending, sizeof r->ending, "every goal met");
   else

@@ -53,7 +53,8 @@ typedef struct iso__search {
   double best_inside;    /* its shifted penalty: 0 when every item is the margin inside */
   double *shift;         /* [n] auto: the seed's rotation of the Halton sample */
   int constrained;       /* SCORE: the goals are NLopt constraints */
-  size_t stalled_runs;   /* auto's objective phase: runs in a row without a better score */
+  size_t stall_limit;    /* auto's objective phase: the runs in a row without a better
+                            score that end it */
   /* robust layouts (docs/optimizer.md "Robust layouts") */
   iso_robust *rob;       /* the search's fixed samples, or NULL */
   double min_yield;      /* the yield constraint, 0: none */
@@ -77,9 +78,6 @@ typedef struct iso__candidate {
   double f;
   size_t index;
 } iso__candidate;
-
-/* auto's objective phase: runs in a row without improvement that end it. */
-#define ISO__MAX_STALLED 3
 
 /* ---- optimize_eval.c ---- */
 double iso__opt_now(void);
