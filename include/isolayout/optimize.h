@@ -9,8 +9,11 @@
  * every goal is satisfied, the budget is spent or the caller stops it.
  * Hard goals enter its penalties weighted by ISO_HARD_WEIGHT, and a layout
  * that meets every hard goal always beats one that does not.  With an
- * objective (design.h), once every goal is met, an LN_SBPLX run on the
- * objective and the goals' shifted penalties, then LN_COBYLA runs with
+ * objective (design.h), once every goal is met, the objective phase: for a
+ * decoupling objective, LN_COBYLA on the epigraph of its smallest share and
+ * LN_SBPLX on the objective and the goals' shifted penalties in turn until
+ * two runs in a row bring nothing, then COBYLA from the global stage's
+ * candidates; for any other, an LN_SBPLX run, then LN_COBYLA runs with
  * every goal as a constraint until three in a row bring nothing, and once
  * more both when the COBYLA runs improved (docs/optimizer.md "Search").
  *

@@ -8,7 +8,8 @@
  *     LN_COBYLA on its epigraph (below), which has no kink, and LN_SBPLX on
  *     the objective plus the shifted penalties, in turn, each from the best
  *     layout so far with a third of what is left, until two runs in a row
- *     bring no improvement;
+ *     bring no improvement, then COBYLA on the epigraph from the global
+ *     stage's candidates (epigraph_phase() below);
  *   - any other objective runs an LN_SBPLX run, then LN_COBYLA runs with
  *     every goal as a constraint (iso__opt_objective_phase() below).
  * Every run is scored by the one rule of "best" (optimize_eval.c), so what
