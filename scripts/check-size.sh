@@ -14,13 +14,6 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 max_file=800
 max_func=80
 
-# Being split on another branch: exempt until that branch is merged (the
-# lead removes this list then).
-allow="src/search/optimize.c"
-# Over the limit on main in files that other helpers own (FILE:FUNCTION),
-# reported to the lead: exempt until their owners split them (the lead
-# removes this list then).
-allow_func=""
 
 if [ $# -eq 0 ]; then
   set -- "$root"/src/*/*
@@ -30,11 +23,10 @@ bad=0
 for f in "$@"; do
   [ -f "$f" ] || continue
   rel=${f#"$root"/}
-  case " $allow " in *" $rel "*) continue ;; esac
   funcs=1
   case "$rel" in *.c|*.h) ;; *) funcs=0 ;; esac
   out=$(awk -v file="$rel" -v max_file="$max_file" -v max_func="$max_func" -v funcs="$funcs" \
-    -v allow_func=" $allow_func " '
+    '
     # The top comment of the file: from its first line to the end of that comment.
     NR == 1 { top_in = ($0 ~ /^\/[*\/]/) }
     top_in {
@@ -75,7 +67,7 @@ for f in "$@"; do
     }
     state == 2 && /^\}/ {
       n = NR - start + 1
-      if (n > max_func && pre !~ /size:/ && index(allow_func, " " file ":" name " ") == 0)
+      if (n > max_func && pre !~ /size:/)
         printf "%s:%d: function %s is %d lines (more than %d)\n", file, start, name, n, max_func
       state = 0
     }

@@ -6,7 +6,7 @@
  * parts) fixes the model: iso_design_apply_parts() on a copy of the base.
  * The continuous variables are then searched on it (optimize.c, the
  * budget below), and combinations compare by the one rule of "best"
- * (optimize.c's top comment) applied to their results: a layout that
+ * (optimize_eval.c's top comment) applied to their results: a layout that
  * meets every hard goal beats one that does not; then one that meets every
  * goal; among those, one whose every goal item is the margin inside
  * (g <= -margin); then the objective's value (without an objective the
