@@ -12,7 +12,7 @@ set(CMAKE_C_EXTENSIONS ON) # strncasecmp, strdup-style POSIX calls
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
-pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
+pkg_check_modules(LIBYAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 find_package(NLopt REQUIRED CONFIG)
 find_package(Threads REQUIRED)
@@ -167,7 +167,7 @@ endforeach()
 target_include_directories(isolayout
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${ISO_PRIVATE_INCLUDES})
-target_link_libraries(isolayout PRIVATE PkgConfig::LAPACKE PkgConfig::FYAML PkgConfig::PLPLOT NLopt::nlopt Threads::Threads m ${CMAKE_DL_LIBS})
+target_link_libraries(isolayout PRIVATE PkgConfig::LAPACKE PkgConfig::LIBYAML PkgConfig::PLPLOT NLopt::nlopt Threads::Threads m ${CMAKE_DL_LIBS})
 target_compile_options(isolayout PRIVATE ${ISO_WARNINGS} ${ISO_FPFLAGS})
 set_target_properties(isolayout PROPERTIES C_VISIBILITY_PRESET hidden VERSION ${PROJECT_VERSION})
 if(ISO_LAPACK_RPATH)

@@ -67,7 +67,7 @@ install(FILES ${PROJECT_BINARY_DIR}/isolayoutConfig.cmake
 # library's dependencies are Requires.private (needed only for
 # `pkg-config --static`); a static library's are Requires, so the plain
 # `pkg-config --cflags --libs isolayout` links either install.
-set(ISO_PC_MODULES "lapacke libfyaml plplot nlopt")
+set(ISO_PC_MODULES "lapacke yaml-0.1 plplot nlopt")
 if(ISOLAYOUT_MPI)
   string(APPEND ISO_PC_MODULES " mpi-c")
 endif()

@@ -11,7 +11,7 @@
  * --wrap=realloc,--wrap=strdup,--wrap=strndup (tests/oom.cmake): the
  * wrappers below see the calls made by the library's objects (linked
  * statically, isolayout_internal) and by this file, never the ones made
- * inside libc, libfyaml, NLopt, LAPACK or PLplot, so the count is the
+ * inside libc, libyaml, NLopt, LAPACK or PLplot, so the count is the
  * library's own and each run is the same (the sweep's worker threads take
  * their allocations in their own order: there the k-th is whichever comes
  * k-th).  The CLI-level loop, which also fails the dependencies'

@@ -1,7 +1,7 @@
 /*
  * problem.c - problem file -> model (format in docs/problem-format.md).
  *
- * Reading goes: bytes (size and binary checks) -> libfyaml events -> a
+ * Reading goes: bytes (size and binary checks) -> libyaml events -> a
  * position-carrying tree (yaml.c) -> checked sections -> iso_model.  Any
  * failure stops at the first error, fills the diagnostic with the node's
  * line and column, and frees everything built so far.

@@ -1,14 +1,14 @@
 /*
- * yaml.c - build a position-carrying tree from libfyaml's parse events
+ * yaml.c - build a position-carrying tree from libyaml's parse events
  * (see yaml_int.h).  Nodes and scalar text live in one arena freed at once.
  */
+#include <limits.h>
 #include <stdarg.h>
-#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <libfyaml.h>
+#include <yaml.h>
 
 #include "yaml_int.h"
 
@@ -90,24 +90,6 @@ static void set_diag(iso_diag *d, int line, int col, const char *fmt, ...)
 }
 
 /* Lines in text as YAML counts them (a last line without a newline too). */
-static int count_lines(const char *text, size_t len)
-{
-  int n = 1;
-  for (size_t i = 0; i < len; i++)
-    if (text[i] == '\n' && i + 1 < len)
-      n++;
-  return n;
-}
-
-/* Swallows libfyaml's own printing; errors are collected instead. */
-static void diag_silent(struct fy_diag *diag, void *user, const char *buf, size_t len)
-{
-  (void)diag;
-  (void)user;
-  (void)buf;
-  (void)len;
-}
-
 /* A building frame: the open container and, for mappings, a pending key. */
 typedef struct frame {
   ynode *node;
@@ -141,30 +123,28 @@ static int attach(ytree *t, frame *stack, int depth, ynode *child)
   return 0;
 }
 
-/* Where an event starts, 1-based.  libfyaml marks a quoted scalar or an
- * alias after its opening quote or '*'; an empty scalar has no mark, and
- * then the position is that of the key it is the value of, or of its
- * sequence. */
-static void event_position(struct fy_event *ev, const frame *stack, int depth, int *line,
+/* A libyaml mark (0-based line or column) as a 1-based int. */
+static int one_based(size_t v) { return v < (size_t)INT_MAX ? (int)v + 1 : INT_MAX; }
+
+/* Where an event starts, 1-based.  libyaml's start mark is a node's first
+ * character: the quote of a quoted scalar, the '*' of an alias, the '&' or
+ * '!' of a node with an anchor or a tag.  An empty plain scalar (a key with
+ * nothing after its ':', a "-" alone) is marked where its text would have
+ * been; it takes the position of the key it is the value of, or of its
+ * sequence, which is what a "got null" diagnostic should point at. */
+static void event_position(const yaml_event_t *ev, const frame *stack, int depth, int *line,
                            int *col)
 {
-  const struct fy_mark *mk = fy_event_start_mark(ev);
-  if (!mk) {
+  if (ev->type == YAML_SCALAR_EVENT && ev->data.scalar.length == 0 &&
+      ev->data.scalar.style == YAML_PLAIN_SCALAR_STYLE) {
     const frame *f = depth > 0 ? &stack[depth - 1] : NULL;
     const ynode *at = f ? (f->key ? f->key : f->node) : NULL;
     *line = at ? at->line : 1;
     *col = at ? at->col : 1;
     return;
   }
-  *line = mk->line + 1;
-  *col = mk->column + 1;
-  int back = ev->type == FYET_ALIAS;
-  if (ev->type == FYET_SCALAR) {
-    enum fy_scalar_style st = fy_token_scalar_style(ev->scalar.value);
-    back = st == FYSS_SINGLE_QUOTED || st == FYSS_DOUBLE_QUOTED;
-  }
-  if (back && *col > 1)
-    --*col;
+  *line = one_based(ev->start_mark.line);
+  *col = one_based(ev->start_mark.column);
 }
 
 static ynode *new_node(ytree *t, ynode_kind kind, int line, int col)
@@ -214,99 +194,57 @@ static size_t utf8_length(const unsigned char *p, size_t left)
   return n;
 }
 
-/* Checks made before libfyaml sees the text, each against a weakness of
- * libfyaml 0.7.12: invalid UTF-8 (some sequences make its scanner loop
- * forever), and flow brackets nested past the depth limit (it tokenizes a
- * whole run of '[' before the first event, about 340 bytes of memory per
- * bracket), and block explicit keys ("? key"), inside which a simple key
- * whose ':' is followed by a tab and a '-' makes it free a simple key twice
- * (fy_fetch_value; "? 1:\t-" is enough, found by tests/fuzz).  Problem files
- * have no use for explicit keys: a key is a plain name.  The bracket count
- * skips comments and quoted scalars; it can only undercount what libfyaml
- * would nest.  An explicit key is a '?' followed by a blank that leads its
- * line (after indentation and "- " entries) outside flow brackets. */
-static int prescan(const char *text, size_t len, iso_diag *diag)
+/* The one check made before libyaml sees the text: that it is UTF-8.
+ * libyaml checks too, but only as far as its parser has read, and it
+ * reports a fault by byte offset alone, without a line or column and for
+ * some faults without the byte; this reports the line, column and byte of
+ * the first fault.  (The libfyaml era's other checks, of flow brackets
+ * nested past the depth limit and of explicit keys, are gone: libyaml reads
+ * at most about 1 KiB of tokens ahead of the event the builder refuses at
+ * the depth limit, and parses "? key" correctly; tests/inputs
+ * flow_brackets_3m and explicit_key_tab.)  OUT: *chars, the text's length
+ * in characters as libyaml counts its marks' index (a leading byte order
+ * mark is not counted), to tell an error at the end of the text. */
+static int prescan(const char *text, size_t len, size_t *chars, iso_diag *diag)
 {
   const unsigned char *p = (const unsigned char *)text;
-  int line = 1, col = 1, depth = 0;
-  char quote = 0;
-  int comment = 0;
-  int lead = 1; /* only blanks and "- " so far on this line */
-  unsigned char prev = '\n';
-  for (size_t i = 0; i < len;) {
+  int line = 1, col = 1;
+  size_t n_chars = 0;
+  for (size_t i = 0; i < len; n_chars++) {
     size_t n = utf8_length(p + i, len - i);
     if (!n) {
       set_diag(diag, line, col, "the file is not valid UTF-8 text (byte 0x%02x)", p[i]);
       return -1;
     }
-    unsigned char ch = p[i];
-    if (ch == '\n') {
+    if (p[i] == '\n') {
       line++;
       col = 1;
-      comment = 0;
     } else {
       col++;
     }
-    if (n == 1 && !comment && !quote && lead && ch != ' ' && ch != '\t' && ch != '\n') {
-      int blank_next = i + 1 >= len || strchr(" \t\r\n", p[i + 1]);
-      if (ch == '?' && blank_next && depth == 0) {
-        set_diag(diag, line, col - 1, "explicit keys ('? key') are not supported in problem files");
-        return -1;
-      }
-      if (!(ch == '-' && blank_next))
-        lead = 0;
-    }
-    if (ch == '\n')
-      lead = 1;
-    if (n == 1 && !comment) {
-      if (quote) {
-        if (quote == '"' && ch == '\\' && i + 1 < len) {
-          i += 2;
-          col++;
-          prev = 'a';
-          continue;
-        }
-        if (ch == (unsigned char)quote)
-          quote = 0;
-      } else if (ch == '#' && (prev == ' ' || prev == '\t' || prev == '\n')) {
-        comment = 1;
-      } else if ((ch == '\'' || ch == '"') &&
-                 strchr(" \t\n[{,:-", prev ? prev : ' ')) {
-        quote = (char)ch;
-      } else if (ch == '[' || ch == '{') {
-        if (++depth > ISO_PROBLEM_MAX_DEPTH) {
-          set_diag(diag, line, col - 1, "nesting deeper than %d levels", ISO_PROBLEM_MAX_DEPTH);
-          return -1;
-        }
-      } else if ((ch == ']' || ch == '}') && depth > 0) {
-        depth--;
-      }
-    }
-    prev = ch;
     i += n;
   }
+  if (len >= 3 && memcmp(text, "\xef\xbb\xbf", 3) == 0)
+    n_chars--;
+  *chars = n_chars;
   return 0;
 }
 
-/* The event parser over text, quiet, its errors collected in *fyd.  0, or
- * -1 out of memory (whatever was made is in *fyd and *fyp). */
-static int parser_open(const char *text, size_t len, struct fy_diag **fyd,
-                       struct fy_parser **fyp)
+/* The 1-based line and column of byte offset off (columns in characters,
+ * as libyaml counts them: a leading byte order mark is not one). */
+static void offset_position(const char *text, size_t len, size_t off, int *line, int *col)
 {
-  struct fy_diag_cfg dcfg;
-  fy_diag_cfg_default(&dcfg);
-  dcfg.output_fn = diag_silent;
-  dcfg.fp = NULL;
-  if (!(*fyd = fy_diag_create(&dcfg)))
-    return -1;
-  fy_diag_set_collect_errors(*fyd, true);
-  struct fy_parse_cfg cfg = {.search_path = "",
-                             .flags = FYPCF_QUIET | FYPCF_DEFAULT_VERSION_1_2 |
-                                      FYPCF_DISABLE_RECYCLING,
-                             .userdata = NULL,
-                             .diag = *fyd};
-  *fyp = fy_parser_create(&cfg);
-  return *fyp && fy_parser_set_string(*fyp, text, len) == 0 ? 0 : -1;
+  *line = 1;
+  *col = 1;
+  size_t i = len >= 3 && memcmp(text, "\xef\xbb\xbf", 3) == 0 ? 3 : 0;
+  for (; i < off && i < len; i++) {
+    if (text[i] == '\n') {
+      ++*line;
+      *col = 1;
+    } else if (((unsigned char)text[i] & 0xc0) != 0x80) {
+      ++*col;
+    }
+  }
 }
 
 /* The tree being built: its open mappings and sequences. */
@@ -317,80 +255,90 @@ typedef struct builder {
 } builder;
 
 /* A scalar event into the tree.  0; 1 after a diagnostic; -1 out of memory. */
-static int add_scalar(builder *b, struct fy_event *ev, int line, int col, iso_diag *diag)
+static int add_scalar(builder *b, const yaml_event_t *ev, int line, int col, iso_diag *diag)
 {
-  ynode *n = new_node(b->t, YN_SCALAR, line, col);
-  /* Block scalars cost libfyaml 0.7.12 quadratic time to format (many
-   * blank lines in one): problem files have no use for them. */
-  enum fy_scalar_style st = fy_token_scalar_style(ev->scalar.value);
-  if (st == FYSS_LITERAL || st == FYSS_FOLDED) {
+  yaml_scalar_style_t st = ev->data.scalar.style;
+  /* Problem files have no use for block scalars: a value is a number, a
+   * name or a path. */
+  if (st == YAML_LITERAL_SCALAR_STYLE || st == YAML_FOLDED_SCALAR_STYLE) {
     set_diag(diag, line, col, "block scalars (| and >) are not supported in problem files");
     return 1;
   }
-  size_t sl = 0;
-  const char *s = fy_token_get_text(ev->scalar.value, &sl);
-  /* NULL text for a token: libfyaml could not allocate it. */
-  if (!n || (!s && ev->scalar.value) || !(n->text = arena_alloc(b->t, sl + 1)))
+  size_t sl = ev->data.scalar.length;
+  ynode *n = new_node(b->t, YN_SCALAR, line, col);
+  if (!n || !(n->text = arena_alloc(b->t, sl + 1)))
     return -1;
   if (sl)
-    memcpy(n->text, s, sl);
+    memcpy(n->text, ev->data.scalar.value, sl);
   n->text[sl] = '\0';
   n->len = sl;
-  n->quoted = st != FYSS_PLAIN && st != FYSS_ANY;
+  n->quoted = st != YAML_PLAIN_SCALAR_STYLE;
   return attach(b->t, b->stack, b->depth, n) ? -1 : 0;
+}
+
+/* The tag of a node event, or NULL (none, or not a node). */
+static const yaml_char_t *event_tag(const yaml_event_t *ev)
+{
+  switch (ev->type) {
+  case YAML_SCALAR_EVENT:
+    return ev->data.scalar.tag;
+  case YAML_SEQUENCE_START_EVENT:
+    return ev->data.sequence_start.tag;
+  case YAML_MAPPING_START_EVENT:
+    return ev->data.mapping_start.tag;
+  default:
+    return NULL;
+  }
+}
+
+/* A mapping or sequence start into the tree.  0; 1 after a diagnostic; -1
+ * out of memory. */
+static int add_container(builder *b, const yaml_event_t *ev, int line, int col, iso_diag *diag)
+{
+  if (b->depth >= ISO_PROBLEM_MAX_DEPTH) {
+    set_diag(diag, line, col, "nesting deeper than %d levels", ISO_PROBLEM_MAX_DEPTH);
+    return 1;
+  }
+  ynode *n = new_node(b->t, ev->type == YAML_MAPPING_START_EVENT ? YN_MAP : YN_SEQ, line, col);
+  if (!n || attach(b->t, b->stack, b->depth, n))
+    return -1;
+  b->stack[b->depth].node = n;
+  b->stack[b->depth].key = NULL;
+  b->depth++;
+  return 0;
 }
 
 /* One parser event into the tree.  0; 1 after a diagnostic (the input is
  * refused); -1 out of memory. */
-static int add_event(builder *b, struct fy_event *ev, iso_diag *diag)
+static int add_event(builder *b, const yaml_event_t *ev, iso_diag *diag)
 {
   int line, col;
   event_position(ev, b->stack, b->depth, &line, &col);
-  struct fy_token *tag = ev->type == FYET_SCALAR           ? ev->scalar.tag
-                         : ev->type == FYET_MAPPING_START  ? ev->mapping_start.tag
-                         : ev->type == FYET_SEQUENCE_START ? ev->sequence_start.tag
-                                                           : NULL;
-  if (tag) {
-    const struct fy_mark *tm = fy_token_start_mark(tag);
-    if (tm) {
-      line = tm->line + 1;
-      col = tm->column + 1;
-    }
+  if (event_tag(ev)) { /* the node's start mark: its tag, or an anchor before it */
     set_diag(diag, line, col, "YAML tags (such as !!str) are not supported in problem files");
     return 1;
   }
   int rc = 0;
-  ynode *n;
   switch (ev->type) {
-  case FYET_DOCUMENT_START:
+  case YAML_DOCUMENT_START_EVENT:
     if (++b->docs > 1) {
       set_diag(diag, line, col, "more than one YAML document in the file");
       rc = 1;
     }
     break;
-  case FYET_ALIAS:
+  case YAML_ALIAS_EVENT:
     set_diag(diag, line, col, "YAML aliases are not supported in problem files");
     rc = 1;
     break;
-  case FYET_SCALAR:
+  case YAML_SCALAR_EVENT:
     rc = add_scalar(b, ev, line, col, diag);
     break;
-  case FYET_SEQUENCE_START:
-  case FYET_MAPPING_START:
-    if (b->depth >= ISO_PROBLEM_MAX_DEPTH) {
-      set_diag(diag, line, col, "nesting deeper than %d levels", ISO_PROBLEM_MAX_DEPTH);
-      rc = 1;
-      break;
-    }
-    n = new_node(b->t, ev->type == FYET_MAPPING_START ? YN_MAP : YN_SEQ, line, col);
-    if (!n || attach(b->t, b->stack, b->depth, n))
-      return -1;
-    b->stack[b->depth].node = n;
-    b->stack[b->depth].key = NULL;
-    b->depth++;
+  case YAML_SEQUENCE_START_EVENT:
+  case YAML_MAPPING_START_EVENT:
+    rc = add_container(b, ev, line, col, diag);
     break;
-  case FYET_SEQUENCE_END:
-  case FYET_MAPPING_END:
+  case YAML_SEQUENCE_END_EVENT:
+  case YAML_MAPPING_END_EVENT:
     b->depth--;
     break;
   default:
@@ -403,51 +351,85 @@ static int add_event(builder *b, struct fy_event *ev, iso_diag *diag)
   return rc;
 }
 
-/* After a stream error: its position and message.  1 after the
- * diagnostic; -1 when libfyaml gave none (its memory ran out: it reports
- * every syntax error). */
-static int stream_error(const builder *b, struct fy_diag *fyd, const char *text, size_t len,
-                        iso_diag *diag)
+/* After yaml_parser_parse failed: the diagnostic.  1 after it; -1 out of
+ * memory.  chars is the text's length in characters (prescan): an error
+ * there is the end of the text arriving inside something still open. */
+static int stream_error(const builder *b, const yaml_parser_t *p, const char *text, size_t len,
+                        size_t chars, iso_diag *diag)
 {
-  void *it = NULL;
-  struct fy_diag_error *e = fy_diag_errors_iterate(fyd, &it);
-  if (!e)
+  const char *problem = p->problem ? p->problem : "syntax error";
+  int line, col;
+  if (p->error == YAML_MEMORY_ERROR)
     return -1;
-  int line = e->line, col = e->column;
-  if (line > count_lines(text, len) && b->depth > 0) {
-    /* past the end: the input stops inside an open mapping or sequence */
+  if (p->error == YAML_READER_ERROR) { /* no mark, a byte offset */
+    offset_position(text, len, p->problem_offset, &line, &col);
+    if (p->problem_value >= 0)
+      set_diag(diag, line, col, "invalid YAML: %s (U+%04X)", problem, (unsigned)p->problem_value);
+    else
+      set_diag(diag, line, col, "invalid YAML: %s", problem);
+    return 1;
+  }
+  int at_end = p->problem_mark.index >= chars;
+  const char *ctx = p->context;
+  int cl = one_based(p->context_mark.line), cc = one_based(p->context_mark.column);
+  if (at_end && p->error == YAML_PARSER_ERROR && b->depth > 0) {
     const ynode *open = b->stack[b->depth - 1].node;
     set_diag(diag, open->line, open->col,
              "invalid YAML: the file ends inside this %s (truncated?)",
              open->kind == YN_MAP ? "mapping" : "sequence");
+  } else if (at_end && ctx && strncmp(ctx, "while scanning a", 16) == 0) {
+    /* "while scanning a quoted scalar", "... an anchor": what was left open */
+    const char *what = ctx + 16;
+    if (*what == 'n')
+      what++;
+    while (*what == ' ')
+      what++;
+    set_diag(diag, cl, cc, "invalid YAML: the file ends inside this %s (truncated?)", what);
+  } else if (ctx) {
+    set_diag(diag, one_based(p->problem_mark.line), one_based(p->problem_mark.column),
+             "invalid YAML: %s (%s started at line %d, column %d)", problem, ctx, cl, cc);
   } else {
-    set_diag(diag, line > 0 ? line : 1, col > 0 ? col : 1, "invalid YAML: %s", e->msg);
+    set_diag(diag, one_based(p->problem_mark.line), one_based(p->problem_mark.column),
+             "invalid YAML: %s", problem);
   }
   return 1;
+}
+
+/* Events from text into b until the stream ends or a refusal.  0; 1 after
+ * a diagnostic; -1 out of memory. */
+static int build(builder *b, yaml_parser_t *p, const char *text, size_t len, size_t chars,
+                 iso_diag *diag)
+{
+  yaml_parser_set_input_string(p, (const unsigned char *)text, len);
+  for (;;) {
+    yaml_event_t ev;
+    if (!yaml_parser_parse(p, &ev))
+      return stream_error(b, p, text, len, chars, diag);
+    int end = ev.type == YAML_STREAM_END_EVENT;
+    int rc = add_event(b, &ev, diag);
+    yaml_event_delete(&ev);
+    if (rc || end)
+      return rc;
+  }
 }
 
 iso_status iso__ytree_parse(const char *text, size_t len, ytree **out, iso_diag *diag)
 {
   *out = NULL;
-  if (prescan(text, len, diag))
+  size_t chars = 0;
+  if (prescan(text, len, &chars, diag))
     return ISO_EPARSE;
   builder b = {.t = calloc(1, sizeof *b.t)};
-  struct fy_diag *fyd = NULL;
-  struct fy_parser *fyp = NULL;
-  int rc = !b.t || parser_open(text, len, &fyd, &fyp) ? -1 : 0;
-  struct fy_event *ev;
-  while (rc == 0 && (ev = fy_parser_parse(fyp)) != NULL) {
-    rc = add_event(&b, ev, diag);
-    fy_parser_event_free(fyp, ev);
+  yaml_parser_t p;
+  int rc = -1;
+  if (b.t && yaml_parser_initialize(&p)) {
+    rc = build(&b, &p, text, len, chars, diag);
+    yaml_parser_delete(&p);
   }
-  if (rc == 0 && fy_parser_get_stream_error(fyp))
-    rc = stream_error(&b, fyd, text, len, diag);
   if (rc == 0 && !b.t->root) {
     set_diag(diag, 1, 1, "the file is empty (no YAML document)");
     rc = 1;
   }
-  fy_parser_destroy(fyp);
-  fy_diag_destroy(fyd);
   if (rc == 0) {
     *out = b.t;
     return ISO_OK;

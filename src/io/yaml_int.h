@@ -1,7 +1,7 @@
 /*
- * yaml_int.h - a small read-only tree over libfyaml's event stream.
+ * yaml_int.h - a small read-only tree over libyaml's event stream.
  *
- * libfyaml parses; this keeps, for every node, its kind, its text (for
+ * libyaml parses; this keeps, for every node, its kind, its text (for
  * scalars) and its 1-based line and column, which the problem loader needs
  * for FILE:LINE:COL diagnostics on mappings and sequences as well as on
  * scalars.  Building from events also lets the loader refuse hostile input
