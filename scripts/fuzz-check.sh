@@ -3,9 +3,9 @@
 # tests/fuzz/ (clang from Debian) and runs each for FUZZ_SECONDS (default
 # 60) from its committed seed corpus tests/fuzz/corpus/<target>/, with
 # AddressSanitizer, UndefinedBehaviorSanitizer and LeakSanitizer
-# (tests/lsan.supp holds the known libfyaml leak; full stacks so it
-# matches).  Any crash, leak, timeout (5 s) or memory blow-up (2 GB)
-# fails the step; the input is kept under build-fuzz/artifacts/.
+# (tests/lsan.supp; full stacks so its entries match).  Any crash, leak,
+# timeout (5 s) or memory blow-up (2 GB) fails the step; the input is kept
+# under build-fuzz/artifacts/.
 #
 # Usage: scripts/fuzz-check.sh [TARGET...]   (default: problem sweep csv)
 # Environment: FUZZ_SECONDS

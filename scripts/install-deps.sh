@@ -17,13 +17,13 @@ set -euo pipefail
 # Build + run dependencies.  Keep this list in sync with the README.
 #   build-essential        gcc, make, libc6-dev
 #   cmake, pkg-config      build system; pkg-config modules used:
-#                          lapacke, libfyaml, nlopt, plplot (+ ompi-c / MPI via CMake)
+#                          lapacke, yaml-0.1, nlopt, plplot (+ ompi-c / MPI via CMake)
 #   liblapacke-dev, liblapack-dev, libblas-dev   LAPACKE and the reference
 #                          LAPACK / BLAS it runs on (CMakeLists.txt points the
 #                          programs at them, whatever else is installed), so
 #                          committed results reproduce bit for bit
 #   libnlopt-dev           optimiser
-#   libfyaml-dev           YAML problem files
+#   libyaml-dev            YAML problem files (libyaml, pkg-config yaml-0.1)
 #   libplplot-dev          plotting; plplot-driver-cairo gives the pngcairo /
 #                          svgcairo / pdfcairo devices (the plain "svg" device is
 #                          in libplplot17 itself)
@@ -40,7 +40,7 @@ PKGS=(
   liblapack-dev
   libblas-dev
   libnlopt-dev
-  libfyaml-dev
+  libyaml-dev
   libplplot-dev
   plplot-driver-cairo
   libopenmpi-dev

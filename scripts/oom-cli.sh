@@ -1,17 +1,15 @@
 #!/usr/bin/env bash
 # Allocation-failure loop over CLI commands (CI): with tests/oom_shim.c
 # preloaded, the k-th malloc/calloc/realloc of the process fails, every
-# library's included (libfyaml, NLopt, LAPACK, PLplot in the drawing
+# library's included (libyaml, NLopt, LAPACK, PLplot in the drawing
 # child).  For each command, one run counts its allocations (N), then runs
 # fail allocation k for k = 1 .. N (every STRIDE-th when N is large, so a
 # command takes at most about OOM_RUNS runs).  Each run must end with exit
 # 0 (the failure did not matter), 1 (optimize: goals unmet) or 3 with a
-# message on stderr, never a signal.  Known exceptions of libfyaml 0.7.12
-# (README, "Faults") are counted and shown and fail the step only with
-# OOM_STRICT=1: a crash inside fy_parser_set_string (NULL dereference in
-# fy_parse_input_append when its own allocation fails), exit 2 (bad input)
-# when it loses an allocation failure and hands over a null scalar, and
-# exit 3 without a message.  Any other crash fails the step.
+# message on stderr, never a signal: any crash fails the step.  Known
+# exceptions (README, "Faults") are counted and shown and fail the step
+# only with OOM_STRICT=1: exit 2 (an allocation failure reported as bad
+# input) and exit 3 without a message.
 #
 # Usage: scripts/oom-cli.sh [BUILD_DIR]   (default build; needs build/isolayout)
 # Environment: OOM_RUNS (default 300 per command), OOM_STRICT
@@ -26,7 +24,7 @@ TMP="$(mktemp -d)"
 trap 'rm -rf "$TMP"' EXIT
 cc -O2 -shared -fPIC -o "$TMP/oom_shim.so" tests/oom_shim.c -ldl
 
-bad=0 misreported=0 known_crash=0 silent=0
+bad=0 misreported=0 silent=0
 run_one() { # run_one K NAME ARGS... ; sets rc
   local k="$1"; shift; local name="$1"; shift
   rm -rf "$TMP/out" "$TMP/report"
@@ -53,11 +51,7 @@ check() { # check NAME ARGS...   (the output directory, if any, is $TMP/out)
            echo "oom-cli: $name, allocation $k: exit 3 without a message" >&2; silent=$((silent + 1)); fi ;;
       2) echo "oom-cli: $name, allocation $k: exit 2 (misreported): $(head -c 300 "$TMP/stderr")" >&2
          misreported=$((misreported + 1)) ;;
-      *) if [[ $rc -gt 128 ]] && grep -q 'fy_parser_set_string' "$TMP/stderr"; then
-           echo "oom-cli: $name, allocation $k: crash inside libfyaml's fy_parser_set_string (known)" >&2
-           known_crash=$((known_crash + 1)); continue
-         fi
-         echo "oom-cli: $name, allocation $k: exit $rc$( [[ $rc -gt 128 ]] && echo " (signal $((rc - 128)))"): $(head -c 300 "$TMP/stderr")" >&2
+      *) echo "oom-cli: $name, allocation $k: exit $rc$( [[ $rc -gt 128 ]] && echo " (signal $((rc - 128)))"): $(head -c 300 "$TMP/stderr")" >&2
          bad=$((bad + 1)) ;;
     esac
   done
@@ -68,10 +62,9 @@ check() { # check NAME ARGS...   (the output directory, if any, is $TMP/out)
 check "modes seed_example1"      modes problems/seed_example1.yaml
 check "optimize --out (pictures)" optimize problems/seed_band_study.yaml --out "$TMP/out" --max-evaluations 40
 check "response --out (pictures)" response problems/avionics_environments.yaml --out "$TMP/out"
-known=$((misreported + known_crash + silent))
+known=$((misreported + silent))
 if [[ $known -ne 0 ]]; then
-  echo "oom-cli: known exceptions: $known_crash crash(es) inside fy_parser_set_string," \
-       "$misreported exit 2, $silent exit 3 without a message" >&2
+  echo "oom-cli: known exceptions: $misreported exit 2, $silent exit 3 without a message" >&2
   [[ "${OOM_STRICT:-0}" != 1 ]] || bad=$((bad + known))
 fi
 if [[ $bad -ne 0 ]]; then

@@ -45,10 +45,10 @@ for t in $targets; do
     -I"$root/include" -I"$out" \
     -I"$root/src/util" -I"$root/src/core" -I"$root/src/search" -I"$root/src/io" \
     -I"$root/src/sweep" -I"$root/src/report" \
-    $(pkg-config --cflags lapacke libfyaml nlopt) \
+    $(pkg-config --cflags lapacke yaml-0.1 nlopt) \
     ${EXTRA_CFLAGS:-} \
     $srcs "$here/fuzz_$t.c" \
     -o "$out/fuzz_$t" \
-    $(pkg-config --libs lapacke libfyaml nlopt) -lm -ldl -lpthread
+    $(pkg-config --libs lapacke yaml-0.1 nlopt) -lm -ldl -lpthread
   echo "built $out/fuzz_$t"
 done

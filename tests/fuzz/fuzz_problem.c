@@ -212,33 +212,8 @@ static void exercise(const iso_problem *p, const char *text, size_t len)
   free(buf);
 }
 
-#ifdef FUZZ_SKIP_LIBFYAML_DIRECTIVE_HANG
-/* libfyaml 0.7.12 (Debian 12) loops forever in fy_scan_directive() on a
- * directive line holding a non-ASCII byte, e.g. "%\xa3" (upstream issue
- * pantoniou/libfyaml#101, fixed after 0.7.12).  Once that hang is known,
- * build with -DFUZZ_SKIP_LIBFYAML_DIRECTIVE_HANG to let the fuzzer look
- * past it: inputs with a line that starts with '%' and holds a byte >= 0x80
- * are skipped. */
-static int known_libfyaml_hang(const uint8_t *d, size_t n)
-{
-  int bol = 1, directive = 0;
-  for (size_t i = 0; i < n; i++) {
-    if (bol)
-      directive = d[i] == '%';
-    if (directive && d[i] >= 0x80)
-      return 1;
-    bol = d[i] == '\n' || d[i] == '\r';
-  }
-  return 0;
-}
-#endif
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-#ifdef FUZZ_SKIP_LIBFYAML_DIRECTIVE_HANG
-  if (known_libfyaml_hang(data, size))
-    return -1; /* reject: not added to the corpus */
-#endif
   /* The loader takes (text, len) and must not read past len: give it an
    * exact-size heap copy so ASan sees any over-read. */
   char *text = malloc(size ? size : 1);
