@@ -27,6 +27,7 @@
 #include "isolayout.h"
 #include "isolayout/report.h"
 #include "test.h"
+#include "test_solved.h"
 
 #define PI 3.14159265358979323846
 
@@ -87,33 +88,6 @@ static const char symmetric[] =
     "  - {name: push, kind: sine, force: [0, 0, 25], frequency_hz: [3, 20, 41, 59.3, 200]}\n"
     "  - {name: shake, kind: psd, axis: z, psd: [[3, 0.01], [200, 0.01]]}\n";
 
-typedef struct solved {
-  iso_problem *p;
-  iso_modes md;
-  double zeta[6];
-} solved;
-
-static int solve_text(const char *text, solved *s)
-{
-  iso_diag diag;
-  s->p = NULL;
-  if (iso_problem_load_string("t.yaml", text, strlen(text), &s->p, &diag) != ISO_OK) {
-    FAILF("load: %d:%d: %s", diag.line, diag.column, diag.message);
-    return -1;
-  }
-  iso_modal_work *w = iso_modal_work_new();
-  iso_status st = w ? iso_modal_solve(w, iso_problem_model(s->p), &s->md) : ISO_ENOMEM;
-  iso_modal_work_free(w);
-  if (iso_model_get_damping(iso_problem_model(s->p), s->zeta) != ISO_OK)
-    memset(s->zeta, 0, sizeof s->zeta);
-  if (st != ISO_OK) {
-    FAILF("solve: %s", iso_strerror(st));
-    iso_problem_free(s->p);
-    return -1;
-  }
-  return 0;
-}
-
 /* The curves of environment env at n frequencies with input scale s. */
 static void curves(const solved *S, size_t env, size_t n, const double *f, const double *s,
                    double F[4][64])
@@ -161,14 +135,7 @@ static void force_undamped_in_phase(void)
 {
   /* a coupled layout (offset CG, inclined mount) with no damping section */
   static const char text[] =
-      "units: SI\n"
-      "body: {mass: 3.9, inertia: [0.027, 0.041, 0.05], cg: [0.013, -0.021, 0.034]}\n"
-      "isolators:\n"
-      "  - {name: A, position: [0.12, 0.085, -0.05], stiffness: [52000, 71000, 99000], "
-      "rotation: [12, 5, 30]}\n"
-      "  - {name: B, position: [0.11, -0.08, -0.04], stiffness: [61000, 83000, 127000]}\n"
-      "  - {name: C, position: [-0.13, 0.09, -0.06], stiffness: [47000, 66000, 118000]}\n"
-      "  - {name: D, position: [-0.1, -0.07, -0.05], stiffness: [58000, 90000, 131000]}\n"
+      COUPLED_UNDAMPED
       "environments:\n"
       "  - {name: side, kind: sine, axis: y, amplitude_g: 1, frequency_hz: [1, 2]}\n";
   solved S;

@@ -124,8 +124,8 @@ typedef struct iso_env_result {
    * component or signed, as the isolators' transmitted forces. */
   double transmitted[6];
   double max_mount_force;  /* largest |transmitted| over isolators and local axes */
-  double transmitted_force; /* |transmitted[0..2]|, the vector magnitude (static, sine:
-                               of the components' values; an upper bound for dynamic ones) */
+  double transmitted_force; /* static, psd: |transmitted[0..2]| (exact); sine: the exact
+                               max over f and t of |F(t)|; transients: |.|, a bound */
 } iso_env_result;
 
 /* Analyzes one environment for a solved layout.  points: n_points offsets

@@ -36,6 +36,7 @@
 
 #include "env_int.h"
 #include "env_kinds_int.h"
+#include "force_curve_int.h"
 #include "loads_int.h"
 #include "model_int.h"
 
@@ -452,15 +453,49 @@ size_t iso__env_sine_grid(const iso_modes *md, const double zeta[6], double fa, 
   return n;
 }
 
+/* The largest |F(t)| over a period at f_hz of the harmonic vector whose
+ * components are outputs o[0..2] (per unit input): the major semi-axis of
+ * the ellipse it traces (iso__harmonic_peak()). */
+static double harmonic_at(const iso_modes *md, const damp *z, int d, const output *o,
+                          double f_hz)
+{
+  modal_factors mf;
+  iso__env_factors_at(md, z, d, 2 * PI * f_hz, &mf);
+  double re[3], im[3];
+  for (int c = 0; c < 3; c++)
+    iso__env_output_at(&o[c], &mf, d, &re[c], &im[c]);
+  return iso__harmonic_peak(re, im);
+}
+
+/* |Y| of o (n_o 1) or the largest |F(t)| of o[0..2] (n_o 3) at f_hz. */
+static double value_at(const iso_modes *md, const damp *z, int d, const output *o, int n_o,
+                       double f_hz)
+{
+  return n_o == 3 ? harmonic_at(md, z, d, o, f_hz) : iso__env_amplitude_at(md, z, d, o, f_hz);
+}
+
+double iso__env_sine_top(const iso_modes *md, const damp *z, int d, const output *o, int n_o,
+                         const double *f, size_t n)
+{
+  double top = 0;
+  for (size_t k = 0; k < n; k++) {
+    double v = value_at(md, z, d, o, n_o, f[k]);
+    top = v > top || isnan(v) ? v : top;
+    if (isnan(top))
+      break;
+  }
+  return top;
+}
+
 /* Largest |Y| over [fa, fb]: grid maximum, then golden-section search on
  * the bracket around it. */
-double iso__env_sweep_peak(const iso_modes *md, const damp *z, int d, const output *o,
+double iso__env_sweep_peak(const iso_modes *md, const damp *z, int d, const output *o, int n_o,
                            const double *g, size_t n)
 {
   size_t best = 0;
   double top = -1;
   for (size_t k = 0; k < n; k++) {
-    double v = iso__env_amplitude_at(md, z, d, o, g[k]);
+    double v = value_at(md, z, d, o, n_o, g[k]);
     if (isnan(v))
       return v; /* seen, not skipped: the caller's check reports it */
     if (v > top) {
@@ -473,21 +508,21 @@ double iso__env_sweep_peak(const iso_modes *md, const damp *z, int d, const outp
   double a = g[best - 1], b = g[best + 1];
   const double r = 0.6180339887498949;
   double x1 = b - r * (b - a), x2 = a + r * (b - a);
-  double f1 = iso__env_amplitude_at(md, z, d, o, x1);
-  double f2 = iso__env_amplitude_at(md, z, d, o, x2);
+  double f1 = value_at(md, z, d, o, n_o, x1);
+  double f2 = value_at(md, z, d, o, n_o, x2);
   for (int it = 0; it < 60 && b - a > 1e-13 * b; it++) {
     if (f1 > f2) {
       b = x2;
       x2 = x1;
       f2 = f1;
       x1 = b - r * (b - a);
-      f1 = iso__env_amplitude_at(md, z, d, o, x1);
+      f1 = value_at(md, z, d, o, n_o, x1);
     } else {
       a = x1;
       x1 = x2;
       f1 = f2;
       x2 = a + r * (b - a);
-      f2 = iso__env_amplitude_at(md, z, d, o, x2);
+      f2 = value_at(md, z, d, o, n_o, x2);
     }
   }
   if (isnan(f1) || isnan(f2))

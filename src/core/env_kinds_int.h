@@ -64,10 +64,17 @@ double iso__env_amplitude_at(const iso_modes *md, const damp *z, int d, const ou
 size_t iso__env_sine_grid(const iso_modes *md, const double zeta[6], double fa, double fb,
                           double *g, size_t cap);
 
-/* The largest |Y| of output o over the grid g[n], refined by
+/* The largest |Y| of output o (n_o 1), or the largest magnitude over a
+ * period of the harmonic vector of outputs o[0..2] (n_o 3: a transmitted
+ * total's force, iso__harmonic_peak()), over the grid g[n], refined by
  * golden-section search around the grid's maximum; NaN is returned, not
  * skipped. */
-double iso__env_sweep_peak(const iso_modes *md, const damp *z, int d, const output *o,
+double iso__env_sweep_peak(const iso_modes *md, const damp *z, int d, const output *o, int n_o,
                            const double *g, size_t n);
+
+/* The same largest value (n_o 1 or 3 as above) over the listed
+ * frequencies f[n]; NaN is returned, not skipped. */
+double iso__env_sine_top(const iso_modes *md, const damp *z, int d, const output *o, int n_o,
+                         const double *f, size_t n);
 
 #endif

@@ -12,8 +12,8 @@
  * transmitted forces in loads.c.  Values: psd the RMS, half_sine and
  * time_history the peak of each output's series refined by the parabola
  * through the largest sample and its neighbours, sine the largest
- * amplitude over the sweep or the listed frequencies, static the
- * deflection.
+ * amplitude over the sweep or the listed frequencies (a sine's total
+ * transmitted force the exact largest |F(t)|), static the deflection.
  *
  * No non-finite number leaves this file as a result.  Every analysis checks
  * its outputs (values, isolator forces and fractions, curves) and returns
@@ -158,8 +158,6 @@ static double series_peak(const double *y, size_t n, size_t *at)
   return peak;
 }
 
-/* sqrt(f0^2 + f1^2 + f2^2) as the analyses write it, with a norm scaled by
- * the largest term when the squares overflow. */
 /* The stiffness that turns a deflection into a load: the static one for a
  * static environment, k otherwise. */
 static double spring_rate(const iso_mount *mt, const iso_environment *env, int l)
@@ -171,6 +169,8 @@ static double spring_rate(const iso_mount *mt, const iso_environment *env, int l
   return ks[l];
 }
 
+/* sqrt(f0^2 + f1^2 + f2^2) as the analyses write it, with a norm scaled by
+ * the largest term when the squares overflow. */
 static double force_norm(const double f[3])
 {
   double fsq = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
@@ -183,8 +183,6 @@ static double force_norm(const double f[3])
   return big * sqrt(a * a + b * b + c * c);
 }
 
-/* Physical values of n_out outputs under env (see the header comment for
- * their meaning per kind).  Buffers in ws grow as needed and are kept. */
 /* The peak of |y| over the samples, refined between them: the vertex of
  * the parabola through the largest sample and its neighbours (uniform
  * steps around it), so the peak is not cut by the sampling. */
@@ -248,6 +246,34 @@ static iso_status transient_values(iso_env_ws *ws, const iso_model *m, const iso
   return check_values(m, env, o, n_out, val);
 }
 
+/* A sine sweep's grid in ws->grid (its length in *ng); ISO_EINVAL with a
+ * message for an undamped mode inside the sweep, ISO_ENOMEM. */
+static iso_status sine_grid(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
+                            const damp *z, const iso_environment *env, size_t *ng)
+{
+  for (int j = 0; j < 6; j++)
+    if (z->grid[j] <= 0 && md->freq_hz[j] >= env->f_hz[0] && md->freq_hz[j] <= env->f_hz[1])
+      return iso__model_error(m, ISO_EINVAL,
+                              "mode %d (%.6g Hz) is undamped and inside the sweep "
+                              "(%g to %g Hz): its response is infinite",
+                              j + 1, md->freq_hz[j], env->f_hz[0], env->f_hz[1]);
+  if (!ws->grid && !(ws->grid = malloc(SINE_GRID_CAP * sizeof *ws->grid)))
+    return ISO_ENOMEM;
+  *ng = iso__env_sine_grid(md, z->grid, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
+  return ISO_OK;
+}
+
+/* The largest value of output o (n_o 1), or the largest |F(t)| of the
+ * harmonic vector of outputs o[0..2] (n_o 3), over the sweep's grid
+ * g[ng] (refined) or the listed frequencies, per unit input. */
+static double sine_peak(const iso_modes *md, const damp *z, const iso_environment *env,
+                        const output *o, int n_o, const double *g, size_t ng)
+{
+  const int d = iso__env_input_index(env);
+  return env->sweep ? iso__env_sweep_peak(md, z, d, o, n_o, g, ng)
+                    : iso__env_sine_top(md, z, d, o, n_o, env->f_hz, env->n);
+}
+
 /* Sine environments: the largest amplitude over the sweep or at the
  * listed frequencies. */
 static iso_status sine_values(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
@@ -255,37 +281,40 @@ static iso_status sine_values(iso_env_ws *ws, const iso_model *m, const iso_mode
                               size_t n_out, double *val)
 {
   const double g_len = iso_model_g(m);
-  const int d = iso__env_input_index(env);
   double A = env->input == ISO_INPUT_LOAD ? 1.0 : env->amplitude_g; /* the load is in W */
-  if (env->sweep) {
-    for (int j = 0; j < 6; j++)
-      if (z->grid[j] <= 0 && md->freq_hz[j] >= env->f_hz[0] && md->freq_hz[j] <= env->f_hz[1])
-        return iso__model_error(m, ISO_EINVAL,
-                                "mode %d (%.6g Hz) is undamped and inside the sweep "
-                                "(%g to %g Hz): its response is infinite",
-                                j + 1, md->freq_hz[j], env->f_hz[0], env->f_hz[1]);
-    if (!ws->grid && !(ws->grid = malloc(SINE_GRID_CAP * sizeof *ws->grid)))
-      return ISO_ENOMEM;
-    size_t ng =
-        iso__env_sine_grid(md, z->grid, env->f_hz[0], env->f_hz[1], ws->grid, SINE_GRID_CAP);
-    for (size_t i = 0; i < n_out; i++)
-      val[i] = A * iso__env_sweep_peak(md, z, d, &o[i], ws->grid, ng) *
-               iso__env_output_scale(&o[i], env, g_len);
-  } else {
-    for (size_t i = 0; i < n_out; i++) {
-      double top = 0;
-      for (size_t k = 0; k < env->n; k++) {
-        double v = iso__env_amplitude_at(md, z, d, &o[i], env->f_hz[k]);
-        top = v > top || isnan(v) ? v : top;
-        if (isnan(top))
-          break;
-      }
-      val[i] = A * top * iso__env_output_scale(&o[i], env, g_len);
-    }
-  }
+  size_t ng = 0;
+  iso_status st = env->sweep ? sine_grid(ws, m, md, z, env, &ng) : ISO_OK;
+  if (st)
+    return st;
+  for (size_t i = 0; i < n_out; i++)
+    val[i] = A * sine_peak(md, z, env, &o[i], 1, ws->grid, ng) *
+             iso__env_output_scale(&o[i], env, g_len);
   return check_values(m, env, o, n_out, val);
 }
 
+/* A sine's exact total transmitted force from the outputs o[0..2] of the
+ * total's force components: the largest |F(t)| over the frequencies and
+ * each period (the components peak at different frequencies and, out of
+ * phase, at different instants: their norm is only a bound). */
+static iso_status sine_total_force(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
+                                   const damp *z, const iso_environment *env, const output *o,
+                                   double *force)
+{
+  double A = env->input == ISO_INPUT_LOAD ? 1.0 : env->amplitude_g;
+  size_t ng = 0;
+  iso_status st = env->sweep ? sine_grid(ws, m, md, z, env, &ng) : ISO_OK;
+  if (st)
+    return st;
+  *force = A * sine_peak(md, z, env, o, 3, ws->grid, ng) *
+           iso__env_output_scale(&o[0], env, iso_model_g(m));
+  if (!isfinite(*force))
+    return iso__model_error(m, ISO_ENONFINITE,
+                            "the total transmitted force overflows double precision");
+  return ISO_OK;
+}
+
+/* Physical values of n_out outputs under env (see the header comment for
+ * their meaning per kind).  Buffers in ws grow as needed and are kept. */
 static iso_status env_values(iso_env_ws *ws, const iso_model *m, const iso_modes *md,
                              const damp *z, const iso_environment *env, const output *o,
                              size_t n_out, double *val)
@@ -473,6 +502,8 @@ iso_status iso__env_query(iso_env_ws *ws, const iso_model *m, const iso_modes *m
   iso__env_damp_of(m, md, zeta, &z);
   iso__env_input_of(m, md, env, &z);
   query_outputs(m, md, &z, env, qr, ws->out);
+  if (qr->what == ISO_EQ_TRANSMITTED && env->kind == ISO_ENV_SINE) /* the exact total */
+    return sine_total_force(ws, m, md, &z, env, ws->out + 3 * m->n_iso, value);
   if ((st = env_values(ws, m, md, &z, env, ws->out, n, ws->val)))
     return st;
   return query_value(m, env, qr, ws->val, value);
@@ -751,8 +782,11 @@ iso_status iso_env_analyze(const iso_model *m, const iso_modes *md, const double
   if (ws && o && val && res->point && res->iso &&
       (st = env_values(ws, m, md, &z, env, o, n_out, val)) == ISO_OK &&
       (st = env_curves(ws, m, md, &z, env, o, res)) == ISO_OK)
-    if ((st = fill_result(m, env, val, n_points, res)) == ISO_OK)
-      st = fill_transmitted(m, env, val, n_points, res);
+    if ((st = fill_result(m, env, val, n_points, res)) == ISO_OK &&
+        (st = fill_transmitted(m, env, val, n_points, res)) == ISO_OK &&
+        env->kind == ISO_ENV_SINE) /* the exact total, not the components' bound */
+      st = sine_total_force(ws, m, md, &z, env, o + 6 + 3 * n_points + 6 * m->n_iso,
+                            &res->transmitted_force);
   free(o);
   free(val);
   iso__env_ws_free(ws);
