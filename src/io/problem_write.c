@@ -10,6 +10,7 @@
  * shortest form that reads back to the same double, and the environment
  * names that file.  A record inlined whole would pass the reader's node or
  * size limits long before the CSV reader's, and the file would not load.
+ * The file keeps the problem's named frames (frames:).
  */
 #include <math.h>
 #include <stdio.h>
@@ -622,6 +623,28 @@ iso_status iso_problem_write_environments(FILE *f, const struct iso_problem *p)
   return ferror(f) ? ISO_EIO : ISO_OK;
 }
 
+/* The problem's named frames (frames:), for `modes --frame NAME` on the
+ * written file; a goal keeps its frame's axes and origin inline. */
+static iso_status write_frames(FILE *f, const struct iso_problem *p)
+{
+  size_t n = iso_problem_frame_count(p);
+  if (n)
+    fputs("frames:\n", f);
+  for (size_t i = 0; i < n; i++) {
+    const char *name = iso_problem_frame_name(p, i);
+    iso_frame fr;
+    iso_status st = iso_problem_find_frame(p, name, &fr);
+    if (st != ISO_OK)
+      return st;
+    fputs("  ", f);
+    quote(f, name);
+    fputs(": ", f);
+    write_frame(f, &fr);
+    fputc('\n', f);
+  }
+  return ISO_OK;
+}
+
 iso_status iso_problem_write_file(iso_outdir *od, const char *name, const iso_model *m,
                                   const iso_design *d, const double *x,
                                   const struct iso_problem *p)
@@ -634,6 +657,8 @@ iso_status iso_problem_write_file(iso_outdir *od, const char *name, const iso_mo
     return st;
   FILE *f = iso_outfile_stream(of);
   st = iso_problem_write(f, m, d, x);
+  if (st == ISO_OK && p)
+    st = write_frames(f, p);
   size_t n = p ? iso_problem_environment_count(p) : 0;
   if (st == ISO_OK && n)
     fputs("environments:\n", f);
