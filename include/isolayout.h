@@ -10,6 +10,8 @@
 #include "isolayout/outdir.h"
 #include "isolayout/model.h"
 #include "isolayout/modal.h"
+#include "isolayout/frames.h"
+#include "isolayout/sanity.h"
 #include "isolayout/response.h"
 #include "isolayout/problem.h"
 #include "isolayout/design.h"

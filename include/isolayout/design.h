@@ -19,6 +19,7 @@
 #include <stddef.h>
 
 #include "isolayout/export.h"
+#include "isolayout/frames.h"
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
 

@@ -246,7 +246,7 @@ ISO_API iso_status iso_model_get_damping(const iso_model *m, double zeta[6]);
 ISO_API iso_status iso_model_set_body_size(iso_model *m, const double size[3]);
 ISO_API iso_status iso_model_get_body_size(const iso_model *m, double size[3]);
 /* The crank axis (the direction of the torque about the crankshaft, model
- * frame), for the torque roll axis (modal.h, iso_model_tra()).  The set
+ * frame), for the torque roll axis (frames.h, iso_model_tra()).  The set
  * stores c / |c|; ISO_ERANGE unless c is finite with | |c| - 1 | <=
  * ISO_AXES_TOLERANCE (a unit vector to the rounding of a CAD export).  get:
  * ISO_ENOTFOUND when none was set. */

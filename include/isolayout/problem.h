@@ -20,6 +20,7 @@
 #include "isolayout/design.h"
 #include "isolayout/environment.h"
 #include "isolayout/export.h"
+#include "isolayout/frames.h"
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
 #include "isolayout/outdir.h"
@@ -77,7 +78,7 @@ ISO_API const iso_environment *iso_problem_environment(const iso_problem *p, siz
 ISO_API iso_status iso_problem_find_environment(const iso_problem *p, const char *name,
                                                 size_t *index);
 
-/* The frames of the `frames:` section (modal.h, iso_frame; docs/problem-format.md):
+/* The frames of the `frames:` section (frames.h, iso_frame; docs/problem-format.md):
  * count, i-th name (NULL past the end), and a frame by name: model,
  * principal, tra or one of the section's.  OUT: *out.  ISO_ENOTFOUND when
  * there is no frame of that name. */

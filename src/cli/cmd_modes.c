@@ -108,7 +108,7 @@ static void print_repeats(const iso_modes *r, const assignment *a)
 }
 
 /* The torque roll axis, the roll mode and the elastic centre
- * (isolayout/modal.h, "frames").  has_tra: the model has a crank axis. */
+ * (isolayout/frames.h).  has_tra: the model has a crank axis. */
 typedef struct body_axes {
   int has_tra;
   double crank[3], tra[3], angle_deg;

@@ -1,6 +1,6 @@
 /*
  * frames.c - KED shares in any frame, the torque roll axis (TRA) and the
- * elastic centre (formulas in isolayout/modal.h, "frames").
+ * elastic centre (formulas in isolayout/frames.h).
  *
  * Conventions: DOFs x, y, z, rx, ry, rz of the CG in the model frame;
  * [r]x is the cross-product matrix ([r]x v = r x v); a frame's axes are
@@ -14,6 +14,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "isolayout/frames.h"
 #include "isolayout/modal.h"
 #include "model_int.h"
 

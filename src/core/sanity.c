@@ -1,5 +1,5 @@
 /*
- * sanity.c - plausibility warnings for a solved layout (isolayout/modal.h,
+ * sanity.c - plausibility warnings for a solved layout (isolayout/sanity.h,
  * "plausibility"): natural frequencies outside [0.5 Hz, 2 kHz] and a 1 G
  * static sag over 10 % of the layout's size.  The sag along axis d is the
  * CG translation u_d of K_s u = m G e_d (K_s the static stiffness matrix,
@@ -13,6 +13,7 @@
 #include <lapacke.h>
 
 #include "isolayout/modal.h"
+#include "isolayout/sanity.h"
 
 /* The next free warning, or NULL when they are all used. */
 static char *slot(iso_sanity *s)

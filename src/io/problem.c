@@ -15,6 +15,7 @@
 
 #include "design_read_int.h"
 #include "env_read_int.h"
+#include "isolayout/frames.h"
 #include "isolayout/modal.h"
 #include "isolayout/problem.h"
 #include "model_int.h"

@@ -6,6 +6,7 @@
 #ifndef ISOLAYOUT_PROBLEM_INT_H
 #define ISOLAYOUT_PROBLEM_INT_H
 
+#include "isolayout/frames.h"
 #include "isolayout/modal.h"
 #include "isolayout/problem.h"
 #include "yaml_int.h"

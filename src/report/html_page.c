@@ -26,6 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isolayout/frames.h"
 #include "isolayout/objective.h"
 #include "isolayout/response.h"
 #include "model_int.h"

@@ -19,6 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isolayout/frames.h"
 #include "isolayout/optimize.h"
 #include "isolayout/problem.h"
 #include "isolayout/report.h"

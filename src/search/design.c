@@ -11,6 +11,7 @@
 #include "design_int.h"
 #include "env_int.h"
 #include "isolayout/design.h"
+#include "isolayout/frames.h"
 #include "model_int.h"
 
 static const char *const goal_names[ISO_GOAL_KIND_COUNT] = {

@@ -24,6 +24,7 @@
 
 #include "design_int.h"
 #include "env_int.h"
+#include "isolayout/frames.h"
 #include "isolayout/objective.h"
 #include "isolayout/response.h"
 #include "model_int.h"
