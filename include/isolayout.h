@@ -18,6 +18,7 @@
 #include "isolayout/objective.h"
 #include "isolayout/optimize.h"
 #include "isolayout/pareto.h"
+#include "isolayout/wilson.h"
 #include "isolayout/robust.h"
 #include "isolayout/environment.h"
 #include "isolayout/report.h"

@@ -24,7 +24,7 @@ rank() { # layer name -> its position
 
 public_layer() { # public header -> the layer that defines what it declares
   case "$1" in
-    status.h|export.h|outdir.h|version.h) echo util ;;
+    status.h|export.h|outdir.h|version.h|wilson.h) echo util ;;
     model.h|modal.h|frames.h|sanity.h|response.h|environment.h) echo core ;;
     design.h|objective.h|optimize.h|robust.h|pareto.h) echo search ;;
     problem.h) echo io ;;

@@ -37,6 +37,7 @@
 #include "isolayout/export.h"
 #include "isolayout/modal.h"
 #include "isolayout/model.h"
+#include "isolayout/wilson.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -83,10 +84,6 @@ ISO_API uint64_t iso_robust_verify_seed(uint64_t seed);
 ISO_API iso_status iso_robust_verify(const iso_model *base, const iso_design *d,
                                      const iso_robust_spec *spec, const double *x,
                                      iso_robust_result *out);
-
-/* Wilson score interval of a binomial proportion k / n at normal quantile
- * z, clamped to [0, 1] (also declared in isolayout/sweep_run.h). */
-ISO_API void iso_wilson_interval(size_t k, size_t n, double z, double *lo, double *hi);
 
 #ifdef __cplusplus
 }

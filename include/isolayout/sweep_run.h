@@ -29,6 +29,7 @@
 #include "isolayout/export.h"
 #include "isolayout/status.h"
 #include "isolayout/sweep.h"
+#include "isolayout/wilson.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -112,10 +113,6 @@ typedef struct iso_sweep_summary {
 ISO_API iso_status iso_sweep_report(const iso_sweep *s, const char *dir,
                                     const char *baseline_dir, iso_sweep_summary *sum,
                                     char *message, size_t message_size);
-
-/* Wilson score interval of a binomial proportion k / n at normal quantile z
- * (1.959964 for 95 %).  OUT: *lo, *hi; [0, 1] when n is 0. */
-ISO_API void iso_wilson_interval(size_t k, size_t n, double z, double *lo, double *hi);
 
 /* ---- tolerance corners ----------------------------------------------------- */
 

@@ -25,6 +25,7 @@
 
 #include "isolayout/sweep_run.h"
 #include "isolayout/outdir.h"
+#include "isolayout/wilson.h"
 #include "report_int.h"
 #include "sweep_int.h"
 #include "sweep_report_int.h"

@@ -27,6 +27,7 @@
 
 #include "design_int.h"
 #include "isolayout/robust.h"
+#include "isolayout/wilson.h"
 #include "model_int.h"
 #include "objective_int.h"
 

@@ -4,14 +4,12 @@
  * (src/report/sweep_report.c) and robust layouts (src/search/robust.c):
  *   (p + z^2/2n +/- z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n),
  * clamped to [0, 1], exactly 0 below for k = 0 and 1 above for k = n.
- * Declared in isolayout/sweep_run.h and isolayout/robust.h.
+ * Declared in isolayout/wilson.h.
  */
 #include <math.h>
 #include <stddef.h>
 
-#include "isolayout/export.h"
-
-ISO_API void iso_wilson_interval(size_t k, size_t n, double z, double *lo, double *hi);
+#include "isolayout/wilson.h"
 
 void iso_wilson_interval(size_t k, size_t n, double z, double *lo, double *hi)
 {
