@@ -1,7 +1,8 @@
 /*
  * isolayout/report.h - files that describe a layout: the pictures (PLplot,
  * SVG device) and the report of an optimize run (report.md, summary.json,
- * history.csv and the rest).  The problem file writer (best.yaml) is in
+ * history.csv and the rest), and the summary of a sweep's results
+ * (summary.md, with its baseline check).  The problem file writer (best.yaml) is in
  * problem.h.
  *
  * Pictures are written to a temporary name beside path and renamed into
@@ -22,6 +23,7 @@
 #include "isolayout/optimize.h"
 #include "isolayout/outdir.h"
 #include "isolayout/problem.h"
+#include "isolayout/sweep.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -152,6 +154,66 @@ ISO_API const char *iso_objective_describe(const iso_objective_spec *o, char *bu
 ISO_API void iso_optimize_summary_json(FILE *f, const iso_design *d,
                                        const iso_optimize_result *r, const char *best_file,
                                        const struct iso_robust_result *ver);
+
+/* ---- the report of a sweep (src/report/sweep_report.c) -------------- */
+
+typedef struct iso_sweep_summary {
+  size_t cases, ok, unmet, failed;
+  int tolerance;           /* the sweep is a tolerance study */
+  double yield;            /* ok / cases: every goal met */
+  double yield_lo, yield_hi; /* Wilson score 95 % interval of the yield */
+  long worst_case;         /* case with the largest objective, -1 if none */
+  double worst_objective;
+  int have_baseline;
+  size_t baseline_changed; /* cases whose outcome differs from the baseline's */
+  size_t baseline_missing; /* cases in only one of the two runs */
+} iso_sweep_summary;
+
+/* Reads dir/results.csv (and baseline_dir/results.csv when baseline_dir is
+ * not NULL) and writes dir/summary.md: the outcomes, the yield (tolerance
+ * studies), the goals, the worst case (largest objective), min / p5 / p50 /
+ * p95 / max of every parameter and output column, the share of ok cases in
+ * each quarter of every parameter, the most common reasons and the
+ * baseline comparison; plus the pictures frequencies.svg (a histogram per
+ * mode) and scatter_<column>.svg (the first three parameters against the
+ * six frequencies).  The changed cases also go to
+ * dir/baseline_changes.csv.  The same results give the same bytes.  OUT:
+ * *sum (may be NULL); message (may be NULL) says what went wrong.  Returns
+ * ISO_OK, ISO_EBUSY (a run holds dir), ISO_EIO (a file cannot be read or
+ * written, or results.csv is not a sweep's), ISO_ENOMEM.  A picture
+ * that cannot be drawn is left out and noted in summary.md. */
+ISO_API iso_status iso_sweep_report(const iso_sweep *s, const char *dir,
+                                    const char *baseline_dir, iso_sweep_summary *sum,
+                                    char *message, size_t message_size);
+
+/* ---- the baseline of a sweep's report (src/report/sweep_baseline.c) -- */
+
+/* What a --baseline directory holds, against this sweep. */
+typedef struct iso_sweep_baseline {
+  size_t cases;                   /* rows of its results.csv */
+  int same;                       /* 1: its sweep.id names this sweep (fingerprint and
+                                     case count) and it holds as many cases */
+  int has_id;                     /* its sweep.id could be read */
+  unsigned long long fingerprint; /* what its sweep.id says (when has_id) */
+  size_t id_cases;                /* the case count its sweep.id says (when has_id) */
+  char warning[1024];             /* when not same: one sentence starting with the
+                                     directory, how it differs and that it is compared
+                                     all the same */
+} iso_sweep_baseline;
+
+/* Checks a baseline directory before a run, so that a typo or a wrong
+ * directory does not cost the whole sweep: baseline_dir/results.csv must
+ * be a sweep's results (the header and every row read as
+ * iso_sweep_report() reads them).  A baseline of another sweep is not an
+ * error: the outcomes are compared case by case all the same, and
+ * iso_sweep_report() writes out->warning into summary.md.  OUT: *out (may
+ * be NULL); message (may be NULL) says what is wrong.  Returns ISO_OK;
+ * ISO_ENOTFOUND (no such directory or no results.csv in it); ISO_EIO (it
+ * cannot be read); ISO_EPARSE (it is not a sweep's results.csv);
+ * ISO_EINVAL; ISO_ENOMEM. */
+ISO_API iso_status iso_sweep_baseline_check(const iso_sweep *s, const char *baseline_dir,
+                                            iso_sweep_baseline *out, char *message,
+                                            size_t message_size);
 
 /* ---- JSON values (RFC 8259), as every report and the CLI write them ------- */
 /* A string literal: quotes, backslashes and control bytes escaped; "</" is

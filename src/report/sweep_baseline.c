@@ -1,6 +1,6 @@
 /*
  * sweep_baseline.c - a sweep's outcomes against an earlier run's
- * (sweep_run.h: iso_sweep_baseline_check(); sweep_report_int.h): which
+ * (report.h: iso_sweep_baseline_check(); sweep_report_int.h): which
  * sweep the baseline's sweep.id names, and the cases that changed outcome,
  * listed in summary.md and DIR/baseline_changes.csv.  Both results tables
  * are in case order and are walked together; a case in only one of them
@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isolayout/report.h"
 #include "isolayout/sweep_run.h"
 #include "isolayout/outdir.h"
 #include "sweep_report_int.h"

@@ -1,5 +1,5 @@
 /*
- * sweep_report.c - the summary of a finished sweep (isolayout/sweep_run.h):
+ * sweep_report.c - the summary of a finished sweep (isolayout/report.h):
  * DIR/summary.md and its pictures, and DIR/report.html (summary.md's text,
  * the base layout in 3D, the frequencies' histograms and scatters against
  * each parameter; html_page.c), from DIR/results.csv read back (so a
@@ -23,6 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "isolayout/report.h"
 #include "isolayout/sweep_run.h"
 #include "isolayout/outdir.h"
 #include "isolayout/wilson.h"

@@ -11,6 +11,7 @@
 #include <stdio.h>
 
 #include "isolayout/outdir.h"
+#include "isolayout/report.h"
 #include "isolayout/sweep_run.h"
 
 /* ---- results.csv read back (sweep_table.c) ---- */
