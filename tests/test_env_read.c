@@ -93,6 +93,16 @@ static const iso_environment *env_named(const iso_problem *p, const char *name)
   return e;
 }
 
+/* Line and column of the environment named name (0, 0 when there is none). */
+static void env_at(const iso_problem *p, const char *name, int *line, int *col)
+{
+  size_t i = (size_t)-1;
+  *line = *col = 0;
+  if (iso_problem_find_environment(p, name, &i) != ISO_OK ||
+      iso_problem_environment_position(p, i, line, col) != ISO_OK)
+    FAILF("no position for environment '%s'", name);
+}
+
 static int write_text(const char *path, const char *text, size_t len)
 {
   FILE *f = fopen(path, "wb");
@@ -194,13 +204,22 @@ static void test_kinds(void)
   if (!p)
     return;
   ASSERT_EQ_INT(iso_problem_environment_count(p), 11);
+  {
+    int line = 0, col = 0; /* past the end: no position, 1:1 */
+    ASSERT_EQ_INT(iso_problem_environment_position(p, 11, &line, &col), ISO_ENOTFOUND);
+    ASSERT_EQ_INT(line, 1);
+    ASSERT_EQ_INT(col, 1);
+  }
   const iso_environment *e;
   if ((e = env_named(p, "random_y"))) {
     static const double f[] = {20, 80, 350, 2000}, v[] = {0.01, 0.04, 0.04, 0.007};
     ASSERT_EQ_INT(e->kind, ISO_ENV_PSD);
     ASSERT_EQ_INT(e->axis, 1);
     ASSERT_EQ_INT(e->n, 4);
-    ASSERT_EQ_INT(e->line, HEAD_LINES + 2);
+    int line, col;
+    env_at(p, "random_y", &line, &col);
+    ASSERT_EQ_INT(line, HEAD_LINES + 2);
+    ASSERT_EQ_INT(col, 5);
     if (e->n == 4) {
       ASSERT_TRUE(same_doubles(e->f_hz, f, 4));
       ASSERT_TRUE(same_doubles(e->value, v, 4));
@@ -213,14 +232,20 @@ static void test_kinds(void)
     ASSERT_TRUE(e->peak_g == -20);
     ASSERT_TRUE(e->duration_s == 11 / 1000.0);
     ASSERT_EQ_INT(e->n, 0);
-    ASSERT_EQ_INT(e->line, HEAD_LINES + 3);
+    int line, col;
+    env_at(p, "shock_y", &line, &col);
+    ASSERT_EQ_INT(line, HEAD_LINES + 3);
+    ASSERT_EQ_INT(col, 5);
   }
   if ((e = env_named(p, "recorded_inline"))) {
     static const double t[] = {0, 0.001, 0.002, 0.004}, a[] = {0, 5, -2.5, 0};
     ASSERT_EQ_INT(e->kind, ISO_ENV_TIME_HISTORY);
     ASSERT_EQ_INT(e->axis, 2);
     ASSERT_EQ_INT(e->n, 4);
-    ASSERT_EQ_INT(e->line, HEAD_LINES + 4); /* a block mapping starts at its first key */
+    int line, col;
+    env_at(p, "recorded_inline", &line, &col);
+    ASSERT_EQ_INT(line, HEAD_LINES + 4); /* a block mapping starts at its first key */
+    ASSERT_EQ_INT(col, 5);
     if (e->n == 4) {
       ASSERT_TRUE(same_doubles(e->t_s, t, 4));
       ASSERT_TRUE(same_doubles(e->value, a, 4));

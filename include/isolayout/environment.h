@@ -71,7 +71,6 @@ typedef struct iso_environment {
   double moment[3];      /* model frame, force x length, likewise */
   double at[3];          /* where the force acts, model frame (default: the CG) */
   int has_at;            /* at: given (else at = the CG at analysis time) */
-  int line;              /* where it is in the file (1-based) */
 } iso_environment;
 
 ISO_API const char *iso_env_kind_name(iso_env_kind k); /* "psd", "half_sine", ... */

@@ -77,6 +77,13 @@ ISO_API size_t iso_problem_environment_count(const iso_problem *p);
 ISO_API const iso_environment *iso_problem_environment(const iso_problem *p, size_t i);
 ISO_API iso_status iso_problem_find_environment(const iso_problem *p, const char *name,
                                                 size_t *index);
+/* Where environment i is in the file: its mapping (1-based line and column;
+ * a block mapping starts at its first key), for a command's positioned
+ * message about an environment (as iso_problem_objective_position()).
+ * OUT: *line, *col (col may be NULL; 1, 1 when there is no environment i).
+ * ISO_OK, or ISO_ENOTFOUND past iso_problem_environment_count(). */
+ISO_API iso_status iso_problem_environment_position(const iso_problem *p, size_t i, int *line,
+                                                    int *col);
 
 /* The frames of the `frames:` section (frames.h, iso_frame; docs/problem-format.md):
  * count, i-th name (NULL past the end), and a frame by name: model,

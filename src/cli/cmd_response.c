@@ -112,12 +112,13 @@ static const char *percent(double x, char *buf, size_t n)
  * (what overflowed, why there is no equilibrium, ...).  Returns the exit
  * status: 3 for a numerical failure or no memory, 2 when the environment
  * cannot be analysed on this layout. */
-static int env_error(const char *path, const iso_model *m, const iso_environment *env,
-                     iso_status st)
+static int env_error(const char *path, const iso_problem *p, size_t e, iso_status st)
 {
-  const char *why = iso_model_errmsg(m);
-  fprintf(stderr, "%s:%d:1: error: environment '%s': %s\n", path, env->line, env->name,
-          why[0] ? why : iso_strerror(st));
+  const char *why = iso_model_errmsg(iso_problem_model(p));
+  int line;
+  iso_problem_environment_position(p, e, &line, NULL);
+  fprintf(stderr, "%s:%d:1: error: environment '%s': %s\n", path, line,
+          iso_problem_environment(p, e)->name, why[0] ? why : iso_strerror(st));
   return st == ISO_ENOMEM || st == ISO_ENONFINITE ? CLI_FAILED : CLI_BAD_INPUT;
 }
 
@@ -422,7 +423,7 @@ static int analyze(const resp_args *a, const iso_problem *p, size_t only, const 
     const iso_environment *env = iso_problem_environment(p, e);
     st = iso_env_analyze(m, md, zeta, env, (const double(*)[3])a->at, a->n_at, &res[e]);
     if (st)
-      return env_error(a->path, m, env, st);
+      return env_error(a->path, p, e, st);
   }
   return CLI_OK;
 }

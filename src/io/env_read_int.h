@@ -8,12 +8,20 @@
 #include "env_int.h"
 #include "problem_int.h"
 
+/* Where an environment is in the file: its mapping (1-based line and
+ * column; a block mapping starts at its first key). */
+typedef struct iso_env_pos {
+  int line, col;
+} iso_env_pos;
+
 /* Reads `environments:` (a sequence).  base_dir: directory that relative
  * time_history `file:` paths are resolved against ("" = working dir).
- * 0, or -1 after a positioned diagnostic (CSV errors name the CSV file and
- * its line in the message, at the position of the `file:` value). */
+ * OUT: *out, and *pos (malloc'ed, [(*out)->n], NULL for none; the caller
+ * frees it).  0, or -1 after a positioned diagnostic (CSV errors name the
+ * CSV file and its line in the message, at the position of the `file:`
+ * value); *out and *pos are NULL then. */
 int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_model *m,
-                  iso_env_set **out);
+                  iso_env_set **out, iso_env_pos **pos);
 
 /* The most samples a time history takes (a CSV's or inline). */
 #define ENV_MAX_SAMPLES ((size_t)10000000)

@@ -468,7 +468,6 @@ static int read_env(iso_pctx *c, const ynode *n, size_t i, const char *base_dir,
   snprintf(what, sizeof what, "environment %zu", i + 1);
   if (iso__pexpect_map(c, n, what) || iso__pcheck_keys(c, n, what, all_keys))
     return -1;
-  e->line = n->line;
   e->axis = -1;
   const ynode *v;
   const char *s;
@@ -528,19 +527,22 @@ static int read_env(iso_pctx *c, const ynode *n, size_t i, const char *base_dir,
 /* ---- the section --------------------------------------------------------- */
 
 int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_model *m,
-                  iso_env_set **out)
+                  iso_env_set **out, iso_env_pos **pos)
 {
   *out = NULL;
+  *pos = NULL;
   if (iso__pexpect_seq(c, n, "environments"))
     return -1;
   iso_env_set *s = calloc(1, sizeof *s);
   iso_name_ref *refs = NULL;
+  iso_env_pos *at = NULL;
   if (!s)
     return iso__poom(c, n, "out of memory");
   if (n->n) {
     s->env = calloc(n->n, sizeof *s->env);
     refs = malloc(n->n * sizeof *refs);
-    if (!s->env || !refs) {
+    at = malloc(n->n * sizeof *at);
+    if (!s->env || !refs || !at) {
       iso__poom(c, n, "out of memory reading %zu environments", n->n);
       goto fail;
     }
@@ -551,6 +553,7 @@ int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_m
     if (read_env(c, n->item[i], i, base_dir, m, &s->env[i], &name_node))
       goto fail;
     refs[i] = (iso_name_ref){s->env[i].name, name_node, i};
+    at[i] = (iso_env_pos){n->item[i]->line, n->item[i]->col};
   }
   /* Names are unique: sort, then compare neighbours (n log n).  The error
    * goes to the second use of a name that comes first in the file. */
@@ -564,9 +567,11 @@ int iso__env_read(iso_pctx *c, const ynode *n, const char *base_dir, const iso_m
   }
   free(refs);
   *out = s;
+  *pos = at;
   return 0;
 fail:
   free(refs);
+  free(at);
   iso__env_free(s);
   return -1;
 }

@@ -25,6 +25,7 @@ struct iso_problem {
   iso_model *model;   /* at the design's start point when there is a design */
   iso_design *design; /* NULL without a design section */
   iso_env_set *envs;  /* NULL without an environments section */
+  iso_env_pos *env_pos; /* [envs->n]: where the environments are (the reader's) */
   iso_goal_pos objective_pos[2]; /* where the design's objectives are (the reader's) */
   iso_frame_set frames; /* the frames: section (n = 0 without one) */
 };
@@ -517,8 +518,8 @@ static int apply_design_start(iso_pctx *c, const ynode *n, const iso_design *d, 
 }
 
 static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, iso_model **out,
-                        iso_design **dout, iso_env_set **eout, iso_catalog *cat,
-                        iso_design_pos *pos, iso_frame_set *frames)
+                        iso_design **dout, iso_env_set **eout, iso_env_pos **epos,
+                        iso_catalog *cat, iso_design_pos *pos, iso_frame_set *frames)
 {
   static const char *const keys[] = {"name",      "units",   "gravity",      "body",   "defaults",
                                      "isolators", "damping", "environments", "design",
@@ -564,7 +565,7 @@ static int read_problem(iso_pctx *c, const ynode *root, const char *base_dir, is
     goto fail;
   c->frames = frames;
   /* Before the design: design goals may name environments. */
-  if ((n = iso__pget(root, "environments")) && iso__env_read(c, n, base_dir, m, eout))
+  if ((n = iso__pget(root, "environments")) && iso__env_read(c, n, base_dir, m, eout, epos))
     goto fail;
   if ((n = iso__pget(root, "design"))) {
     if (iso__design_read(c, n, m, cat, dout, pos) ||
@@ -583,6 +584,8 @@ fail:
   *dout = NULL;
   iso__env_free(*eout);
   *eout = NULL;
+  free(*epos);
+  *epos = NULL;
   iso_model_free(m);
   return -1;
 }
@@ -633,11 +636,13 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
   iso_model *m = NULL;
   iso_design *d = NULL;
   iso_env_set *e = NULL;
+  iso_env_pos *epos = NULL;
   iso_catalog cat = {0};
   iso_design_pos pos;
   memset(&pos, 0, sizeof pos);
   iso_frame_set frames = {0, NULL};
-  int rc = read_problem(&c, iso__ytree_root(t), base_dir, &m, &d, &e, &cat, &pos, &frames);
+  int rc = read_problem(&c, iso__ytree_root(t), base_dir, &m, &d, &e, &epos, &cat, &pos,
+                        &frames);
   iso__catalog_free(&cat);
   free(base_dir);
   iso__ytree_free(t);
@@ -650,12 +655,14 @@ iso_status iso_problem_load_string(const char *name, const char *text, size_t le
     iso__frames_free(&frames);
     iso__design_free(d);
     iso__env_free(e);
+    free(epos);
     iso_model_free(m);
     return fail_at(diag, 1, 1, ISO_ENOMEM, "out of memory", NULL);
   }
   p->model = m;
   p->design = d;
   p->envs = e;
+  p->env_pos = epos;
   memcpy(p->objective_pos, pos.objective, sizeof p->objective_pos);
   p->frames = frames;
   *out = p;
@@ -683,6 +690,7 @@ void iso_problem_free(iso_problem *p)
   iso__frames_free(&p->frames);
   iso__design_free(p->design);
   iso__env_free(p->envs);
+  free(p->env_pos);
   iso_model_free(p->model);
   free(p);
 }
@@ -703,6 +711,15 @@ iso_status iso_problem_objective_position(const iso_problem *p, size_t i, int *l
   int ok = p && p->design && i < p->design->n_objectives && i < 2;
   *line = ok ? p->objective_pos[i].line : 1;
   *col = ok ? p->objective_pos[i].col : 1;
+  return ok ? ISO_OK : ISO_ENOTFOUND;
+}
+
+iso_status iso_problem_environment_position(const iso_problem *p, size_t i, int *line, int *col)
+{
+  int ok = p && p->env_pos && i < iso_problem_environment_count(p);
+  *line = ok ? p->env_pos[i].line : 1;
+  if (col)
+    *col = ok ? p->env_pos[i].col : 1;
   return ok ? ISO_OK : ISO_ENOTFOUND;
 }
 
