@@ -6,8 +6,10 @@
 # below it, and the public headers (include/isolayout/) of those layers
 # (mapped below).  Given the library's object files (the CTest `layers`
 # passes them), it also checks the calls themselves: a symbol a file uses
-# must be defined in its own layer or a lower one, and no two files call
-# each other.  Prints every violation; exit 1 if there is one.
+# must be defined in its own layer or a lower one, no two files call each
+# other, and each public function is declared in one public header only,
+# one of the layer that defines it.  Prints every violation; exit 1 if
+# there is one.
 set -eu
 export LC_ALL=C
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -86,6 +88,30 @@ if [ $# -gt 0 ]; then
       bad=1
     fi
   done <"$tmp"
+  # each public function is declared in one public header, of the layer
+  # that defines it (header -> layer: public_layer above)
+  decls=$(mktemp)
+  trap 'rm -f "$tmp" "$defs" "$uses" "$decls"' EXIT
+  for h in "$root"/include/isolayout/*.h; do
+    awk -v h="$(basename "$h")" '/^ISO_API / {
+      s = $0
+      while (s !~ /\(/ && (getline l) > 0) s = s " " l
+      sub(/[ \t]*\(.*/, "", s)
+      n = split(s, w, /[ *]+/)
+      print w[n], h
+    }' "$h"
+  done | sort >"$decls"
+  awk '{print $1}' "$decls" | uniq -d | while read -r sym; do
+    echo "$sym is declared in more than one public header:" $(awk -v s="$sym" '$1 == s {print $2}' "$decls")
+  done | grep . && bad=1
+  join "$decls" "$defs" | sort -u >"$tmp"
+  while read -r sym hdr def; do
+    if [ "$(public_layer "$hdr")" != "${def%%/*}" ]; then
+      echo "include/isolayout/$hdr ($(public_layer "$hdr") layer) declares $sym of src/$def.c, in the ${def%%/*} layer"
+      bad=1
+    fi
+  done <"$tmp"
+  join "$uses" "$defs" | awk '$2 != $3 {print $2, $3, $1}' | sort -u >"$tmp"
   awk '{print $1, $2}' "$tmp" | sort -u >"$uses"
   while read -r a b; do
     if grep -qx "$b $a" "$uses" && [ "$a" \< "$b" ]; then
