@@ -14,7 +14,7 @@ flags=(--headless=new --use-angle=swiftshader --enable-unsafe-swiftshader --hide
        --no-first-run --disable-extensions --disable-background-networking
        --user-data-dir="$profile" --window-size=1280,1000 --virtual-time-budget=3000)
 [[ $(id -u) -eq 0 ]] && flags+=(--no-sandbox)
-for study in $(cat results/STUDIES results/SWEEPS); do
+for study in $(cat results/STUDIES results/SWEEPS) $(cut -d" " -f1 results/PARETO); do
   echo "==> $study"
   "$CHROMIUM" "${flags[@]}" --screenshot="results/$study/report.png" \
     "file://$ROOT_DIR/results/$study/report.html#mode=1&t=0.3&paused&amp=1" 2>/dev/null
