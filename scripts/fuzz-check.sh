@@ -32,8 +32,15 @@ for t in "${TARGETS[@]}"; do
       -max_total_time="$SECONDS_EACH" -print_final_stats=1 "${dict[@]}" \
       -artifact_prefix="$OUT/artifacts/$t-" "$corpus" "tests/fuzz/corpus/$t" 2>&1 |
     grep -E '^(INFO: Seed|#[0-9]+[[:space:]]+(INITED|DONE))|^stat::number_of_executed_units|^stat::average_exec_per_sec|ERROR|SUMMARY|^Done' || true
-  if ls "$OUT/artifacts/$t-"* >/dev/null 2>&1; then
-    echo "fuzz-check: fuzz_$t found a problem: $(ls "$OUT/artifacts/$t-"*)" >&2
+  # A crash, leak, timeout or memory blow-up fails the step.  A slow-unit
+  # artifact (a unit past libFuzzer's -report_slow_units, 10 s, which a
+  # loaded machine can stall an ordinary unit into; the 5 s -timeout is what
+  # catches a real hang) is only reported.
+  if ls "$OUT/artifacts/$t-slow-unit-"* >/dev/null 2>&1; then
+    echo "fuzz-check: fuzz_$t reported a slow unit (not a failure): $(ls "$OUT/artifacts/$t-slow-unit-"*)"
+  fi
+  if ls "$OUT/artifacts/$t-"{crash,leak,timeout,oom}-* >/dev/null 2>&1; then
+    echo "fuzz-check: fuzz_$t found a problem: $(ls "$OUT/artifacts/$t-"{crash,leak,timeout,oom}-* 2>/dev/null)" >&2
     exit 1
   fi
 done
