@@ -45,11 +45,16 @@ typedef struct epi_piece {
   int dof;
 } epi_piece;
 
-/* 1 when the objective is a decoupling (a smallest share) to maximize. */
+/* 1 when the objective is a decoupling (a smallest share) to maximize, in
+ * the model frame: the pieces below are the model-frame shares of the
+ * evaluation's assignment.  A decoupling in another frame (its shares and
+ * assignment made in that frame by the objective layer) keeps the plain
+ * schedule. */
 static int has_epigraph(const iso__search *s)
 {
   return s->spec && s->spec->kind == ISO_OBJ_MEASURE &&
-         s->spec->measure.kind == ISO_GOAL_DECOUPLING && s->spec->maximize;
+         s->spec->measure.kind == ISO_GOAL_DECOUPLING && s->spec->maximize &&
+         s->spec->measure.frame.kind == ISO_FRAME_MODEL;
 }
 
 static double epi_objective(unsigned n1, const double *z, double *grad, void *data)
